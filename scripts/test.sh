@@ -1,0 +1,53 @@
+#!/bin/bash
+# The test command: installs what is missing, builds, runs every test, exits non-zero on any failure and
+# when no test ran at all.
+#   scripts/test.sh              release build: all gtests and rostests; then the ASan+UBSan build of the
+#                                ROS-free cores with their gtests
+#   RFID_SANITIZE=0 scripts/test.sh   skip the sanitizer stage
+#   RFID_SANITIZE=only scripts/test.sh  only the sanitizer stage
+set -eo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+"$here/install_deps.sh"
+source "$here/env.sh"
+sanitize="${RFID_SANITIZE:-1}"
+
+total_passed=0
+total_failed=0
+
+# Runs one configuration's tests and adds its counts; returns non-zero on failure or zero tests.
+run_suite() {
+  local mode="$1" build_dir="$2"
+  rm -rf "$build_dir/test_results"
+  "$here/build.sh" "$mode" tests
+  # Tests that start ROS nodes or use both cores must not compete with each other: one at a time.
+  "$here/build.sh" "$mode" run_tests -j1 || true
+  local summary rc=0
+  summary=$(catkin_test_results "$build_dir/test_results" --all 2>&1) || rc=$?
+  echo "$summary" | grep -v -E '^(Skipping|Ignoring)' | tail -n 40
+  local tests bad skipped
+  read -r tests bad skipped < <("$here/count_test_results.py" "$build_dir/test_results")
+  total_passed=$((total_passed + tests - bad - skipped))
+  total_failed=$((total_failed + bad))
+  if [ "$tests" -eq 0 ]; then
+    echo "test.sh: $mode: no test results at all (did the build fail?)" >&2
+    total_failed=$((total_failed + 1))
+    return 1
+  fi
+  if [ $rc -ne 0 ] || [ $bad -ne 0 ]; then
+    echo "test.sh: $mode: $bad of $tests tests failed" >&2
+    return 1
+  fi
+  echo "test.sh: $mode: all $tests tests passed"
+}
+
+status=0
+if [ "$sanitize" != "only" ]; then
+  run_suite release "$RFID_BUILD_DIR" || status=1
+fi
+if [ "$sanitize" != "0" ]; then
+  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+  run_suite sanitize "$RFID_ROOT/build_asan" || status=1
+fi
+echo "${total_passed} passed, ${total_failed} failed"
+exit $status

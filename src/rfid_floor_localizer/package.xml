@@ -1,0 +1,26 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>rfid_floor_localizer</name>
+  <version>0.1.0</version>
+  <description>Pose estimation on a floor grid of HF RFID tags with a Mecanum robot: particle filter, quantized EKF and quantized EFIR side by side (Hess and Roehrig).</description>
+  <maintainer email="rfid@example.org">RFID package set maintainers</maintainer>
+  <license>BSD-3-Clause</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>rfid_msgs</depend>
+  <depend>rfid_sensor_model</depend>
+  <depend>roscpp</depend>
+  <depend>rosbag</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
+  <depend>tf2_msgs</depend>
+  <depend>tf2_geometry_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>std_msgs</depend>
+  <depend>diagnostic_updater</depend>
+  <depend>eigen</depend>
+  <depend>yaml-cpp</depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>gtest</test_depend>
+</package>

@@ -1,0 +1,14 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>rfid_msgs</name>
+  <version>0.1.0</version>
+  <description>Messages and services of the RFID mapping and localization package set: single reads,
+    inventory rounds, tag estimates and tag maps.</description>
+  <maintainer email="rfid@example.org">RFID package set maintainers</maintainer>
+  <license>BSD-3-Clause</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <build_depend>message_generation</build_depend>
+  <depend>std_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <exec_depend>message_runtime</exec_depend>
+</package>

@@ -1,0 +1,29 @@
+cmake_minimum_required(VERSION 3.10)
+project(rfid_sensor_model)
+
+find_package(catkin REQUIRED COMPONENTS rfid_msgs roscpp rosbag tf2 tf2_ros tf2_msgs geometry_msgs
+  nav_msgs sensor_msgs visualization_msgs std_msgs)
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include ${EIGEN3_INCLUDE_DIR}
+  LIBRARIES rfid_sensor_model
+  CATKIN_DEPENDS rfid_msgs roscpp rosbag tf2 tf2_ros tf2_msgs geometry_msgs nav_msgs sensor_msgs
+    visualization_msgs std_msgs
+  DEPENDS YAML_CPP)
+
+# ROS-free core: observation models, their learning and their files. No ROS header may appear here.
+add_library(rfid_sensor_model
+  src/DetectionArea.cpp
+)
+target_include_directories(rfid_sensor_model PUBLIC include)
+target_include_directories(rfid_sensor_model SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR})
+target_link_libraries(rfid_sensor_model PUBLIC yaml-cpp)
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_rfid_sensor_model_core
+    test/test_detection_area.cpp
+  )
+  target_link_libraries(test_rfid_sensor_model_core rfid_sensor_model gtest_main)
+endif()

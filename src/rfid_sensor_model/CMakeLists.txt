@@ -15,7 +15,15 @@ catkin_package(
 
 # ROS-free core: observation models, their learning and their files. No ROS header may appear here.
 add_library(rfid_sensor_model
+  src/AntennaModel.cpp
+  src/AntennaModelFile.cpp
+  src/AtomicFile.cpp
   src/DetectionArea.cpp
+  src/Fingerprint.cpp
+  src/FingerprintModel.cpp
+  src/FingerprintModelFile.cpp
+  src/TumTrajectory.cpp
+  src/YamlChecks.cpp
 )
 target_include_directories(rfid_sensor_model PUBLIC include)
 target_include_directories(rfid_sensor_model SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR})
@@ -23,7 +31,11 @@ target_link_libraries(rfid_sensor_model PUBLIC yaml-cpp)
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_rfid_sensor_model_core
+    test/test_antenna_model.cpp
     test/test_detection_area.cpp
+    test/test_fingerprint.cpp
+    test/test_model_files.cpp
+    test/test_tum_trajectory.cpp
   )
   target_link_libraries(test_rfid_sensor_model_core rfid_sensor_model gtest_main)
 endif()

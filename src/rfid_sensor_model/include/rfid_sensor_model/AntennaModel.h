@@ -31,10 +31,15 @@ struct AntennaModelInfo {
 class AntennaModel {
  public:
   AntennaModel() = default;
+  static constexpr double kDefaultFloorProbability = 1e-3;
+
   // p_detect, rss_mean, rss_std: one value per cell, index = ix + nx * (iy + ny * iz). rss_* may be empty
   // for a detection-only model. Throws std::invalid_argument on wrong sizes or non-finite values.
+  // floor_probability in (0, 0.5): p(d) is clamped to [floor, 1 - floor] at lookup, the RSS density of the
+  // combined model to >= floor (per dB), so that one surprising reading never zeroes a particle.
   AntennaModel(ModelDims dims, ModelType type, const AntennaGrid& grid, std::vector<float> p_detect,
-               std::vector<float> rss_mean, std::vector<float> rss_std, AntennaModelInfo info = {});
+               std::vector<float> rss_mean, std::vector<float> rss_std, AntennaModelInfo info = {},
+               double floor_probability = kDefaultFloorProbability);
 
   ModelDims dims() const { return dims_; }
   ModelType type() const { return type_; }
@@ -70,8 +75,9 @@ class AntennaModel {
   AntennaModelInfo info_;
   std::vector<float> p_detect_, rss_mean_, rss_std_;
   Eigen::Vector3d inv_cell_size_{4.0, 4.0, 4.0};
+  int nx_ = 0, ny_ = 0, nz_ = 0;  // 0 for a default-constructed model: every lookup is outside the grid
   double max_range_ = 0.0;
-  double floor_probability_ = 1e-3;
+  double floor_probability_ = kDefaultFloorProbability;
 };
 
 }  // namespace rfid_sensor_model

@@ -17,6 +17,10 @@ struct FingerprintModelInfo {
 
 class FingerprintModel {
  public:
+  // Lower bound of likelihood(): a pair that shares more tags than the training data ever showed at that
+  // distance must not zero a particle.
+  static constexpr double kLikelihoodFloor = 1e-9;
+
   FingerprintModel() = default;
   // table: (k_max + 1) rows of distance_bins values, row k = p(Z = k | d) at d = i * distance_step.
   // Throws std::invalid_argument on wrong sizes, negative or non-finite values.
@@ -36,6 +40,7 @@ class FingerprintModel {
  private:
   int k_max_ = 0;
   double distance_step_ = 0.1;
+  double inv_distance_step_ = 10.0;
   int distance_bins_ = 0;
   std::vector<double> table_;
   FingerprintModelInfo info_;

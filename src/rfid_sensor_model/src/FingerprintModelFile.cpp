@@ -1,0 +1,115 @@
+#include "rfid_sensor_model/FingerprintModelFile.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "AtomicFile.h"
+#include "YamlChecks.h"
+
+namespace rfid_sensor_model {
+
+namespace {
+constexpr const char* kFormat = "rfid_sensor_model/fingerprint_model";
+}  // namespace
+
+void saveFingerprintModel(const std::string& path, const FingerprintModel& model,
+                          const std::vector<double>& prior) {
+  if (!prior.empty() && prior.size() != static_cast<std::size_t>(model.kMax() + 1)) {
+    throw std::invalid_argument(path + ": prior has " + std::to_string(prior.size()) + " values, k_max + 1 = " +
+                                std::to_string(model.kMax() + 1));
+  }
+  const FingerprintModelInfo& info = model.info();
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << YAML::BeginMap;
+  out << YAML::Key << "format" << YAML::Value << kFormat;
+  out << YAML::Key << "version" << YAML::Value << kFingerprintModelFileVersion;
+  out << YAML::Key << "k_max" << YAML::Value << model.kMax();
+  out << YAML::Key << "distance_step" << YAML::Value << model.distanceStep();
+  out << YAML::Key << "distance_bins" << YAML::Value << model.distanceBins();
+  out << YAML::Key << "info" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "source" << YAML::Value << YAML::DoubleQuoted << info.source;
+  out << YAML::Key << "created" << YAML::Value << YAML::DoubleQuoted << info.created;
+  out << YAML::Key << "pairs" << YAML::Value << info.pairs;
+  out << YAML::Key << "bandwidth" << YAML::Value << info.bandwidth;
+  out << YAML::EndMap;
+  out << YAML::Key << "table" << YAML::Value << YAML::BeginSeq;
+  const auto& table = model.table();
+  for (int k = 0; k <= model.kMax(); ++k) {
+    const auto first = table.begin() + static_cast<std::ptrdiff_t>(k) * model.distanceBins();
+    out << YAML::Flow << std::vector<double>(first, first + model.distanceBins());
+  }
+  out << YAML::EndSeq;
+  if (!prior.empty()) out << YAML::Key << "prior" << YAML::Value << YAML::Flow << prior;
+  out << YAML::EndMap;
+  if (!out.good()) throw std::runtime_error(path + ": YAML emitter failed: " + out.GetLastError());
+  writeFileAtomically(path, std::string(out.c_str()) + "\n");
+}
+
+FingerprintModel loadFingerprintModel(const std::string& path, std::vector<double>* prior) {
+  using namespace yaml_checks;
+  const YAML::Node root = loadFile(path);
+  checkKeys(path, root, "the fingerprint model",
+            {"format", "version", "k_max", "distance_step", "distance_bins", "info", "table", "prior"},
+            {"format", "version", "k_max", "distance_step", "distance_bins", "table"});
+  const std::string format = readString(path, root["format"], "format");
+  if (format != kFormat) fail(path, root["format"], "format is '" + format + "', expected '" + kFormat + "'");
+  const long long version = readInteger(path, root["version"], "version");
+  if (version != kFingerprintModelFileVersion) {
+    fail(path, root["version"], "unsupported version " + std::to_string(version) + " (this build reads " +
+                                    std::to_string(kFingerprintModelFileVersion) + ")");
+  }
+  const long long k_max = readInteger(path, root["k_max"], "k_max");
+  if (k_max < 0 || k_max > 100000) fail(path, root["k_max"], "k_max must be in [0, 100000]");
+  const double step = readFinite(path, root["distance_step"], "distance_step");
+  if (!(step > 0.0)) fail(path, root["distance_step"], "distance_step must be > 0");
+  const long long bins = readInteger(path, root["distance_bins"], "distance_bins");
+  if (bins < 2 || bins > 10000000) fail(path, root["distance_bins"], "distance_bins must be in [2, 1e7]");
+
+  FingerprintModelInfo info;
+  if (root["info"]) {
+    const YAML::Node i = root["info"];
+    checkKeys(path, i, "info", {"source", "created", "pairs", "bandwidth"}, {});
+    if (i["source"]) info.source = readString(path, i["source"], "info.source");
+    if (i["created"]) info.created = readString(path, i["created"], "info.created");
+    if (i["pairs"]) info.pairs = readInteger(path, i["pairs"], "info.pairs");
+    if (i["bandwidth"]) info.bandwidth = readFinite(path, i["bandwidth"], "info.bandwidth");
+  }
+
+  const YAML::Node table_node = root["table"];
+  if (!table_node.IsSequence() || static_cast<long long>(table_node.size()) != k_max + 1) {
+    fail(path, table_node, "table must be a sequence of k_max + 1 = " + std::to_string(k_max + 1) + " rows");
+  }
+  std::vector<double> table;
+  table.reserve(static_cast<std::size_t>((k_max + 1) * bins));
+  long long k = 0;
+  for (const auto& row : table_node) {
+    const auto values = readFiniteSequence(path, row, "table row " + std::to_string(k), bins);
+    for (long long b = 0; b < bins; ++b) {
+      if (values[b] < 0.0) {
+        fail(path, row, "table row " + std::to_string(k) + " value " + std::to_string(b) + " is negative");
+      }
+    }
+    table.insert(table.end(), values.begin(), values.end());
+    ++k;
+  }
+  if (root["prior"]) {
+    const auto p = readFiniteSequence(path, root["prior"], "prior", k_max + 1);
+    for (double v : p) {
+      if (v < 0.0 || v > 1.0) fail(path, root["prior"], "prior values must be in [0, 1]");
+    }
+    if (prior != nullptr) *prior = p;
+  } else if (prior != nullptr) {
+    prior->clear();
+  }
+  try {
+    return FingerprintModel(static_cast<int>(k_max), step, static_cast<int>(bins), std::move(table),
+                            std::move(info));
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+}
+
+}  // namespace rfid_sensor_model

@@ -1,0 +1,190 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <regex>
+
+#include "TestTempDir.h"
+#include "rfid_sensor_model/AntennaModelFile.h"
+#include "rfid_sensor_model/FingerprintModelFile.h"
+
+using namespace rfid_sensor_model;
+using rfid_sensor_model_test::readText;
+using rfid_sensor_model_test::tempPath;
+using rfid_sensor_model_test::writeText;
+
+namespace {
+
+AntennaModel combinedModel() {
+  AntennaGrid g;
+  g.min_corner = {-1.0, -0.75, -0.5};
+  g.cell_size = {0.5, 0.25, 0.5};
+  g.cells = {3, 4, 2};
+  std::vector<float> p(24), mu(24), sd(24);
+  for (int i = 0; i < 24; ++i) {
+    p[i] = static_cast<float>(i) / 23.0f;  // includes 0 and 1, and values like 1/23 with no short decimal
+    mu[i] = -80.0f + 1.7f * i;
+    sd[i] = 0.3f + 0.11f * i;
+  }
+  AntennaModelInfo info;
+  info.source = "lab: run #1.bag";  // characters YAML would otherwise interpret
+  info.created = "2026-12-13T08:00:00Z";
+  info.antennas = "rfid_antenna_top,rfid_antenna_bottom";
+  info.smoothing = "beta prior";
+  info.observations = 12345;
+  return AntennaModel(ModelDims::k3D, ModelType::kCombined, g, p, mu, sd, info, 0.002);
+}
+
+template <class F>
+std::string errorOf(F&& f) {
+  try {
+    f();
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "(no exception)";
+}
+
+}  // namespace
+
+TEST(AntennaModelFile, RoundTripIsExact) {
+  const AntennaModel m = combinedModel();
+  const std::string path = tempPath("antenna.yaml");
+  AntennaModelCounts counts;
+  for (int i = 0; i < 24; ++i) {
+    counts.detections.push_back(i);
+    counts.observations.push_back(2 * i + 1);
+  }
+  saveAntennaModel(path, m, counts);
+  AntennaModelCounts loaded_counts;
+  const AntennaModel l = loadAntennaModel(path, &loaded_counts);
+  EXPECT_EQ(l.dims(), ModelDims::k3D);
+  EXPECT_EQ(l.type(), ModelType::kCombined);
+  EXPECT_EQ(l.grid().cells, m.grid().cells);
+  EXPECT_EQ(l.grid().min_corner, m.grid().min_corner);
+  EXPECT_EQ(l.grid().cell_size, m.grid().cell_size);
+  EXPECT_EQ(l.pDetect(), m.pDetect());
+  EXPECT_EQ(l.rssMean(), m.rssMean());
+  EXPECT_EQ(l.rssStd(), m.rssStd());
+  EXPECT_EQ(l.floorProbability(), 0.002);
+  EXPECT_EQ(l.maxRange(), m.maxRange());
+  EXPECT_EQ(l.info().source, "lab: run #1.bag");
+  EXPECT_EQ(l.info().antennas, m.info().antennas);
+  EXPECT_EQ(l.info().observations, 12345);
+  EXPECT_EQ(loaded_counts.detections, counts.detections);
+  EXPECT_EQ(loaded_counts.observations, counts.observations);
+  EXPECT_EQ(l.detectionLikelihood(7, -61.3), m.detectionLikelihood(7, -61.3));
+}
+
+TEST(AntennaModelFile, DetectionModel2DRoundTrip) {
+  AntennaGrid g;
+  g.cells = {2, 3, 1};
+  const AntennaModel m(ModelDims::k2D, ModelType::kDetection, g, {0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 0.6f}, {}, {});
+  const std::string path = tempPath("antenna2d.yaml");
+  saveAntennaModel(path, m);
+  const AntennaModel l = loadAntennaModel(path);
+  EXPECT_EQ(l.dims(), ModelDims::k2D);
+  EXPECT_EQ(l.type(), ModelType::kDetection);
+  EXPECT_EQ(l.pDetect(), m.pDetect());
+  EXPECT_TRUE(l.rssMean().empty());
+}
+
+TEST(AntennaModelFile, RefusesCorruptFiles) {
+  const std::string good = tempPath("good.yaml");
+  saveAntennaModel(good, combinedModel());
+  const std::string text = readText(good);
+  const std::string bad = tempPath("bad.yaml");
+  auto corrupt = [&](const std::string& from, const std::string& to) {
+    const std::string changed = std::regex_replace(text, std::regex(from), to,
+                                                   std::regex_constants::format_first_only);
+    EXPECT_NE(changed, text) << "pattern " << from << " did not match";
+    writeText(bad, changed);
+    return errorOf([&] { loadAntennaModel(bad); });
+  };
+  std::string e = corrupt("version: 1", "version: 2");
+  EXPECT_NE(e.find(bad), std::string::npos) << e;
+  EXPECT_NE(e.find("unsupported version 2"), std::string::npos) << e;
+  e = corrupt("p_detect: \\[0, ", "p_detect: [");
+  EXPECT_NE(e.find("p_detect has 23 values, expected 24"), std::string::npos) << e;
+  e = corrupt("rss_mean: \\[-80, ", "rss_mean: [.nan, ");
+  EXPECT_NE(e.find("rss_mean[0] must be finite"), std::string::npos) << e;
+  e = corrupt("dims: 3", "dims: 3\ncolour: blue");
+  EXPECT_NE(e.find("unknown key 'colour'"), std::string::npos) << e;
+  e = corrupt("type: combined", "type: fancy");
+  EXPECT_NE(e.find("type must be"), std::string::npos) << e;
+  e = corrupt("format: rfid_sensor_model/antenna_model", "format: something_else");
+  EXPECT_NE(e.find("format is 'something_else'"), std::string::npos) << e;
+  e = corrupt("cells: \\[3, 4, 2\\]", "cells: [3, 4, 3]");
+  EXPECT_NE(e.find("expected 36"), std::string::npos) << e;
+  e = corrupt("rss_std: \\[0.300000012", "rss_std: [-1");
+  EXPECT_NE(e.find("rss_std[0]"), std::string::npos) << e;
+  e = corrupt("rss_std: [^\\n]*\\n", "");
+  EXPECT_NE(e.find("needs rss_mean and rss_std"), std::string::npos) << e;
+  e = corrupt("p_detect: \\[0, ", "p_detect: [0, 0, [");
+  EXPECT_NE(e.find(bad), std::string::npos) << e;  // YAML syntax error still names the file
+  e = errorOf([&] { loadAntennaModel(tempPath("does_not_exist.yaml")); });
+  EXPECT_NE(e.find("does_not_exist.yaml: cannot open"), std::string::npos) << e;
+}
+
+TEST(AntennaModelFile, SaveLeavesNoTemporaryFile) {
+  const std::string path = tempPath("atomic.yaml");
+  saveAntennaModel(path, combinedModel());
+  EXPECT_TRUE(readText(path + ".tmp." + std::to_string(::getpid())).empty());
+  EXPECT_FALSE(readText(path).empty());
+}
+
+namespace {
+FingerprintModel fingerprintModel() {
+  std::vector<double> t;
+  for (int k = 0; k <= 3; ++k) {
+    for (int b = 0; b < 5; ++b) t.push_back(1.0 / 3.0 + 0.01 * k + 1e-17 * b + (k == 3 && b == 4 ? -1.0 / 3.0 - 0.03 : 0.0));
+  }
+  FingerprintModelInfo info{"corridor.bag", "2026-12-13", 3000000, 0.123456789};
+  return FingerprintModel(3, 0.25, 5, t, info);
+}
+}  // namespace
+
+TEST(FingerprintModelFile, RoundTripIsExact) {
+  const FingerprintModel m = fingerprintModel();
+  const std::string path = tempPath("fp.yaml");
+  const std::vector<double> prior{0.7, 0.2, 0.05, 0.05};
+  saveFingerprintModel(path, m, prior);
+  std::vector<double> loaded_prior;
+  const FingerprintModel l = loadFingerprintModel(path, &loaded_prior);
+  EXPECT_EQ(l.kMax(), 3);
+  EXPECT_EQ(l.distanceStep(), 0.25);
+  EXPECT_EQ(l.distanceBins(), 5);
+  EXPECT_EQ(l.table(), m.table());
+  EXPECT_EQ(l.info().pairs, 3000000);
+  EXPECT_EQ(l.info().bandwidth, 0.123456789);
+  EXPECT_EQ(l.info().source, "corridor.bag");
+  EXPECT_EQ(loaded_prior, prior);
+}
+
+TEST(FingerprintModelFile, RefusesCorruptFiles) {
+  const std::string good = tempPath("fp_good.yaml");
+  saveFingerprintModel(good, fingerprintModel());
+  const std::string text = readText(good);
+  const std::string bad = tempPath("fp_bad.yaml");
+  auto corrupt = [&](const std::string& from, const std::string& to) {
+    const std::string changed = std::regex_replace(text, std::regex(from), to,
+                                                   std::regex_constants::format_first_only);
+    EXPECT_NE(changed, text) << "pattern " << from << " did not match";
+    writeText(bad, changed);
+    return errorOf([&] { loadFingerprintModel(bad); });
+  };
+  std::string e = corrupt("version: 1", "version: 0");
+  EXPECT_NE(e.find(bad + ":"), std::string::npos) << e;
+  EXPECT_NE(e.find("unsupported version 0"), std::string::npos) << e;
+  e = corrupt("k_max: 3", "k_max: 4");
+  EXPECT_NE(e.find("k_max + 1 = 5 rows"), std::string::npos) << e;
+  e = corrupt("distance_bins: 5", "distance_bins: 6");
+  EXPECT_NE(e.find("table row 0 has 5 values, expected 6"), std::string::npos) << e;
+  e = corrupt("\\[0.33333333333333331", "[-0.5");
+  EXPECT_NE(e.find("negative"), std::string::npos) << e;
+  e = corrupt("\\[0.33333333333333331", "[.inf");
+  EXPECT_NE(e.find("must be finite"), std::string::npos) << e;
+  e = corrupt("k_max: 3", "k_max: 3\nkmax: 3");
+  EXPECT_NE(e.find("unknown key 'kmax'"), std::string::npos) << e;
+  e = corrupt("distance_step: 0.25\n", "");
+  EXPECT_NE(e.find("missing key 'distance_step'"), std::string::npos) << e;
+}

@@ -19,9 +19,12 @@ add_library(rfid_sensor_model
   src/AntennaModelFile.cpp
   src/AtomicFile.cpp
   src/DetectionArea.cpp
+  src/ErrorStatistics.cpp
   src/Fingerprint.cpp
   src/FingerprintModel.cpp
   src/FingerprintModelFile.cpp
+  src/ProgressBar.cpp
+  src/TagWorld.cpp
   src/TumTrajectory.cpp
   src/YamlChecks.cpp
 )
@@ -33,8 +36,10 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_rfid_sensor_model_core
     test/test_antenna_model.cpp
     test/test_detection_area.cpp
+    test/test_error_statistics.cpp
     test/test_fingerprint.cpp
     test/test_model_files.cpp
+    test/test_tag_world.cpp
     test/test_tum_trajectory.cpp
   )
   target_link_libraries(test_rfid_sensor_model_core rfid_sensor_model gtest_main)

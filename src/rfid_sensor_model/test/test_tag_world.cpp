@@ -1,0 +1,72 @@
+#include <gtest/gtest.h>
+
+#include "TestTempDir.h"
+#include "rfid_sensor_model/TagWorld.h"
+
+using namespace rfid_sensor_model;
+using rfid_sensor_model_test::tempPath;
+using rfid_sensor_model_test::writeText;
+
+namespace {
+std::string errorOf(const std::string& text) {
+  const std::string path = tempPath("world_bad.yaml");
+  writeText(path, text);
+  try {
+    TagWorld::read(path);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "(no exception)";
+}
+}  // namespace
+
+TEST(TagWorld, ReadsTagsAndToleratesSimulatorKeys) {
+  const std::string path = tempPath("world.yaml");
+  writeText(path,
+            "name: lab\n"
+            "frame: map\n"
+            "bounds: [0, 0, 10, 6]\n"
+            "obstacles:\n  - {type: box, min: [1, 1], max: [2, 2]}\n"
+            "tags:\n"
+            "  - {epc: e2000001, position: [1.0, 2.0, 0.5]}\n"
+            "  - epc: \"E2000002\"\n    position: [-3, 0.25, 2.5]\n    orientation: [0, 0, 1]\n");
+  const TagWorld w = TagWorld::read(path);
+  EXPECT_EQ(w.frame(), "map");
+  ASSERT_EQ(w.tags().size(), 2u);
+  EXPECT_EQ(w.tags()[0].epc, "E2000001");  // upper-cased
+  EXPECT_EQ(w.tags()[0].line, 7);
+  EXPECT_EQ(w.tags()[1].position, Eigen::Vector3d(-3.0, 0.25, 2.5));
+  ASSERT_NE(w.find("e2000002"), nullptr);
+  EXPECT_EQ(w.find("E2000002")->line, 8);
+  EXPECT_EQ(w.find("E2000003"), nullptr);
+  EXPECT_EQ(w.ignoredKeys(), (std::vector<std::string>{"bounds", "name", "obstacles", "tags[].orientation"}));
+}
+
+TEST(TagWorld, RefusesBadWorldsNamingFileAndLine) {
+  const std::string path = tempPath("world_bad.yaml");
+  std::string e = errorOf("frame: map\ntags:\n  - {epc: AA, position: [1, 2, 3]}\n  - {epc: aa, position: [1, 2, 3]}\n");
+  EXPECT_NE(e.find(path + ":4: duplicate epc AA (first at line 3)"), std::string::npos) << e;
+  e = errorOf("frame: map\ntags:\n  - {epc: AB, position: [1, .nan, 3]}\n");
+  EXPECT_NE(e.find(path + ":3:"), std::string::npos) << e;
+  EXPECT_NE(e.find("position[1] must be finite"), std::string::npos) << e;
+  e = errorOf("frame: map\ntags:\n  - {epc: AB, position: [1, 2]}\n");
+  EXPECT_NE(e.find("expected 3"), std::string::npos) << e;
+  e = errorOf("frame: map\ntags:\n  - {epc: AB}\n");
+  EXPECT_NE(e.find("missing key 'position'"), std::string::npos) << e;
+  e = errorOf("frame: map\ntags:\n  - {epc: XYZ, position: [1, 2, 3]}\n");
+  EXPECT_NE(e.find(path + ":3: epc 'XYZ'"), std::string::npos) << e;
+  e = errorOf("tags: []\n");
+  EXPECT_NE(e.find("missing key 'frame'"), std::string::npos) << e;
+  e = errorOf("frame: map\n");
+  EXPECT_NE(e.find("missing key 'tags'"), std::string::npos) << e;
+  e = errorOf("frame: map\ntags: [\n");
+  EXPECT_NE(e.find(path + ":"), std::string::npos) << e;
+}
+
+TEST(TagWorld, NormalizeEpc) {
+  std::string out;
+  EXPECT_TRUE(normalizeEpc("3008abcd", out));
+  EXPECT_EQ(out, "3008ABCD");
+  EXPECT_FALSE(normalizeEpc("", out));
+  EXPECT_FALSE(normalizeEpc("30 08", out));
+}

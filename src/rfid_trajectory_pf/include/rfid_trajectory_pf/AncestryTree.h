@@ -1,0 +1,74 @@
+// The particles' trajectories as one shared tree of pose nodes (Vorst & Zell keep X_0:t per particle).
+// Each node points to its parent; a particle holds only its newest node, so resampling copies an index,
+// never a path, and a branch that no particle descends from any more is freed at once (intrusive
+// reference counts in a node pool with a free list). Memory is the number of distinct poses alive, not
+// N × t: after resampling the lineages coalesce into one trunk.
+//
+// The correction step needs x_j of every particle, the ancestor at depth j of its newest node. Each node
+// also carries a jump pointer (Myers' skew-binary scheme), so that this level-ancestor query takes
+// O(log(t - j)) steps instead of t - j; a batch query over all particles additionally stops at the first
+// node another particle's walk already resolved.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "rfid_trajectory_pf/Pose2D.h"
+
+namespace rfid_trajectory_pf {
+
+class AncestryTree {
+ public:
+  using NodeId = std::uint32_t;
+  static constexpr NodeId kNoNode = 0xFFFFFFFFu;
+
+  // A root (depth 0) holding one reference for the caller.
+  NodeId createRoot(const Pose2D& pose);
+  // A child of `parent` holding one reference for the caller; the child references its parent.
+  NodeId createChild(NodeId parent, const Pose2D& pose);
+  void retain(NodeId node);
+  // Drops one reference; a node without references is freed, and so, in turn, are its ancestors that
+  // no longer have descendants.
+  void release(NodeId node);
+
+  const Pose2D& pose(NodeId node) const { return nodes_[node].pose; }
+  std::uint32_t depth(NodeId node) const { return nodes_[node].depth; }
+  NodeId parent(NodeId node) const { return nodes_[node].parent; }
+  std::uint32_t references(NodeId node) const { return nodes_[node].refs; }
+
+  // The ancestor of `node` at depth `depth` (<= depth(node)), O(log(depth(node) - depth)).
+  NodeId ancestorAt(NodeId node, std::uint32_t depth) const;
+  // ancestorAt(leaves[i], depth) for every i into `out`, sharing the walks of leaves with common ancestors.
+  void ancestorsAt(const std::vector<NodeId>& leaves, std::uint32_t depth, std::vector<NodeId>& out) const;
+  // The poses from the root down to `node` (depth(node) + 1 entries).
+  std::vector<Pose2D> path(NodeId node) const;
+
+  std::size_t liveNodes() const { return live_; }
+  // Nodes allocated in the pool (live + free), i.e. the peak of liveNodes().
+  std::size_t poolSize() const { return nodes_.size(); }
+  std::size_t bytesAllocated() const;
+  void clear();
+
+ private:
+  struct Node {
+    Pose2D pose;
+    NodeId parent = kNoNode;
+    NodeId jump = kNoNode;
+    std::uint32_t depth = 0;
+    std::uint32_t refs = 0;
+    // Batch query cache: the answer found for query number memo_query.
+    mutable std::uint32_t memo_query = 0;
+    mutable NodeId memo_result = kNoNode;
+  };
+
+  NodeId allocate();
+
+  std::vector<Node> nodes_;
+  std::vector<NodeId> free_;
+  std::size_t live_ = 0;
+  mutable std::uint32_t query_counter_ = 0;
+  mutable std::vector<NodeId> walk_;
+};
+
+}  // namespace rfid_trajectory_pf

@@ -1,0 +1,85 @@
+// The filter fed as the node and the offline twin feed it: odometry messages and inventory rounds in
+// arrival order. One filter step per inventory round, at the round's stamp, with the odometry increment
+// since the previous round. A round waits until odometry covers its stamp (messages cross on the wire);
+// bad input is absorbed and counted, never thrown: rounds out of order or before any odometry are
+// dropped, empty rounds are prediction-only steps, reads from unknown antennas are dropped.
+#pragma once
+
+#include <cstddef>
+#include <deque>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "rfid_sensor_model/FingerprintModel.h"
+#include "rfid_sensor_model/InventoryRound.h"
+#include "rfid_trajectory_pf/FingerprintBuilder.h"
+#include "rfid_trajectory_pf/OdometryTracker.h"
+#include "rfid_trajectory_pf/TrajectoryFilter.h"
+
+namespace rfid_trajectory_pf {
+
+struct TrajectoryEstimatorParams {
+  TrajectoryFilterParams filter;
+  OdometryTrackerParams odometry;
+  std::vector<std::string> antennas;  // accepted antenna frames; empty = all queried ones
+  // A round whose stamp odometry has not reached yet is processed with the newest odometry once a later
+  // round is this much (s) newer: odometry stopped, the filter must go on.
+  double odometry_wait = 2.0;
+  // λ of Vorst & Zell Fig. 7: adds N(0, (λ·|Δθ|)²) to the rotation of each odometry increment before the
+  // filter sees it, and widens the filter's rotational noise to hypot(rot_per_rot, λ)·|Δθ| to match.
+  double rot_noise_scale = 0.0;
+  void validate() const;
+};
+
+struct EstimatorCounters {
+  std::size_t inventories = 0;
+  std::size_t inventories_out_of_order = 0;  // dropped
+  std::size_t inventories_empty = 0;         // prediction-only steps
+  std::size_t inventories_no_odometry = 0;   // dropped: before any odometry
+  std::size_t inventories_stale_odometry = 0;  // processed with the newest (older) odometry
+  std::size_t reads_unknown_antenna = 0;     // dropped reads
+  std::size_t steps = 0;
+  std::size_t corrections = 0;
+  std::size_t resamplings = 0;
+};
+
+class TrajectoryEstimator {
+ public:
+  TrajectoryEstimator(std::shared_ptr<const rfid_sensor_model::FingerprintModel> model,
+                      const TrajectoryEstimatorParams& params);
+
+  void addOdometry(double stamp, const Pose2D& pose);
+  void addInventory(const rfid_sensor_model::InventoryRound& round);
+  // Runs the filter over every round that can be processed now (all of them if `flush`); returns the
+  // reports of the steps taken, in order.
+  std::vector<StepReport> process(bool flush = false);
+
+  bool started() const { return started_; }
+  const TrajectoryFilter& filter() const { return filter_; }
+  const OdometryTracker& odometry() const { return odometry_; }
+  // Odometry pose (jump-corrected) at the last step: map→odom = best pose ⊕ inverse(this).
+  const Pose2D& lastOdometryPose() const { return last_odom_pose_; }
+  // Odometry poses at every step (the dead-reckoning baseline at the same stamps as the estimate).
+  const std::vector<StampedPose2D>& odometryTrajectory() const { return odometry_trajectory_; }
+  EstimatorCounters counters() const;
+
+ private:
+  void stepWith(const rfid_sensor_model::InventoryRound& round, const Pose2D& odom_pose,
+                std::vector<StepReport>& reports);
+
+  TrajectoryEstimatorParams params_;
+  TrajectoryFilter filter_;
+  OdometryTracker odometry_;
+  FingerprintBuilder builder_;
+  std::deque<rfid_sensor_model::InventoryRound> pending_;
+  std::mt19937_64 corruption_rng_;
+  bool started_ = false;
+  double last_step_stamp_ = 0.0;
+  Pose2D last_odom_pose_;
+  std::vector<StampedPose2D> odometry_trajectory_;
+  EstimatorCounters counters_;
+};
+
+}  // namespace rfid_trajectory_pf

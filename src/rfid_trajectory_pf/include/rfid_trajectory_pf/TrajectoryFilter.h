@@ -1,0 +1,106 @@
+// The trajectory particle filter of Vorst & Zell (Sects. IV–V): every particle is a whole trajectory
+// X_0:t (a leaf of the shared AncestryTree). One step per inventory round: prediction with the odometry
+// increment since the previous round, then — if the round's fingerprint has similarity candidates among
+// the earlier fingerprints — the correction w ∝ w · ∏_(k,j) p(Z = k | ‖x_j − x_t‖) with the learned
+// fingerprint model, and resampling (systematic) only when N_eff = 1 / Σ w² falls below a threshold.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "rfid_sensor_model/Fingerprint.h"
+#include "rfid_sensor_model/FingerprintModel.h"
+#include "rfid_trajectory_pf/AncestryTree.h"
+#include "rfid_trajectory_pf/FingerprintIndex.h"
+#include "rfid_trajectory_pf/OdometryMotionModel.h"
+#include "rfid_trajectory_pf/Pose2D.h"
+
+namespace rfid_trajectory_pf {
+
+struct TrajectoryFilterParams {
+  int particles = 1000;               // N
+  int e_min = 5;                      // minimal EQU of a similarity candidate (paper: 5)
+  int s_max = 1;                      // candidates used per correction (paper: 1)
+  double resample_threshold = 0.05;   // resample when N_eff < threshold · N (paper: 5 %)
+  // Fingerprints younger than this (s) are no candidates: the previous rounds, taken a few centimetres
+  // away, always share the most tags and would take the s_max slots without telling anything about drift.
+  double candidate_min_age = 10.0;
+  double oblivion_age = 0.0;          // s; > 0 forgets fingerprints older than this (paper's suggestion)
+  std::uint64_t seed = 1;
+  OdometryMotionParams motion;
+  // Throws std::invalid_argument naming the parameter and its allowed range.
+  void validate() const;
+};
+
+struct StampedPose2D {
+  double stamp = 0.0;
+  Pose2D pose;
+};
+
+struct StepReport {
+  int candidates = 0;            // similarity candidates used in the correction
+  int best_equ = 0;              // EQU of the best candidate (0 if none)
+  bool corrected = false;
+  bool resampled = false;
+  double effective_sample_size = 0.0;
+  double correction_seconds = 0.0;  // candidate search + reweighting + resampling (steady clock)
+};
+
+class TrajectoryFilter {
+ public:
+  TrajectoryFilter(std::shared_ptr<const rfid_sensor_model::FingerprintModel> model,
+                   const TrajectoryFilterParams& params);
+
+  // Starts over: every particle at `initial` (the paper: x_0 = 0) at time `stamp`.
+  void reset(const Pose2D& initial, double stamp);
+  // One step at time `stamp` (must be later than the previous one; earlier steps throw): prediction with
+  // `odometry_increment` (robot frame), then correction with `fingerprint` if it is non-null and not
+  // empty. The fingerprint must be normalized.
+  StepReport step(double stamp, const Pose2D& odometry_increment,
+                  const rfid_sensor_model::Fingerprint* fingerprint);
+
+  int particleCount() const { return static_cast<int>(leaves_.size()); }
+  std::uint32_t stepCount() const { return static_cast<std::uint32_t>(stamps_.size()); }
+  double lastStamp() const { return stamps_.back(); }
+  const std::vector<double>& weights() const { return weights_; }
+  double effectiveSampleSize() const;
+  // Index of the most likely particle (largest weight; after resampling, a copy of the previous best).
+  int bestParticle() const { return best_; }
+  Pose2D particlePose(int i) const { return tree_.pose(leaves_[i]); }
+  std::vector<StampedPose2D> particleTrajectory(int i) const;
+  std::vector<StampedPose2D> bestTrajectory() const { return particleTrajectory(best_); }
+  // Weighted mean pose (circular mean of heading) and the 3×3 covariance of (x, y, θ), row-major.
+  void meanAndCovariance(Pose2D& mean, double covariance[9]) const;
+
+  const AncestryTree& tree() const { return tree_; }
+  const FingerprintIndex& index() const { return index_; }
+  const TrajectoryFilterParams& params() const { return params_; }
+  std::size_t resamplings() const { return resamplings_; }
+  std::size_t corrections() const { return corrections_; }
+
+ private:
+  void correct(const rfid_sensor_model::Fingerprint& fingerprint, StepReport& report);
+  void resample();
+  void updateBest();
+
+  std::shared_ptr<const rfid_sensor_model::FingerprintModel> model_;
+  TrajectoryFilterParams params_;
+  OdometryMotionModel motion_;
+  std::mt19937_64 rng_;
+  AncestryTree tree_;
+  FingerprintIndex index_;
+  std::vector<AncestryTree::NodeId> leaves_;
+  std::vector<double> weights_;      // normalized
+  std::vector<double> log_weights_;  // scratch
+  std::vector<double> stamps_;       // per step (depth)
+  std::vector<AncestryTree::NodeId> ancestors_, resampled_;
+  std::vector<SimilarityCandidate> candidates_;
+  std::vector<int> sources_;
+  int best_ = 0;
+  std::size_t resamplings_ = 0, corrections_ = 0;
+};
+
+}  // namespace rfid_trajectory_pf

@@ -1,0 +1,127 @@
+#include "rfid_trajectory_pf/AncestryTree.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace rfid_trajectory_pf {
+
+AncestryTree::NodeId AncestryTree::allocate() {
+  NodeId id;
+  if (!free_.empty()) {
+    id = free_.back();
+    free_.pop_back();
+    nodes_[id] = Node{};
+  } else {
+    if (nodes_.size() >= kNoNode) throw std::length_error("AncestryTree: node pool exhausted");
+    id = static_cast<NodeId>(nodes_.size());
+    nodes_.emplace_back();
+  }
+  ++live_;
+  return id;
+}
+
+AncestryTree::NodeId AncestryTree::createRoot(const Pose2D& pose) {
+  const NodeId id = allocate();
+  Node& n = nodes_[id];
+  n.pose = pose;
+  n.refs = 1;
+  n.jump = id;
+  return id;
+}
+
+AncestryTree::NodeId AncestryTree::createChild(NodeId parent, const Pose2D& pose) {
+  const NodeId id = allocate();  // may reallocate nodes_: take references afterwards
+  Node& p = nodes_[parent];
+  ++p.refs;
+  Node& n = nodes_[id];
+  n.pose = pose;
+  n.parent = parent;
+  n.depth = p.depth + 1;
+  n.refs = 1;
+  // Skew-binary jumps: if the parent's jump and its jump's jump span equal depths, skip both.
+  const NodeId j1 = p.jump;
+  const NodeId j2 = nodes_[j1].jump;
+  n.jump = (p.depth - nodes_[j1].depth == nodes_[j1].depth - nodes_[j2].depth) ? j2 : parent;
+  return id;
+}
+
+void AncestryTree::retain(NodeId node) { ++nodes_[node].refs; }
+
+void AncestryTree::release(NodeId node) {
+  while (node != kNoNode) {
+    Node& n = nodes_[node];
+    if (n.refs == 0) throw std::logic_error("AncestryTree: release of a free node");
+    if (--n.refs > 0) return;
+    const NodeId parent = n.parent;
+    n.parent = kNoNode;
+    free_.push_back(node);
+    --live_;
+    node = parent;
+  }
+}
+
+AncestryTree::NodeId AncestryTree::ancestorAt(NodeId node, std::uint32_t depth) const {
+  if (depth > nodes_[node].depth) throw std::out_of_range("AncestryTree::ancestorAt: depth below node");
+  while (nodes_[node].depth > depth) {
+    const Node& n = nodes_[node];
+    node = nodes_[n.jump].depth >= depth ? n.jump : n.parent;
+  }
+  return node;
+}
+
+void AncestryTree::ancestorsAt(const std::vector<NodeId>& leaves, std::uint32_t depth,
+                               std::vector<NodeId>& out) const {
+  out.resize(leaves.size());
+  if (++query_counter_ == 0) {  // wrapped: forget every cached answer
+    for (const Node& n : nodes_) n.memo_query = 0;
+    query_counter_ = 1;
+  }
+  const std::uint32_t q = query_counter_;
+  for (std::size_t i = 0; i < leaves.size(); ++i) {
+    NodeId node = leaves[i];
+    if (depth > nodes_[node].depth) throw std::out_of_range("AncestryTree::ancestorsAt: depth below node");
+    walk_.clear();
+    NodeId result = kNoNode;
+    // The walk from a node depends only on its depth and the target depth, so two leaves' walks
+    // coincide from their first shared node on: stop there and reuse its answer.
+    while (true) {
+      const Node& n = nodes_[node];
+      if (n.memo_query == q) {
+        result = n.memo_result;
+        break;
+      }
+      if (n.depth == depth) {
+        result = node;
+        break;
+      }
+      walk_.push_back(node);
+      node = nodes_[n.jump].depth >= depth ? n.jump : n.parent;
+    }
+    for (NodeId visited : walk_) {
+      nodes_[visited].memo_query = q;
+      nodes_[visited].memo_result = result;
+    }
+    out[i] = result;
+  }
+}
+
+std::vector<Pose2D> AncestryTree::path(NodeId node) const {
+  std::vector<Pose2D> poses(nodes_[node].depth + 1);
+  for (std::size_t i = poses.size(); i-- > 0;) {
+    poses[i] = nodes_[node].pose;
+    node = nodes_[node].parent;
+  }
+  return poses;
+}
+
+std::size_t AncestryTree::bytesAllocated() const {
+  return nodes_.capacity() * sizeof(Node) + free_.capacity() * sizeof(NodeId);
+}
+
+void AncestryTree::clear() {
+  nodes_.clear();
+  free_.clear();
+  live_ = 0;
+}
+
+}  // namespace rfid_trajectory_pf

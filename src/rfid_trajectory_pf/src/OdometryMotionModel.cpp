@@ -1,0 +1,56 @@
+#include "rfid_trajectory_pf/OdometryMotionModel.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace rfid_trajectory_pf {
+
+namespace {
+void requireRange(const std::string& name, double value, double lo, double hi) {
+  if (!(std::isfinite(value) && value >= lo && value <= hi))
+    throw std::invalid_argument("parameter " + name + " = " + std::to_string(value) + " out of range [" +
+                                std::to_string(lo) + ", " + std::to_string(hi) + "]");
+}
+}  // namespace
+
+void OdometryMotionParams::validate(const std::string& prefix) const {
+  requireRange(prefix + "rot_per_rot", rot_per_rot, 0.0, 10.0);
+  requireRange(prefix + "rot_per_trans", rot_per_trans, 0.0, 10.0);
+  requireRange(prefix + "trans_per_trans", trans_per_trans, 0.0, 10.0);
+  requireRange(prefix + "trans_per_rot", trans_per_rot, 0.0, 10.0);
+  requireRange(prefix + "min_rot_std", min_rot_std, 0.0, 1.0);
+  requireRange(prefix + "min_trans_std", min_trans_std, 0.0, 1.0);
+}
+
+OdometryMotionModel::OdometryMotionModel(const OdometryMotionParams& params) : params_(params) {
+  params_.validate();
+}
+
+double OdometryMotionModel::rotationStd(const Pose2D& u) const {
+  return params_.rot_per_rot * std::abs(u.theta) + params_.rot_per_trans * std::hypot(u.x, u.y) +
+         params_.min_rot_std;
+}
+
+double OdometryMotionModel::translationStd(const Pose2D& u) const {
+  return params_.trans_per_trans * std::hypot(u.x, u.y) + params_.trans_per_rot * std::abs(u.theta) +
+         params_.min_trans_std;
+}
+
+Pose2D OdometryMotionModel::sample(const Pose2D& pose, const Pose2D& u, std::mt19937_64& rng) const {
+  std::normal_distribution<double> unit(0.0, 1.0);
+  const double rot_std = rotationStd(u);
+  const double trans_std = translationStd(u);
+  const double dtheta = rot_std * unit(rng);
+  Pose2D noisy = u;
+  noisy.x += trans_std * unit(rng);
+  noisy.y += trans_std * unit(rng);
+  noisy.theta = u.theta + dtheta;
+  // Half of the heading error already tilts this step's translation (the robot turned while driving).
+  const double c = std::cos(0.5 * dtheta), s = std::sin(0.5 * dtheta);
+  const double x = c * noisy.x - s * noisy.y, y = s * noisy.x + c * noisy.y;
+  noisy.x = x;
+  noisy.y = y;
+  return compose(pose, noisy);
+}
+
+}  // namespace rfid_trajectory_pf

@@ -1,0 +1,78 @@
+#include "rfid_trajectory_pf/OdometryTracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace rfid_trajectory_pf {
+
+namespace {
+void requireRange(const std::string& name, double value, double lo, double hi) {
+  if (!(std::isfinite(value) && value >= lo && value <= hi))
+    throw std::invalid_argument("parameter " + name + " = " + std::to_string(value) + " out of range [" +
+                                std::to_string(lo) + ", " + std::to_string(hi) + "]");
+}
+Pose2D inverse(const Pose2D& p) { return between(p, Pose2D{}); }
+}  // namespace
+
+void OdometryTrackerParams::validate(const std::string& prefix) const {
+  requireRange(prefix + "max_gap", max_gap, 1e-3, 1e6);
+  requireRange(prefix + "max_speed", max_speed, 1e-3, 1e3);
+  requireRange(prefix + "max_turn_rate", max_turn_rate, 1e-3, 1e3);
+  requireRange(prefix + "horizon", horizon, 1.0, 1e9);
+}
+
+OdometryTracker::OdometryTracker(const OdometryTrackerParams& params) : params_(params) {
+  params_.validate();
+}
+
+bool OdometryTracker::add(double stamp, const Pose2D& raw) {
+  ++counters_.messages;
+  if (!std::isfinite(stamp) || !std::isfinite(raw.x) || !std::isfinite(raw.y) || !std::isfinite(raw.theta)) {
+    ++counters_.non_finite;
+    return false;
+  }
+  if (poses_.empty()) {
+    poses_.push_back({stamp, raw});
+    last_raw_ = raw;
+    return true;
+  }
+  const Stamped& last = poses_.back();
+  if (!(stamp > last.stamp)) {
+    ++counters_.out_of_order;
+    return false;
+  }
+  const double dt = stamp - last.stamp;
+  if (dt > params_.max_gap) ++counters_.gaps;
+  const Pose2D step = between(last_raw_, raw);
+  // A gap allows as much motion as max_gap would (the robot may have moved while odometry was silent).
+  const double allowed_dt = std::max(dt, 0.05);
+  if (std::hypot(step.x, step.y) > params_.max_speed * allowed_dt ||
+      std::abs(step.theta) > params_.max_turn_rate * allowed_dt) {
+    ++counters_.jumps;
+    // Re-anchor: the corrected pose stays where it was, the jump adds no motion.
+    offset_ = compose(last.pose, inverse(raw));
+  }
+  last_raw_ = raw;
+  poses_.push_back({stamp, compose(offset_, raw)});
+  while (poses_.size() > 2 && poses_.front().stamp < stamp - params_.horizon) poses_.pop_front();
+  return true;
+}
+
+bool OdometryTracker::poseAt(double stamp, Pose2D& out) const {
+  if (poses_.empty() || stamp < poses_.front().stamp || stamp > poses_.back().stamp) return false;
+  const auto after = std::lower_bound(poses_.begin(), poses_.end(), stamp,
+                                      [](const Stamped& s, double t) { return s.stamp < t; });
+  if (after->stamp == stamp || after == poses_.begin()) {
+    out = after->pose;
+    return true;
+  }
+  const Stamped& a = *(after - 1);
+  const Stamped& b = *after;
+  const double f = (stamp - a.stamp) / (b.stamp - a.stamp);
+  const Pose2D d = between(a.pose, b.pose);
+  out = compose(a.pose, Pose2D{f * d.x, f * d.y, f * d.theta});
+  return true;
+}
+
+}  // namespace rfid_trajectory_pf

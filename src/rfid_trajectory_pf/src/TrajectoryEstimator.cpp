@@ -1,0 +1,116 @@
+#include "rfid_trajectory_pf/TrajectoryEstimator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace rfid_trajectory_pf {
+
+namespace {
+TrajectoryFilterParams widenedFilterParams(const TrajectoryEstimatorParams& p) {
+  TrajectoryFilterParams f = p.filter;
+  f.motion.rot_per_rot = std::hypot(f.motion.rot_per_rot, p.rot_noise_scale);
+  return f;
+}
+}  // namespace
+
+void TrajectoryEstimatorParams::validate() const {
+  filter.validate();
+  odometry.validate("odometry.");
+  if (!(std::isfinite(odometry_wait) && odometry_wait >= 0.0 && odometry_wait <= 1e6))
+    throw std::invalid_argument("parameter odometry_wait = " + std::to_string(odometry_wait) +
+                                " out of range [0, 1e6]");
+  if (!(std::isfinite(rot_noise_scale) && rot_noise_scale >= 0.0 && rot_noise_scale <= 10.0))
+    throw std::invalid_argument("parameter rot_noise_scale = " + std::to_string(rot_noise_scale) +
+                                " out of range [0, 10]");
+}
+
+TrajectoryEstimator::TrajectoryEstimator(std::shared_ptr<const rfid_sensor_model::FingerprintModel> model,
+                                         const TrajectoryEstimatorParams& params)
+    : params_((params.validate(), params)),
+      filter_(std::move(model), widenedFilterParams(params)),
+      odometry_(params.odometry),
+      builder_(params.antennas),
+      corruption_rng_(params.filter.seed ^ 0x9E3779B97F4A7C15ull) {}
+
+void TrajectoryEstimator::addOdometry(double stamp, const Pose2D& pose) {
+  odometry_.add(stamp, pose);
+  if (!started_ && !odometry_.empty()) {
+    // The trajectory starts in the odometry frame at the first odometry pose (the paper's x_0).
+    Pose2D first;
+    odometry_.poseAt(odometry_.oldestStamp(), first);
+    filter_.reset(first, odometry_.oldestStamp());
+    last_step_stamp_ = odometry_.oldestStamp();
+    last_odom_pose_ = first;
+    odometry_trajectory_.assign(1, {last_step_stamp_, first});
+    started_ = true;
+  }
+}
+
+void TrajectoryEstimator::addInventory(const rfid_sensor_model::InventoryRound& round) {
+  ++counters_.inventories;
+  if (!started_) {
+    ++counters_.inventories_no_odometry;
+    return;
+  }
+  if (!std::isfinite(round.stamp) || !(round.stamp > last_step_stamp_)) {
+    ++counters_.inventories_out_of_order;
+    return;
+  }
+  // Keep the queue in stamp order; an exact duplicate stamp counts as out of order.
+  auto pos = std::upper_bound(pending_.begin(), pending_.end(), round.stamp,
+                              [](double t, const rfid_sensor_model::InventoryRound& r) { return t < r.stamp; });
+  if (pos != pending_.begin() && (pos - 1)->stamp == round.stamp) {
+    ++counters_.inventories_out_of_order;
+    return;
+  }
+  pending_.insert(pos, round);
+}
+
+std::vector<StepReport> TrajectoryEstimator::process(bool flush) {
+  std::vector<StepReport> reports;
+  while (!pending_.empty()) {
+    const auto& round = pending_.front();
+    Pose2D odom_pose;
+    if (odometry_.poseAt(round.stamp, odom_pose)) {
+      stepWith(round, odom_pose, reports);
+    } else if (round.stamp < odometry_.oldestStamp()) {
+      ++counters_.inventories_no_odometry;
+    } else if (flush || pending_.back().stamp - round.stamp > params_.odometry_wait) {
+      odometry_.poseAt(odometry_.newestStamp(), odom_pose);
+      ++counters_.inventories_stale_odometry;
+      stepWith(round, odom_pose, reports);
+    } else {
+      break;
+    }
+    pending_.pop_front();
+  }
+  return reports;
+}
+
+void TrajectoryEstimator::stepWith(const rfid_sensor_model::InventoryRound& round, const Pose2D& odom_pose,
+                                   std::vector<StepReport>& reports) {
+  Pose2D increment = between(last_odom_pose_, odom_pose);
+  if (params_.rot_noise_scale > 0.0) {
+    std::normal_distribution<double> unit(0.0, 1.0);
+    increment.theta += params_.rot_noise_scale * std::abs(increment.theta) * unit(corruption_rng_);
+  }
+  const auto fingerprint = builder_.build(round);
+  if (fingerprint.keys.empty()) ++counters_.inventories_empty;
+  reports.push_back(filter_.step(round.stamp, increment, &fingerprint));
+  // The baseline integrates the same (possibly corrupted) increments the filter sees.
+  odometry_trajectory_.push_back({round.stamp, compose(odometry_trajectory_.back().pose, increment)});
+  last_odom_pose_ = odom_pose;
+  last_step_stamp_ = round.stamp;
+  ++counters_.steps;
+}
+
+EstimatorCounters TrajectoryEstimator::counters() const {
+  EstimatorCounters c = counters_;
+  c.corrections = filter_.corrections();
+  c.resamplings = filter_.resamplings();
+  c.reads_unknown_antenna = builder_.unknownAntennaReads();
+  return c;
+}
+
+}  // namespace rfid_trajectory_pf

@@ -1,0 +1,169 @@
+#include "rfid_trajectory_pf/TrajectoryFilter.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+#include "rfid_trajectory_pf/SystematicResampler.h"
+
+namespace rfid_trajectory_pf {
+
+namespace {
+void requireRange(const std::string& name, double value, double lo, double hi) {
+  if (!(std::isfinite(value) && value >= lo && value <= hi))
+    throw std::invalid_argument("parameter " + name + " = " + std::to_string(value) + " out of range [" +
+                                std::to_string(lo) + ", " + std::to_string(hi) + "]");
+}
+}  // namespace
+
+void TrajectoryFilterParams::validate() const {
+  requireRange("particles", particles, 1, 1e7);
+  requireRange("e_min", e_min, 1, 10000);
+  requireRange("s_max", s_max, 1, 10000);
+  requireRange("resample_threshold", resample_threshold, 0.0, 1.0);
+  requireRange("candidate_min_age", candidate_min_age, 0.0, 1e9);
+  requireRange("oblivion_age", oblivion_age, 0.0, 1e12);
+  motion.validate("motion.");
+}
+
+TrajectoryFilter::TrajectoryFilter(std::shared_ptr<const rfid_sensor_model::FingerprintModel> model,
+                                   const TrajectoryFilterParams& params)
+    : model_(std::move(model)), params_(params), motion_((params.validate(), params.motion)) {
+  if (!model_) throw std::invalid_argument("TrajectoryFilter: no fingerprint model");
+  reset(Pose2D{}, 0.0);
+}
+
+void TrajectoryFilter::reset(const Pose2D& initial, double stamp) {
+  tree_.clear();
+  index_ = FingerprintIndex{};
+  rng_.seed(params_.seed);
+  const int n = params_.particles;
+  const auto root = tree_.createRoot(initial);
+  leaves_.assign(n, root);
+  for (int i = 1; i < n; ++i) tree_.retain(root);
+  weights_.assign(n, 1.0 / n);
+  stamps_.assign(1, stamp);
+  best_ = 0;
+  resamplings_ = corrections_ = 0;
+}
+
+StepReport TrajectoryFilter::step(double stamp, const Pose2D& u,
+                                  const rfid_sensor_model::Fingerprint* fingerprint) {
+  if (!(stamp > stamps_.back()))
+    throw std::invalid_argument("TrajectoryFilter::step: stamp " + std::to_string(stamp) +
+                                " not after the previous step " + std::to_string(stamps_.back()));
+  for (auto& leaf : leaves_) {
+    const auto child = tree_.createChild(leaf, motion_.sample(tree_.pose(leaf), u, rng_));
+    tree_.release(leaf);
+    leaf = child;
+  }
+  stamps_.push_back(stamp);
+  StepReport report;
+  if (fingerprint != nullptr && !fingerprint->keys.empty()) correct(*fingerprint, report);
+  report.effective_sample_size = effectiveSampleSize();
+  return report;
+}
+
+void TrajectoryFilter::correct(const rfid_sensor_model::Fingerprint& fingerprint, StepReport& report) {
+  const auto start = std::chrono::steady_clock::now();
+  const double stamp = stamps_.back();
+  const auto step_now = static_cast<std::uint32_t>(stamps_.size() - 1);
+  if (params_.oblivion_age > 0.0) {
+    std::uint32_t first = index_.oldestRemembered();
+    while (first < index_.size() && index_.stamp(first) < stamp - params_.oblivion_age) ++first;
+    index_.forgetBefore(first);
+  }
+  // Candidates must be older than candidate_min_age: the ids are in time order, so this is a prefix.
+  std::uint32_t end_id = index_.size();
+  while (end_id > 0 && index_.stamp(end_id - 1) > stamp - params_.candidate_min_age) --end_id;
+  index_.findCandidates(fingerprint, params_.e_min, params_.s_max, end_id, candidates_);
+  index_.add(fingerprint, step_now);
+
+  report.candidates = static_cast<int>(candidates_.size());
+  if (!candidates_.empty()) {
+    report.best_equ = candidates_.front().equ;
+    const int n = particleCount();
+    log_weights_.resize(n);
+    for (int i = 0; i < n; ++i) log_weights_[i] = std::log(weights_[i]);
+    for (const auto& c : candidates_) {
+      tree_.ancestorsAt(leaves_, index_.step(c.fingerprint), ancestors_);
+      for (int i = 0; i < n; ++i) {
+        const double d = distance(tree_.pose(ancestors_[i]), tree_.pose(leaves_[i]));
+        log_weights_[i] += std::log(model_->likelihood(c.equ, d));
+      }
+    }
+    const double max_log = *std::max_element(log_weights_.begin(), log_weights_.end());
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) sum += (weights_[i] = std::exp(log_weights_[i] - max_log));
+    for (auto& w : weights_) w /= sum;
+    report.corrected = true;
+    ++corrections_;
+    updateBest();
+    if (effectiveSampleSize() < params_.resample_threshold * n) {
+      resample();
+      report.resampled = true;
+    }
+  }
+  report.correction_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+double TrajectoryFilter::effectiveSampleSize() const {
+  double sum_sq = 0.0;
+  for (const double w : weights_) sum_sq += w * w;
+  return sum_sq > 0.0 ? 1.0 / sum_sq : 0.0;
+}
+
+void TrajectoryFilter::updateBest() {
+  best_ = static_cast<int>(std::max_element(weights_.begin(), weights_.end()) - weights_.begin());
+}
+
+void TrajectoryFilter::resample() {
+  const int n = particleCount();
+  std::uniform_real_distribution<double> uniform(0.0, 1.0 / n);
+  SystematicResampler::resample(weights_, uniform(rng_), sources_);
+  resampled_.resize(n);
+  int new_best = -1;
+  for (int i = 0; i < n; ++i) {
+    resampled_[i] = leaves_[sources_[i]];
+    tree_.retain(resampled_[i]);
+    if (sources_[i] == best_ && new_best < 0) new_best = i;
+  }
+  for (const auto leaf : leaves_) tree_.release(leaf);
+  leaves_.swap(resampled_);
+  weights_.assign(n, 1.0 / n);
+  // The most likely particle has weight >= 1/N and so always survives systematic resampling.
+  best_ = new_best >= 0 ? new_best : 0;
+  ++resamplings_;
+}
+
+std::vector<StampedPose2D> TrajectoryFilter::particleTrajectory(int i) const {
+  const auto poses = tree_.path(leaves_.at(i));
+  std::vector<StampedPose2D> out(poses.size());
+  for (std::size_t k = 0; k < poses.size(); ++k) out[k] = {stamps_[k], poses[k]};
+  return out;
+}
+
+void TrajectoryFilter::meanAndCovariance(Pose2D& mean, double cov[9]) const {
+  double mx = 0, my = 0, mc = 0, ms = 0;
+  const int n = particleCount();
+  for (int i = 0; i < n; ++i) {
+    const Pose2D& p = tree_.pose(leaves_[i]);
+    mx += weights_[i] * p.x;
+    my += weights_[i] * p.y;
+    mc += weights_[i] * std::cos(p.theta);
+    ms += weights_[i] * std::sin(p.theta);
+  }
+  mean = {mx, my, std::atan2(ms, mc)};
+  std::fill(cov, cov + 9, 0.0);
+  for (int i = 0; i < n; ++i) {
+    const Pose2D& p = tree_.pose(leaves_[i]);
+    const double e[3] = {p.x - mean.x, p.y - mean.y, normalizeAngle(p.theta - mean.theta)};
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) cov[3 * r + c] += weights_[i] * e[r] * e[c];
+  }
+}
+
+}  // namespace rfid_trajectory_pf

@@ -1,0 +1,88 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "SyntheticRun.h"
+#include "rfid_trajectory_pf/TrajectoryEstimator.h"
+
+using namespace rfid_trajectory_pf;
+
+namespace {
+TrajectoryEstimatorParams params() {
+  TrajectoryEstimatorParams p;
+  p.filter.particles = 50;
+  p.filter.e_min = 8;
+  return p;
+}
+rfid_sensor_model::InventoryRound round(double stamp, std::vector<std::string> antennas,
+                                        std::vector<std::pair<std::string, std::string>> reads) {
+  rfid_sensor_model::InventoryRound r;
+  r.stamp = stamp;
+  r.antennas = std::move(antennas);
+  for (auto& [epc, ant] : reads) {
+    rfid_sensor_model::TagReadData d;
+    d.epc = epc;
+    d.antenna = ant;
+    r.reads.push_back(d);
+  }
+  return r;
+}
+}  // namespace
+
+TEST(TrajectoryEstimator, BadInputIsCountedNotFatal) {
+  TrajectoryEstimator est(test::proximityModel(0.7), params());
+  est.addInventory(round(0.5, {"a"}, {{"E1", "a"}}));  // before any odometry
+  for (int i = 0; i <= 20; ++i) est.addOdometry(1.0 + 0.1 * i, {0.05 * i, 0, 0});
+  est.addOdometry(1.5, {0, 0, 0});                                    // out of order
+  est.addOdometry(3.1, {0.05 * 21 + 50.0, 0, 0});                     // 50 m jump: re-anchored
+  est.addOdometry(3.2, {0.05 * 22 + 50.0, 0, 0});
+  est.addOdometry(std::nan(""), {0, 0, 0});                           // non-finite
+  est.addInventory(round(2.0, {"a", "b"}, {{"E1", "a"}, {"E2", "c"}}));  // "c" was not queried
+  est.addInventory(round(1.5, {"a"}, {}));                              // empty
+  est.addInventory(round(2.0, {"a"}, {{"E1", "a"}}));                   // duplicate stamp
+  est.addInventory(round(3.2, {"a"}, {{"E1", "a"}}));
+  auto reports = est.process();
+  ASSERT_EQ(reports.size(), 3u);
+  est.addInventory(round(2.5, {"a"}, {{"E1", "a"}}));  // older than the last step
+  est.addInventory(round(10.0, {"a"}, {{"E1", "a"}}));  // odometry ends at 3.2: waits, then flushed
+  EXPECT_TRUE(est.process().empty());
+  EXPECT_EQ(est.process(true).size(), 1u);
+  const auto c = est.counters();
+  EXPECT_EQ(c.inventories, 7u);
+  EXPECT_EQ(c.inventories_no_odometry, 1u);
+  EXPECT_EQ(c.inventories_out_of_order, 2u);
+  EXPECT_EQ(c.inventories_empty, 1u);
+  EXPECT_EQ(c.inventories_stale_odometry, 1u);
+  EXPECT_EQ(c.reads_unknown_antenna, 1u);
+  EXPECT_EQ(c.steps, 4u);
+  EXPECT_EQ(est.odometry().counters().out_of_order, 1u);
+  EXPECT_EQ(est.odometry().counters().jumps, 1u);
+  EXPECT_EQ(est.odometry().counters().non_finite, 1u);
+  // Odometry baseline: 1.0→1.5 (0.25 m), →2.0 (0.25 m), →3.2 (1.0 + 0.05 after the jump), no 50 m.
+  const auto& odo = est.odometryTrajectory();
+  ASSERT_EQ(odo.size(), 5u);
+  EXPECT_NEAR(odo[1].pose.x, 0.25, 1e-9);
+  EXPECT_NEAR(odo[2].pose.x, 0.5, 1e-9);
+  EXPECT_NEAR(odo[3].pose.x, 1.05, 1e-9);
+  EXPECT_NEAR(odo[4].pose.x, 1.05, 1e-9);
+}
+
+TEST(TrajectoryEstimator, InventoryWaitsForOdometryThatCoversIt) {
+  TrajectoryEstimator est(test::proximityModel(0.7), params());
+  est.addOdometry(0.0, {0, 0, 0});
+  est.addInventory(round(0.5, {"a"}, {{"E1", "a"}}));
+  EXPECT_TRUE(est.process().empty());  // odometry has not reached 0.5 yet
+  est.addOdometry(1.0, {1.0, 0, 0});
+  ASSERT_EQ(est.process().size(), 1u);
+  EXPECT_NEAR(est.odometryTrajectory().back().pose.x, 0.5, 1e-12);  // interpolated
+  EXPECT_EQ(est.counters().inventories_stale_odometry, 0u);
+}
+
+TEST(TrajectoryEstimator, RotationalCorruptionWidensTheFilter) {
+  auto p = params();
+  p.rot_noise_scale = 0.3;
+  TrajectoryEstimator est(test::proximityModel(0.7), p);
+  EXPECT_NEAR(est.filter().params().motion.rot_per_rot, std::hypot(0.05, 0.3), 1e-12);
+  p.rot_noise_scale = -1.0;
+  EXPECT_THROW(TrajectoryEstimator(test::proximityModel(0.7), p), std::invalid_argument);
+}

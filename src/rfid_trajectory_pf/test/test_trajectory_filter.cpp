@@ -1,0 +1,119 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "SyntheticRun.h"
+#include "rfid_trajectory_pf/FingerprintBuilder.h"
+#include "rfid_trajectory_pf/TrajectoryAlignment.h"
+#include "rfid_trajectory_pf/TrajectoryFilter.h"
+
+using namespace rfid_trajectory_pf;
+
+namespace {
+TrajectoryFilterParams smallParams(int particles, std::uint64_t seed = 1) {
+  TrajectoryFilterParams p;
+  p.particles = particles;
+  p.seed = seed;
+  p.e_min = 8;
+  p.s_max = 1;
+  p.motion.rot_per_trans = 0.03;
+  p.motion.trans_per_trans = 0.03;
+  return p;
+}
+
+struct RunResult {
+  std::vector<StampedPose2D> best;
+  std::size_t resamplings = 0, corrections = 0, live_nodes = 0;
+};
+
+RunResult runFilter(const test::SyntheticRun& run, const TrajectoryFilterParams& params) {
+  TrajectoryFilter filter(test::proximityModel(0.7), params);
+  filter.reset(run.odometry[0], run.stamps[0] - 0.5);
+  FingerprintBuilder builder;
+  Pose2D prev = run.odometry[0];
+  for (std::size_t s = 0; s < run.stamps.size(); ++s) {
+    const auto fp = builder.build(run.rounds[s]);
+    filter.step(run.stamps[s], between(prev, run.odometry[s]), &fp);
+    prev = run.odometry[s];
+  }
+  return {filter.bestTrajectory(), filter.resamplings(), filter.corrections(), filter.tree().liveNodes()};
+}
+
+double residual(const std::vector<Eigen::Vector2d>& est, const std::vector<Pose2D>& truth) {
+  std::vector<Eigen::Vector2d> ref;
+  for (const auto& p : truth) ref.emplace_back(p.x, p.y);
+  return TrajectoryAlignment::align(est, ref).mean_error;
+}
+}  // namespace
+
+TEST(TrajectoryFilter, FingerprintsCorrectDriftingOdometry) {
+  const auto run = test::makeRectangleRun(2, 0.01);
+  const auto result = runFilter(run, smallParams(300));
+  ASSERT_EQ(result.best.size(), run.stamps.size() + 1);
+  std::vector<Eigen::Vector2d> est, odo;
+  for (std::size_t s = 0; s < run.stamps.size(); ++s) {
+    est.emplace_back(result.best[s + 1].pose.x, result.best[s + 1].pose.y);
+    odo.emplace_back(run.odometry[s].x, run.odometry[s].y);
+  }
+  const double odometry_error = residual(odo, run.truth);
+  const double filter_error = residual(est, run.truth);
+  // 0.01 rad/m heading drift over 88 m bends the second loop well away from the first.
+  EXPECT_GT(odometry_error, 1.0);
+  EXPECT_LT(filter_error, 0.5 * odometry_error);
+  EXPECT_GT(result.corrections, 100u);
+  EXPECT_GT(result.resamplings, 0u);
+  // Lineages coalesce: far fewer live nodes than N × t = 300 × 353.
+  EXPECT_LT(result.live_nodes, 300u * 353u / 4);
+}
+
+TEST(TrajectoryFilter, DeterministicForASeed) {
+  const auto run = test::makeRectangleRun(1, 0.01);
+  const auto a = runFilter(run, smallParams(100, 42));
+  const auto b = runFilter(run, smallParams(100, 42));
+  const auto c = runFilter(run, smallParams(100, 43));
+  ASSERT_EQ(a.best.size(), b.best.size());
+  bool differs = false;
+  for (std::size_t i = 0; i < a.best.size(); ++i) {
+    EXPECT_EQ(a.best[i].pose.x, b.best[i].pose.x);
+    EXPECT_EQ(a.best[i].pose.theta, b.best[i].pose.theta);
+    differs |= a.best[i].pose.x != c.best[i].pose.x;
+  }
+  EXPECT_TRUE(differs);
+}
+
+TEST(TrajectoryFilter, ResamplesOnlyBelowThreshold) {
+  const auto run = test::makeRectangleRun(2, 0.01);
+  auto never = smallParams(100);
+  never.resample_threshold = 0.0;
+  auto always = smallParams(100);
+  always.resample_threshold = 1.0;
+  const auto r_never = runFilter(run, never);
+  const auto r_always = runFilter(run, always);
+  EXPECT_EQ(r_never.resamplings, 0u);
+  EXPECT_GT(r_never.corrections, 50u);
+  // N_eff <= N always, and < N after any informative correction: threshold 1 resamples nearly every time.
+  EXPECT_GT(r_always.resamplings, r_always.corrections * 9 / 10);
+  // Without resampling every particle keeps its own branch: 100 × steps + root.
+  EXPECT_EQ(r_never.live_nodes, 100u * run.stamps.size() + 1);
+}
+
+TEST(TrajectoryFilter, RejectsBadParametersByName) {
+  auto p = smallParams(100);
+  p.e_min = 0;
+  try {
+    TrajectoryFilter f(test::proximityModel(0.7), p);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("e_min"), std::string::npos);
+  }
+  p = smallParams(0);
+  EXPECT_THROW(TrajectoryFilter(test::proximityModel(0.7), p), std::invalid_argument);
+}
+
+TEST(TrajectoryFilter, StepsMustMoveForwardInTime) {
+  TrajectoryFilter f(test::proximityModel(0.7), smallParams(10));
+  f.reset({}, 5.0);
+  EXPECT_THROW(f.step(5.0, {}, nullptr), std::invalid_argument);
+  EXPECT_NO_THROW(f.step(5.1, {0.1, 0, 0}, nullptr));
+  EXPECT_EQ(f.stepCount(), 2u);
+}

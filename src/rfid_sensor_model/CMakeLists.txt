@@ -6,9 +6,15 @@ find_package(catkin REQUIRED COMPONENTS rfid_msgs roscpp rosbag tf2 tf2_ros tf2_
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
+# rfid_sensor_model_ros (ROS glue) exists only when nodes are built; the sanitizer build has only the core.
+set(RFID_SENSOR_MODEL_LIBRARIES rfid_sensor_model)
+if(RFID_BUILD_NODES)
+  list(APPEND RFID_SENSOR_MODEL_LIBRARIES rfid_sensor_model_ros)
+endif()
+
 catkin_package(
   INCLUDE_DIRS include ${EIGEN3_INCLUDE_DIR}
-  LIBRARIES rfid_sensor_model
+  LIBRARIES ${RFID_SENSOR_MODEL_LIBRARIES}
   CATKIN_DEPENDS rfid_msgs roscpp rosbag tf2 tf2_ros tf2_msgs geometry_msgs nav_msgs sensor_msgs
     visualization_msgs std_msgs
   DEPENDS YAML_CPP)
@@ -32,6 +38,18 @@ target_include_directories(rfid_sensor_model PUBLIC include)
 target_include_directories(rfid_sensor_model SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR})
 target_link_libraries(rfid_sensor_model PUBLIC yaml-cpp)
 
+if(RFID_BUILD_NODES)
+  # ROS glue shared by the nodes and offline twins of several packages (message conversion, bag tf, params).
+  add_library(rfid_sensor_model_ros
+    src/ros/BagTfBuffer.cpp
+    src/ros/InventoryConversion.cpp
+  )
+  target_include_directories(rfid_sensor_model_ros PUBLIC include)
+  target_include_directories(rfid_sensor_model_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
+  target_link_libraries(rfid_sensor_model_ros PUBLIC rfid_sensor_model ${catkin_LIBRARIES})
+  add_dependencies(rfid_sensor_model_ros ${catkin_EXPORTED_TARGETS})
+endif()
+
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_rfid_sensor_model_core
     test/test_antenna_model.cpp
@@ -43,4 +61,12 @@ if(CATKIN_ENABLE_TESTING)
     test/test_tum_trajectory.cpp
   )
   target_link_libraries(test_rfid_sensor_model_core rfid_sensor_model gtest_main)
+endif()
+
+if(CATKIN_ENABLE_TESTING AND RFID_BUILD_NODES)
+  find_package(rostest REQUIRED)
+  catkin_add_gtest(test_rfid_sensor_model_ros test/test_ros_glue.cpp)
+  target_link_libraries(test_rfid_sensor_model_ros rfid_sensor_model_ros gtest_main)
+  add_rostest_gtest(test_param_check test/param_check.test test/test_param_check.cpp)
+  target_link_libraries(test_param_check rfid_sensor_model_ros)
 endif()

@@ -39,3 +39,13 @@ if(CATKIN_ENABLE_TESTING)
   )
   target_link_libraries(test_rfid_trajectory_pf_core rfid_trajectory_pf gtest_main)
 endif()
+
+if(RFID_BUILD_NODES)
+  add_executable(estimate_trajectory src/cli/estimate_trajectory.cpp)
+  target_include_directories(estimate_trajectory SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(estimate_trajectory rfid_trajectory_pf rfid_sensor_model_ros ${catkin_LIBRARIES})
+  add_dependencies(estimate_trajectory ${catkin_EXPORTED_TARGETS})
+
+  add_executable(evaluate_trajectory src/cli/evaluate_trajectory.cpp)
+  target_link_libraries(evaluate_trajectory rfid_trajectory_pf)
+endif()

@@ -53,4 +53,18 @@ AlignmentResult TrajectoryAlignment::align(const std::vector<Eigen::Vector2d>& e
   return r;
 }
 
+AlignmentResult TrajectoryAlignment::alignByStamp(const std::vector<rfid_sensor_model::StampedPose>& estimate,
+                                                  const std::vector<rfid_sensor_model::StampedPose>& reference) {
+  std::vector<Eigen::Vector2d> est, ref;
+  for (const auto& p : estimate) {
+    rfid_sensor_model::StampedPose r;
+    if (!rfid_sensor_model::interpolatePose(reference, p.stamp, r)) continue;
+    est.push_back(p.position.head<2>());
+    ref.push_back(r.position.head<2>());
+  }
+  if (est.size() < 2)
+    throw std::invalid_argument("TrajectoryAlignment: fewer than 2 estimate poses lie within the reference's time span");
+  return align(est, ref);
+}
+
 }  // namespace rfid_trajectory_pf

@@ -57,3 +57,25 @@ TEST(TrajectoryAlignment, RejectsMismatchedInput) {
   EXPECT_THROW(TrajectoryAlignment::fit({{0, 0}}, {{0, 0}}), std::invalid_argument);
   EXPECT_THROW(TrajectoryAlignment::fit({{0, 0}, {1, 1}}, {{0, 0}}), std::invalid_argument);
 }
+
+TEST(TrajectoryAlignment, ByStampInterpolatesTheReference) {
+  // Reference: straight line x = t at 1 Hz; estimate at half-seconds, rotated by 90°, one outside the span.
+  std::vector<rfid_sensor_model::StampedPose> ref, est;
+  for (int i = 0; i <= 10; ++i) {
+    rfid_sensor_model::StampedPose p;
+    p.stamp = i;
+    p.position = {double(i), 0, 0};
+    ref.push_back(p);
+  }
+  for (double t : {0.5, 2.5, 4.5, 9.5, 11.5}) {
+    rfid_sensor_model::StampedPose p;
+    p.stamp = t;
+    p.position = {0, t, 0};
+    est.push_back(p);
+  }
+  const auto r = TrajectoryAlignment::alignByStamp(est, ref);
+  EXPECT_EQ(r.points, 4u);
+  EXPECT_NEAR(r.mean_error, 0.0, 1e-9);
+  EXPECT_NEAR(r.transform.rotation, -M_PI / 2, 1e-9);
+  EXPECT_NEAR(r.final_deviation, 9.0, 1e-9);  // 0.5 → 9.5 (11.5 lies outside the reference)
+}

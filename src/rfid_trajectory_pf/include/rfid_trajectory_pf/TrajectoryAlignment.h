@@ -7,6 +7,8 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "rfid_sensor_model/TumTrajectory.h"
+
 namespace rfid_trajectory_pf {
 
 struct RigidTransform2D {
@@ -33,6 +35,10 @@ class TrajectoryAlignment {
   // fit() and the errors it leaves.
   static AlignmentResult align(const std::vector<Eigen::Vector2d>& estimate,
                                const std::vector<Eigen::Vector2d>& reference);
+  // Matches every estimate pose to the reference at its stamp (interpolated; estimate poses outside the
+  // reference's time span are skipped) and aligns. Throws std::invalid_argument if < 2 poses match.
+  static AlignmentResult alignByStamp(const std::vector<rfid_sensor_model::StampedPose>& estimate,
+                                      const std::vector<rfid_sensor_model::StampedPose>& reference);
 };
 
 }  // namespace rfid_trajectory_pf

@@ -1,0 +1,198 @@
+// Offline twin of the rfid_trajectory_pf node: runs the same TrajectoryEstimator over a bag's /odom and
+// /rfid/inventory, in bag order with the messages' header stamps, as fast as the CPU allows, and writes the
+// most likely particle's trajectory (TUM). Deterministic for a seed.
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <nav_msgs/Odometry.h>
+#include <rfid_msgs/Inventory.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "rfid_sensor_model/FingerprintModelFile.h"
+#include "rfid_sensor_model/ProgressBar.h"
+#include "rfid_sensor_model/TumTrajectory.h"
+#include "rfid_sensor_model/ros/InventoryConversion.h"
+#include "rfid_trajectory_pf/TrajectoryEstimator.h"
+
+namespace {
+
+const char* kUsage =
+    "usage: estimate_trajectory --bag <run.bag> --model <fingerprint_model.yaml> --out <traj.tum>\n"
+    "         [--particles N=1000] [--e-min k=5] [--s-max s=1] [--seed n=1] [--rot-noise-scale λ=0]\n"
+    "         [--candidate-min-age s=10] [--oblivion-age s=0] [--resample-threshold f=0.05]\n"
+    "         [--rot-per-rot a=0.05] [--rot-per-trans a=0.02] [--trans-per-trans a=0.05]\n"
+    "         [--odom-topic /odom] [--inventory-topic /rfid/inventory]\n"
+    "         [--odometry-out <odom.tum>] [--stats-out <stats.json>] [--quiet]\n";
+
+double yawOf(const geometry_msgs::Quaternion& q) {
+  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+}
+
+rfid_sensor_model::StampedPose toTum(const rfid_trajectory_pf::StampedPose2D& p) {
+  rfid_sensor_model::StampedPose out;
+  out.stamp = p.stamp;
+  out.position = {p.pose.x, p.pose.y, 0.0};
+  out.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(p.pose.theta, Eigen::Vector3d::UnitZ()));
+  return out;
+}
+
+double number(const std::map<std::string, std::string>& args, const std::string& key, double fallback) {
+  const auto it = args.find(key);
+  if (it == args.end()) return fallback;
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(it->second, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != it->second.size()) throw std::invalid_argument(key + ": not a number: '" + it->second + "'");
+  return v;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::map<std::string, std::string> args;
+  bool quiet = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      return 0;
+    }
+    if (a == "--quiet") {
+      quiet = true;
+      continue;
+    }
+    if (a.rfind("--", 0) != 0 || i + 1 >= argc) {
+      std::cerr << "estimate_trajectory: bad argument '" << a << "'\n" << kUsage;
+      return 2;
+    }
+    args[a] = argv[++i];
+  }
+  static const char* known[] = {"--bag", "--model", "--out", "--particles", "--e-min", "--s-max", "--seed",
+                                "--rot-noise-scale", "--candidate-min-age", "--oblivion-age",
+                                "--resample-threshold", "--rot-per-rot", "--rot-per-trans",
+                                "--trans-per-trans", "--odom-topic", "--inventory-topic", "--odometry-out",
+                                "--stats-out"};
+  for (const auto& [k, v] : args) {
+    bool ok = false;
+    for (const char* n : known) ok |= k == n;
+    if (!ok) {
+      std::cerr << "estimate_trajectory: unknown option " << k << "\n" << kUsage;
+      return 2;
+    }
+  }
+  if (!args.count("--bag") || !args.count("--model") || !args.count("--out")) {
+    std::cerr << kUsage;
+    return 2;
+  }
+  try {
+    rfid_trajectory_pf::TrajectoryEstimatorParams p;
+    auto& f = p.filter;
+    const double particles = number(args, "--particles", f.particles);
+    const double e_min = number(args, "--e-min", f.e_min);
+    const double s_max = number(args, "--s-max", f.s_max);
+    const double seed = number(args, "--seed", double(f.seed));
+    if (particles != std::floor(particles) || e_min != std::floor(e_min) || s_max != std::floor(s_max) ||
+        seed != std::floor(seed) || seed < 0)
+      throw std::invalid_argument("--particles, --e-min, --s-max and --seed take non-negative integers");
+    f.particles = static_cast<int>(particles);
+    f.e_min = static_cast<int>(e_min);
+    f.s_max = static_cast<int>(s_max);
+    f.seed = static_cast<std::uint64_t>(seed);
+    f.candidate_min_age = number(args, "--candidate-min-age", f.candidate_min_age);
+    f.oblivion_age = number(args, "--oblivion-age", f.oblivion_age);
+    f.resample_threshold = number(args, "--resample-threshold", f.resample_threshold);
+    f.motion.rot_per_rot = number(args, "--rot-per-rot", f.motion.rot_per_rot);
+    f.motion.rot_per_trans = number(args, "--rot-per-trans", f.motion.rot_per_trans);
+    f.motion.trans_per_trans = number(args, "--trans-per-trans", f.motion.trans_per_trans);
+    p.rot_noise_scale = number(args, "--rot-noise-scale", p.rot_noise_scale);
+    const std::string odom_topic = args.count("--odom-topic") ? args["--odom-topic"] : "/odom";
+    const std::string inv_topic = args.count("--inventory-topic") ? args["--inventory-topic"] : "/rfid/inventory";
+
+    auto model = std::make_shared<rfid_sensor_model::FingerprintModel>(
+        rfid_sensor_model::loadFingerprintModel(args["--model"]));
+    rfid_trajectory_pf::TrajectoryEstimator estimator(model, p);
+
+    rosbag::Bag bag(args["--bag"], rosbag::bagmode::Read);
+    rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{odom_topic, inv_topic}));
+    rfid_sensor_model::ProgressBar progress("estimate_trajectory", static_cast<long long>(view.size()),
+                                            quiet ? nullptr : stderr);
+    std::vector<double> correction_ms;  // steps whose fingerprint had similarity candidates
+    std::size_t invalid_inventories = 0, messages = 0, odom_messages = 0;
+    const auto consume = [&](const std::vector<rfid_trajectory_pf::StepReport>& reports) {
+      for (const auto& r : reports)
+        if (r.corrected) correction_ms.push_back(1e3 * r.correction_seconds);
+    };
+    for (const rosbag::MessageInstance& m : view) {
+      if (auto odom = m.instantiate<nav_msgs::Odometry>()) {
+        ++odom_messages;
+        const auto& pose = odom->pose.pose;
+        estimator.addOdometry(odom->header.stamp.toSec(),
+                              {pose.position.x, pose.position.y, yawOf(pose.orientation)});
+      } else if (auto inv = m.instantiate<rfid_msgs::Inventory>()) {
+        rfid_sensor_model::InventoryRound round;
+        if (rfid_sensor_model::toInventoryRound(*inv, round)) {
+          estimator.addInventory(round);
+        } else {
+          ++invalid_inventories;
+        }
+      }
+      consume(estimator.process());
+      progress.update(static_cast<long long>(++messages));
+    }
+    consume(estimator.process(true));
+    progress.finish();
+    if (!estimator.started()) throw std::runtime_error("no odometry on " + odom_topic + " in the bag");
+
+    std::vector<rfid_sensor_model::StampedPose> out, odo;
+    for (const auto& s : estimator.filter().bestTrajectory()) out.push_back(toTum(s));
+    rfid_sensor_model::writeTum(args["--out"], out);
+    if (args.count("--odometry-out")) {
+      for (const auto& s : estimator.odometryTrajectory()) odo.push_back(toTum(s));
+      rfid_sensor_model::writeTum(args["--odometry-out"], odo);
+    }
+
+    const auto c = estimator.counters();
+    const auto& oc = estimator.odometry().counters();
+    const auto& tree = estimator.filter().tree();
+    double last100 = 0.0;
+    const std::size_t tail = std::min<std::size_t>(100, correction_ms.size());
+    for (std::size_t i = correction_ms.size() - tail; i < correction_ms.size(); ++i) last100 += correction_ms[i];
+    if (tail > 0) last100 /= tail;
+    std::ostringstream json;
+    json << "{\"particles\": " << f.particles << ", \"e_min\": " << f.e_min << ", \"s_max\": " << f.s_max
+         << ", \"seed\": " << f.seed << ", \"rot_noise_scale\": " << p.rot_noise_scale
+         << ", \"steps\": " << c.steps << ", \"corrections\": " << c.corrections
+         << ", \"resamplings\": " << c.resamplings << ", \"fingerprints\": " << estimator.filter().index().size()
+         << ", \"mean_last100_correction_ms\": " << last100 << ", \"live_nodes\": " << tree.liveNodes()
+         << ", \"pool_nodes\": " << tree.poolSize() << ", \"inventories\": " << c.inventories
+         << ", \"inventories_invalid\": " << invalid_inventories
+         << ", \"inventories_out_of_order\": " << c.inventories_out_of_order
+         << ", \"inventories_empty\": " << c.inventories_empty
+         << ", \"inventories_no_odometry\": " << c.inventories_no_odometry
+         << ", \"inventories_stale_odometry\": " << c.inventories_stale_odometry
+         << ", \"reads_unknown_antenna\": " << c.reads_unknown_antenna << ", \"odometry_messages\": " << odom_messages
+         << ", \"odometry_out_of_order\": " << oc.out_of_order << ", \"odometry_jumps\": " << oc.jumps
+         << ", \"odometry_gaps\": " << oc.gaps << "}";
+    if (args.count("--stats-out")) {
+      std::ofstream s(args["--stats-out"]);
+      s << json.str() << "\n";
+      if (!s) throw std::runtime_error("cannot write " + args["--stats-out"]);
+    }
+    if (!quiet) std::cerr << json.str() << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "estimate_trajectory: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

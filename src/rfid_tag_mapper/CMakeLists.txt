@@ -1,7 +1,37 @@
 cmake_minimum_required(VERSION 3.10)
 project(rfid_tag_mapper)
 
-find_package(catkin REQUIRED COMPONENTS rfid_msgs rfid_sensor_model roscpp rosbag tf2 tf2_ros tf2_msgs tf2_geometry_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs std_msgs std_srvs diagnostic_updater  )
+find_package(catkin REQUIRED COMPONENTS rfid_msgs rfid_sensor_model roscpp rosbag tf2 tf2_ros tf2_msgs
+  tf2_geometry_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs std_msgs std_srvs)
 find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
-catkin_package()
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES rfid_tag_mapper
+  CATKIN_DEPENDS rfid_msgs rfid_sensor_model
+)
+
+# ROS-free core: per-tag particle filters, KLD-sampling, the multi-tag mapper and its map file.
+add_library(rfid_tag_mapper
+  src/CellLikelihoodTable.cpp
+  src/ChiSquareQuantile.cpp
+  src/KldSampler.cpp
+  src/TagFilter.cpp
+  src/TagMapFile.cpp
+  src/TagMapper.cpp
+)
+target_include_directories(rfid_tag_mapper PUBLIC include)
+target_include_directories(rfid_tag_mapper SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR})
+find_package(Threads REQUIRED)
+target_link_libraries(rfid_tag_mapper PUBLIC rfid_sensor_model yaml-cpp Threads::Threads)
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_rfid_tag_mapper_core
+    test/test_chi_square.cpp
+    test/test_kld_sampler.cpp
+    test/test_tag_filter.cpp
+    test/test_tag_mapper.cpp
+  )
+  target_link_libraries(test_rfid_tag_mapper_core rfid_tag_mapper gtest_main)
+endif()

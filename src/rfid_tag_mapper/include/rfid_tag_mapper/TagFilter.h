@@ -1,0 +1,126 @@
+// The particle filter of one tag (Liu et al. Sect. III): static tag, no motion update, no resampling; every
+// detection multiplies the weights by p(m | delta) with delta the particle in the detecting antenna's frame,
+// every non-detection of the same round by p(m- | delta) (Sect. VI); KLD-sampling thins the set (Sect. V).
+//
+// Particles are stored as structure of arrays: positions as int16 offsets from a per-filter origin (1 mm
+// steps for ranges up to 32 m) and log-weights as float, 8 bytes per particle in 2D and 10 in 3D. Log-weights
+// are shifted so that the largest stays near 0: thousands of updates never underflow to an all-zero cloud.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <vector>
+
+#include <rfid_sensor_model/AntennaModel.h>
+
+#include "rfid_tag_mapper/CellLikelihoodTable.h"
+#include "rfid_tag_mapper/KldSampler.h"
+#include "rfid_tag_mapper/SplitMix64.h"
+
+namespace rfid_tag_mapper {
+
+enum class FilterDims { k2D, k3D };
+
+struct TagFilterParams {
+  FilterDims dims = FilterDims::k3D;
+  int particles = 13000;        // particles of a new filter
+  double z_min = 0.0;           // m, map frame: height range of a new 3D filter
+  double z_max = 3.0;
+  int z_levels = 0;             // 0: z uniform in [z_min, z_max]; n > 1: n equally spaced heights (Table I)
+  double fixed_height = 1.0;    // m, z of every particle in 2D
+  double init_range = 0.0;      // m, x/y radius of a new filter around the antenna; 0: the model's maxRange
+  int collapse_detections = 3;  // consecutive detections that contradict every particle before a re-init
+  // Compact Gaussians for converged tags (off: the paper's filter).
+  bool compact_enabled = false;
+  double converge_std = 0.15;       // m, largest standard deviation of a converged tag
+  int converge_min_detections = 30;
+  double disagree_p_detect = 0.05;  // a detection where p(d | mean) is below this disagrees with the Gaussian
+  int expand_after = 2;             // consecutive disagreeing detections that re-expand the tag
+  int expand_particles = 3000;
+  double expand_inflation = 3.0;    // standard deviations of the re-expanded cloud, times the Gaussian's
+  void validate() const;            // throws std::invalid_argument naming the parameter and its range
+};
+
+struct DetectionInput {
+  const CellLikelihoodTable* table = nullptr;
+  Eigen::Isometry3d antenna_in_map = Eigen::Isometry3d::Identity();
+  double rssi = 0.0;  // dBm, NaN: detection rate only
+};
+
+struct MissInput {
+  const CellLikelihoodTable* table = nullptr;
+  Eigen::Isometry3d antenna_in_map = Eigen::Isometry3d::Identity();
+};
+
+struct TagRoundReport {
+  bool initialized = false;    // the filter was created from this round
+  bool reinitialized = false;  // the cloud collapsed (every particle contradicted) and was re-initialised
+  bool expanded = false;       // a compact Gaussian was re-expanded into particles
+  bool compacted = false;      // the filter converged and was replaced by a Gaussian
+  int detections = 0;
+  int misses = 0;
+};
+
+class TagFilter {
+ public:
+  TagFilter(const TagFilterParams& params, std::uint64_t seed);
+
+  // One inventory round for this tag: its detections (at least one), then the non-detections of the
+  // round's other antennas, then KLD-sampling when `kld` is given and enabled.
+  TagRoundReport processRound(const std::vector<DetectionInput>& detections,
+                              const std::vector<MissInput>& misses, KldSampler* kld);
+
+  // Particles uniform in the disc of radius `range` around the antenna (x/y) and [z_min, z_max] (3D).
+  void initializeUniform(const Eigen::Vector3d& antenna_position, double range);
+  // Equal-weight particles drawn from N(mean, cov) (x/y only in 2D).
+  void initializeGaussian(const Eigen::Vector3d& mean, const Eigen::Matrix3d& cov, int particles);
+  // Explicit particles (tests, tools); weights are relative, > 0.
+  void setParticles(const std::vector<Eigen::Vector3d>& positions, const std::vector<double>& weights);
+  // Drops the particles and keeps N(mean, cov) (restored maps, converged tags).
+  void makeCompact(const Eigen::Vector3d& mean, const Eigen::Matrix3d& cov);
+  void setDetections(long long n) { detections_ = n; }
+
+  // Multiplies each weight by exp(log_lik[cell + 1]) of the particle's cell in the antenna frame; returns the
+  // largest log-likelihood over the particles.
+  float applyLogLikelihood(const rfid_sensor_model::AntennaModel& model,
+                           const Eigen::Isometry3d& antenna_in_map, const float* log_lik);
+  // KLD-sampling: keeps the selected particles with their weights.
+  KldSelection reduce(KldSampler& kld);
+  void keep(const std::vector<int>& indices);
+
+  bool initialized() const { return initialized_; }
+  bool compact() const { return compact_; }
+  int size() const { return static_cast<int>(log_weights_.size()); }
+  long long detections() const { return detections_; }
+  Eigen::Vector3d position(int i) const;
+  std::vector<double> weights() const;  // normalised to sum 1
+  const Eigen::Vector3d& mean() const;
+  const Eigen::Matrix3d& covariance() const;
+  // Heap and object bytes this filter holds.
+  std::size_t memoryBytes() const;
+  const TagFilterParams& params() const { return params_; }
+
+ private:
+  void setOrigin(const Eigen::Vector3d& origin, double extent);
+  std::int16_t quantize(double offset) const;
+  void updateEstimate() const;
+  void clearParticles();
+
+  TagFilterParams params_;
+  SplitMix64 rng_;
+  bool initialized_ = false;
+  bool compact_ = false;
+  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
+  double scale_ = 1e-3;  // m per int16 step
+  std::vector<std::int16_t> qx_, qy_, qz_;  // qz_ empty in 2D
+  std::vector<float> log_weights_;
+  float max_log_weight_ = 0.0f;
+  long long detections_ = 0;
+  int contradiction_streak_ = 0;
+  int disagreement_streak_ = 0;
+  mutable bool estimate_valid_ = false;
+  mutable Eigen::Vector3d mean_ = Eigen::Vector3d::Zero();
+  mutable Eigen::Matrix3d covariance_ = Eigen::Matrix3d::Zero();
+};
+
+}  // namespace rfid_tag_mapper

@@ -1,0 +1,135 @@
+// Maps every tag of a site: one TagFilter per EPC, fed inventory round by round with the antennas' poses in
+// the map frame. Tags are independent, so they are split into a fixed number of partitions (by EPC hash)
+// that worker threads process; every tag's generator is seeded from (seed, EPC), so the map does not depend
+// on the number of threads or their timing. Sharding (shard_count / shard_index) keeps only this mapper's
+// share of the tags, so several mappers can map one site.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include <rfid_sensor_model/AntennaModel.h>
+#include <rfid_sensor_model/InventoryRound.h>
+
+#include "rfid_tag_mapper/CellLikelihoodTable.h"
+#include "rfid_tag_mapper/KldSampler.h"
+#include "rfid_tag_mapper/TagFilter.h"
+
+namespace rfid_tag_mapper {
+
+struct TagMapperParams {
+  TagFilterParams filter;
+  KldParams kld;
+  bool negative_information = true;  // Sect. VI
+  int shard_count = 1;
+  int shard_index = 0;
+  int threads = 1;                   // worker threads (partitions of the tags)
+  int batch_rounds = 64;             // rounds queued before the workers run (1: process at once)
+  std::uint64_t seed = 0;
+  double rss_min = -100.0;           // dBm: reads outside [rss_min, rss_max] are rejected
+  double rss_max = 0.0;
+  std::vector<std::string> antennas; // antenna frames to use; empty: every antenna with a model
+  void validate() const;             // throws std::invalid_argument naming the parameter and its range
+};
+
+struct TagEstimate {
+  std::string epc;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  long long detections = 0;
+  int particles = 0;       // 0 for a compact Gaussian
+  bool converged = false;  // kept as a compact Gaussian
+};
+
+struct TagMapperStats {
+  long long rounds = 0;
+  long long reads = 0;
+  long long detections_applied = 0;
+  long long misses_applied = 0;
+  long long reads_other_shard = 0;
+  long long reads_filtered_antenna = 0;  // antenna not in the `antennas` list (not an error)
+  long long reads_unknown_antenna = 0;   // no model for the antenna frame
+  long long reads_no_pose = 0;
+  long long reads_bad_rss = 0;           // outside [rss_min, rss_max] or infinite
+  long long reads_nan_rss = 0;           // used as a detection without RSS
+  long long time_jumps_back = 0;
+  long long tags_created = 0;
+  long long reinitializations = 0;       // collapsed clouds re-initialised
+  long long expansions = 0;
+  long long compactions = 0;
+};
+
+// Problems found in one round (for rate-limited logging by the caller).
+struct RoundStatus {
+  bool time_jump_back = false;
+  int unknown_antenna = 0, no_pose = 0, bad_rss = 0, nan_rss = 0;
+};
+
+class TagMapper {
+ public:
+  // Pose of an antenna frame in the map at a time, or nothing when unknown.
+  using PoseLookup = std::function<std::optional<Eigen::Isometry3d>(const std::string& frame, double stamp)>;
+
+  explicit TagMapper(const TagMapperParams& params);
+  ~TagMapper();
+  const TagMapperParams& params() const { return params_; }
+
+  // The model of every antenna without its own model.
+  void setModel(std::shared_ptr<const rfid_sensor_model::AntennaModel> model);
+  void setAntennaModel(const std::string& frame, std::shared_ptr<const rfid_sensor_model::AntennaModel> model);
+
+  // Resolves poses now (the lookup is called from this thread only) and queues the work; it runs when
+  // batch_rounds rounds are queued or at flush().
+  RoundStatus processRound(const rfid_sensor_model::InventoryRound& round, const PoseLookup& poses);
+  void flush();
+
+  bool ownsTag(const std::string& epc) const;
+  std::vector<TagEstimate> estimates();  // sorted by EPC (flushes first)
+  const TagFilter* filter(const std::string& epc);  // nullptr if unknown (flushes first)
+  std::vector<std::string> epcs();
+  // Replaces the map by compact Gaussians (tags of other shards are skipped). Returns the tags kept.
+  int load(const std::vector<TagEstimate>& tags);
+  bool resetTag(const std::string& epc);
+  void resetAll();
+  const TagMapperStats& stats() const { return stats_; }
+  std::size_t tagCount();
+  std::size_t particleMemoryBytes();
+  double lastStamp() const { return last_stamp_; }
+  // Messages about collapsed and re-expanded tags since the last call.
+  std::vector<std::string> takeEvents();
+
+ private:
+  struct Work {
+    std::string epc;
+    std::vector<DetectionInput> detections;
+    std::vector<MissInput> misses;
+  };
+  struct Partition {
+    std::unordered_map<std::string, std::unique_ptr<TagFilter>> tags;
+    std::vector<Work> queue;
+    std::unique_ptr<KldSampler> kld;
+    TagMapperStats stats;  // this partition's share, merged at flush
+    std::vector<std::string> events;
+  };
+  const CellLikelihoodTable* tableFor(const std::string& frame) const;
+  int partitionOf(const std::string& epc) const;
+  void runPartition(Partition& p);
+  TagFilter& filterFor(Partition& p, const std::string& epc);
+
+  TagMapperParams params_;
+  std::shared_ptr<CellLikelihoodTable> default_table_;
+  std::map<std::string, std::shared_ptr<CellLikelihoodTable>> antenna_tables_;
+  std::vector<Partition> partitions_;
+  int queued_rounds_ = 0;
+  TagMapperStats stats_;
+  std::vector<std::string> events_;
+  double last_stamp_ = -1.0;
+};
+
+}  // namespace rfid_tag_mapper

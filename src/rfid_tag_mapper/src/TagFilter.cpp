@@ -1,0 +1,358 @@
+#include "rfid_tag_mapper/TagFilter.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+namespace rfid_tag_mapper {
+
+namespace {
+constexpr double kMinScale = 1e-3;  // m per step
+constexpr double kSteps = 32000.0;  // usable int16 half range
+constexpr float kRenormaliseAt = 16.0f;
+}  // namespace
+
+void TagFilterParams::validate() const {
+  const auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
+  if (particles < 1 || particles > 10000000) fail("particles must be in [1, 1e7], got " + std::to_string(particles));
+  if (!(std::isfinite(z_min) && std::isfinite(z_max) && z_max >= z_min)) {
+    fail("z_min/z_max must be finite with z_max >= z_min, got [" + std::to_string(z_min) + ", " +
+         std::to_string(z_max) + "]");
+  }
+  if (z_levels < 0 || z_levels == 1) fail("z_levels must be 0 (continuous) or >= 2, got " + std::to_string(z_levels));
+  if (!std::isfinite(fixed_height)) fail("fixed_height must be finite");
+  if (!(init_range >= 0.0 && init_range <= 1000.0)) fail("init_range must be in [0, 1000] m, got " + std::to_string(init_range));
+  if (collapse_detections < 1) fail("collapse_detections must be >= 1, got " + std::to_string(collapse_detections));
+  if (!(converge_std > 0.0)) fail("converge_std must be > 0, got " + std::to_string(converge_std));
+  if (converge_min_detections < 1) fail("converge_min_detections must be >= 1");
+  if (!(disagree_p_detect >= 0.0 && disagree_p_detect < 1.0)) fail("disagree_p_detect must be in [0, 1)");
+  if (expand_after < 1) fail("expand_after must be >= 1");
+  if (expand_particles < 1) fail("expand_particles must be >= 1");
+  if (!(expand_inflation >= 1.0 && expand_inflation <= 100.0)) fail("expand_inflation must be in [1, 100]");
+}
+
+TagFilter::TagFilter(const TagFilterParams& params, std::uint64_t seed) : params_(params), rng_(seed) {
+  params_.validate();
+}
+
+void TagFilter::clearParticles() {
+  qx_.clear();
+  qy_.clear();
+  qz_.clear();
+  log_weights_.clear();
+  max_log_weight_ = 0.0f;
+  estimate_valid_ = false;
+}
+
+void TagFilter::setOrigin(const Eigen::Vector3d& origin, double extent) {
+  origin_ = origin;
+  if (params_.dims == FilterDims::k2D) origin_.z() = params_.fixed_height;
+  scale_ = std::max(kMinScale, extent / kSteps);
+}
+
+std::int16_t TagFilter::quantize(double offset) const {
+  const double steps = std::round(offset / scale_);
+  return static_cast<std::int16_t>(std::clamp(steps, -32767.0, 32767.0));
+}
+
+void TagFilter::initializeUniform(const Eigen::Vector3d& antenna_position, double range) {
+  if (!(range > 0.0) || !std::isfinite(range)) throw std::invalid_argument("TagFilter: init range must be > 0");
+  clearParticles();
+  const bool three_d = params_.dims == FilterDims::k3D;
+  const double z_mid = 0.5 * (params_.z_min + params_.z_max);
+  const double z_half = 0.5 * (params_.z_max - params_.z_min);
+  setOrigin(Eigen::Vector3d(antenna_position.x(), antenna_position.y(), z_mid), std::max(range, z_half));
+  const int n = params_.particles;
+  qx_.resize(n);
+  qy_.resize(n);
+  if (three_d) qz_.resize(n);
+  log_weights_.assign(n, 0.0f);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int i = 0; i < n; ++i) {
+    // Uniform in the disc: radius ~ sqrt(u).
+    const double r = range * std::sqrt(unit(rng_));
+    const double phi = 2.0 * M_PI * unit(rng_);
+    qx_[i] = quantize(r * std::cos(phi));
+    qy_[i] = quantize(r * std::sin(phi));
+    if (three_d) {
+      double z;
+      if (params_.z_levels >= 2) {
+        const int level = i % params_.z_levels;
+        z = params_.z_min + (params_.z_max - params_.z_min) * level / (params_.z_levels - 1);
+      } else {
+        z = params_.z_min + (params_.z_max - params_.z_min) * unit(rng_);
+      }
+      qz_[i] = quantize(z - z_mid);
+    }
+  }
+  initialized_ = true;
+  compact_ = false;
+  contradiction_streak_ = 0;
+}
+
+void TagFilter::initializeGaussian(const Eigen::Vector3d& mean, const Eigen::Matrix3d& cov, int particles) {
+  if (particles < 1) throw std::invalid_argument("TagFilter: particles must be >= 1");
+  const bool three_d = params_.dims == FilterDims::k3D;
+  Eigen::Matrix3d c = 0.5 * (cov + cov.transpose());
+  if (!three_d) {
+    c.row(2).setZero();
+    c.col(2).setZero();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(c);
+  const Eigen::Vector3d sd = eig.eigenvalues().cwiseMax(0.0).cwiseSqrt();
+  const Eigen::Matrix3d transform = eig.eigenvectors() * sd.asDiagonal();
+  clearParticles();
+  setOrigin(mean, 6.0 * sd.maxCoeff() + 0.1);
+  qx_.resize(particles);
+  qy_.resize(particles);
+  if (three_d) qz_.resize(particles);
+  log_weights_.assign(particles, 0.0f);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (int i = 0; i < particles; ++i) {
+    const Eigen::Vector3d u(normal(rng_), normal(rng_), normal(rng_));
+    Eigen::Vector3d p = mean + transform * u;
+    if (three_d) p.z() = std::clamp(p.z(), params_.z_min, params_.z_max);
+    qx_[i] = quantize(p.x() - origin_.x());
+    qy_[i] = quantize(p.y() - origin_.y());
+    if (three_d) qz_[i] = quantize(p.z() - origin_.z());
+  }
+  initialized_ = true;
+  compact_ = false;
+  contradiction_streak_ = 0;
+  disagreement_streak_ = 0;
+}
+
+void TagFilter::setParticles(const std::vector<Eigen::Vector3d>& positions, const std::vector<double>& weights) {
+  if (positions.empty() || positions.size() != weights.size()) {
+    throw std::invalid_argument("TagFilter::setParticles: need as many weights as positions (> 0)");
+  }
+  Eigen::Vector3d lo = positions[0], hi = positions[0];
+  for (const auto& p : positions) {
+    if (!p.allFinite()) throw std::invalid_argument("TagFilter::setParticles: non-finite position");
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  double max_w = 0.0;
+  for (double w : weights) {
+    if (!(w > 0.0) || !std::isfinite(w)) throw std::invalid_argument("TagFilter::setParticles: weights must be > 0");
+    max_w = std::max(max_w, w);
+  }
+  clearParticles();
+  setOrigin(0.5 * (lo + hi), 0.5 * (hi - lo).maxCoeff() + 1e-3);
+  const bool three_d = params_.dims == FilterDims::k3D;
+  const int n = static_cast<int>(positions.size());
+  qx_.resize(n);
+  qy_.resize(n);
+  if (three_d) qz_.resize(n);
+  log_weights_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    qx_[i] = quantize(positions[i].x() - origin_.x());
+    qy_[i] = quantize(positions[i].y() - origin_.y());
+    if (three_d) qz_[i] = quantize(positions[i].z() - origin_.z());
+    log_weights_[i] = static_cast<float>(std::log(weights[i] / max_w));
+  }
+  initialized_ = true;
+  compact_ = false;
+}
+
+void TagFilter::makeCompact(const Eigen::Vector3d& mean, const Eigen::Matrix3d& cov) {
+  clearParticles();
+  qx_.shrink_to_fit();
+  qy_.shrink_to_fit();
+  qz_.shrink_to_fit();
+  log_weights_.shrink_to_fit();
+  mean_ = mean;
+  covariance_ = cov;
+  estimate_valid_ = true;
+  initialized_ = true;
+  compact_ = true;
+  disagreement_streak_ = 0;
+}
+
+Eigen::Vector3d TagFilter::position(int i) const {
+  return origin_ + scale_ * Eigen::Vector3d(qx_[i], qy_[i], qz_.empty() ? 0.0 : qz_[i]);
+}
+
+float TagFilter::applyLogLikelihood(const rfid_sensor_model::AntennaModel& model,
+                                    const Eigen::Isometry3d& antenna_in_map, const float* log_lik) {
+  // delta = R^T (origin + scale q - t) = M q + c, evaluated in float.
+  const Eigen::Matrix3d rt = antenna_in_map.linear().transpose();
+  const Eigen::Matrix3f m = (scale_ * rt).cast<float>();
+  const Eigen::Vector3f c = (rt * (origin_ - antenna_in_map.translation())).cast<float>();
+  const int n = size();
+  const bool three_d = !qz_.empty();
+  float max_ll = -std::numeric_limits<float>::infinity();
+  float max_w = -std::numeric_limits<float>::infinity();
+  for (int i = 0; i < n; ++i) {
+    const float x = qx_[i], y = qy_[i], z = three_d ? static_cast<float>(qz_[i]) : 0.0f;
+    const Eigen::Vector3d delta(m(0, 0) * x + m(0, 1) * y + m(0, 2) * z + c.x(),
+                                m(1, 0) * x + m(1, 1) * y + m(1, 2) * z + c.y(),
+                                m(2, 0) * x + m(2, 1) * y + m(2, 2) * z + c.z());
+    const float ll = log_lik[model.cellIndex(delta) + 1];
+    max_ll = std::max(max_ll, ll);
+    const float w = log_weights_[i] + ll;
+    log_weights_[i] = w;
+    max_w = std::max(max_w, w);
+  }
+  max_log_weight_ = max_w;
+  if (n > 0 && std::abs(max_w) > kRenormaliseAt) {
+    for (float& w : log_weights_) w -= max_w;
+    max_log_weight_ = 0.0f;
+  }
+  estimate_valid_ = false;
+  return max_ll;
+}
+
+std::vector<double> TagFilter::weights() const {
+  std::vector<double> w(log_weights_.size());
+  double sum = 0.0;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    w[i] = std::exp(static_cast<double>(log_weights_[i]) - max_log_weight_);
+    sum += w[i];
+  }
+  if (sum > 0.0) {
+    for (double& v : w) v /= sum;
+  }
+  return w;
+}
+
+void TagFilter::updateEstimate() const {
+  if (estimate_valid_ || compact_) return;
+  const std::vector<double> w = weights();
+  Eigen::Vector3d s = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d ss = Eigen::Matrix3d::Zero();
+  const bool three_d = !qz_.empty();
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    const Eigen::Vector3d q(qx_[i], qy_[i], three_d ? qz_[i] : 0.0);
+    s += w[i] * q;
+    ss += w[i] * q * q.transpose();
+  }
+  // Offsets from the origin in steps keep the second moment well conditioned.
+  mean_ = origin_ + scale_ * s;
+  covariance_ = scale_ * scale_ * (ss - s * s.transpose());
+  covariance_ = 0.5 * (covariance_ + covariance_.transpose());
+  estimate_valid_ = true;
+}
+
+const Eigen::Vector3d& TagFilter::mean() const {
+  updateEstimate();
+  return mean_;
+}
+
+const Eigen::Matrix3d& TagFilter::covariance() const {
+  updateEstimate();
+  return covariance_;
+}
+
+void TagFilter::keep(const std::vector<int>& indices) {
+  std::vector<int> sorted = indices;
+  std::sort(sorted.begin(), sorted.end());
+  const bool three_d = !qz_.empty();
+  std::size_t out = 0;
+  for (int i : sorted) {
+    qx_[out] = qx_[i];
+    qy_[out] = qy_[i];
+    if (three_d) qz_[out] = qz_[i];
+    log_weights_[out] = log_weights_[i];
+    ++out;
+  }
+  qx_.resize(out);
+  qy_.resize(out);
+  if (three_d) qz_.resize(out);
+  log_weights_.resize(out);
+  max_log_weight_ = log_weights_.empty() ? 0.0f : *std::max_element(log_weights_.begin(), log_weights_.end());
+  estimate_valid_ = false;
+}
+
+KldSelection TagFilter::reduce(KldSampler& kld) {
+  const std::vector<double> w = weights();
+  const bool three_d = !qz_.empty();
+  KldSelection selection = kld.select(
+      w,
+      [&](int i) {
+        const Eigen::Vector3d p =
+            origin_ + scale_ * Eigen::Vector3d(qx_[i], qy_[i], three_d ? qz_[i] : 0.0);
+        return kld.binKey(p.x(), p.y(), p.z());
+      },
+      rng_);
+  if (static_cast<int>(selection.indices.size()) < size()) keep(selection.indices);
+  return selection;
+}
+
+TagRoundReport TagFilter::processRound(const std::vector<DetectionInput>& detections,
+                                       const std::vector<MissInput>& misses, KldSampler* kld) {
+  TagRoundReport report;
+  if (detections.empty()) return report;
+  const auto initRange = [&](const DetectionInput& d) {
+    return params_.init_range > 0.0 ? params_.init_range : std::max(d.table->model().maxRange(), 0.5);
+  };
+  if (!initialized_) {
+    initializeUniform(detections.front().antenna_in_map.translation(), initRange(detections.front()));
+    report.initialized = true;
+  }
+
+  if (compact_) {
+    for (const auto& d : detections) {
+      const auto& model = d.table->model();
+      const int cell = model.cellIndex(d.antenna_in_map.inverse() * mean_);
+      if (model.detectionProbability(cell) < params_.disagree_p_detect) {
+        ++disagreement_streak_;
+      } else {
+        disagreement_streak_ = 0;
+      }
+    }
+    if (disagreement_streak_ < params_.expand_after) {
+      // Agreeing evidence is counted; the Gaussian stands for everything integrated before.
+      detections_ += static_cast<long long>(detections.size());
+      report.detections = static_cast<int>(detections.size());
+      return report;
+    }
+    const Eigen::Vector3d mean = mean_;
+    const double inflate = params_.expand_inflation * params_.expand_inflation;
+    const Eigen::Matrix3d cov = inflate * covariance_ + 0.01 * Eigen::Matrix3d::Identity();
+    initializeGaussian(mean, cov, params_.expand_particles);
+    report.expanded = true;
+  }
+
+  for (const auto& d : detections) {
+    const auto table = d.table->detection(d.rssi);
+    float max_ll = applyLogLikelihood(d.table->model(), d.antenna_in_map, table->data());
+    // Slot 0 (outside the grid) is the floor: no particle lies where the model expects detections.
+    if (max_ll <= (*table)[0] + 1e-4f) {
+      if (++contradiction_streak_ >= params_.collapse_detections) {
+        initializeUniform(d.antenna_in_map.translation(), initRange(d));
+        report.reinitialized = true;
+        applyLogLikelihood(d.table->model(), d.antenna_in_map, table->data());
+      }
+    } else {
+      contradiction_streak_ = 0;
+    }
+    ++detections_;
+    ++report.detections;
+  }
+  for (const auto& m : misses) {
+    applyLogLikelihood(m.table->model(), m.antenna_in_map, m.table->miss().data());
+    ++report.misses;
+  }
+  if (kld != nullptr && kld->params().enabled && size() > kld->params().k_min) reduce(*kld);
+
+  if (params_.compact_enabled && detections_ >= params_.converge_min_detections) {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(covariance());
+    if (eig.eigenvalues().maxCoeff() <= params_.converge_std * params_.converge_std) {
+      makeCompact(mean(), covariance());
+      report.compacted = true;
+    }
+  }
+  return report;
+}
+
+std::size_t TagFilter::memoryBytes() const {
+  return sizeof(*this) + (qx_.capacity() + qy_.capacity() + qz_.capacity()) * sizeof(std::int16_t) +
+         log_weights_.capacity() * sizeof(float);
+}
+
+}  // namespace rfid_tag_mapper

@@ -1,0 +1,292 @@
+#include "rfid_tag_mapper/TagMapper.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+#include <thread>
+
+#include "rfid_tag_mapper/EpcHash.h"
+
+namespace rfid_tag_mapper {
+
+void TagMapperParams::validate() const {
+  filter.validate();
+  kld.validate();
+  const auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
+  if (shard_count < 1) fail("shard_count must be >= 1, got " + std::to_string(shard_count));
+  if (shard_index < 0 || shard_index >= shard_count) {
+    fail("shard_index must be in [0, shard_count - 1] = [0, " + std::to_string(shard_count - 1) + "], got " +
+         std::to_string(shard_index));
+  }
+  if (threads < 1 || threads > 64) fail("threads must be in [1, 64], got " + std::to_string(threads));
+  if (batch_rounds < 1) fail("batch_rounds must be >= 1, got " + std::to_string(batch_rounds));
+  if (!(std::isfinite(rss_min) && std::isfinite(rss_max) && rss_min < rss_max)) {
+    fail("rss_min/rss_max must be finite with rss_min < rss_max");
+  }
+}
+
+TagMapper::TagMapper(const TagMapperParams& params) : params_(params) {
+  params_.validate();
+  partitions_.resize(params_.threads);
+  for (auto& p : partitions_) p.kld = std::make_unique<KldSampler>(params_.kld);
+}
+
+TagMapper::~TagMapper() = default;
+
+void TagMapper::setModel(std::shared_ptr<const rfid_sensor_model::AntennaModel> model) {
+  flush();
+  default_table_ = model ? std::make_shared<CellLikelihoodTable>(std::move(model)) : nullptr;
+}
+
+void TagMapper::setAntennaModel(const std::string& frame,
+                                std::shared_ptr<const rfid_sensor_model::AntennaModel> model) {
+  flush();
+  if (model) {
+    antenna_tables_[frame] = std::make_shared<CellLikelihoodTable>(std::move(model));
+  } else {
+    antenna_tables_.erase(frame);
+  }
+}
+
+const CellLikelihoodTable* TagMapper::tableFor(const std::string& frame) const {
+  const auto it = antenna_tables_.find(frame);
+  if (it != antenna_tables_.end()) return it->second.get();
+  return default_table_.get();
+}
+
+bool TagMapper::ownsTag(const std::string& epc) const {
+  return params_.shard_count == 1 ||
+         epcHash(epc) % static_cast<std::uint64_t>(params_.shard_count) ==
+             static_cast<std::uint64_t>(params_.shard_index);
+}
+
+int TagMapper::partitionOf(const std::string& epc) const {
+  // A different mix of the hash than the shard's, so that the shard's tags spread over all partitions.
+  return static_cast<int>((epcHash(epc) >> 17) % partitions_.size());
+}
+
+RoundStatus TagMapper::processRound(const rfid_sensor_model::InventoryRound& round, const PoseLookup& poses) {
+  RoundStatus status;
+  ++stats_.rounds;
+  if (last_stamp_ >= 0.0 && round.stamp < last_stamp_) {
+    status.time_jump_back = true;
+    ++stats_.time_jumps_back;
+  }
+  last_stamp_ = round.stamp;
+  const auto allowed = [&](const std::string& frame) {
+    return params_.antennas.empty() ||
+           std::find(params_.antennas.begin(), params_.antennas.end(), frame) != params_.antennas.end();
+  };
+
+  // Valid detections grouped by tag (ordered by EPC: deterministic), and every antenna that saw the tag.
+  std::map<std::string, std::pair<std::vector<DetectionInput>, std::set<std::string>>> by_tag;
+  for (const auto& read : round.reads) {
+    ++stats_.reads;
+    if (!ownsTag(read.epc)) {
+      ++stats_.reads_other_shard;
+      continue;
+    }
+    if (!allowed(read.antenna)) {
+      ++stats_.reads_filtered_antenna;
+      continue;
+    }
+    auto& entry = by_tag[read.epc];
+    entry.second.insert(read.antenna);
+    const CellLikelihoodTable* table = tableFor(read.antenna);
+    if (table == nullptr) {
+      ++stats_.reads_unknown_antenna;
+      ++status.unknown_antenna;
+      continue;
+    }
+    if (std::isnan(read.rssi)) {
+      ++stats_.reads_nan_rss;
+      ++status.nan_rss;
+    } else if (!(read.rssi >= params_.rss_min && read.rssi <= params_.rss_max)) {
+      ++stats_.reads_bad_rss;
+      ++status.bad_rss;
+      continue;
+    }
+    const double stamp = read.stamp > 0.0 ? read.stamp : round.stamp;
+    const auto pose = poses(read.antenna, stamp);
+    if (!pose || !pose->matrix().allFinite()) {
+      ++stats_.reads_no_pose;
+      ++status.no_pose;
+      continue;
+    }
+    entry.first.push_back(DetectionInput{table, *pose, read.rssi});
+  }
+
+  // Queried antennas usable for non-detections (pose at the end of the round).
+  std::vector<std::pair<std::string, MissInput>> queried;
+  if (params_.negative_information) {
+    std::set<std::string> seen;
+    for (const auto& frame : round.antennas) {
+      if (!seen.insert(frame).second || !allowed(frame)) continue;
+      const CellLikelihoodTable* table = tableFor(frame);
+      if (table == nullptr) continue;
+      const auto pose = poses(frame, round.stamp);
+      if (!pose || !pose->matrix().allFinite()) continue;
+      queried.emplace_back(frame, MissInput{table, *pose});
+    }
+  }
+
+  for (auto& [epc, entry] : by_tag) {
+    if (entry.first.empty()) continue;
+    Work work;
+    work.epc = epc;
+    work.detections = std::move(entry.first);
+    // Sect. VI: only a tag detected in this round gets the non-detections of the other antennas.
+    for (const auto& [frame, miss] : queried) {
+      if (entry.second.count(frame) == 0) work.misses.push_back(miss);
+    }
+    partitions_[partitionOf(epc)].queue.push_back(std::move(work));
+  }
+  if (++queued_rounds_ >= params_.batch_rounds) flush();
+  return status;
+}
+
+TagFilter& TagMapper::filterFor(Partition& p, const std::string& epc) {
+  auto& slot = p.tags[epc];
+  if (!slot) {
+    slot = std::make_unique<TagFilter>(params_.filter, params_.seed * 0x9E3779B97F4A7C15ULL ^ epcHash(epc));
+    ++p.stats.tags_created;
+  }
+  return *slot;
+}
+
+void TagMapper::runPartition(Partition& p) {
+  for (const auto& work : p.queue) {
+    TagFilter& filter = filterFor(p, work.epc);
+    const TagRoundReport r = filter.processRound(work.detections, work.misses, p.kld.get());
+    p.stats.detections_applied += r.detections;
+    p.stats.misses_applied += r.misses;
+    if (r.reinitialized) {
+      ++p.stats.reinitializations;
+      p.events.push_back("tag " + work.epc + ": every particle contradicted " +
+                         std::to_string(params_.filter.collapse_detections) +
+                         " detections in a row; re-initialised around the antenna");
+    }
+    if (r.expanded) {
+      ++p.stats.expansions;
+      p.events.push_back("tag " + work.epc + ": detections disagree with its compact Gaussian; re-expanded");
+    }
+    if (r.compacted) ++p.stats.compactions;
+  }
+  p.queue.clear();
+}
+
+void TagMapper::flush() {
+  queued_rounds_ = 0;
+  std::vector<Partition*> busy;
+  for (auto& p : partitions_) {
+    if (!p.queue.empty()) busy.push_back(&p);
+  }
+  if (busy.size() == 1) {
+    runPartition(*busy.front());
+  } else if (busy.size() > 1) {
+    std::vector<std::thread> workers;
+    for (std::size_t i = 1; i < busy.size(); ++i) workers.emplace_back([this, p = busy[i]] { runPartition(*p); });
+    runPartition(*busy.front());
+    for (auto& w : workers) w.join();
+  }
+  for (auto& p : partitions_) {
+    stats_.detections_applied += p.stats.detections_applied;
+    stats_.misses_applied += p.stats.misses_applied;
+    stats_.tags_created += p.stats.tags_created;
+    stats_.reinitializations += p.stats.reinitializations;
+    stats_.expansions += p.stats.expansions;
+    stats_.compactions += p.stats.compactions;
+    p.stats = TagMapperStats{};
+    events_.insert(events_.end(), p.events.begin(), p.events.end());
+    p.events.clear();
+  }
+}
+
+std::vector<TagEstimate> TagMapper::estimates() {
+  flush();
+  std::vector<TagEstimate> out;
+  for (const auto& p : partitions_) {
+    for (const auto& [epc, filter] : p.tags) {
+      if (!filter->initialized()) continue;
+      TagEstimate e;
+      e.epc = epc;
+      e.position = filter->mean();
+      e.covariance = filter->covariance();
+      e.detections = filter->detections();
+      e.particles = filter->size();
+      e.converged = filter->compact();
+      out.push_back(std::move(e));
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const TagEstimate& a, const TagEstimate& b) { return a.epc < b.epc; });
+  return out;
+}
+
+const TagFilter* TagMapper::filter(const std::string& epc) {
+  flush();
+  const auto& tags = partitions_[partitionOf(epc)].tags;
+  const auto it = tags.find(epc);
+  return it == tags.end() ? nullptr : it->second.get();
+}
+
+std::vector<std::string> TagMapper::epcs() {
+  flush();
+  std::vector<std::string> out;
+  for (const auto& p : partitions_) {
+    for (const auto& entry : p.tags) out.push_back(entry.first);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+int TagMapper::load(const std::vector<TagEstimate>& tags) {
+  resetAll();
+  int kept = 0;
+  for (const auto& t : tags) {
+    if (!ownsTag(t.epc)) continue;
+    if (!t.position.allFinite() || !t.covariance.allFinite()) continue;
+    Partition& p = partitions_[partitionOf(t.epc)];
+    TagFilter& filter = filterFor(p, t.epc);
+    filter.makeCompact(t.position, t.covariance);
+    filter.setDetections(t.detections);
+    ++kept;
+  }
+  for (auto& p : partitions_) p.stats.tags_created = 0;  // restored, not created by detections
+  return kept;
+}
+
+bool TagMapper::resetTag(const std::string& epc) {
+  flush();
+  return partitions_[partitionOf(epc)].tags.erase(epc) > 0;
+}
+
+void TagMapper::resetAll() {
+  flush();
+  for (auto& p : partitions_) p.tags.clear();
+}
+
+std::size_t TagMapper::tagCount() {
+  flush();
+  std::size_t n = 0;
+  for (const auto& p : partitions_) n += p.tags.size();
+  return n;
+}
+
+std::size_t TagMapper::particleMemoryBytes() {
+  flush();
+  std::size_t bytes = 0;
+  for (const auto& p : partitions_) {
+    for (const auto& entry : p.tags) bytes += entry.second->memoryBytes();
+  }
+  return bytes;
+}
+
+std::vector<std::string> TagMapper::takeEvents() {
+  flush();
+  std::vector<std::string> out;
+  out.swap(events_);
+  return out;
+}
+
+}  // namespace rfid_tag_mapper

@@ -1,0 +1,209 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "TestModels.h"
+#include "rfid_tag_mapper/TagFilter.h"
+
+using namespace rfid_tag_mapper;
+
+namespace {
+
+TagFilterParams params3D() {
+  TagFilterParams p;
+  p.dims = FilterDims::k3D;
+  p.particles = 2000;
+  return p;
+}
+
+Eigen::Isometry3d pose(double x, double y, double z, double yaw = 0.0) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(x, y, z);
+  t.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return t;
+}
+
+}  // namespace
+
+TEST(TagFilter, SingleDetectionMatchesHandComputedWeights) {
+  CellLikelihoodTable table(test::nearFarModel(0.8f, 0.2f));
+  TagFilter f(params3D(), 1);
+  // near cell (p 0.8), far cell (p 0.2), outside the grid (floor 1e-3); prior weights 1 : 2 : 1.
+  f.setParticles({{0.5, 0.0, 0.0}, {2.5, 0.0, 0.0}, {10.0, 0.0, 0.0}}, {1.0, 2.0, 1.0});
+  f.processRound({DetectionInput{&table, pose(0, 0, 0), -60.0}}, {}, nullptr);
+  const auto w = f.weights();
+  const double sum = 0.8 * 1 + 0.2 * 2 + 1e-3 * 1;
+  ASSERT_EQ(w.size(), 3u);
+  EXPECT_NEAR(w[0], 0.8 / sum, 1e-6);
+  EXPECT_NEAR(w[1], 0.4 / sum, 1e-6);
+  EXPECT_NEAR(w[2], 1e-3 / sum, 1e-6);
+  EXPECT_EQ(f.detections(), 1);
+}
+
+TEST(TagFilter, ParticlesAreTransformedIntoTheAntennaFrame) {
+  CellLikelihoodTable table(test::nearFarModel(0.9f, 0.3f));
+  TagFilter f(params3D(), 1);
+  // Antenna at (1, 1, 0) looking along +y: map (1, 1.5) is 0.5 m ahead (near), (1, 3.5) is 2.5 m (far),
+  // (1.5, 1.5) is 0.5 m to its right (y = -0.5, still near), (1, 0.5) is behind it (outside).
+  f.setParticles({{1, 1.5, 0}, {1, 3.5, 0}, {1.5, 1.5, 0}, {1, 0.5, 0}}, {1, 1, 1, 1});
+  f.applyLogLikelihood(table.model(), pose(1, 1, 0, M_PI / 2), table.detection(NAN)->data());
+  const auto w = f.weights();
+  const double sum = 0.9 + 0.3 + 0.9 + 1e-3;
+  EXPECT_NEAR(w[0], 0.9 / sum, 1e-6);
+  EXPECT_NEAR(w[1], 0.3 / sum, 1e-6);
+  EXPECT_NEAR(w[2], 0.9 / sum, 1e-6);
+  EXPECT_NEAR(w[3], 1e-3 / sum, 1e-6);
+}
+
+TEST(TagFilter, CombinedModelMultipliesRssDensityAndDetectionRate) {
+  CellLikelihoodTable table(test::nearFarModel(0.8f, 0.2f, true));
+  TagFilter f(params3D(), 1);
+  f.setParticles({{0.5, 0.0, 0.0}, {2.5, 0.0, 0.0}}, {1.0, 1.0});
+  // RSS -52: near cells N(-50, 2) -> density exp(-0.5) / (2 sqrt(2 pi)); far cells N(-70, 2) -> z = 9, below
+  // the floor density 1e-3.
+  f.processRound({DetectionInput{&table, pose(0, 0, 0), -52.0}}, {}, nullptr);
+  const double near = 0.8 * std::exp(-0.5) / (2.0 * std::sqrt(2.0 * M_PI));
+  const double far = 0.2 * 1e-3;
+  const auto w = f.weights();
+  EXPECT_NEAR(w[0], near / (near + far), 1e-6);
+  EXPECT_NEAR(w[1], far / (near + far), 1e-6);
+}
+
+TEST(TagFilter, NonDetectionMultipliesByOneMinusDetectionRate) {
+  CellLikelihoodTable table(test::nearFarModel(0.8f, 0.3f));
+  TagFilter f(params3D(), 1);
+  f.setParticles({{0.5, 0.0, 0.0}, {2.5, 0.0, 0.0}}, {1.0, 1.0});
+  f.applyLogLikelihood(table.model(), pose(0, 0, 0), table.miss().data());
+  const auto w = f.weights();
+  EXPECT_NEAR(w[0], 0.2 / 0.9, 1e-6);
+  EXPECT_NEAR(w[1], 0.7 / 0.9, 1e-6);
+}
+
+TEST(TagFilter, WeightedMeanAndCovariance) {
+  TagFilter f(params3D(), 1);
+  f.setParticles({{0.0, 1.0, 0.5}, {2.0, 1.0, 1.5}}, {1.0, 3.0});
+  // Log-weights are floats: 1e-7 relative.
+  EXPECT_NEAR(f.mean().x(), 1.5, 1e-6);
+  EXPECT_NEAR(f.mean().y(), 1.0, 1e-6);
+  EXPECT_NEAR(f.mean().z(), 1.25, 1e-6);
+  // Var x = 0.25 * 1.5^2 + 0.75 * 0.5^2 = 0.75; z = x / 2 so Var z = 0.1875, Cov xz = 0.375.
+  EXPECT_NEAR(f.covariance()(0, 0), 0.75, 1e-6);
+  EXPECT_NEAR(f.covariance()(2, 2), 0.1875, 1e-6);
+  EXPECT_NEAR(f.covariance()(0, 2), 0.375, 1e-6);
+  EXPECT_NEAR(f.covariance()(1, 1), 0.0, 1e-9);
+}
+
+TEST(TagFilter, ThousandsOfUpdatesNeitherUnderflowNorLoseTheTag) {
+  CellLikelihoodTable table(test::nearFarModel(0.8f, 0.2f));
+  TagFilter f(params3D(), 1);
+  f.setParticles({{0.5, 0.0, 0.0}, {2.5, 0.0, 0.0}}, {1.0, 1.0});
+  // Linear weights would be 0.8^5000 and 0.2^5000: both underflow double.
+  for (int i = 0; i < 5000; ++i) f.applyLogLikelihood(table.model(), pose(0, 0, 0), table.detection(NAN)->data());
+  auto w = f.weights();
+  EXPECT_NEAR(w[0], 1.0, 1e-12);
+  EXPECT_NEAR(f.mean().x(), 0.5, 1e-9);
+  // 5000 updates in which every particle is outside the grid keep the weights equal, not NaN.
+  TagFilter g(params3D(), 1);
+  g.setParticles({{20.0, 0.0, 0.0}, {30.0, 0.0, 0.0}}, {1.0, 1.0});
+  for (int i = 0; i < 5000; ++i) g.applyLogLikelihood(table.model(), pose(0, 0, 0), table.detection(NAN)->data());
+  w = g.weights();
+  EXPECT_NEAR(w[0], 0.5, 1e-6);
+  EXPECT_NEAR(w[1], 0.5, 1e-6);
+  EXPECT_NEAR(g.mean().x(), 25.0, 1e-6);
+}
+
+TEST(TagFilter, CollapsedCloudIsReinitialisedAroundTheAntenna) {
+  CellLikelihoodTable table(test::nearFarModel(0.8f, 0.2f));
+  TagFilterParams p = params3D();
+  p.collapse_detections = 3;
+  p.init_range = 3.0;
+  TagFilter f(p, 1);
+  f.setParticles({{20.0, 0.0, 1.0}, {30.0, 0.0, 1.0}}, {1.0, 1.0});
+  const DetectionInput far_away{&table, pose(0, 0, 1), NAN};
+  EXPECT_FALSE(f.processRound({far_away}, {}, nullptr).reinitialized);
+  EXPECT_FALSE(f.processRound({far_away}, {}, nullptr).reinitialized);
+  const auto r = f.processRound({far_away}, {}, nullptr);
+  EXPECT_TRUE(r.reinitialized);
+  EXPECT_EQ(f.size(), p.particles);
+  for (int i = 0; i < f.size(); ++i) EXPECT_LE(f.position(i).head<2>().norm(), 3.0 + 1e-3);
+  EXPECT_EQ(f.detections(), 3);
+}
+
+TEST(TagFilter, UniformInitialisationRespectsRangeAndHeights) {
+  TagFilterParams p = params3D();
+  p.z_min = 0.0;
+  p.z_max = 2.4;
+  p.z_levels = 13;
+  p.particles = 13000;
+  TagFilter f(p, 3);
+  f.initializeUniform({5.0, -2.0, 0.7}, 4.0);
+  std::set<int> levels;
+  for (int i = 0; i < f.size(); ++i) {
+    const Eigen::Vector3d q = f.position(i);
+    EXPECT_LE(std::hypot(q.x() - 5.0, q.y() + 2.0), 4.0 + 1e-3);
+    levels.insert(static_cast<int>(std::lround(q.z() * 10.0)));
+  }
+  EXPECT_EQ(levels.size(), 13u);  // 0.0, 0.2, ... 2.4
+  EXPECT_EQ(*levels.begin(), 0);
+  EXPECT_EQ(*levels.rbegin(), 24);
+
+  TagFilterParams p2;
+  p2.dims = FilterDims::k2D;
+  p2.particles = 1000;
+  p2.fixed_height = 1.0;
+  TagFilter g(p2, 3);
+  g.initializeUniform({0.0, 0.0, 0.3}, 2.0);
+  for (int i = 0; i < g.size(); ++i) EXPECT_DOUBLE_EQ(g.position(i).z(), 1.0);
+  EXPECT_NEAR(g.mean().norm(), 1.0, 0.1);  // centred in x/y at the antenna, z fixed at 1
+  EXPECT_LE(g.memoryBytes(), 8u * 1000u + sizeof(TagFilter));
+}
+
+TEST(TagFilter, KldKeepsTheSelectedParticlesWithTheirWeights) {
+  CellLikelihoodTable table(test::nearFarModel(0.8f, 0.2f));
+  TagFilterParams p = params3D();
+  p.particles = 20000;
+  TagFilter f(p, 5);
+  f.initializeUniform({0.0, 0.0, 0.0}, 3.0);
+  KldParams kp;
+  kp.k_min = 500;
+  KldSampler kld(kp);
+  const auto r = f.processRound({DetectionInput{&table, pose(0, 0, 0), NAN}}, {}, &kld);
+  EXPECT_EQ(r.detections, 1);
+  EXPECT_LT(f.size(), 20000);
+  EXPECT_GE(f.size(), 500);
+  // Kept particles keep their likelihood ratio: near-cell particles outweigh far-cell ones 4 : 1.
+  double w_near = -1, w_far = -1;
+  const auto w = f.weights();
+  for (int i = 0; i < f.size(); ++i) {
+    const double x = f.position(i).x();
+    const bool inside = std::abs(f.position(i).y()) < 2.0 && std::abs(f.position(i).z()) < 2.0;
+    if (inside && x > 0.1 && x < 1.9) w_near = w[i];
+    if (inside && x > 2.1 && x < 3.0) w_far = w[i];
+  }
+  ASSERT_GT(w_near, 0);
+  ASSERT_GT(w_far, 0);
+  EXPECT_NEAR(w_near / w_far, 4.0, 1e-4);
+}
+
+TEST(TagFilter, CompactGaussianReExpandsOnlyWhenDetectionsDisagree) {
+  CellLikelihoodTable table(test::nearFarModel(0.8f, 0.2f));
+  TagFilterParams p = params3D();
+  p.disagree_p_detect = 0.05;
+  p.expand_after = 2;
+  p.expand_particles = 500;
+  TagFilter f(p, 5);
+  f.makeCompact({1.0, 0.0, 0.0}, 0.01 * Eigen::Matrix3d::Identity());
+  EXPECT_TRUE(f.compact());
+  EXPECT_EQ(f.size(), 0);
+  const DetectionInput agree{&table, pose(0, 0, 0), NAN};    // mean 1 m ahead: p(d) = 0.8
+  const DetectionInput disagree{&table, pose(9, 9, 0), NAN};  // mean outside the grid: floor 1e-3
+  EXPECT_FALSE(f.processRound({agree}, {}, nullptr).expanded);
+  EXPECT_FALSE(f.processRound({disagree}, {}, nullptr).expanded);
+  EXPECT_FALSE(f.processRound({agree}, {}, nullptr).expanded);  // the streak restarts
+  EXPECT_FALSE(f.processRound({disagree}, {}, nullptr).expanded);
+  EXPECT_TRUE(f.processRound({disagree}, {}, nullptr).expanded);
+  EXPECT_FALSE(f.compact());
+  EXPECT_EQ(f.size(), 500);
+  EXPECT_EQ(f.detections(), 5);
+}

@@ -23,12 +23,15 @@ catkin_package(
 add_library(rfid_sensor_model
   src/AntennaModel.cpp
   src/AntennaModelFile.cpp
+  src/AntennaModelLearner.cpp
   src/AtomicFile.cpp
   src/DetectionArea.cpp
   src/ErrorStatistics.cpp
   src/Fingerprint.cpp
   src/FingerprintModel.cpp
   src/FingerprintModelFile.cpp
+  src/FingerprintModelLearner.cpp
+  src/HistogramKde.cpp
   src/ProgressBar.cpp
   src/TagWorld.cpp
   src/TumTrajectory.cpp
@@ -56,6 +59,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_detection_area.cpp
     test/test_error_statistics.cpp
     test/test_fingerprint.cpp
+    test/test_learning.cpp
     test/test_model_files.cpp
     test/test_tag_world.cpp
     test/test_tum_trajectory.cpp

@@ -26,6 +26,16 @@ target_include_directories(rfid_tag_mapper SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(rfid_tag_mapper PUBLIC rfid_sensor_model yaml-cpp Threads::Threads)
 
+if(RFID_BUILD_NODES)
+  add_executable(map_tags src/cli/map_tags.cpp)
+  target_link_libraries(map_tags rfid_tag_mapper rfid_sensor_model_ros ${catkin_LIBRARIES})
+  target_include_directories(map_tags SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  add_dependencies(map_tags ${catkin_EXPORTED_TARGETS})
+
+  add_executable(evaluate_map src/cli/evaluate_map.cpp)
+  target_link_libraries(evaluate_map rfid_tag_mapper)
+endif()
+
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_rfid_tag_mapper_core
     test/test_chi_square.cpp

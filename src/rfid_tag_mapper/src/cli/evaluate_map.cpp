@@ -1,0 +1,72 @@
+// Errors of a tag map against the world's true tag positions: 2D (x/y), 3D and height, as mean +- std and
+// median over the tags of the map that are in the world.
+//   evaluate_map --map map.yaml --world world.yaml [--json]
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include <rfid_sensor_model/ErrorStatistics.h>
+#include <rfid_sensor_model/TagWorld.h>
+
+#include "rfid_tag_mapper/TagMapFile.h"
+
+int main(int argc, char** argv) {
+  std::string map_path, world_path;
+  bool json = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--json") {
+      json = true;
+    } else if (a == "--map" && i + 1 < argc) {
+      map_path = argv[++i];
+    } else if (a == "--world" && i + 1 < argc) {
+      world_path = argv[++i];
+    } else {
+      std::cerr << "usage: evaluate_map --map <map.yaml> --world <world.yaml> [--json]\n";
+      return a == "--help" || a == "-h" ? 0 : 2;
+    }
+  }
+  if (map_path.empty() || world_path.empty()) {
+    std::cerr << "usage: evaluate_map --map <map.yaml> --world <world.yaml> [--json]\n";
+    return 2;
+  }
+  try {
+    const auto tags = rfid_tag_mapper::loadTagMap(map_path);
+    const auto world = rfid_sensor_model::TagWorld::read(world_path);
+    rfid_sensor_model::ErrorStatistics e2, e3, eh;
+    int unknown = 0;
+    for (const auto& t : tags) {
+      const auto* truth = world.find(t.epc);
+      if (truth == nullptr) {
+        ++unknown;
+        continue;
+      }
+      const Eigen::Vector3d d = t.position - truth->position;
+      e2.add(d.head<2>().norm());
+      e3.add(d.norm());
+      eh.add(std::abs(d.z()));
+    }
+    const int missing = static_cast<int>(world.tags().size()) - static_cast<int>(e2.count());
+    const auto num = [](double v) { return std::isfinite(v) ? std::to_string(v) : std::string("null"); };
+    if (json) {
+      std::cout << "{\"tags\": " << e2.count() << ", \"not_in_world\": " << unknown
+                << ", \"world_tags_not_mapped\": " << missing;
+      for (const auto& [name, s] : {std::make_pair("2d", &e2), std::make_pair("3d", &e3), std::make_pair("height", &eh)}) {
+        std::cout << ", \"" << name << "\": {\"mean\": " << num(s->mean()) << ", \"std\": " << num(s->stddev())
+                  << ", \"median\": " << num(s->median()) << ", \"max\": " << num(s->max()) << "}";
+      }
+      std::cout << "}\n";
+    } else {
+      std::printf("%zu tags evaluated (%d not in the world, %d world tags not mapped)\n", e2.count(), unknown, missing);
+      std::printf("| error  | mean ± std (m)  | median (m) | max (m) |\n|---|---|---|---|\n");
+      for (const auto& [name, s] : {std::make_pair("2D", &e2), std::make_pair("3D", &e3), std::make_pair("height", &eh)}) {
+        std::printf("| %-6s | %.3f ± %.3f   | %.3f      | %.3f   |\n", name, s->mean(), s->stddev(), s->median(), s->max());
+      }
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "evaluate_map: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

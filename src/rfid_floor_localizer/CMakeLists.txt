@@ -1,7 +1,43 @@
 cmake_minimum_required(VERSION 3.10)
 project(rfid_floor_localizer)
 
-find_package(catkin REQUIRED COMPONENTS rfid_msgs rfid_sensor_model roscpp rosbag tf2 tf2_ros tf2_msgs tf2_geometry_msgs geometry_msgs nav_msgs visualization_msgs std_msgs diagnostic_updater  )
+find_package(catkin REQUIRED COMPONENTS rfid_msgs rfid_sensor_model roscpp rosbag tf2 tf2_ros tf2_msgs
+  tf2_geometry_msgs geometry_msgs nav_msgs visualization_msgs std_msgs)
 find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
-catkin_package()
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES rfid_floor_localizer
+  CATKIN_DEPENDS rfid_msgs rfid_sensor_model roscpp rosbag tf2 tf2_ros geometry_msgs nav_msgs
+    visualization_msgs std_msgs)
+
+# ROS-free core: floor map, Mecanum motion model, measurement model, MCPF / QEKF / QEFIR, global
+# localization and the driver that runs them side by side. No ROS header may appear here.
+add_library(rfid_floor_localizer
+  src/FloorMap.cpp
+  src/MecanumMotionModel.cpp
+  src/FloorMeasurementModel.cpp
+  src/Qekf.cpp
+  src/Qefir.cpp
+  src/Mcpf.cpp
+  src/GlobalLocalization.cpp
+  src/FloorLocalizer.cpp
+)
+target_include_directories(rfid_floor_localizer PUBLIC include)
+target_include_directories(rfid_floor_localizer SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR})
+target_link_libraries(rfid_floor_localizer PUBLIC rfid_sensor_model yaml-cpp)
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_rfid_floor_localizer_core
+    test/test_floor_map.cpp
+    test/test_mecanum_motion_model.cpp
+    test/test_floor_measurement_model.cpp
+    test/test_estimators.cpp
+    test/test_global_localization.cpp
+    test/test_floor_localizer.cpp
+  )
+  target_link_libraries(test_rfid_floor_localizer_core rfid_floor_localizer gtest_main)
+  target_compile_definitions(test_rfid_floor_localizer_core PRIVATE
+    TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+endif()

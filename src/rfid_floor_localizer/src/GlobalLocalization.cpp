@@ -1,0 +1,76 @@
+#include "rfid_floor_localizer/GlobalLocalization.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace rfid_floor_localizer {
+
+void GlobalLocalizationParams::validate() const {
+  if (!(min_baseline > 0.0 && min_baseline <= 100.0)) {
+    throw std::invalid_argument("global_localization min_baseline must be in (0, 100] m, got " +
+                                std::to_string(min_baseline));
+  }
+}
+
+GlobalLocalization::GlobalLocalization(const FloorMeasurementModel& measurement,
+                                       const GlobalLocalizationParams& params)
+    : measurement_(measurement), params_(params) {
+  params_.validate();
+}
+
+void GlobalLocalization::reset() {
+  first_uid_.clear();
+  first_count_ = 0;
+  first_sum_.setZero();
+  first_run_open_ = false;
+  localized_ = false;
+}
+
+void GlobalLocalization::addNoTag() { first_run_open_ = false; }
+
+bool GlobalLocalization::addDetection(const std::string& uid, const Eigen::Vector2d& tag_position,
+                                      const Pose2& odom_pose) {
+  if (localized_) return false;
+  // Where the detected area's mean lies in the odom frame: the tag is there, as far as odometry knows.
+  const Pose2 antenna = measurement_.antennaPose(odom_pose);
+  const Eigen::Vector2d seen = antenna.head<2>() + rotation2(antenna.z()) * measurement_.areaMean();
+  if (first_count_ == 0 || (uid == first_uid_ && first_run_open_)) {
+    if (first_count_ == 0) {
+      first_uid_ = uid;
+      first_tag_ = tag_position;
+    }
+    first_sum_ += seen;
+    ++first_count_;
+    first_run_open_ = true;
+    return false;
+  }
+  const Eigen::Vector2d first_seen = first_sum_ / first_count_;
+  const double baseline = (seen - first_seen).norm();
+  const double tag_distance = (tag_position - first_tag_).norm();
+  if (uid == first_uid_ || baseline < params_.min_baseline || tag_distance < params_.min_baseline) {
+    // Back on the first tag, or too close to tell a direction: start over from this detection.
+    first_uid_ = uid;
+    first_tag_ = tag_position;
+    first_sum_ = seen;
+    first_count_ = 1;
+    first_run_open_ = true;
+    return false;
+  }
+  const Eigen::Vector2d dt = tag_position - first_tag_, ds = seen - first_seen;
+  const double rotation = wrapAngle(std::atan2(dt.y(), dt.x()) - std::atan2(ds.y(), ds.x()));
+  const Eigen::Vector2d translation = tag_position - rotation2(rotation) * seen;
+  map_from_odom_ = Pose2(translation.x(), translation.y(), rotation);
+  pose_ = compose(map_from_odom_, odom_pose);
+  baseline_ = baseline;
+
+  const Eigen::Matrix2d position_cov = measurement_.areaCovariance() + measurement_.noiseCovariance(0.0);
+  // Both ends of the baseline are uncertain by the position covariance.
+  const double heading_var = 2.0 * 0.5 * position_cov.trace() / (baseline * baseline);
+  covariance_.setZero();
+  covariance_.topLeftCorner<2, 2>() = position_cov;
+  covariance_(2, 2) = heading_var;
+  localized_ = true;
+  return true;
+}
+
+}  // namespace rfid_floor_localizer

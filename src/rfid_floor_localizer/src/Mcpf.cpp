@@ -1,0 +1,128 @@
+#include "rfid_floor_localizer/Mcpf.h"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace rfid_floor_localizer {
+
+void McpfParams::validate() const {
+  if (particles < 10 || particles > 1000000) {
+    throw std::invalid_argument("mcpf particles must be in [10, 1000000], got " + std::to_string(particles));
+  }
+  if (!(resample_threshold > 0.0 && resample_threshold <= 1.0)) {
+    throw std::invalid_argument("mcpf resample_threshold must be in (0, 1], got " + std::to_string(resample_threshold));
+  }
+  if (!(likelihood_floor >= 0.0 && likelihood_floor < 1.0)) {
+    throw std::invalid_argument("mcpf likelihood_floor must be in [0, 1), got " + std::to_string(likelihood_floor));
+  }
+}
+
+Mcpf::Mcpf(const MecanumMotionModel& motion, const FloorMeasurementModel& measurement, const FloorMap& map,
+           const McpfParams& params)
+    : motion_(motion), measurement_(measurement), map_(map), params_(params), rng_(params.seed) {
+  params_.validate();
+  const auto n = static_cast<std::size_t>(params_.particles);
+  particles_.assign(n, Pose2::Zero());
+  scratch_.assign(n, Pose2::Zero());
+  weights_.assign(n, 1.0 / static_cast<double>(n));
+  likelihood_.assign(n, 1.0);
+}
+
+void Mcpf::initialize(const Pose2& pose, const Eigen::Matrix3d& covariance) {
+  // The initial covariance may be singular (an exactly known pose): the LDLT factor copes with that.
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(covariance);
+  const Eigen::Matrix3d l = ldlt.transpositionsP().transpose() * Eigen::Matrix3d(ldlt.matrixL()) *
+                            ldlt.vectorD().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+  std::normal_distribution<double> n01(0.0, 1.0);
+  for (auto& p : particles_) {
+    p = pose + l * Eigen::Vector3d(n01(rng_), n01(rng_), n01(rng_));
+    p.z() = wrapAngle(p.z());
+  }
+  std::fill(weights_.begin(), weights_.end(), 1.0 / static_cast<double>(particles_.size()));
+  resamplings_ = 0;
+  degenerate_updates_ = 0;
+}
+
+void Mcpf::step(const FloorStep& step) {
+  for (auto& p : particles_) p = MecanumMotionModel::apply(p, step.u, motion_.sampleNoise(step.u, rng_));
+  if (step.observation == ReaderObservation::kNotPolled) return;
+  if (step.observation == ReaderObservation::kNoTag && !params_.use_no_tag) return;
+
+  const double speed = step.dt > 0.0 ? step.u.head<2>().norm() / step.dt : 0.0;
+  const double edge = measurement_.edgeSigma(speed);
+  const double reach = measurement_.reach(edge);
+  const double floor = params_.likelihood_floor;
+  const std::size_t n = particles_.size();
+  if (step.observation == ReaderObservation::kTag) {
+    for (std::size_t i = 0; i < n; ++i) {
+      likelihood_[i] = floor + measurement_.detectionProbability(measurement_.predict(particles_[i], step.tag_position), edge);
+    }
+  } else {
+    for (std::size_t i = 0; i < n; ++i) {
+      const Pose2 antenna = measurement_.antennaPose(particles_[i]);
+      const Eigen::Matrix2d rt = rotation2(antenna.z()).transpose();
+      double none = 1.0;
+      map_.forEachTagNear(antenna.head<2>(), reach, [&](const FloorTag& t) {
+        none *= 1.0 - measurement_.detectionProbability(rt * (t.position - antenna.head<2>()), edge);
+      });
+      likelihood_[i] = floor + none;
+    }
+  }
+  double sum = 0.0;
+  for (std::size_t i = 0; i < n; ++i) sum += weights_[i] * likelihood_[i];
+  if (!(sum > 1e-300) || !std::isfinite(sum)) {
+    ++degenerate_updates_;
+    return;
+  }
+  for (std::size_t i = 0; i < n; ++i) weights_[i] = weights_[i] * likelihood_[i] / sum;
+  if (effectiveSampleSize() < params_.resample_threshold * static_cast<double>(n)) resample();
+}
+
+double Mcpf::effectiveSampleSize() const {
+  double sq = 0.0;
+  for (double w : weights_) sq += w * w;
+  return sq > 0.0 ? 1.0 / sq : 0.0;
+}
+
+void Mcpf::resample() {
+  const std::size_t n = particles_.size();
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const double step = 1.0 / static_cast<double>(n);
+  double target = u01(rng_) * step;
+  double cumulative = weights_[0];
+  std::size_t j = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    while (cumulative < target && j + 1 < n) cumulative += weights_[++j];
+    scratch_[i] = particles_[j];
+    target += step;
+  }
+  particles_.swap(scratch_);
+  std::fill(weights_.begin(), weights_.end(), step);
+  ++resamplings_;
+}
+
+Pose2 Mcpf::pose() const {
+  Eigen::Vector2d p = Eigen::Vector2d::Zero();
+  double c = 0.0, s = 0.0;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    p += weights_[i] * particles_[i].head<2>();
+    c += weights_[i] * std::cos(particles_[i].z());
+    s += weights_[i] * std::sin(particles_[i].z());
+  }
+  return Pose2(p.x(), p.y(), std::atan2(s, c));
+}
+
+Eigen::Matrix3d Mcpf::covariance() const {
+  const Pose2 m = pose();
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    Eigen::Vector3d d = particles_[i] - m;
+    d.z() = wrapAngle(d.z());
+    cov += weights_[i] * d * d.transpose();
+  }
+  return cov;
+}
+
+}  // namespace rfid_floor_localizer

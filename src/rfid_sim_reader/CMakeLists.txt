@@ -1,7 +1,56 @@
 cmake_minimum_required(VERSION 3.10)
 project(rfid_sim_reader)
 
-find_package(catkin REQUIRED COMPONENTS rfid_msgs roscpp rosbag tf2 tf2_ros tf2_msgs geometry_msgs nav_msgs std_msgs  )
+# The simulator depends on rfid_msgs only: its physics never uses the estimators' models (DESIGN.md).
+find_package(catkin REQUIRED COMPONENTS rfid_msgs roscpp rosbag tf2 tf2_ros tf2_msgs geometry_msgs nav_msgs std_msgs)
 find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
-catkin_package()
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES rfid_sim_reader
+  CATKIN_DEPENDS rfid_msgs roscpp rosbag tf2 tf2_ros tf2_msgs geometry_msgs nav_msgs std_msgs
+  DEPENDS YAML_CPP)
+
+configure_file(src/rfid_sim_reader_paths.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/rfid_sim_reader_paths.h @ONLY)
+
+# ROS-free core: physics, robot, worlds, scenarios, the simulation loop. No ROS header may appear here.
+add_library(rfid_sim_reader
+  src/AmclStandIn.cpp
+  src/DataPaths.cpp
+  src/DiffDriveOdometry.cpp
+  src/HfReader.cpp
+  src/MecanumOdometry.cpp
+  src/ParameterTable.cpp
+  src/PatchAntennaPattern.cpp
+  src/PathFollower.cpp
+  src/Scenario.cpp
+  src/ShadowingField.cpp
+  src/Simulation.cpp
+  src/TagGrid.cpp
+  src/UhfReader.cpp
+  src/UhfReaderParams.cpp
+  src/World.cpp
+  src/YamlMap.cpp
+)
+target_include_directories(rfid_sim_reader PUBLIC include PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(rfid_sim_reader SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR})
+target_link_libraries(rfid_sim_reader PUBLIC yaml-cpp)
+
+if(RFID_BUILD_NODES)
+  # ROS glue shared by the CLI and the nodes: core samples -> messages.
+  add_library(rfid_sim_reader_ros src/nodes/MessageConversion.cpp)
+  target_include_directories(rfid_sim_reader_ros PUBLIC include src/nodes ${catkin_INCLUDE_DIRS})
+  target_link_libraries(rfid_sim_reader_ros PUBLIC rfid_sim_reader ${catkin_LIBRARIES})
+  add_dependencies(rfid_sim_reader_ros ${catkin_EXPORTED_TARGETS})
+
+  add_executable(generate_dataset src/cli/generate_dataset.cpp)
+  target_link_libraries(generate_dataset rfid_sim_reader_ros)
+endif()
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_rfid_sim_reader_core
+    test/test_loaders.cpp
+  )
+  target_link_libraries(test_rfid_sim_reader_core rfid_sim_reader gtest_main)
+endif()

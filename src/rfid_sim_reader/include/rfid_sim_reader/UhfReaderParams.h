@@ -1,0 +1,67 @@
+// Parameters of the UHF reader model (one struct for every reader; presets select the hardware).
+// Every number's source is in the table built by table() and in config/readers.yaml.
+#pragma once
+
+#include "rfid_sim_reader/ParameterTable.h"
+
+#include <string>
+#include <vector>
+
+namespace rfid_sim_reader {
+
+struct UhfReaderParams {
+  std::string model = "impinj_speedway_r1000";
+  // Forward link.
+  double tx_power_dbm = 30.0;
+  double cable_loss_db = 1.0;
+  double antenna_gain_dbi = 6.0;
+  double azimuth_beamwidth_deg = 70.0;
+  double elevation_beamwidth_deg = 70.0;
+  double front_to_back_db = 20.0;
+  double polarization_loss_db = 3.0;
+  double tag_gain_dbi = 2.15;
+  double tag_pattern_floor_db = -15.0;
+  double tag_sensitivity_dbm = -17.0;
+  double mounting_loss_mean_db = 3.0;
+  double mounting_loss_sigma_db = 1.5;
+  double backside_loss_db = 10.0;
+  // Reverse link.
+  double backscatter_loss_db = 10.0;
+  double reader_sensitivity_dbm = -80.0;
+  // Reported values.
+  double reports_rssi = 1.0;  // 0/1
+  double rssi_min_dbm = -80.0;
+  double rssi_max_dbm = -35.0;
+  double rssi_step_db = 1.0;
+  double rssi_noise_db = 0.5;
+  double reports_phase = 1.0;  // 0/1
+  double phase_noise_rad = 0.1;
+  // Channel.
+  double shadowing_sigma_db = 4.0;
+  double shadowing_correlation_m = 0.5;
+  double fading_sigma_db = 2.0;
+  double min_distance_m = 0.15;
+  std::vector<double> channels_hz = {865.7e6, 866.3e6, 866.9e6, 867.5e6};
+  // Inventory protocol and timing.
+  double dwell_time_s = 0.25;
+  double antenna_switch_s = 0.01;
+  double round_overhead_s = 0.02;
+  double timing_jitter_s = 0.005;
+  double per_tag_time_s = 0.004;
+  double miss_probability = 0.02;
+  double miss_per_tag = 0.002;
+  double miss_max = 0.5;
+  double ghost_rate = 0.01;
+
+  ParameterTable table();
+  void validate();
+  // Duration of one round over `antennas` antennas without jitter.
+  double nominalRoundDuration(int antennas) const {
+    return antennas * (dwell_time_s + antenna_switch_s) + round_overhead_s;
+  }
+};
+
+// Presets by name: impinj_speedway_r1000, alien_alr8780. Throws ConfigError for unknown names.
+UhfReaderParams uhfReaderPreset(const std::string& name);
+
+}  // namespace rfid_sim_reader

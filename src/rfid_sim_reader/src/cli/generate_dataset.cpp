@@ -1,0 +1,165 @@
+// generate_dataset --world <file|name> --scenario <file|name> --seed <n> --out <file.bag>
+// Runs a scenario offline as fast as the CPU allows and writes the live topics (doc/CONTRACTS.md) into a
+// bag, the true trajectory into <out>.truth.tum and a summary into <out>.info.yaml. Files are written
+// under temporary names and renamed when complete.
+#include "MessageConversion.h"
+#include "rfid_sim_reader/ConfigError.h"
+#include "rfid_sim_reader/DataPaths.h"
+#include "rfid_sim_reader/Simulation.h"
+
+#include <rosbag/bag.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <string>
+
+using namespace rfid_sim_reader;
+
+namespace {
+
+void usage() {
+  std::cerr << "usage: generate_dataset [--world <world.yaml|name>] --scenario <scenario.yaml|name> --seed <n> "
+               "--out <file.bag> [--quiet]\n"
+               "  --world defaults to the scenario's 'world'. Names resolve to "
+            << packageDataDirectory() << "/{worlds,scenarios}/<name>.yaml\n";
+}
+
+class BagSink : public SimulationSink {
+ public:
+  BagSink(rosbag::Bag& bag, const Scenario& s) : bag_(bag), scenario_(s) {}
+  void odometry(const OdometrySample& o) override {
+    const ros::Time t(o.stamp);
+    bag_.write("/odom", t, toOdometry(o, "odom", "base_link"));
+    tf2_msgs::TFMessage tf;
+    tf.transforms.push_back(toTransform(o.odom, "odom", "base_link", o.stamp));
+    bag_.write("/tf", t, tf);
+    bag_.write("/ground_truth/odom", t, toGroundTruth(o, "map", "base_link"));
+    if (scenario_.mecanum) bag_.write("/odom_coupling_error", t, toCouplingError(o, "base_link"));
+    truth_.push_back(o);
+  }
+  void amcl(const AmclSample& a) override { bag_.write("/amcl_pose", ros::Time(a.stamp), toAmclPose(a, "map")); }
+  void mapToOdom(const MapToOdomSample& m) override {
+    tf2_msgs::TFMessage tf;
+    tf.transforms.push_back(toTransform(m.map_to_odom, "map", "odom", m.stamp));
+    bag_.write("/tf", ros::Time(m.stamp), tf);
+  }
+  void inventory(const SimInventory& inv) override {
+    bag_.write("/rfid/inventory", ros::Time(inv.stamp),
+               toInventory(inv, scenario_.uhf.model, scenario_.uhf_antennas, "base_link"));
+  }
+  void floorRead(const SimFloorRead& r) override {
+    bag_.write("/rfid/floor_reads", ros::Time(r.stamp),
+               toFloorReads(r, scenario_.hf.model, scenario_.hf_antenna.frame, "base_link"));
+  }
+  const std::vector<OdometrySample>& truth() const { return truth_; }
+
+ private:
+  rosbag::Bag& bag_;
+  const Scenario& scenario_;
+  std::vector<OdometrySample> truth_;
+};
+
+void writeTum(const std::string& path, const std::vector<OdometrySample>& samples, const std::string& header) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw ConfigError(tmp + ": cannot write");
+    out << "# " << header << "\n# t x y z qx qy qz qw (map -> base_link, true pose)\n" << std::fixed;
+    for (const auto& s : samples)
+      out << std::setprecision(6) << s.stamp << ' ' << std::setprecision(6) << s.truth.x << ' ' << s.truth.y << " 0 0 0 "
+          << std::setprecision(9) << std::sin(0.5 * s.truth.yaw) << ' ' << std::cos(0.5 * s.truth.yaw) << '\n';
+    if (!out) throw ConfigError(tmp + ": write failed");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw ConfigError(path + ": cannot rename from " + tmp);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string world_arg, scenario_arg, out;
+  long long seed = -1;
+  bool quiet = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::cerr << "generate_dataset: " << a << " needs a value\n";
+        usage();
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--world") world_arg = value();
+    else if (a == "--scenario") scenario_arg = value();
+    else if (a == "--seed") {
+      const std::string v = value();
+      try {
+        std::size_t pos = 0;
+        seed = std::stoll(v, &pos);
+        if (pos != v.size() || seed < 0) throw std::invalid_argument(v);
+      } catch (const std::exception&) {
+        std::cerr << "generate_dataset: --seed must be a non-negative integer, got '" << v << "'\n";
+        return 2;
+      }
+    } else if (a == "--out") out = value();
+    else if (a == "--quiet") quiet = true;
+    else if (a == "-h" || a == "--help") {
+      usage();
+      return 0;
+    } else {
+      std::cerr << "generate_dataset: unknown argument '" << a << "'\n";
+      usage();
+      return 2;
+    }
+  }
+  if (scenario_arg.empty() || out.empty() || seed < 0) {
+    usage();
+    return 2;
+  }
+  try {
+    const auto wall_start = std::chrono::steady_clock::now();
+    const Scenario scenario = loadScenario(resolveScenario(scenario_arg));
+    if (world_arg.empty()) world_arg = scenario.world;
+    if (world_arg.empty()) throw ConfigError(scenario.file + ": scenario names no world; pass --world");
+    const World world = loadWorld(resolveWorld(world_arg));
+    const std::string tmp = out + ".tmp";
+    rosbag::Bag bag(tmp, rosbag::bagmode::Write);
+    bag.setCompression(rosbag::compression::LZ4);
+    bag.write("/tf_static", ros::Time(scenario.start_time), staticAntennaTransforms(scenario, "base_link", scenario.start_time));
+    BagSink sink(bag, scenario);
+    Simulation sim(world, scenario, static_cast<std::uint64_t>(seed));
+    const SimulationSummary sum = sim.run(sink);
+    bag.close();
+    const std::string header = "generate_dataset world=" + world.file + " scenario=" + scenario.file +
+                               " seed=" + std::to_string(seed);
+    writeTum(out + ".truth.tum", sink.truth(), header);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    {
+      std::ofstream info(out + ".info.yaml.tmp");
+      info << "# summary of " << out << "\nworld: " << world.file << "\nscenario: " << scenario.file << "\nseed: " << seed
+           << "\ntags: " << world.tags.size() << "\nstart: " << std::fixed << std::setprecision(3) << sum.start
+           << "\nend: " << sum.end << "\ndistance_m: " << sum.distance << "\ninventories: " << sum.inventories
+           << "\nreads: " << sum.reads << "\nghost_reads: " << sum.ghost_reads << "\nfloor_polls: " << sum.floor_polls
+           << "\nfloor_detections: " << sum.floor_detections << "\namcl_updates: " << sum.amcl_updates
+           << "\nodometry_samples: " << sum.odometry_samples << "\nfinal_truth: [" << sum.final_truth.x << ", "
+           << sum.final_truth.y << ", " << sum.final_truth.yaw << "]\nfinal_odom_in_map: ["
+           << scenario.start.compose(sum.final_odom).x << ", " << scenario.start.compose(sum.final_odom).y << ", "
+           << scenario.start.compose(sum.final_odom).yaw << "]\nwall_time_s: " << wall << "\n";
+    }
+    std::rename((out + ".info.yaml.tmp").c_str(), (out + ".info.yaml").c_str());
+    if (std::rename(tmp.c_str(), out.c_str()) != 0) throw ConfigError(out + ": cannot rename from " + tmp);
+    if (!quiet)
+      std::cout << "generate_dataset: " << out << ": " << sum.inventories << " inventories, " << sum.reads
+                << " reads, " << sum.floor_polls << " floor polls (" << sum.floor_detections << " detections), "
+                << std::fixed << std::setprecision(1) << sum.end - sum.start << " s simulated, " << sum.distance << " m, in "
+                << std::setprecision(2) << wall << " s\n";
+  } catch (const std::exception& e) {
+    std::cerr << "generate_dataset: " << e.what() << "\n";
+    std::remove((out + ".tmp").c_str());
+    return 1;
+  }
+  return 0;
+}

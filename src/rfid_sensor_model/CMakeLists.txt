@@ -25,6 +25,7 @@ add_library(rfid_sensor_model
   src/AntennaModelFile.cpp
   src/AntennaModelLearner.cpp
   src/AtomicFile.cpp
+  src/CommandLine.cpp
   src/DetectionArea.cpp
   src/ErrorStatistics.cpp
   src/Fingerprint.cpp
@@ -44,6 +45,7 @@ target_link_libraries(rfid_sensor_model PUBLIC yaml-cpp)
 if(RFID_BUILD_NODES)
   # ROS glue shared by the nodes and offline twins of several packages (message conversion, bag tf, params).
   add_library(rfid_sensor_model_ros
+    src/ros/BagLearning.cpp
     src/ros/BagTfBuffer.cpp
     src/ros/InventoryConversion.cpp
   )
@@ -51,11 +53,18 @@ if(RFID_BUILD_NODES)
   target_include_directories(rfid_sensor_model_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
   target_link_libraries(rfid_sensor_model_ros PUBLIC rfid_sensor_model ${catkin_LIBRARIES})
   add_dependencies(rfid_sensor_model_ros ${catkin_EXPORTED_TARGETS})
+
+  # Offline CLIs.
+  foreach(cli learn_antenna_model learn_fingerprint_model)
+    add_executable(${cli} src/nodes/${cli}.cpp)
+    target_link_libraries(${cli} rfid_sensor_model_ros)
+  endforeach()
 endif()
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_rfid_sensor_model_core
     test/test_antenna_model.cpp
+    test/test_command_line.cpp
     test/test_detection_area.cpp
     test/test_error_statistics.cpp
     test/test_fingerprint.cpp
@@ -69,7 +78,7 @@ endif()
 
 if(CATKIN_ENABLE_TESTING AND RFID_BUILD_NODES)
   find_package(rostest REQUIRED)
-  catkin_add_gtest(test_rfid_sensor_model_ros test/test_ros_glue.cpp)
+  catkin_add_gtest(test_rfid_sensor_model_ros test/test_bag_learning.cpp test/test_ros_glue.cpp)
   target_link_libraries(test_rfid_sensor_model_ros rfid_sensor_model_ros gtest_main)
   add_rostest_gtest(test_param_check test/param_check.test test/test_param_check.cpp)
   target_link_libraries(test_param_check rfid_sensor_model_ros)

@@ -1,0 +1,70 @@
+// Reading training bags for the two learned models (library rfid_sensor_model_ros); the CLIs
+// learn_antenna_model and learn_fingerprint_model are thin wrappers around these functions.
+// Topics as in doc/CONTRACTS.md: /rfid/inventory (rfid_msgs/Inventory), /tf, /tf_static, and a pose topic
+// (nav_msgs/Odometry, e.g. /ground_truth/odom) or tf for the robot's pose in the map.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "rfid_sensor_model/AntennaModelLearner.h"
+#include "rfid_sensor_model/FingerprintModelLearner.h"
+#include "rfid_sensor_model/TumTrajectory.h"
+
+namespace rfid_sensor_model {
+
+struct AntennaBagLearningOptions {
+  std::string bag;
+  std::string world;                    // reference tags (world file)
+  std::string inventory_topic = "/rfid/inventory";
+  // Empty: the antenna pose is tf <world frame> -> <antenna> at the inventory stamp (the robot's own
+  // localization, as Liu et al. learned with MCL poses). Else a nav_msgs/Odometry topic in the world
+  // frame (e.g. /ground_truth/odom) gives the base pose, and tf gives base -> antenna.
+  std::string pose_topic;
+  std::vector<std::string> antennas;    // empty: every antenna the inventories query
+  std::vector<std::string> exclude;     // EPCs left out (validation of a tag with a model of the others)
+  AntennaModelLearnerParams params;
+};
+
+struct AntennaBagLearningReport {
+  long long inventories = 0;           // rounds read
+  long long rounds_used = 0;           // rounds with a pose for at least one antenna
+  long long antenna_rounds_without_pose = 0;
+  long long reads_unknown_tag = 0;     // reads of EPCs not in the world (ghosts, foreign tags)
+  long long reads_excluded = 0;
+  std::vector<std::string> antennas;   // antennas whose observations were pooled
+  std::string first_pose_error;        // the first tf failure, for the message
+};
+
+// Fills `learner` from the bag; throws std::runtime_error naming the bag/world on unusable input (no
+// inventory, no antenna pose at all, an excluded EPC that is not in the world, ...).
+AntennaBagLearningReport learnAntennaModelFromBag(const AntennaBagLearningOptions& options,
+                                                  AntennaModelLearner& learner);
+
+struct FingerprintBagLearningOptions {
+  std::string bag;
+  std::string inventory_topic = "/rfid/inventory";
+  std::string pose_topic = "/ground_truth/odom";  // nav_msgs/Odometry; ignored if truth_tum is set
+  std::string truth_tum;                          // optional TUM file with the true poses instead
+  std::vector<std::string> antennas;              // empty: all
+};
+
+struct FingerprintBagLearningReport {
+  long long inventories = 0;
+  long long fingerprints = 0;
+  long long without_pose = 0;   // inventories outside the pose trajectory's time span
+  long long empty = 0;          // fingerprints without any read (kept: they are k = 0 evidence)
+  std::size_t tags = 0, antennas = 0;
+};
+
+FingerprintBagLearningReport learnFingerprintModelFromBag(const FingerprintBagLearningOptions& options,
+                                                          FingerprintModelLearner& learner);
+
+// All nav_msgs/Odometry poses of `topic` as a trajectory; throws if the topic is empty or unsorted.
+std::vector<StampedPose> readOdometryTrajectory(const std::string& bag, const std::string& topic,
+                                                std::string* frame_id = nullptr);
+
+// "2026-12-13T08:00:00Z" (UTC, now): the `created` field of model files.
+std::string isoTimestampNow();
+
+}  // namespace rfid_sensor_model

@@ -1,0 +1,67 @@
+// learn_fingerprint_model: the fingerprint model p(Z = k | d) of Vorst & Zell from a training bag with true
+// poses. See README.md ("learn_fingerprint_model") for the options and their defaults.
+#include <chrono>
+#include <iostream>
+
+#include "rfid_sensor_model/CommandLine.h"
+#include "rfid_sensor_model/FingerprintModelFile.h"
+#include "rfid_sensor_model/ros/BagLearning.h"
+
+using namespace rfid_sensor_model;
+
+int main(int argc, char** argv) {
+  CommandLine cl("learn_fingerprint_model",
+                 "Compares every pair of training fingerprints (inventories) by EQU and the distance between\n"
+                 "their true positions, and writes p(Z = k | d) as a table (KDE + Bayes, Vorst & Zell Sect. V).");
+  cl.option("bag", "training bag with /rfid/inventory and a true pose topic", "", true);
+  cl.option("out", "fingerprint model file to write (YAML)", "", true);
+  cl.option("pose-topic", "nav_msgs/Odometry topic with the true pose", "/ground_truth/odom");
+  cl.option("truth", "TUM file with the true poses (instead of --pose-topic)", "");
+  cl.option("inventory-topic", "rfid_msgs/Inventory topic", "/rfid/inventory");
+  cl.option("antennas", "comma-separated antenna frames to use (default: all)", "");
+  cl.option("k-max", "last table row; it pools every k >= k-max", "20");
+  cl.option("distance-step", "table resolution (m)", "0.05");
+  cl.option("max-distance", "table extent (m); 0 = the largest training pair distance", "0");
+  cl.option("histogram-bin", "pair-distance histogram bin before the KDE (m)", "0.005");
+  cl.option("bandwidth", "KDE bandwidth (m); 0 = normal reference rule 1.06 sigma n^-1/5 per k", "0");
+  try {
+    if (!cl.parse(argc, argv)) {
+      std::cout << cl.help();
+      return 0;
+    }
+    FingerprintBagLearningOptions options;
+    options.bag = cl.get("bag");
+    options.pose_topic = cl.get("pose-topic");
+    options.truth_tum = cl.get("truth");
+    options.inventory_topic = cl.get("inventory-topic");
+    options.antennas = cl.getList("antennas");
+    FingerprintModelLearnerParams p;
+    p.k_max = static_cast<int>(cl.getInt("k-max", 1, 1000));
+    p.distance_step = cl.getDouble("distance-step", 1e-4, 10.0);
+    p.max_distance = cl.getDouble("max-distance", 0.0, 1e5);
+    p.histogram_bin = cl.getDouble("histogram-bin", 1e-5, 10.0);
+    p.bandwidth = cl.getDouble("bandwidth", 0.0, 1e3);
+    FingerprintModelLearner learner(p);
+    const FingerprintBagLearningReport report = learnFingerprintModelFromBag(options, learner);
+    FingerprintModelInfo info;
+    info.source = options.bag;
+    info.created = isoTimestampNow();
+    const auto start = std::chrono::steady_clock::now();
+    const FingerprintModelLearning result = learner.learn(info);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    saveFingerprintModel(cl.get("out"), result.model, result.prior);
+    std::cout << "learn_fingerprint_model: " << cl.get("out") << ": " << report.fingerprints << " fingerprints ("
+              << report.empty << " empty, " << report.without_pose << " inventories without pose), " << report.tags
+              << " tags, " << report.antennas << " antennas, " << result.model.info().pairs << " pairs in "
+              << seconds << " s; p(Z=0) = " << result.prior[0] << ", mean bandwidth "
+              << result.model.info().bandwidth << " m, table " << result.model.kMax() + 1 << " x "
+              << result.model.distanceBins() << " to " << result.model.maxDistance() << " m\n";
+  } catch (const CommandLineError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "learn_fingerprint_model: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -41,11 +41,26 @@ if(CATKIN_ENABLE_TESTING)
 endif()
 
 if(RFID_BUILD_NODES)
+  # ROS glue of this package (message intake shared by the node and the offline twin).
+  add_library(rfid_trajectory_pf_ros src/ros/InventoryIntake.cpp)
+  target_include_directories(rfid_trajectory_pf_ros PUBLIC include)
+  target_include_directories(rfid_trajectory_pf_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
+  target_link_libraries(rfid_trajectory_pf_ros PUBLIC rfid_trajectory_pf rfid_sensor_model_ros ${catkin_LIBRARIES})
+  add_dependencies(rfid_trajectory_pf_ros ${catkin_EXPORTED_TARGETS})
+
   add_executable(estimate_trajectory src/cli/estimate_trajectory.cpp)
-  target_include_directories(estimate_trajectory SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-  target_link_libraries(estimate_trajectory rfid_trajectory_pf rfid_sensor_model_ros ${catkin_LIBRARIES})
-  add_dependencies(estimate_trajectory ${catkin_EXPORTED_TARGETS})
+  target_link_libraries(estimate_trajectory rfid_trajectory_pf_ros)
+
+  add_executable(rfid_trajectory_pf_node src/nodes/trajectory_pf_node.cpp)
+  set_target_properties(rfid_trajectory_pf_node PROPERTIES OUTPUT_NAME rfid_trajectory_pf)
+  target_link_libraries(rfid_trajectory_pf_node rfid_trajectory_pf_ros)
 
   add_executable(evaluate_trajectory src/cli/evaluate_trajectory.cpp)
   target_link_libraries(evaluate_trajectory rfid_trajectory_pf)
+endif()
+
+if(CATKIN_ENABLE_TESTING AND RFID_BUILD_NODES)
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(test_trajectory_pf_node test/trajectory_pf_node.test test/test_trajectory_pf_node.cpp)
+  target_link_libraries(test_trajectory_pf_node rfid_trajectory_pf_ros)
 endif()

@@ -50,8 +50,16 @@ bool OdometryTracker::add(double stamp, const Pose2D& raw) {
   if (std::hypot(step.x, step.y) > params_.max_speed * allowed_dt ||
       std::abs(step.theta) > params_.max_turn_rate * allowed_dt) {
     ++counters_.jumps;
-    // Re-anchor: the corrected pose stays where it was, the jump adds no motion.
-    offset_ = compose(last.pose, inverse(raw));
+    // Re-anchor: across the jump the robot is assumed to have kept its previous velocity (or to have stood
+    // still if there is no previous step), and the odometry frame is shifted so that the jump adds nothing.
+    Pose2D bridged = last.pose;
+    if (poses_.size() >= 2) {
+      const Stamped& before = poses_[poses_.size() - 2];
+      const Pose2D v = between(before.pose, last.pose);
+      const double f = std::min(dt / (last.stamp - before.stamp), 10.0);
+      bridged = compose(last.pose, Pose2D{f * v.x, f * v.y, f * v.theta});
+    }
+    offset_ = compose(bridged, inverse(raw));
   }
   last_raw_ = raw;
   poses_.push_back({stamp, compose(offset_, raw)});

@@ -58,13 +58,14 @@ TEST(TrajectoryEstimator, BadInputIsCountedNotFatal) {
   EXPECT_EQ(est.odometry().counters().out_of_order, 1u);
   EXPECT_EQ(est.odometry().counters().jumps, 1u);
   EXPECT_EQ(est.odometry().counters().non_finite, 1u);
-  // Odometry baseline: 1.0→1.5 (0.25 m), →2.0 (0.25 m), →3.2 (1.0 + 0.05 after the jump), no 50 m.
+  // Odometry baseline: 1.0→1.5 (0.25 m), →2.0 (0.25 m), →3.2 (0.5 m to 3.0, the jump step bridged with the
+  // previous 0.5 m/s, then 0.05 m), no 50 m.
   const auto& odo = est.odometryTrajectory();
   ASSERT_EQ(odo.size(), 5u);
   EXPECT_NEAR(odo[1].pose.x, 0.25, 1e-9);
   EXPECT_NEAR(odo[2].pose.x, 0.5, 1e-9);
-  EXPECT_NEAR(odo[3].pose.x, 1.05, 1e-9);
-  EXPECT_NEAR(odo[4].pose.x, 1.05, 1e-9);
+  EXPECT_NEAR(odo[3].pose.x, 1.10, 1e-9);
+  EXPECT_NEAR(odo[4].pose.x, 1.10, 1e-9);
 }
 
 TEST(TrajectoryEstimator, InventoryWaitsForOdometryThatCoversIt) {
@@ -85,4 +86,39 @@ TEST(TrajectoryEstimator, RotationalCorruptionWidensTheFilter) {
   EXPECT_NEAR(est.filter().params().motion.rot_per_rot, std::hypot(0.05, 0.3), 1e-12);
   p.rot_noise_scale = -1.0;
   EXPECT_THROW(TrajectoryEstimator(test::proximityModel(0.7), p), std::invalid_argument);
+}
+
+namespace {
+std::vector<StampedPose2D> runEstimator(const test::SyntheticRun& run, double jump_x) {
+  auto p = params();
+  p.filter.particles = 200;
+  p.filter.motion.rot_per_trans = 0.03;
+  p.filter.motion.trans_per_trans = 0.03;
+  TrajectoryEstimator est(test::proximityModel(0.7), p);
+  const std::size_t n = run.stamps.size();
+  est.addOdometry(run.stamps[0] - 0.5, run.odometry[0]);
+  for (std::size_t s = 0; s < n; ++s) {
+    Pose2D odo = run.odometry[s];
+    if (s >= n / 2 + 10) odo.x += jump_x;  // mid-edge: the bridged step is a straight one
+    est.addOdometry(run.stamps[s], odo);
+    est.addInventory(run.rounds[s]);
+    est.process();
+  }
+  est.process(true);
+  EXPECT_EQ(est.odometry().counters().jumps, jump_x != 0.0 ? 1u : 0u);
+  return est.filter().bestTrajectory();
+}
+}  // namespace
+
+TEST(TrajectoryEstimator, OdometryJumpAddsNoMotion) {
+  const auto run = test::makeRectangleRun(2, 0.01);
+  const auto clean = runEstimator(run, 0.0);
+  const auto jumped = runEstimator(run, 20.0);
+  ASSERT_EQ(clean.size(), run.stamps.size() + 1);
+  ASSERT_EQ(jumped.size(), clean.size());
+  // The jump step is bridged with the previous velocity (exact on a straight edge): both runs see the same
+  // increments up to rounding, so the trajectories agree to well below the 20 m of the jump.
+  double worst = 0;
+  for (std::size_t i = 0; i < clean.size(); ++i) worst = std::max(worst, distance(clean[i].pose, jumped[i].pose));
+  EXPECT_LT(worst, 0.5);
 }

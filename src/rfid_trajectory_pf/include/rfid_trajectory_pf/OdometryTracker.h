@@ -1,7 +1,7 @@
 // The odometry stream as the filter needs it: poses at the inventory stamps (linear interpolation between
 // the two odometry messages around a stamp), with bad input absorbed and counted rather than trusted:
 // out-of-order messages are dropped, a jump (odometry reset, a glitch) is re-anchored so that it adds no
-// motion, and a gap (no message for longer than max_gap) is counted and bridged by interpolation.
+// motion beyond the previous velocity, and a gap (no message for longer than max_gap) is counted and bridged by interpolation.
 #pragma once
 
 #include <cstddef>

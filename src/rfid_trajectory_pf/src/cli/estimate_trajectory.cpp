@@ -18,8 +18,8 @@
 #include "rfid_sensor_model/FingerprintModelFile.h"
 #include "rfid_sensor_model/ProgressBar.h"
 #include "rfid_sensor_model/TumTrajectory.h"
-#include "rfid_sensor_model/ros/InventoryConversion.h"
 #include "rfid_trajectory_pf/TrajectoryEstimator.h"
+#include "rfid_trajectory_pf/ros/InventoryIntake.h"
 
 namespace {
 
@@ -128,7 +128,8 @@ int main(int argc, char** argv) {
     rfid_sensor_model::ProgressBar progress("estimate_trajectory", static_cast<long long>(view.size()),
                                             quiet ? nullptr : stderr);
     std::vector<double> correction_ms;  // steps whose fingerprint had similarity candidates
-    std::size_t invalid_inventories = 0, messages = 0, odom_messages = 0;
+    rfid_trajectory_pf::InventoryIntakeCounters intake;
+    std::size_t messages = 0, odom_messages = 0;
     const auto consume = [&](const std::vector<rfid_trajectory_pf::StepReport>& reports) {
       for (const auto& r : reports)
         if (r.corrected) correction_ms.push_back(1e3 * r.correction_seconds);
@@ -141,11 +142,7 @@ int main(int argc, char** argv) {
                               {pose.position.x, pose.position.y, yawOf(pose.orientation)});
       } else if (auto inv = m.instantiate<rfid_msgs::Inventory>()) {
         rfid_sensor_model::InventoryRound round;
-        if (rfid_sensor_model::toInventoryRound(*inv, round)) {
-          estimator.addInventory(round);
-        } else {
-          ++invalid_inventories;
-        }
+        if (rfid_trajectory_pf::intakeInventory(*inv, round, intake)) estimator.addInventory(round);
       }
       consume(estimator.process());
       progress.update(static_cast<long long>(++messages));
@@ -176,12 +173,12 @@ int main(int argc, char** argv) {
          << ", \"resamplings\": " << c.resamplings << ", \"fingerprints\": " << estimator.filter().index().size()
          << ", \"mean_last100_correction_ms\": " << last100 << ", \"live_nodes\": " << tree.liveNodes()
          << ", \"pool_nodes\": " << tree.poolSize() << ", \"inventories\": " << c.inventories
-         << ", \"inventories_invalid\": " << invalid_inventories
+         << ", \"inventories_invalid\": " << intake.rejected
          << ", \"inventories_out_of_order\": " << c.inventories_out_of_order
          << ", \"inventories_empty\": " << c.inventories_empty
          << ", \"inventories_no_odometry\": " << c.inventories_no_odometry
          << ", \"inventories_stale_odometry\": " << c.inventories_stale_odometry
-         << ", \"reads_unknown_antenna\": " << c.reads_unknown_antenna << ", \"odometry_messages\": " << odom_messages
+         << ", \"reads_unknown_antenna\": " << c.reads_unknown_antenna + intake.dropped_reads << ", \"odometry_messages\": " << odom_messages
          << ", \"odometry_out_of_order\": " << oc.out_of_order << ", \"odometry_jumps\": " << oc.jumps
          << ", \"odometry_gaps\": " << oc.gaps << "}";
     if (args.count("--stats-out")) {

@@ -1,0 +1,38 @@
+# Defaults of the rfid_trajectory_pf node (Vorst & Zell trajectory particle filter). Every value here is
+# also the default in the code (TrajectoryFilterParams, OdometryMotionParams, OdometryTrackerParams,
+# TrajectoryEstimatorParams); the offline twin estimate_trajectory takes the same values as flags.
+
+# Fingerprint model file written by rfid_sensor_model's learn_fingerprint_model (required, no default).
+# model: /path/to/fingerprint_model.yaml
+
+particles: 1000            # N, [1, 1e7]
+e_min: 5                   # minimal EQU (shared tag/antenna pairs) of a similarity candidate, [1, 10000]; paper 5
+s_max: 1                   # similarity candidates used per correction, [1, 10000]; paper 1
+resample_threshold: 0.05   # resample when N_eff < threshold * N, [0, 1]; paper 5 %
+candidate_min_age: 10.0    # s, [0, 1e9]; younger fingerprints are no candidates (they are the last few metres)
+oblivion_age: 0.0          # s, [0, 1e12]; > 0 forgets older fingerprints (paper's oblivion), 0 = off
+seed: 1                    # random seed of the filter, [0, 2^31)
+rot_noise_scale: 0.0       # λ (paper Fig. 7): corrupts odometry rotation by N(0, (λ|Δθ|)^2), widens the model, [0, 10]
+odometry_wait: 2.0         # s, [0, 1e6]; a round newer odometry never covers is processed this late with the newest pose
+
+motion:                    # odometry motion model, standard deviations per step
+  rot_per_rot: 0.05        # rad per rad turned, [0, 10]; paper 0.05
+  rot_per_trans: 0.02      # rad per m driven, [0, 10]
+  trans_per_trans: 0.05    # m per m driven (each axis), [0, 10]
+  trans_per_rot: 0.0       # m per rad turned, [0, 10]
+  min_rot_std: 0.0         # rad per step, [0, 1]
+  min_trans_std: 0.0       # m per step, [0, 1]
+
+odometry:                  # odometry sanity checks
+  max_gap: 1.0             # s without a message that counts as a gap (bridged by interpolation), [1e-3, 1e6]
+  max_speed: 3.0           # m/s; faster apparent motion is a jump (re-anchored, adds no motion), [1e-3, 1e3]
+  max_turn_rate: 6.0       # rad/s; likewise for heading, [1e-3, 1e3]
+  horizon: 60.0            # s of odometry kept for interpolation, [1, 1e9]
+
+antennas: []               # accepted antenna frames; empty = every antenna a round queries
+
+map_frame: map
+odom_frame: odom
+publish_tf: false          # tf map -> odom from the best particle (off: another localizer may own it)
+publish_particles: true    # geometry_msgs/PoseArray of the particles' current poses
+path_every: 1              # publish the Path every n-th step (the Path costs O(t) to build), [1, 1e6]

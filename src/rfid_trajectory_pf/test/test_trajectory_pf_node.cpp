@@ -1,0 +1,110 @@
+// Drives the rfid_trajectory_pf node with a generated run and checks the path it publishes: one pose per
+// valid inventory, in the map frame, in time order, and a better fit to the truth than the odometry —
+// although the stream carries an out-of-order round, an empty round, reads from an unqueried antenna and a
+// 20 m odometry jump.
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <nav_msgs/Odometry.h>
+#include <nav_msgs/Path.h>
+#include <rfid_msgs/Inventory.h>
+
+#include <cmath>
+
+#include "SyntheticRun.h"
+#include "rfid_sensor_model/ros/InventoryConversion.h"
+#include "rfid_trajectory_pf/TrajectoryAlignment.h"
+
+using namespace rfid_trajectory_pf;
+
+namespace {
+nav_msgs::Path::ConstPtr latest;
+void onPath(const nav_msgs::Path::ConstPtr& msg) { latest = msg; }
+
+nav_msgs::Odometry odometry(double stamp, const Pose2D& p) {
+  nav_msgs::Odometry o;
+  o.header.stamp = ros::Time(stamp);
+  o.header.frame_id = "odom";
+  o.child_frame_id = "base_link";
+  o.pose.pose.position.x = p.x;
+  o.pose.pose.position.y = p.y;
+  o.pose.pose.orientation.z = std::sin(0.5 * p.theta);
+  o.pose.pose.orientation.w = std::cos(0.5 * p.theta);
+  return o;
+}
+
+double residual(const std::vector<Eigen::Vector2d>& est, const std::vector<Pose2D>& truth) {
+  std::vector<Eigen::Vector2d> ref;
+  for (const auto& p : truth) ref.emplace_back(p.x, p.y);
+  return TrajectoryAlignment::align(est, ref).mean_error;
+}
+}  // namespace
+
+TEST(TrajectoryPfNode, PublishesCorrectedPathDespiteBadInput) {
+  ros::NodeHandle nh;
+  auto odom_pub = nh.advertise<nav_msgs::Odometry>("odom", 2000);
+  auto inv_pub = nh.advertise<rfid_msgs::Inventory>("rfid/inventory", 2000);
+  auto sub = nh.subscribe("rfid/trajectory", 10, onPath);
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(20.0);
+  while ((odom_pub.getNumSubscribers() == 0 || inv_pub.getNumSubscribers() == 0 || sub.getNumPublishers() == 0) &&
+         ros::WallTime::now() < deadline) {
+    ros::WallDuration(0.05).sleep();
+    ros::spinOnce();
+  }
+  ASSERT_GT(odom_pub.getNumSubscribers(), 0u) << "node did not subscribe";
+
+  const auto run = test::makeRectangleRun(2, 0.01);
+  const std::size_t n = run.stamps.size();
+  odom_pub.publish(odometry(run.stamps[0] - 0.5, run.odometry[0]));
+  std::size_t valid_rounds = 0;
+  for (std::size_t s = 0; s < n; ++s) {
+    Pose2D odo = run.odometry[s];
+    if (s >= n / 2 + 10) odo.x += 20.0;  // odometry jump mid-edge: bridged, must add no motion
+    odom_pub.publish(odometry(run.stamps[s], odo));
+    auto round = run.rounds[s];
+    if (s == 100) round.reads.clear();  // empty round: a prediction-only step
+    if (s == 150 && !round.reads.empty()) {
+      auto ghost = round.reads.front();
+      ghost.antenna = "rfid_antenna_unknown";  // not among the queried antennas: read dropped
+      round.reads.push_back(ghost);
+    }
+    inv_pub.publish(rfid_sensor_model::toInventoryMsg(round));
+    ++valid_rounds;
+    if (s == 200) {
+      auto stale = run.rounds[150];  // out of order: dropped
+      inv_pub.publish(rfid_sensor_model::toInventoryMsg(stale));
+    }
+    ros::WallDuration(0.002).sleep();
+  }
+  // Odometry past the last round, so that it is covered and processed.
+  Pose2D last = run.odometry.back();
+  last.x += 20.0;
+  odom_pub.publish(odometry(run.stamps.back() + 0.5, last));
+
+  const std::size_t expected = valid_rounds + 1;  // + the start pose at the first odometry message
+  while ((!latest || latest->poses.size() < expected) && ros::WallTime::now() < deadline + ros::WallDuration(20)) {
+    ros::WallDuration(0.05).sleep();
+    ros::spinOnce();
+  }
+  ASSERT_TRUE(latest);
+  ASSERT_EQ(latest->poses.size(), expected);
+  EXPECT_EQ(latest->header.frame_id, "map");
+  std::vector<Eigen::Vector2d> est, odo;
+  for (std::size_t i = 1; i < latest->poses.size(); ++i) {
+    EXPECT_GT(latest->poses[i].header.stamp, latest->poses[i - 1].header.stamp);
+    EXPECT_NEAR(latest->poses[i].header.stamp.toSec(), run.stamps[i - 1], 1e-6);
+    est.emplace_back(latest->poses[i].pose.position.x, latest->poses[i].pose.position.y);
+    odo.emplace_back(run.odometry[i - 1].x, run.odometry[i - 1].y);
+  }
+  const double odometry_error = residual(odo, run.truth);
+  const double path_error = residual(est, run.truth);
+  RecordProperty("odometry_residual_m", std::to_string(odometry_error));
+  RecordProperty("path_residual_m", std::to_string(path_error));
+  EXPECT_GT(odometry_error, 1.0);
+  EXPECT_LT(path_error, 0.5 * odometry_error);  // the jump was absorbed, the loops closed
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_trajectory_pf_node");
+  return RUN_ALL_TESTS();
+}

@@ -50,7 +50,11 @@ endif()
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_rfid_sim_reader_core
+    test/test_hf_reader.cpp
     test/test_loaders.cpp
+    test/test_odometry.cpp
+    test/test_simulation.cpp
+    test/test_uhf_reader.cpp
   )
   target_link_libraries(test_rfid_sim_reader_core rfid_sim_reader gtest_main)
 endif()

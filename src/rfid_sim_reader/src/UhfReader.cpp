@@ -14,6 +14,19 @@ double freeSpaceLossDb(double distance, double frequency) {
   return 20.0 * std::log10(4.0 * M_PI * distance * frequency / kSpeedOfLight);
 }
 
+// Two-slope log-distance model: Friis up to the breakpoint, exponent n beyond it.
+double pathLossDb(double distance, double frequency, double breakpoint, double exponent_far) {
+  if (distance <= breakpoint) return freeSpaceLossDb(distance, frequency);
+  return freeSpaceLossDb(breakpoint, frequency) + 10.0 * exponent_far * std::log10(distance / breakpoint);
+}
+
+// Distance at which pathLossDb reaches `loss`.
+double distanceForLossDb(double loss, double frequency, double breakpoint, double exponent_far) {
+  const double at_break = freeSpaceLossDb(breakpoint, frequency);
+  if (loss <= at_break) return std::pow(10.0, loss / 20.0) * kSpeedOfLight / (4.0 * M_PI * frequency);
+  return breakpoint * std::pow(10.0, (loss - at_break) / (10.0 * exponent_far));
+}
+
 // Power gain of a thin half-wave dipole at angle psi from its axis, relative to its maximum.
 double dipoleRelativeGainDb(double cos_psi, double floor_db) {
   const double s2 = std::max(1e-12, 1.0 - cos_psi * cos_psi);
@@ -79,8 +92,9 @@ UhfReader::UhfReader(UhfReaderParams params, const World& world, std::uint64_t e
   const double f_min = *std::min_element(params_.channels_hz.begin(), params_.channels_hz.end());
   const double best_loss = params_.tx_power_dbm - params_.cable_loss_db + params_.antenna_gain_dbi +
                            params_.tag_gain_dbi - params_.polarization_loss_db +
-                           3.0 * (params_.shadowing_sigma_db + params_.fading_sigma_db) - params_.tag_sensitivity_dbm;
-  max_range_ = std::max(1.0, std::pow(10.0, best_loss / 20.0) * kSpeedOfLight / (4.0 * M_PI * f_min));
+                           3.0 * std::hypot(params_.shadowing_sigma_db, params_.fading_sigma_db) -
+                           params_.tag_sensitivity_dbm;
+  max_range_ = std::max(1.0, distanceForLossDb(best_loss, f_min, params_.breakpoint_m, params_.path_loss_exponent_far));
   grid_ = std::make_unique<TagGrid>(positions, std::max(0.5, max_range_ / 2.0));
 }
 
@@ -112,7 +126,7 @@ LinkBudget UhfReader::link(std::size_t tag, const Eigen::Isometry3d& antenna, do
   if (t.normal.squaredNorm() > 0.0 && t.normal.dot(-dir_map) < 0.0) gain -= params_.backside_loss_db;
   if (!world_.obstacles.empty()) gain -= obstacleLossDb(origin, t.position);
   if (with_shadowing) gain += shadowing_.valueDb(tag, origin);
-  b.path_gain_db = gain - freeSpaceLossDb(d, frequency);
+  b.path_gain_db = gain - pathLossDb(d, frequency, params_.breakpoint_m, params_.path_loss_exponent_far);
   b.tag_power_dbm = params_.tx_power_dbm - params_.cable_loss_db + b.path_gain_db;
   b.reply_power_dbm = b.tag_power_dbm + b.path_gain_db - params_.backscatter_loss_db - params_.cable_loss_db;
   return b;

@@ -32,6 +32,9 @@ ParameterTable UhfReaderParams::table() {
   t.add("shadowing_correlation_m", shadowing_correlation_m, 0.01, 20.0, "m, correlation length of the field");
   t.add("fading_sigma_db", fading_sigma_db, 0.0, 20.0, "dB, fast fading per read (channel hopping, people)");
   t.add("min_distance_m", min_distance_m, 0.01, 1.0, "m, Friis is clamped below (near field)");
+  t.add("breakpoint_m", breakpoint_m, 0.1, 100.0, "m, two-slope model: free space (Friis) up to here");
+  t.add("path_loss_exponent_far", path_loss_exponent_far, 1.5, 6.0,
+        "beyond the breakpoint (indoor clutter, 2.5..3.5); 3 reproduces 'range up to 8 m' (Liu) / 7 m (Vorst)");
   t.add("dwell_time_s", dwell_time_s, 0.001, 10.0, "s, time the reader spends on one antenna per round");
   t.add("antenna_switch_s", antenna_switch_s, 0.0, 1.0, "s, antenna multiplexer switching time");
   t.add("round_overhead_s", round_overhead_s, 0.0, 2.0, "s, report generation and host transfer per round");

@@ -58,3 +58,79 @@ TEST(WorldLoader, RefusesUnknownTopLevelKeyAndWrongFrame) {
   EXPECT_NE(refusal("frame: odom\ntags: []\n").find("'frame' must be 'map'"), std::string::npos);
   EXPECT_NE(refusal("tags: []\n").find("missing required field 'frame'"), std::string::npos);
 }
+
+#include "rfid_sim_reader/DataPaths.h"
+#include "rfid_sim_reader/Scenario.h"
+
+namespace {
+const char* kScenario = R"(name: t
+world: liu_lab
+robot:
+  drive: differential
+  start: [0, 0, 0]
+  odometry: {distance_sigma: 0.01}
+path:
+  waypoints: [[1, 0]]
+uhf_reader:
+  preset: impinj_speedway_r1000
+  antennas:
+    - {frame: rfid_antenna_top, xyz: [0, 0, 1], rpy: [0, 0, 0]}
+)";
+
+std::string scenarioRefusal(const std::string& from, const std::string& to) {
+  std::string text = kScenario;
+  const auto at = text.find(from);
+  if (at == std::string::npos) return "test error: '" + from + "' not in the scenario";
+  text.replace(at, from.size(), to);
+  const std::string path = writeTemp("scenario_under_test.yaml", text);
+  try {
+    loadScenario(path);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(ScenarioLoader, ReadsTheMinimalScenario) {
+  const Scenario s = loadScenario(writeTemp("scenario_ok.yaml", kScenario));
+  EXPECT_EQ(s.uhf_antennas.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.uhf_antennas[0].pose.translation().z(), 1.0);
+  EXPECT_DOUBLE_EQ(s.diff_noise.distance_sigma, 0.01);
+  EXPECT_EQ(s.uhf.model, "impinj_speedway_r1000");
+}
+
+TEST(ScenarioLoader, RefusesBadInputNamingLineAndProblem) {
+  std::string m = scenarioRefusal("distance_sigma: 0.01", "distance_sigma: 0.01, wheel_slip: 2");
+  EXPECT_NE(m.find("scenario_under_test.yaml:6: robot.odometry: unknown key 'wheel_slip'"), std::string::npos) << m;
+  m = scenarioRefusal("distance_sigma: 0.01", "distance_sigma: 3");
+  EXPECT_NE(m.find(":6:"), std::string::npos) << m;
+  EXPECT_NE(m.find("'distance_sigma' = 3 is outside the allowed range [0, 1]"), std::string::npos) << m;
+  m = scenarioRefusal("impinj_speedway_r1000", "impinj_speedway_r9");
+  EXPECT_NE(m.find(":10: uhf_reader: unknown uhf reader preset 'impinj_speedway_r9'"), std::string::npos) << m;
+  m = scenarioRefusal("  drive: differential\n", "");
+  EXPECT_NE(m.find("missing required field 'drive'"), std::string::npos) << m;
+  m = scenarioRefusal("start: [0, 0, 0]", "start: [0, .inf, 0]");
+  EXPECT_NE(m.find(":5:"), std::string::npos) << m;
+  EXPECT_NE(m.find("must be finite"), std::string::npos) << m;
+  m = scenarioRefusal("start: [0, 0, 0]", "start: [0, 0]");
+  EXPECT_NE(m.find("'start' must have 3 numbers"), std::string::npos) << m;
+}
+
+TEST(ShippedData, EveryShippedWorldAndScenarioLoads) {
+  for (const char* w : {"liu_lab", "vorst_corridor", "vorst_office", "navifloor"}) {
+    const World world = loadWorld(resolveWorld(w));
+    EXPECT_EQ(world.name, w);
+  }
+  EXPECT_EQ(loadWorld(resolveWorld("liu_lab")).tags.size(), 65u);
+  EXPECT_EQ(loadWorld(resolveWorld("vorst_corridor")).tags.size(), 240u);
+  EXPECT_GT(loadWorld(resolveWorld("vorst_office")).tags.size(), 400u);
+  EXPECT_EQ(loadWorld(resolveWorld("navifloor")).tags.size(), 1000u);
+  for (const char* s : {"liu_b110", "liu_b070", "liu_b030", "liu_training", "vorst_corridor_training",
+                        "vorst_office_loop01", "vorst_office_loop13", "navifloor_square_cw5", "warehouse_inventory"})
+    EXPECT_NO_THROW(loadScenario(resolveScenario(s))) << s;
+  // Liu stereo baseline: top - bottom = 1.1 m.
+  const Scenario liu = loadScenario(resolveScenario("liu_b110"));
+  EXPECT_NEAR(liu.uhf_antennas[1].pose.translation().z() - liu.uhf_antennas[0].pose.translation().z(), 1.1, 1e-12);
+  EXPECT_THROW(resolveWorld("no_such_world"), ConfigError);
+}

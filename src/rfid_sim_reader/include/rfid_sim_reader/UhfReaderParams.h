@@ -41,6 +41,8 @@ struct UhfReaderParams {
   double shadowing_correlation_m = 0.5;
   double fading_sigma_db = 2.0;
   double min_distance_m = 0.15;
+  double breakpoint_m = 4.0;
+  double path_loss_exponent_far = 3.0;
   std::vector<double> channels_hz = {865.7e6, 866.3e6, 866.9e6, 867.5e6};
   // Inventory protocol and timing.
   double dwell_time_s = 0.25;

@@ -23,10 +23,23 @@ add_library(rfid_floor_localizer
   src/Mcpf.cpp
   src/GlobalLocalization.cpp
   src/FloorLocalizer.cpp
+  src/FloorLocalizerConfig.cpp
+  src/PoseEvaluation.cpp
 )
 target_include_directories(rfid_floor_localizer PUBLIC include)
 target_include_directories(rfid_floor_localizer SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR})
 target_link_libraries(rfid_floor_localizer PUBLIC rfid_sensor_model yaml-cpp)
+
+if(RFID_BUILD_NODES)
+  # Offline twin (bag in, TUM out) and the evaluator.
+  add_executable(localize_floor src/cli/localize_floor.cpp)
+  target_include_directories(localize_floor SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(localize_floor rfid_floor_localizer rfid_sensor_model_ros ${catkin_LIBRARIES})
+  add_dependencies(localize_floor ${catkin_EXPORTED_TARGETS})
+
+  add_executable(evaluate_poses src/cli/evaluate_poses.cpp)
+  target_link_libraries(evaluate_poses rfid_floor_localizer)
+endif()
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_rfid_floor_localizer_core
@@ -36,8 +49,9 @@ if(CATKIN_ENABLE_TESTING)
     test/test_estimators.cpp
     test/test_global_localization.cpp
     test/test_floor_localizer.cpp
+    test/test_config_and_evaluation.cpp
   )
   target_link_libraries(test_rfid_floor_localizer_core rfid_floor_localizer gtest_main)
   target_compile_definitions(test_rfid_floor_localizer_core PRIVATE
-    TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+    TEST_CONFIG_FILE="${CMAKE_CURRENT_SOURCE_DIR}/config/floor_localizer.yaml")
 endif()

@@ -1,0 +1,70 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "rfid_floor_localizer/FloorLocalizerConfig.h"
+#include "rfid_floor_localizer/PoseEvaluation.h"
+
+using namespace rfid_floor_localizer;
+
+namespace {
+std::string writeFile(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+std::string configError(const std::string& text) {
+  try {
+    loadFloorLocalizerConfig(writeFile("cfg_bad.yaml", text));
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+rfid_sensor_model::StampedPose at(double t, double x, double y, double yaw) {
+  rfid_sensor_model::StampedPose p;
+  p.stamp = t;
+  p.position = Eigen::Vector3d(x, y, 0);
+  p.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+  return p;
+}
+}  // namespace
+
+TEST(FloorLocalizerConfig, ShippedDefaultsLoadAndMatchTheStructs) {
+  const FloorLocalizerConfig c = loadFloorLocalizerConfig(TEST_CONFIG_FILE);
+  const FloorLocalizerConfig d;
+  EXPECT_EQ(c.localizer.estimators, d.localizer.estimators);
+  EXPECT_EQ(c.primary, d.primary);
+  EXPECT_EQ(c.localizer.qefir.horizon, 200);
+  EXPECT_EQ(c.localizer.mcpf.particles, 1000);
+  EXPECT_EQ(c.localizer.motion.alpha, d.localizer.motion.alpha);
+  EXPECT_DOUBLE_EQ(c.localizer.measurement.latency, d.localizer.measurement.latency);
+  EXPECT_DOUBLE_EQ(c.detection_radius, 0.1);
+}
+
+TEST(FloorLocalizerConfig, RefusesUnknownKeysAndBadValuesByName) {
+  EXPECT_NE(configError("qefir_horizn: 100\n").find("unknown key 'qefir_horizn'"), std::string::npos);
+  EXPECT_NE(configError("qefir_horizon: 1\n").find("horizon must be in [2, 100000]"), std::string::npos);
+  EXPECT_NE(configError("motion_alpha: [1, 2, 3]\n").find("12 numbers"), std::string::npos);
+  EXPECT_NE(configError("estimators: [qekf]\nprimary: mcpf\n").find("primary 'mcpf'"), std::string::npos);
+  EXPECT_NE(configError("latency: fast\n").find("bad value"), std::string::npos);
+  const FloorLocalizerConfig c = loadFloorLocalizerConfig(writeFile("cfg_ok.yaml", "estimators: \"qekf, qefir\"\nprimary: qekf\n"));
+  EXPECT_EQ(c.localizer.estimators, (std::vector<std::string>{"qekf", "qefir"}));
+}
+
+TEST(PoseEvaluation, ErrorsAgainstInterpolatedTruthWithoutAlignment) {
+  const std::vector<rfid_sensor_model::StampedPose> truth = {at(0.0, 0, 0, 0), at(1.0, 1, 0, 0.2)};
+  // At t = 0.5 the truth is (0.5, 0, 0.1): the estimate is 3-4-5 off and 0.1 rad off in heading.
+  const std::vector<rfid_sensor_model::StampedPose> est = {at(0.5, 0.8, 0.4, 0.2), at(1.0, 1, 0, 0.2),
+                                                           at(2.0, 1, 0, 0)};
+  const PoseEvaluation ev = evaluatePoses(est, truth);
+  ASSERT_EQ(ev.samples.size(), 2u);
+  EXPECT_EQ(ev.outside_truth, 1u);
+  EXPECT_NEAR(ev.samples[0].position, 0.5, 1e-9);
+  EXPECT_NEAR(ev.samples[0].heading, 0.1, 1e-9);
+  EXPECT_NEAR(ev.samples[1].position, 0.0, 1e-12);
+  EXPECT_NEAR(ev.position.mean(), 0.25, 1e-9);
+  // Heading errors wrap: 179° against −179° is 2°.
+  const PoseEvaluation w = evaluatePoses({at(0.5, 0, 0, M_PI - 0.0175)}, {at(0, 0, 0, -M_PI + 0.0175), at(1, 0, 0, -M_PI + 0.0175)});
+  EXPECT_NEAR(w.samples[0].heading, 0.035, 1e-6);
+}

@@ -59,6 +59,13 @@ if(RFID_BUILD_NODES)
     add_executable(${cli} src/nodes/${cli}.cpp)
     target_link_libraries(${cli} rfid_sensor_model_ros)
   endforeach()
+
+  # Nodes.
+  add_executable(antenna_model_view src/nodes/antenna_model_view.cpp)
+  target_link_libraries(antenna_model_view rfid_sensor_model_ros)
+
+  catkin_install_python(PROGRAMS scripts/plot_antenna_model.py scripts/plot_fingerprint_model.py
+    DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
 
 if(CATKIN_ENABLE_TESTING)
@@ -82,4 +89,8 @@ if(CATKIN_ENABLE_TESTING AND RFID_BUILD_NODES)
   target_link_libraries(test_rfid_sensor_model_ros rfid_sensor_model_ros gtest_main)
   add_rostest_gtest(test_param_check test/param_check.test test/test_param_check.cpp)
   target_link_libraries(test_param_check rfid_sensor_model_ros)
+  add_rostest_gtest(test_antenna_model_view test/antenna_model_view.test test/test_antenna_model_view.cpp)
+  target_link_libraries(test_antenna_model_view ${catkin_LIBRARIES})
+  target_include_directories(test_antenna_model_view SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  add_dependencies(test_antenna_model_view antenna_model_view)
 endif()

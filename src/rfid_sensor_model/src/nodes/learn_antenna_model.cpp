@@ -1,6 +1,8 @@
 // learn_antenna_model: the 3D (or 2D) antenna model of Liu, Koch & Zell from a training bag and the world's
 // reference tags. See README.md ("learn_antenna_model") for the options and their defaults.
+#include <cmath>
 #include <iostream>
+#include <set>
 
 #include "rfid_sensor_model/AntennaModelFile.h"
 #include "rfid_sensor_model/CommandLine.h"
@@ -12,7 +14,7 @@ int main(int argc, char** argv) {
   CommandLine cl("learn_antenna_model",
                  "Counts detections and non-detections of the world's reference tags per grid cell of each\n"
                  "antenna's frame (and the RSS per cell) over all inventories of a bag; writes the model file.");
-  cl.option("bag", "training bag with /rfid/inventory, /tf, /tf_static", "", true);
+  cl.option("bag", "training bag(s) with /rfid/inventory, /tf, /tf_static; comma-separated bags are pooled", "", true);
   cl.option("world", "world file with the reference tags (frame, tags: [{epc, position}])", "", true);
   cl.option("out", "antenna model file to write (YAML)", "", true);
   cl.option("dims", "2 or 3", "3");
@@ -65,11 +67,21 @@ int main(int argc, char** argv) {
     p.floor_probability = cl.getDouble("floor", 1e-12, 0.49);
 
     AntennaModelLearner learner(p);
-    const AntennaBagLearningReport report = learnAntennaModelFromBag(options, learner);
+    AntennaBagLearningReport report;
+    std::set<std::string> antennas;
+    for (const std::string& bag : cl.getList("bag")) {
+      options.bag = bag;
+      const AntennaBagLearningReport r = learnAntennaModelFromBag(options, learner);
+      report.inventories += r.inventories;
+      report.rounds_used += r.rounds_used;
+      report.antenna_rounds_without_pose += r.antenna_rounds_without_pose;
+      report.reads_unknown_tag += r.reads_unknown_tag;
+      antennas.insert(r.antennas.begin(), r.antennas.end());
+    }
     AntennaModelInfo info;
-    info.source = options.bag;
+    info.source = cl.get("bag");
     info.created = isoTimestampNow();
-    for (const auto& a : report.antennas) info.antennas += (info.antennas.empty() ? "" : ",") + a;
+    for (const auto& a : antennas) info.antennas += (info.antennas.empty() ? "" : ",") + a;
     if (!options.exclude.empty()) {
       std::string ex;
       for (const auto& x : options.exclude) ex += (ex.empty() ? "" : ",") + x;

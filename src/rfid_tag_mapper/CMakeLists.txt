@@ -32,8 +32,21 @@ if(RFID_BUILD_NODES)
   target_include_directories(map_tags SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   add_dependencies(map_tags ${catkin_EXPORTED_TARGETS})
 
+  add_executable(rfid_tag_mapper_node src/nodes/rfid_tag_mapper_node.cpp src/nodes/TagMapperNode.cpp)
+  set_target_properties(rfid_tag_mapper_node PROPERTIES OUTPUT_NAME rfid_tag_mapper)
+  target_link_libraries(rfid_tag_mapper_node rfid_tag_mapper rfid_sensor_model_ros ${catkin_LIBRARIES})
+  target_include_directories(rfid_tag_mapper_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  add_dependencies(rfid_tag_mapper_node ${catkin_EXPORTED_TARGETS})
+
   add_executable(evaluate_map src/cli/evaluate_map.cpp)
   target_link_libraries(evaluate_map rfid_tag_mapper)
+
+  find_package(benchmark REQUIRED)
+  add_executable(bench_rfid_tag_mapper bench/bench_rfid_tag_mapper.cpp)
+  target_link_libraries(bench_rfid_tag_mapper rfid_tag_mapper benchmark::benchmark)
+
+  install(TARGETS rfid_tag_mapper_node map_tags evaluate_map RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 endif()
 
 if(CATKIN_ENABLE_TESTING)
@@ -44,4 +57,12 @@ if(CATKIN_ENABLE_TESTING)
     test/test_tag_mapper.cpp
   )
   target_link_libraries(test_rfid_tag_mapper_core rfid_tag_mapper gtest_main)
+endif()
+
+if(CATKIN_ENABLE_TESTING AND RFID_BUILD_NODES)
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(test_tag_mapper_node test/tag_mapper_node.test test/test_tag_mapper_node.cpp)
+  target_link_libraries(test_tag_mapper_node rfid_tag_mapper ${catkin_LIBRARIES})
+  target_include_directories(test_tag_mapper_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  add_dependencies(test_tag_mapper_node rfid_tag_mapper_node ${catkin_EXPORTED_TARGETS})
 endif()

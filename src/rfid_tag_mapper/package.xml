@@ -24,5 +24,6 @@
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <test_depend>rostest</test_depend>
+  <test_depend>rfid_sim_reader</test_depend>
   <test_depend>gtest</test_depend>
 </package>

@@ -177,26 +177,70 @@ Eigen::Vector3d TagFilter::position(int i) const {
   return origin_ + scale_ * Eigen::Vector3d(qx_[i], qy_[i], qz_.empty() ? 0.0 : qz_[i]);
 }
 
-float TagFilter::applyLogLikelihood(const rfid_sensor_model::AntennaModel& model,
-                                    const Eigen::Isometry3d& antenna_in_map, const float* log_lik) {
-  // delta = R^T (origin + scale q - t) = M q + c, evaluated in float.
-  const Eigen::Matrix3d rt = antenna_in_map.linear().transpose();
-  const Eigen::Matrix3f m = (scale_ * rt).cast<float>();
-  const Eigen::Vector3f c = (rt * (origin_ - antenna_in_map.translation())).cast<float>();
-  const int n = size();
-  const bool three_d = !qz_.empty();
+namespace {
+
+// The update's inner loop. The particle -> antenna frame -> grid cell chain is one affine map of the int16
+// offsets, u = A q + b in units of cells, so a particle costs 9 multiply-adds, 3 range checks and a lookup.
+// It indexes the grid exactly as AntennaModel::cellIndex does (tested against it), in float.
+template <bool kParticles3D, bool kModel3D>
+void updateLoop(int n, const std::int16_t* qx, const std::int16_t* qy, const std::int16_t* qz, float* log_w,
+                const Eigen::Matrix3f& a, const Eigen::Vector3f& b, const Eigen::Vector3i& cells,
+                const float* log_lik, float& max_ll_out, float& max_w_out) {
+  const float nx = static_cast<float>(cells.x()), ny = static_cast<float>(cells.y()), nz = static_cast<float>(cells.z());
+  const int sx = cells.x(), sxy = cells.x() * cells.y();
   float max_ll = -std::numeric_limits<float>::infinity();
   float max_w = -std::numeric_limits<float>::infinity();
   for (int i = 0; i < n; ++i) {
-    const float x = qx_[i], y = qy_[i], z = three_d ? static_cast<float>(qz_[i]) : 0.0f;
-    const Eigen::Vector3d delta(m(0, 0) * x + m(0, 1) * y + m(0, 2) * z + c.x(),
-                                m(1, 0) * x + m(1, 1) * y + m(1, 2) * z + c.y(),
-                                m(2, 0) * x + m(2, 1) * y + m(2, 2) * z + c.z());
-    const float ll = log_lik[model.cellIndex(delta) + 1];
+    const float x = qx[i], y = qy[i];
+    const float z = kParticles3D ? static_cast<float>(qz[i]) : 0.0f;
+    const float ux = a(0, 0) * x + a(0, 1) * y + a(0, 2) * z + b.x();
+    const float uy = a(1, 0) * x + a(1, 1) * y + a(1, 2) * z + b.y();
+    bool inside = ux >= 0.0f && ux < nx && uy >= 0.0f && uy < ny;
+    int cell = static_cast<int>(ux) + sx * static_cast<int>(uy);
+    if (kModel3D) {
+      const float uz = a(2, 0) * x + a(2, 1) * y + a(2, 2) * z + b.z();
+      inside = inside && uz >= 0.0f && uz < nz;
+      cell += sxy * static_cast<int>(uz);
+    }
+    const float ll = log_lik[inside ? cell + 1 : 0];
     max_ll = std::max(max_ll, ll);
-    const float w = log_weights_[i] + ll;
-    log_weights_[i] = w;
+    const float w = log_w[i] + ll;
+    log_w[i] = w;
     max_w = std::max(max_w, w);
+  }
+  max_ll_out = max_ll;
+  max_w_out = max_w;
+}
+
+}  // namespace
+
+float TagFilter::applyLogLikelihood(const rfid_sensor_model::AntennaModel& model,
+                                    const Eigen::Isometry3d& antenna_in_map, const float* log_lik) {
+  // delta = R^T (origin + scale q - t); cell coordinates u = (delta - min_corner) / cell_size.
+  const auto& grid = model.grid();
+  const Eigen::Matrix3d rt = antenna_in_map.linear().transpose();
+  const Eigen::Vector3d inv_cell = grid.cell_size.cwiseInverse();
+  const Eigen::Matrix3f a = (inv_cell.asDiagonal() * (scale_ * rt)).cast<float>();
+  const Eigen::Vector3f b =
+      (inv_cell.asDiagonal() * (rt * (origin_ - antenna_in_map.translation()) - grid.min_corner)).cast<float>();
+  const int n = size();
+  const bool particles_3d = !qz_.empty();
+  const bool model_3d = model.dims() == rfid_sensor_model::ModelDims::k3D;
+  float max_ll = -std::numeric_limits<float>::infinity(), max_w = max_ll;
+  if (n > 0 && model.cellCount() > 0) {
+    if (particles_3d && model_3d) {
+      updateLoop<true, true>(n, qx_.data(), qy_.data(), qz_.data(), log_weights_.data(), a, b, grid.cells, log_lik, max_ll, max_w);
+    } else if (particles_3d) {
+      updateLoop<true, false>(n, qx_.data(), qy_.data(), qz_.data(), log_weights_.data(), a, b, grid.cells, log_lik, max_ll, max_w);
+    } else if (model_3d) {
+      updateLoop<false, true>(n, qx_.data(), qy_.data(), nullptr, log_weights_.data(), a, b, grid.cells, log_lik, max_ll, max_w);
+    } else {
+      updateLoop<false, false>(n, qx_.data(), qy_.data(), nullptr, log_weights_.data(), a, b, grid.cells, log_lik, max_ll, max_w);
+    }
+  } else if (n > 0) {
+    for (float& w : log_weights_) w += log_lik[0];
+    max_ll = log_lik[0];
+    max_w = *std::max_element(log_weights_.begin(), log_weights_.end());
   }
   max_log_weight_ = max_w;
   if (n > 0 && std::abs(max_w) > kRenormaliseAt) {
@@ -264,6 +308,12 @@ void TagFilter::keep(const std::vector<int>& indices) {
   qy_.resize(out);
   if (three_d) qz_.resize(out);
   log_weights_.resize(out);
+  if (out < log_weights_.capacity() / 2) {  // KLD shrinks a cloud once or twice: give the memory back
+    qx_.shrink_to_fit();
+    qy_.shrink_to_fit();
+    qz_.shrink_to_fit();
+    log_weights_.shrink_to_fit();
+  }
   max_log_weight_ = log_weights_.empty() ? 0.0f : *std::max_element(log_weights_.begin(), log_weights_.end());
   estimate_valid_ = false;
 }

@@ -207,3 +207,39 @@ TEST(TagFilter, CompactGaussianReExpandsOnlyWhenDetectionsDisagree) {
   EXPECT_EQ(f.size(), 500);
   EXPECT_EQ(f.detections(), 5);
 }
+
+TEST(TagFilter, FastCellIndexingAgreesWithTheModel) {
+  // Particles on a 1 mm lattice, a rotated antenna: every particle's update must use the cell that
+  // AntennaModel::cellIndex gives (a cell-specific likelihood makes any disagreement visible).
+  rfid_sensor_model::AntennaGrid grid;
+  grid.min_corner = Eigen::Vector3d(-1.0, -2.0, -1.5);
+  grid.cell_size = Eigen::Vector3d(0.3, 0.25, 0.2);
+  grid.cells = Eigen::Vector3i(10, 16, 15);
+  std::vector<float> p(grid.cells.prod());
+  for (std::size_t c = 0; c < p.size(); ++c) p[c] = 0.01f + 0.98f * static_cast<float>((c * 7919) % 1000) / 1000.0f;
+  auto model = std::make_shared<rfid_sensor_model::AntennaModel>(rfid_sensor_model::ModelDims::k3D,
+      rfid_sensor_model::ModelType::kDetection, grid, p, std::vector<float>{}, std::vector<float>{});
+  CellLikelihoodTable table(model);
+  SplitMix64 rng(2);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  std::vector<Eigen::Vector3d> pos(3000);
+  for (auto& q : pos) q = Eigen::Vector3d(std::round(u(rng) * 1000) / 1000, std::round(u(rng) * 1000) / 1000,
+                                          std::round((u(rng) + 3.0) / 2.0 * 1000) / 1000);
+  TagFilter f(params3D(), 1);
+  f.setParticles(pos, std::vector<double>(pos.size(), 1.0));
+  Eigen::Isometry3d antenna = pose(0.2, -0.4, 1.1, 0.7);
+  antenna.linear() = antenna.linear() * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  f.applyLogLikelihood(*model, antenna, table.detection(NAN)->data());
+  const auto w = f.weights();
+  int compared = 0;
+  for (int i = 0; i < f.size(); ++i) {
+    const Eigen::Vector3d delta = antenna.inverse() * f.position(i);
+    const Eigen::Vector3d cellf = (delta - grid.min_corner).cwiseQuotient(grid.cell_size);
+    const Eigen::Vector3d frac = cellf - cellf.array().floor().matrix();
+    if ((frac.array() < 1e-4).any() || (frac.array() > 1 - 1e-4).any()) continue;  // float vs double at a face
+    const double expected = model->detectionProbability(model->cellIndex(delta));
+    ASSERT_NEAR(w[i] / w[0], expected / model->detectionProbability(model->cellIndex(antenna.inverse() * f.position(0))), 1e-4) << i;
+    ++compared;
+  }
+  EXPECT_GT(compared, 2900);
+}

@@ -1,0 +1,111 @@
+// Speed and size of the tag filter. The numbers go to doc/RESULTS.md; nothing here asserts a time.
+//   BM_Update3D/48000   one 3D measurement update (combined model, 20480-cell grid), paper: 52 ms
+//   BM_Update2D/1000    one 2D measurement update, paper: ~1 ms
+//   BM_Kld3D/13000      first KLD-sampling of a fresh 13000-particle tag after one update
+//   BM_Memory2D         2000 tags x 1000 particles (2D): particle memory, paper: 45.7 MB
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include <memory>
+#include <random>
+
+#include "rfid_tag_mapper/TagFilter.h"
+
+using namespace rfid_tag_mapper;
+
+namespace {
+
+// A model shaped like a learned one: p(d) and mean RSS fall with distance and off-boresight angle.
+std::shared_ptr<rfid_sensor_model::AntennaModel> syntheticModel(bool three_d) {
+  rfid_sensor_model::AntennaGrid grid;
+  grid.min_corner = Eigen::Vector3d(-2.0, -4.0, three_d ? -2.0 : 0.0);
+  grid.cell_size = Eigen::Vector3d(0.25, 0.25, three_d ? 0.25 : 1.0);
+  grid.cells = Eigen::Vector3i(40, 32, three_d ? 16 : 1);
+  const int n = grid.cells.prod();
+  std::vector<float> p(n), mean(n), sd(n, 3.0f);
+  for (int c = 0; c < n; ++c) {
+    const int ix = c % 40, iy = (c / 40) % 32, iz = c / (40 * 32);
+    const Eigen::Vector3d q = grid.min_corner + Eigen::Vector3d(ix + 0.5, iy + 0.5, iz + 0.5).cwiseProduct(grid.cell_size);
+    const double r = three_d ? q.norm() : q.head<2>().norm();
+    const double cosang = q.x() / std::max(r, 1e-3);
+    p[c] = static_cast<float>(std::clamp(0.9 * std::exp(-r / 2.5) * std::max(cosang, 0.0), 0.0, 1.0));
+    mean[c] = static_cast<float>(-40.0 - 20.0 * std::log10(std::max(r, 0.2)) - 10.0 * (1.0 - cosang));
+  }
+  return std::make_shared<rfid_sensor_model::AntennaModel>(
+      three_d ? rfid_sensor_model::ModelDims::k3D : rfid_sensor_model::ModelDims::k2D,
+      rfid_sensor_model::ModelType::kCombined, grid, p, mean, sd);
+}
+
+Eigen::Isometry3d antennaPose() {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(0.3, -0.2, 0.9);
+  t.linear() = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return t;
+}
+
+void runUpdate(benchmark::State& state, bool three_d) {
+  CellLikelihoodTable table(syntheticModel(three_d));
+  TagFilterParams p;
+  p.dims = three_d ? FilterDims::k3D : FilterDims::k2D;
+  p.particles = static_cast<int>(state.range(0));
+  TagFilter f(p, 1);
+  f.initializeUniform(Eigen::Vector3d(0.0, 0.0, 0.9), table.model().maxRange());
+  const Eigen::Isometry3d pose = antennaPose();
+  const auto lik = table.detection(-62.0);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(f.applyLogLikelihood(table.model(), pose, lik->data()));
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+  state.counters["bytes_per_particle"] = static_cast<double>(f.memoryBytes() - sizeof(TagFilter)) / f.size();
+}
+
+void BM_Update3D(benchmark::State& state) { runUpdate(state, true); }
+void BM_Update2D(benchmark::State& state) { runUpdate(state, false); }
+
+void BM_Kld3D(benchmark::State& state) {
+  CellLikelihoodTable table(syntheticModel(true));
+  TagFilterParams p;
+  p.particles = static_cast<int>(state.range(0));
+  KldSampler kld(KldParams{});
+  TagFilter f(p, 1);
+  const Eigen::Isometry3d pose = antennaPose();
+  long long kept = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    f.initializeUniform(Eigen::Vector3d(0.0, 0.0, 0.9), table.model().maxRange());
+    f.applyLogLikelihood(table.model(), pose, table.detection(-62.0)->data());
+    state.ResumeTiming();
+    kept += f.reduce(kld).indices.size();
+  }
+  state.counters["kept"] = static_cast<double>(kept) / state.iterations();
+}
+
+void BM_Memory2D(benchmark::State& state) {
+  const int tags = 2000, particles = 1000;
+  for (auto _ : state) {
+    std::vector<std::unique_ptr<TagFilter>> filters;
+    filters.reserve(tags);
+    TagFilterParams p;
+    p.dims = FilterDims::k2D;
+    p.particles = particles;
+    std::size_t bytes = 0;
+    for (int i = 0; i < tags; ++i) {
+      filters.push_back(std::make_unique<TagFilter>(p, i));
+      filters.back()->initializeUniform(Eigen::Vector3d(i * 0.1, 0.0, 1.0), 6.0);
+      bytes += filters.back()->memoryBytes();
+    }
+    state.counters["particle_MB"] = bytes / 1e6;
+    struct rusage usage {};
+    getrusage(RUSAGE_SELF, &usage);
+    state.counters["peak_rss_MB"] = usage.ru_maxrss / 1e3;
+    benchmark::DoNotOptimize(filters.data());
+  }
+}
+
+}  // namespace
+
+BENCHMARK(BM_Update3D)->Arg(13000)->Arg(48000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Update2D)->Arg(1000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Kld3D)->Arg(13000)->Arg(48000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Memory2D)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();

@@ -1,0 +1,57 @@
+# Parameters of the rfid_tag_mapper node (private namespace). Every value here is the default the node uses
+# when the parameter is not set; ranges are checked at start-up (a bad value stops the node with its name).
+
+# --- inputs ---------------------------------------------------------------------------------------------
+model_file: ""            # REQUIRED: antenna model YAML written by learn_antenna_model (rfid_sensor_model)
+map_frame: map            # frame of the map and of the published estimates
+pose_source: tf           # tf: tf map -> <antenna frame> at each read's stamp; amcl: /amcl_pose + /odom
+base_frame: base_link     # robot frame (pose_source amcl: static tf base_frame -> antenna frames)
+tf_wait: 0.5              # s: an inventory waits at most this long for its poses to arrive on tf
+antennas: []              # antenna frames to use; [] = every antenna (e.g. [rfid_antenna_top] for one)
+rss_min: -100.0           # dBm: reads with RSS outside [rss_min, rss_max] are counted and skipped
+rss_max: 0.0
+
+# --- the per-tag particle filter (Liu et al. Sect. III) -------------------------------------------------
+dims: "3"                 # "3": 3D filter; "2": fixed height (the paper's 2D baseline)
+particles: 13000          # particles of a new tag (default 1000 when dims is "2")
+z_min: 0.0                # m: height range of a new 3D tag
+z_max: 3.0
+z_levels: 0               # 0: continuous heights; n >= 2: n equally spaced heights in [z_min, z_max]
+fixed_height: 1.0         # m: height of every particle in 2D
+init_range: 0.0           # m: x/y radius of a new tag around the antenna; 0 = the model's maximum range
+collapse_detections: 3    # detections in a row that contradict every particle -> re-initialise the tag
+negative_information: true  # Sect. VI: non-detections of the round's other antennas, only if one detected
+
+# --- KLD-sampling (Sect. V; paper values) ---------------------------------------------------------------
+kld:
+  enabled: true
+  delta: 0.01
+  epsilon: 0.01
+  bin_size: 0.5           # m: edge of the cubic bins
+  k_min: 1000
+  n_max: 300000
+
+# --- compact Gaussians for converged tags (memory grows with the uncertain tags only) -------------------
+compact:
+  enabled: true
+  converge_std: 0.15        # m: largest standard deviation of a converged tag
+  min_detections: 30        # detections before a tag may converge
+  disagree_p_detect: 0.05   # a detection with p(d | mean) below this disagrees with the Gaussian
+  expand_after: 2           # disagreeing detections in a row -> particles again
+  expand_particles: 3000
+  expand_inflation: 3.0     # the re-expanded cloud is this many times wider than the Gaussian
+
+# --- scale -------------------------------------------------------------------------------------------
+shard_count: 1            # mappers sharing a site; this one keeps tags with fnv1a64(EPC) % shard_count ==
+shard_index: 0            # shard_index
+threads: 1                # worker threads (tags are split by EPC hash; results do not depend on it)
+seed: 0
+
+# --- outputs -----------------------------------------------------------------------------------------
+publish_rate: 1.0         # Hz: /rfid/tag_map (latched), /rfid/tag_markers, /rfid/tag_particles
+particle_tags: ["*"]      # tags whose particles go to /rfid/tag_particles; ["*"] = all, [] = none
+particles_max_points: 50000
+marker_sigma: 2.0         # covariance ellipsoids span +- this many standard deviations
+map_file: ""              # autosave / resume file ("" = off); also the default of the save/load services
+autosave_period: 30.0     # s (0 = off)
+resume: true              # load map_file at start if it exists

@@ -24,8 +24,10 @@ add_library(rfid_sim_reader
   src/ParameterTable.cpp
   src/PatchAntennaPattern.cpp
   src/PathFollower.cpp
+  src/PoseHistory.cpp
   src/Scenario.cpp
   src/ShadowingField.cpp
+  src/SimulatedRobot.cpp
   src/Simulation.cpp
   src/TagGrid.cpp
   src/UhfReader.cpp
@@ -39,13 +41,22 @@ target_link_libraries(rfid_sim_reader PUBLIC yaml-cpp)
 
 if(RFID_BUILD_NODES)
   # ROS glue shared by the CLI and the nodes: core samples -> messages.
-  add_library(rfid_sim_reader_ros src/nodes/MessageConversion.cpp)
+  add_library(rfid_sim_reader_ros src/nodes/MessageConversion.cpp src/nodes/NodeSetup.cpp)
   target_include_directories(rfid_sim_reader_ros PUBLIC include src/nodes ${catkin_INCLUDE_DIRS})
   target_link_libraries(rfid_sim_reader_ros PUBLIC rfid_sim_reader ${catkin_LIBRARIES})
   add_dependencies(rfid_sim_reader_ros ${catkin_EXPORTED_TARGETS})
 
   add_executable(generate_dataset src/cli/generate_dataset.cpp)
   target_link_libraries(generate_dataset rfid_sim_reader_ros)
+
+  foreach(node sim_robot sim_uhf_reader sim_hf_reader)
+    add_executable(${node} src/nodes/${node}.cpp)
+    target_link_libraries(${node} rfid_sim_reader_ros)
+  endforeach()
+
+  find_package(benchmark REQUIRED)
+  add_executable(bench_rfid_sim_reader bench/bench_rfid_sim_reader.cpp)
+  target_link_libraries(bench_rfid_sim_reader rfid_sim_reader benchmark::benchmark)
 endif()
 
 if(CATKIN_ENABLE_TESTING)
@@ -57,4 +68,10 @@ if(CATKIN_ENABLE_TESTING)
     test/test_uhf_reader.cpp
   )
   target_link_libraries(test_rfid_sim_reader_core rfid_sim_reader gtest_main)
+  if(RFID_BUILD_NODES)
+    find_package(rostest REQUIRED)
+    add_rostest_gtest(test_sim_nodes test/sim_uhf_nodes.test test/test_sim_nodes.cpp)
+    target_link_libraries(test_sim_nodes rfid_sim_reader_ros gtest)
+    add_rostest(test/sim_hf_nodes.test DEPENDENCIES test_sim_nodes)
+  endif()
 endif()

@@ -1,8 +1,7 @@
 #include "rfid_sim_reader/Simulation.h"
 
-#include "rfid_sim_reader/AmclStandIn.h"
-#include "rfid_sim_reader/DiffDriveOdometry.h"
-#include "rfid_sim_reader/MecanumOdometry.h"
+
+#include "rfid_sim_reader/PoseHistory.h"
 
 #include <cmath>
 #include <functional>
@@ -47,34 +46,20 @@ SimulationSummary Simulation::run(SimulationSink& sink) {
   const double t0 = sc.start_time;
   const std::uint64_t env_seed = environmentSeed(world_, sc);
 
-  PathFollower follower(sc.follower, sc.waypoints);
-  DiffDriveOdometry diff(sc.diff_noise, seed_);
-  MecanumOdometry mecanum(sc.mecanum_noise, seed_);
-  AmclStandIn amcl(sc.amcl, seed_);
+  SimulatedRobot robot(sc, seed_);
   std::unique_ptr<UhfReader> uhf;
   if (sc.has_uhf) uhf = std::make_unique<UhfReader>(sc.uhf, world_, env_seed, seed_);
   std::unique_ptr<HfReader> hf;
   if (sc.has_hf) hf = std::make_unique<HfReader>(sc.hf, world_, env_seed, seed_);
 
-  std::vector<Pose2> history{sc.start};
-  auto truthAt = [&](double t) {
-    const double k = (t - t0) / dt;
-    if (k <= 0.0) return history.front();
-    const auto i = static_cast<std::size_t>(std::floor(k));
-    if (i + 1 >= history.size()) return history.back();
-    const double f = k - static_cast<double>(i);
-    const Pose2& a = history[i];
-    const Pose2& b = history[i + 1];
-    return Pose2{a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), wrapAngle(a.yaw + f * wrapAngle(b.yaw - a.yaw))};
-  };
+  // Readers look back at most one round (+ latency) into the past.
+  PoseHistory history(60.0);
+  history.push(t0, sc.start);
+  auto truthAt = [&](double t) { return history.at(t); };
 
   SimulationSummary sum;
   sum.start = t0;
   EventQueue queue;
-  Pose2 truth = sc.start;
-  Pose2 odom;  // odom frame starts at the robot's start pose
-  Pose2 map_to_odom = sc.start;
-  bool have_map_to_odom = false;
   double next_tf = t0;
 
   std::vector<int> antenna_order;
@@ -88,50 +73,32 @@ SimulationSummary Simulation::run(SimulationSink& sink) {
   const double horizon = max_round + (sc.has_hf ? sc.hf.latency_s + sc.hf.latency_jitter_s : 0.0) + 2.0 * dt;
   double finished_since = -1.0;
 
-  auto emitAmcl = [&](double t) {
-    if (!sc.amcl_enabled || !amcl.update(truth)) return;
-    ++sum.amcl_updates;
-    AmclSample a{t, amcl.estimate(), {sc.amcl.sigma_xy, sc.amcl.sigma_xy, sc.amcl.sigma_yaw}};
-    // map->odom such that map->odom->base_link is the AMCL estimate at this instant.
-    map_to_odom = amcl.estimate().compose(odom.inverse());
-    have_map_to_odom = true;
-    queue.push(t, [&sink, a] { sink.amcl(a); });
-  };
-
-  OdometrySample first{t0, odom, truth, {}, {}, 0.0};
-  queue.push(t0, [&sink, first] { sink.odometry(first); });
-  emitAmcl(t0);
-
-  for (long k = 1;; ++k) {
-    const double t = t0 + k * dt;
-    const Twist2 cmd = follower.command(truth, dt);
-    const BodyIncrement inc = incrementOf(cmd, dt);
-    sum.distance += std::hypot(inc.dx, inc.dy);
-    truth = integrate(truth, inc);
-    history.push_back(truth);
-    OdometrySample o;
-    o.stamp = t;
-    o.truth = truth;
-    o.true_twist = cmd;
-    BodyIncrement measured;
-    if (sc.mecanum) {
-      const MecanumMeasurement m = mecanum.measure(inc);
-      measured = m.odometry;
-      o.coupling_error = mecanum.couplingError();
-    } else {
-      measured = diff.measure(inc);
-    }
-    odom = integrate(odom, measured);
-    o.odom = odom;
-    o.odom_twist = {measured.dx / dt, measured.dy / dt, measured.dyaw / dt};
+  // Hands one robot step to the sink (through the queue) and records the true pose.
+  auto emit = [&](const RobotStep& st, double t) {
+    const OdometrySample o = st.odometry;
     queue.push(t, [&sink, o] { sink.odometry(o); });
-    ++sum.odometry_samples;
-    emitAmcl(t);
-    if (have_map_to_odom && t >= next_tf) {
-      MapToOdomSample m{t, map_to_odom};
+    if (st.amcl_updated) {
+      ++sum.amcl_updates;
+      const AmclSample a = st.amcl;
+      queue.push(t, [&sink, a] { sink.amcl(a); });
+    }
+    if (st.has_map_to_odom && t >= next_tf - 1e-9) {
+      MapToOdomSample m{t, st.map_to_odom};
       queue.push(t, [&sink, m] { sink.mapToOdom(m); });
       next_tf += 1.0 / sc.amcl.tf_rate;
     }
+    sum.final_truth = o.truth;
+    sum.final_odom = o.odom;
+  };
+  emit(robot.start(t0), t0);
+
+  for (long k = 1;; ++k) {
+    const double t = t0 + k * dt;
+    const RobotStep st = robot.step(t, dt);
+    sum.distance += st.distance;
+    history.push(t, st.odometry.truth);
+    ++sum.odometry_samples;
+    emit(st, t);
     if (uhf) {
       while (next_round + max_round <= t) {
         auto pose = [&](int a, double when) {
@@ -157,7 +124,7 @@ SimulationSummary Simulation::run(SimulationSink& sink) {
     queue.releaseUntil(t - horizon);
 
     const bool enough_rounds = sc.min_inventories > 0 && sum.inventories >= sc.min_inventories;
-    if (sc.min_inventories == 0 && follower.finished() && finished_since < 0.0) finished_since = t;
+    if (sc.min_inventories == 0 && robot.pathFinished() && finished_since < 0.0) finished_since = t;
     const bool path_done = finished_since >= 0.0 && t - finished_since >= 1.0;
     if (enough_rounds || path_done || t - t0 >= sc.max_duration) {
       sum.end = t;
@@ -165,8 +132,6 @@ SimulationSummary Simulation::run(SimulationSink& sink) {
     }
   }
   queue.releaseAll();
-  sum.final_truth = truth;
-  sum.final_odom = odom;
   return sum;
 }
 

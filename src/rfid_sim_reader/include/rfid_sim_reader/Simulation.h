@@ -7,27 +7,13 @@
 #include "rfid_sim_reader/Pose2.h"
 #include "rfid_sim_reader/PathFollower.h"
 #include "rfid_sim_reader/Scenario.h"
+#include "rfid_sim_reader/SimulatedRobot.h"
 #include "rfid_sim_reader/UhfReader.h"
 #include "rfid_sim_reader/World.h"
 
 #include <cstdint>
 
 namespace rfid_sim_reader {
-
-struct OdometrySample {
-  double stamp = 0.0;
-  Pose2 odom;         // odom -> base_link as integrated from the noisy increments
-  Pose2 truth;        // map -> base_link
-  Twist2 odom_twist;  // body frame, as measured
-  Twist2 true_twist;  // body frame
-  double coupling_error = 0.0;  // cumulative φ_e (Mecanum only)
-};
-
-struct AmclSample {
-  double stamp = 0.0;
-  Pose2 estimate;
-  Eigen::Vector3d sigma = Eigen::Vector3d::Zero();  // x, y, yaw std
-};
 
 struct MapToOdomSample {
   double stamp = 0.0;

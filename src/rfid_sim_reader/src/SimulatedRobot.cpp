@@ -1,0 +1,67 @@
+#include "rfid_sim_reader/SimulatedRobot.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rfid_sim_reader {
+
+SimulatedRobot::SimulatedRobot(const Scenario& scenario, std::uint64_t seed)
+    : scenario_(scenario),
+      follower_(scenario.follower, scenario.waypoints),
+      diff_(scenario.diff_noise, seed),
+      mecanum_(scenario.mecanum_noise, seed),
+      amcl_(scenario.amcl, seed),
+      truth_(scenario.start) {}
+
+void SimulatedRobot::updateAmcl(double t, RobotStep& s) {
+  if (!scenario_.amcl_enabled || !amcl_.update(truth_)) return;
+  s.amcl_updated = true;
+  s.amcl = {t, amcl_.estimate(), {scenario_.amcl.sigma_xy, scenario_.amcl.sigma_xy, scenario_.amcl.sigma_yaw}};
+  map_to_odom_ = amcl_.estimate().compose(odom_.inverse());
+  has_map_to_odom_ = true;
+}
+
+RobotStep SimulatedRobot::start(double t0) {
+  RobotStep s;
+  s.odometry = {t0, odom_, truth_, {}, {}, 0.0};
+  updateAmcl(t0, s);
+  s.has_map_to_odom = has_map_to_odom_;
+  s.map_to_odom = map_to_odom_;
+  return s;
+}
+
+RobotStep SimulatedRobot::step(double t, double dt, const Twist2* command) {
+  Twist2 v;
+  if (command) {
+    const auto& f = scenario_.follower;
+    v.vx = std::clamp(command->vx, -f.max_speed, f.max_speed);
+    v.vy = scenario_.mecanum ? std::clamp(command->vy, -f.max_speed, f.max_speed) : 0.0;
+    v.wz = std::clamp(command->wz, -f.max_yaw_rate, f.max_yaw_rate);
+  } else {
+    v = follower_.command(truth_, dt);
+  }
+  const BodyIncrement inc = incrementOf(v, dt);
+  RobotStep s;
+  s.distance = std::hypot(inc.dx, inc.dy);
+  truth_ = integrate(truth_, inc);
+  OdometrySample& o = s.odometry;
+  o.stamp = t;
+  o.truth = truth_;
+  o.true_twist = v;
+  BodyIncrement measured;
+  if (scenario_.mecanum) {
+    measured = mecanum_.measure(inc).odometry;
+    o.coupling_error = mecanum_.couplingError();
+  } else {
+    measured = diff_.measure(inc);
+  }
+  odom_ = integrate(odom_, measured);
+  o.odom = odom_;
+  o.odom_twist = {measured.dx / dt, measured.dy / dt, measured.dyaw / dt};
+  updateAmcl(t, s);
+  s.has_map_to_odom = has_map_to_odom_;
+  s.map_to_odom = map_to_odom_;
+  return s;
+}
+
+}  // namespace rfid_sim_reader

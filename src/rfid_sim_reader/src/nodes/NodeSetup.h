@@ -1,0 +1,39 @@
+// What the three simulator nodes share: reading ~scenario / ~world / ~seed, and the ground-truth pose
+// history the readers use for their physics (the true pose, never AMCL's).
+#pragma once
+
+#include "rfid_sim_reader/PoseHistory.h"
+#include "rfid_sim_reader/Scenario.h"
+#include "rfid_sim_reader/World.h"
+
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+#include <tf2_ros/buffer.h>
+
+#include <cstdint>
+#include <string>
+
+namespace rfid_sim_reader {
+
+// ~scenario (name or file, required), ~seed (int >= 0, default 0). Exits the node with a message on error.
+Scenario loadScenarioParam(ros::NodeHandle& pnh, std::uint64_t& seed);
+// ~world (name or file; default: the scenario's world).
+World loadWorldParam(ros::NodeHandle& pnh, const Scenario& scenario);
+
+// Keeps /ground_truth/odom as a pose history.
+class GroundTruthListener {
+ public:
+  explicit GroundTruthListener(ros::NodeHandle& nh);
+  const PoseHistory& history() const { return history_; }
+  bool ready() const { return !history_.empty(); }
+
+ private:
+  void callback(const nav_msgs::Odometry& msg);
+  ros::Subscriber sub_;
+  PoseHistory history_{30.0};
+};
+
+// base_link -> frame from tf (static antenna mounts); false until it is available.
+bool lookupMount(const tf2_ros::Buffer& tf, const std::string& base, const std::string& frame, Eigen::Isometry3d& out);
+
+}  // namespace rfid_sim_reader

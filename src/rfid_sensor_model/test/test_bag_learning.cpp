@@ -38,9 +38,9 @@ rfid_msgs::TagRead read(const std::string& epc, float rssi) {
 // The robot drives along x at 1 m/s from x = 0 at t = 100; its antenna sits 1 m above base_link.
 // Inventories at t = 101, 102, 103 (robot at x = 1, 2, 3).
 struct TinyLog {
-  std::string bag = tempPath("learning.bag");
-  std::string world = tempPath("learning_world.yaml");
-  TinyLog() {
+  std::string bag, world = tempPath("learning_world.yaml");
+  // swapped: the first round reports BB before AA (a different order of first appearance).
+  explicit TinyLog(bool swapped = false) : bag(tempPath(swapped ? "learning_swapped.bag" : "learning.bag")) {
     rfid_sensor_model_test::writeText(world,
                                       "frame: map\nname: tiny\ntags:\n"
                                       "  - {epc: AA, position: [5.1, 0.1, 1.1]}\n"
@@ -69,7 +69,8 @@ struct TinyLog {
       inv.header.stamp = ros::Time(100.0 + i);
       inv.header.frame_id = "base_link";
       inv.antennas = {"rfid_antenna_top"};
-      if (i == 1) inv.reads = {read("AA", -55.0f), read("BB", -60.0f), read("FF", -70.0f)};
+      if (i == 1 && !swapped) inv.reads = {read("AA", -55.0f), read("BB", -60.0f), read("FF", -70.0f)};
+      if (i == 1 && swapped) inv.reads = {read("BB", -60.0f), read("AA", -55.0f), read("FF", -70.0f)};
       if (i == 2) inv.reads = {read("AA", -57.0f), read("AA", -59.0f)};
       b.write("/rfid/inventory", ros::Time(100.0 + i), inv);
     }
@@ -147,4 +148,21 @@ TEST(BagLearning, FingerprintsWithTruePoses) {
   const FingerprintModelLearning l = learner.learn();
   // (101, 102): d = 1, shares AA; (101, 103) d = 2 and (102, 103) d = 1 share nothing.
   EXPECT_EQ(l.pair_counts, (std::vector<long long>{2, 1, 0}));
+}
+
+TEST(BagLearning, PooledBagsShareTagIds) {
+  const TinyLog a, b(true);
+  FingerprintBagLearningOptions o;
+  FingerprintModelLearnerParams p;
+  p.k_max = 2;
+  FingerprintModelLearner learner(p);
+  IdDictionary tags, antennas;
+  o.bag = a.bag;
+  learnFingerprintModelFromBag(o, learner, tags, antennas);
+  o.bag = b.bag;
+  learnFingerprintModelFromBag(o, learner, tags, antennas);
+  EXPECT_EQ(tags.size(), 3u);
+  // Within each bag k = (2, 1, 0). Across: f1-f1' shares AA, BB, FF (k = 3 -> 2); f1-f2', f2-f1', f2-f2'
+  // share AA; the 5 pairs with an empty f3 share nothing.
+  EXPECT_EQ(learner.learn().pair_counts, (std::vector<long long>{9, 5, 1}));
 }

@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
   cl.option("exclude", "comma-separated EPCs to leave out of learning", "");
   cl.option("antennas", "comma-separated antenna frames to pool (default: all queried)", "");
   cl.option("cell-size", "grid cell edge (m)", "0.25");
-  cl.option("extent", "grid extent xmin,xmax,ymin,ymax,zmin,zmax in the antenna frame (m)", "-2,8,-4,4,-2,2");
+  cl.option("extent", "grid extent xmin,xmax,ymin,ymax,zmin,zmax in the antenna frame (m)", "-2,8,-4,4,-2.5,2.5");
   cl.option("pose-topic", "nav_msgs/Odometry topic with the base pose in the world frame (default: tf "
             "world frame -> antenna, the robot's own localization)", "");
   cl.option("inventory-topic", "rfid_msgs/Inventory topic", "/rfid/inventory");

@@ -1,5 +1,6 @@
 // learn_fingerprint_model: the fingerprint model p(Z = k | d) of Vorst & Zell from a training bag with true
 // poses. See README.md ("learn_fingerprint_model") for the options and their defaults.
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 
@@ -13,10 +14,10 @@ int main(int argc, char** argv) {
   CommandLine cl("learn_fingerprint_model",
                  "Compares every pair of training fingerprints (inventories) by EQU and the distance between\n"
                  "their true positions, and writes p(Z = k | d) as a table (KDE + Bayes, Vorst & Zell Sect. V).");
-  cl.option("bag", "training bag with /rfid/inventory and a true pose topic", "", true);
+  cl.option("bag", "training bag(s) with /rfid/inventory and a true pose topic; comma-separated bags are pooled", "", true);
   cl.option("out", "fingerprint model file to write (YAML)", "", true);
   cl.option("pose-topic", "nav_msgs/Odometry topic with the true pose", "/ground_truth/odom");
-  cl.option("truth", "TUM file with the true poses (instead of --pose-topic)", "");
+  cl.option("truth", "TUM file(s) with the true poses instead of --pose-topic, one per bag", "");
   cl.option("inventory-topic", "rfid_msgs/Inventory topic", "/rfid/inventory");
   cl.option("antennas", "comma-separated antenna frames to use (default: all)", "");
   cl.option("k-max", "last table row; it pools every k >= k-max", "20");
@@ -32,7 +33,6 @@ int main(int argc, char** argv) {
     FingerprintBagLearningOptions options;
     options.bag = cl.get("bag");
     options.pose_topic = cl.get("pose-topic");
-    options.truth_tum = cl.get("truth");
     options.inventory_topic = cl.get("inventory-topic");
     options.antennas = cl.getList("antennas");
     FingerprintModelLearnerParams p;
@@ -42,9 +42,25 @@ int main(int argc, char** argv) {
     p.histogram_bin = cl.getDouble("histogram-bin", 1e-5, 10.0);
     p.bandwidth = cl.getDouble("bandwidth", 0.0, 1e3);
     FingerprintModelLearner learner(p);
-    const FingerprintBagLearningReport report = learnFingerprintModelFromBag(options, learner);
+    const std::vector<std::string> bags = cl.getList("bag"), truths = cl.getList("truth");
+    if (!truths.empty() && truths.size() != bags.size()) {
+      throw CommandLineError("learn_fingerprint_model: --truth needs one TUM file per bag");
+    }
+    FingerprintBagLearningReport report;
+    IdDictionary tags, antennas;
+    for (std::size_t b = 0; b < bags.size(); ++b) {
+      options.bag = bags[b];
+      options.truth_tum = truths.empty() ? "" : truths[b];
+      const FingerprintBagLearningReport r = learnFingerprintModelFromBag(options, learner, tags, antennas);
+      report.inventories += r.inventories;
+      report.fingerprints += r.fingerprints;
+      report.without_pose += r.without_pose;
+      report.empty += r.empty;
+      report.tags = r.tags;  // the shared dictionaries' sizes so far
+      report.antennas = r.antennas;
+    }
     FingerprintModelInfo info;
-    info.source = options.bag;
+    info.source = cl.get("bag");
     info.created = isoTimestampNow();
     const auto start = std::chrono::steady_clock::now();
     const FingerprintModelLearning result = learner.learn(info);

@@ -195,11 +195,17 @@ AntennaBagLearningReport learnAntennaModelFromBag(const AntennaBagLearningOption
 
 FingerprintBagLearningReport learnFingerprintModelFromBag(const FingerprintBagLearningOptions& options,
                                                           FingerprintModelLearner& learner) {
+  IdDictionary tags, antennas;
+  return learnFingerprintModelFromBag(options, learner, tags, antennas);
+}
+
+FingerprintBagLearningReport learnFingerprintModelFromBag(const FingerprintBagLearningOptions& options,
+                                                          FingerprintModelLearner& learner, IdDictionary& tags,
+                                                          IdDictionary& antennas) {
   const std::vector<InventoryRound> rounds = readInventories(options.bag, options.inventory_topic);
   const std::vector<StampedPose> poses =
       options.truth_tum.empty() ? readOdometryTrajectory(options.bag, options.pose_topic) : readTum(options.truth_tum);
   if (poses.empty()) throw std::runtime_error(options.truth_tum + ": no poses");
-  IdDictionary tags, antennas;
   FingerprintBagLearningReport report;
   for (const InventoryRound& round : rounds) {
     ++report.inventories;

@@ -59,6 +59,11 @@ struct FingerprintBagLearningReport {
 
 FingerprintBagLearningReport learnFingerprintModelFromBag(const FingerprintBagLearningOptions& options,
                                                           FingerprintModelLearner& learner);
+// The same, interning EPCs and antenna frames into the given dictionaries: pass the same ones for every
+// bag pooled into one learner, or EQU across bags would compare unrelated ids.
+FingerprintBagLearningReport learnFingerprintModelFromBag(const FingerprintBagLearningOptions& options,
+                                                          FingerprintModelLearner& learner, IdDictionary& tags,
+                                                          IdDictionary& antennas);
 
 // All nav_msgs/Odometry poses of `topic` as a trajectory; throws if the topic is empty or unsorted.
 std::vector<StampedPose> readOdometryTrajectory(const std::string& bag, const std::string& topic,

@@ -1,6 +1,6 @@
 #!/bin/bash
-# The demo: installs what is missing, builds, and runs the pipelines that exist on the simulator through
-# their offline twins, then prints one results table. Output folder: results/demo (or $1).
+# The demo: installs what is missing, builds, runs the three pipelines on the simulator through their
+# offline twins (tag mapping, trajectory, floor grid), prints one results table and writes plots. Output folder: results/demo (or $1).
 set -eo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 "$here/install_deps.sh"
@@ -9,4 +9,4 @@ out="${1:-$RFID_ROOT/results/demo}"
 mkdir -p "$out"
 "$here/build.sh" release
 rfid_source_devel
-echo "demo: no pipeline is wired into the demo yet" | tee "$out/results.md"
+/usr/bin/python3 "$here/demo.py" "$RFID_DEVEL_DIR" "$out"

@@ -16,16 +16,27 @@ total_failed=0
 
 # Runs one configuration's tests and adds its counts; returns non-zero on failure or zero tests.
 run_suite() {
-  local mode="$1" build_dir="$2"
+  local mode="$1" build_dir="$2" launch_rc=0
   rm -rf "$build_dir/test_results"
-  "$here/build.sh" "$mode" tests
+  if ! "$here/build.sh" "$mode" tests; then
+    echo "test.sh: $mode: the build failed" >&2
+    total_failed=$((total_failed + 1))
+    return 1
+  fi
   # Tests that start ROS nodes or use both cores must not compete with each other: one at a time.
   "$here/build.sh" "$mode" run_tests -j1 || true
+  # The top-level launch files belong to no catkin package: their rostests run here, into the same results.
+  if [ "$mode" = release ] && [ -x "$RFID_ROOT/launch/test/run_launch_tests.sh" ]; then
+    ( rfid_source_devel && "$RFID_ROOT/launch/test/run_launch_tests.sh" "$build_dir/test_results/launch" ) \
+      || launch_rc=$?
+  fi
   local summary rc=0
   summary=$(catkin_test_results "$build_dir/test_results" --all 2>&1) || rc=$?
   echo "$summary" | grep -v -E '^(Skipping|Ignoring)' | tail -n 40
   local tests bad skipped
   read -r tests bad skipped < <("$here/count_test_results.py" "$build_dir/test_results")
+  # A launch test runner that failed without writing a failing result still fails the suite.
+  if [ "$launch_rc" -ne 0 ] && [ "$bad" -eq 0 ]; then bad=1; fi
   total_passed=$((total_passed + tests - bad - skipped))
   total_failed=$((total_failed + bad))
   if [ "$tests" -eq 0 ]; then

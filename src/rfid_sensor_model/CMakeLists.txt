@@ -64,6 +64,12 @@ if(RFID_BUILD_NODES)
   add_executable(antenna_model_view src/nodes/antenna_model_view.cpp)
   target_link_libraries(antenna_model_view rfid_sensor_model_ros)
 
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_executable(bench_rfid_sensor_model bench/bench_rfid_sensor_model.cpp)
+    target_link_libraries(bench_rfid_sensor_model rfid_sensor_model benchmark::benchmark)
+  endif()
+
   catkin_install_python(PROGRAMS scripts/plot_antenna_model.py scripts/plot_fingerprint_model.py
     DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
@@ -81,6 +87,9 @@ if(CATKIN_ENABLE_TESTING)
     test/test_tum_trajectory.cpp
   )
   target_link_libraries(test_rfid_sensor_model_core rfid_sensor_model gtest_main)
+  # The shipped model files must stay loadable by this build.
+  target_compile_definitions(test_rfid_sensor_model_core PRIVATE
+    RFID_SENSOR_MODEL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endif()
 
 if(CATKIN_ENABLE_TESTING AND RFID_BUILD_NODES)

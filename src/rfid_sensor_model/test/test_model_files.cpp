@@ -188,3 +188,23 @@ TEST(FingerprintModelFile, RefusesCorruptFiles) {
   e = corrupt("distance_step: 0.25\n", "");
   EXPECT_NE(e.find("missing key 'distance_step'"), std::string::npos) << e;
 }
+
+TEST(ShippedModels, LoadAndAnswerPlausibly) {
+  const std::string dir = std::string(RFID_SENSOR_MODEL_SOURCE_DIR) + "/models/";
+  for (const char* name : {"liu_3d_combined.yaml", "liu_3d_detection.yaml", "liu_2d_combined.yaml",
+                           "liu_2d_detection.yaml"}) {
+    AntennaModelCounts counts;
+    const AntennaModel m = loadAntennaModel(dir + name, &counts);
+    EXPECT_EQ(counts.observations.size(), static_cast<std::size_t>(m.cellCount())) << name;
+    // A tag 1 m in front of the antenna is detected far more often than one 1 m behind it.
+    EXPECT_GT(m.detectionProbability(m.cellIndex({1.0, 0.1, 0.1})),
+              2.0 * m.detectionProbability(m.cellIndex({-1.0, 0.1, 0.1}))) << name;
+    EXPECT_GT(m.maxRange(), 3.0) << name;
+  }
+  std::vector<double> prior;
+  const FingerprintModel f = loadFingerprintModel(dir + "vorst_corridor_fingerprint.yaml", &prior);
+  ASSERT_EQ(prior.size(), static_cast<std::size_t>(f.kMax() + 1));
+  // Sharing k >= k_max keys is likely close by and all but impossible 10 m apart.
+  EXPECT_GT(f.likelihood(f.kMax(), 0.2), 100.0 * f.likelihood(f.kMax(), 10.0));
+  EXPECT_GT(f.likelihood(0, 15.0), 0.9);
+}

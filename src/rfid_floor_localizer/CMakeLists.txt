@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.10)
 project(rfid_floor_localizer)
 
 find_package(catkin REQUIRED COMPONENTS rfid_msgs rfid_sensor_model roscpp rosbag tf2 tf2_ros tf2_msgs
-  tf2_geometry_msgs geometry_msgs nav_msgs visualization_msgs std_msgs)
+  tf2_geometry_msgs geometry_msgs nav_msgs visualization_msgs std_msgs diagnostic_updater)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
@@ -39,6 +39,12 @@ if(RFID_BUILD_NODES)
 
   add_executable(evaluate_poses src/cli/evaluate_poses.cpp)
   target_link_libraries(evaluate_poses rfid_floor_localizer)
+
+  add_executable(rfid_floor_localizer_node src/nodes/floor_localizer_node.cpp)
+  set_target_properties(rfid_floor_localizer_node PROPERTIES OUTPUT_NAME rfid_floor_localizer)
+  target_include_directories(rfid_floor_localizer_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(rfid_floor_localizer_node rfid_floor_localizer rfid_sensor_model_ros ${catkin_LIBRARIES})
+  add_dependencies(rfid_floor_localizer_node ${catkin_EXPORTED_TARGETS})
 endif()
 
 if(CATKIN_ENABLE_TESTING)
@@ -53,5 +59,15 @@ if(CATKIN_ENABLE_TESTING)
   )
   target_link_libraries(test_rfid_floor_localizer_core rfid_floor_localizer gtest_main)
   target_compile_definitions(test_rfid_floor_localizer_core PRIVATE
-    TEST_CONFIG_FILE="${CMAKE_CURRENT_SOURCE_DIR}/config/floor_localizer.yaml")
+    TEST_CONFIG_FILE="${CMAKE_CURRENT_SOURCE_DIR}/config/floor_localizer.yaml"
+    NAVIFLOOR_GRID_FILE="${CMAKE_CURRENT_SOURCE_DIR}/config/navifloor_floor.yaml"
+    NAVIFLOOR_WORLD_FILE="${CMAKE_CURRENT_SOURCE_DIR}/../rfid_sim_reader/worlds/navifloor.yaml")
+endif()
+
+if(CATKIN_ENABLE_TESTING AND RFID_BUILD_NODES)
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(test_floor_localizer_node test/floor_localizer_node.test test/test_floor_localizer_node.cpp)
+  target_include_directories(test_floor_localizer_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_floor_localizer_node ${catkin_LIBRARIES})
+  add_dependencies(test_floor_localizer_node ${catkin_EXPORTED_TARGETS} rfid_floor_localizer_node)
 endif()

@@ -58,8 +58,13 @@ min_baseline: 0.2
 max_translation_step: 0.5
 max_rotation_step: 1.0
 
-# Node only: publish the MCPF particles (PoseArray), tf map -> odom, and the floor markers every
-# marker_period seconds (0: once, latched).
+# Node only. Publish the MCPF particles (PoseArray, at most every particles_period s of message time, only
+# while someone subscribes), tf map -> odom (stamped transform_tolerance s ahead, as amcl does), and the
+# floor tags as markers every marker_period s (0: once, latched). The antenna pose comes from tf; after
+# antenna_tf_timeout s (wall clock) without it the antenna is assumed at the robot centre (with a warning).
 publish_particles: true
+particles_period: 0.1
 publish_tf: true
+transform_tolerance: 0.1
 marker_period: 0.0
+antenna_tf_timeout: 3.0

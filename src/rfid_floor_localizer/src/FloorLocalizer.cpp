@@ -1,6 +1,7 @@
 #include "rfid_floor_localizer/FloorLocalizer.h"
 
 #include <cmath>
+#include <iterator>
 #include <stdexcept>
 
 namespace rfid_floor_localizer {
@@ -81,16 +82,18 @@ void FloorLocalizer::addRead(double stamp, const std::vector<std::string>& uids)
   }
   if (uids.size() >= 2) {
     ++counters_.multi_tag_reads;
-    pending_.push_back({stamp, nullptr, false});
     return;
   }
-  if (!uids.empty() && known == 0) {
-    // A tag the map does not know: neither a position nor "no tag".
-    pending_.push_back({stamp, nullptr, false});
-    return;
-  }
+  // A tag the map does not know gives neither a position nor "no tag": as if not polled.
+  if (!uids.empty() && known == 0) return;
+  if (!std::isfinite(stamp)) return;
   if (tag != nullptr) ++counters_.tag_reads;
-  pending_.push_back({stamp, tag, true});
+  // Kept in stamp order (polls arrive almost in order, so this inserts at or near the back); a bounded
+  // queue, so that polls stamped far in the future cannot pile up.
+  auto it = pending_.end();
+  while (it != pending_.begin() && std::prev(it)->stamp > stamp) --it;
+  pending_.insert(it, {stamp, tag});
+  if (pending_.size() > kMaxPendingPolls) pending_.pop_front();
 }
 
 bool FloorLocalizer::addOdometry(double stamp, const Pose2& odom_pose) {
@@ -105,7 +108,7 @@ bool FloorLocalizer::addOdometry(double stamp, const Pose2& odom_pose) {
     last_odom_ = odom_pose;
     last_coupling_ = couplingAt(stamp);
     // Polls before the first odometry have no pose to go with: only their counters remain.
-    pending_.clear();
+    dropPollsUpTo(stamp);
     return false;
   }
   if (stamp <= last_stamp_) {
@@ -123,7 +126,7 @@ bool FloorLocalizer::addOdometry(double stamp, const Pose2& odom_pose) {
   last_odom_ = odom_pose;
   if (dp.norm() > params_.max_translation_step || std::abs(dtheta) > params_.max_rotation_step) {
     ++counters_.odometry_jumps;
-    pending_.clear();
+    dropPollsUpTo(stamp);
     return false;
   }
 
@@ -134,7 +137,6 @@ bool FloorLocalizer::addOdometry(double stamp, const Pose2& odom_pose) {
   while (!pending_.empty() && pending_.front().stamp <= stamp + 1e-9) {
     const Poll poll = pending_.front();
     pending_.pop_front();
-    if (!poll.usable) continue;
     polled = true;
     if (poll.tag != nullptr) detected = poll.tag;
     if (!global_.localized()) {
@@ -157,6 +159,10 @@ bool FloorLocalizer::addOdometry(double stamp, const Pose2& odom_pose) {
   for (auto& e : estimators_) e->step(step);
   ++counters_.steps;
   return true;
+}
+
+void FloorLocalizer::dropPollsUpTo(double stamp) {
+  while (!pending_.empty() && pending_.front().stamp <= stamp + 1e-9) pending_.pop_front();
 }
 
 Pose2 FloorLocalizer::mapFromOdom(const FloorEstimator& estimator) const {

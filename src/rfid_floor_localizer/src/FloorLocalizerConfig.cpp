@@ -59,7 +59,8 @@ FloorLocalizerConfig loadFloorLocalizerConfig(const std::string& path, FloorLoca
       "base_frame", "odom_frame", "map_frame", "latency", "tag_placement_sigma", "detection_probability",
       "edge_sigma_min", "motion_alpha", "motion_sigma_min", "mcpf_particles", "mcpf_resample_threshold",
       "mcpf_likelihood_floor", "mcpf_use_no_tag", "qefir_horizon", "min_baseline", "max_translation_step",
-      "max_rotation_step", "use_coupling_error", "publish_particles", "publish_tf", "marker_period"};
+      "max_rotation_step", "use_coupling_error", "publish_particles", "publish_tf", "marker_period", "particles_period",
+      "antenna_tf_timeout", "transform_tolerance"};
   try {
     for (const auto& kv : root) {
       const std::string key = kv.first.as<std::string>();

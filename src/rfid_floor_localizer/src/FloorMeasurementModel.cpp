@@ -28,6 +28,12 @@ FloorMeasurementModel::FloorMeasurementModel(const rfid_sensor_model::DetectionA
   params_.validate();
 }
 
+Pose2 FloorMeasurementModel::antennaOffsetOnFloor(const Eigen::Isometry3d& base_from_antenna) {
+  const Eigen::Vector3d y = base_from_antenna.linear().col(1);
+  return Pose2(base_from_antenna.translation().x(), base_from_antenna.translation().y(),
+               wrapAngle(std::atan2(y.y(), y.x()) - M_PI / 2));
+}
+
 Eigen::Vector2d FloorMeasurementModel::predict(const Pose2& x, const Eigen::Vector2d& t) const {
   const Pose2 a = antennaPose(x);
   return rotation2(a.z()).transpose() * (t - a.head<2>());

@@ -43,6 +43,16 @@ TEST(FloorLocalizer, CountsBadInputAndNeverStepsBeforeLocalization) {
   EXPECT_EQ(c.reads_before_localization, 1u);
   EXPECT_EQ(c.steps, 0u);
   EXPECT_FALSE(loc.localized());
+  // A poll stamped far in the future waits at the back and does not hold up the polls after it.
+  FloorLocalizer fresh(map, DetectionArea::circle(0.1));
+  fresh.addOdometry(1.0, Pose2(0, 0, 0));
+  fresh.addRead(1e9, {});
+  fresh.addRead(1.005, {"E00400000000"});
+  fresh.addOdometry(1.01, Pose2(0.001, 0, 0));
+  fresh.addRead(1.015, {"E00400000001"});
+  fresh.addOdometry(1.02, Pose2(0.25, 0, 0));
+  EXPECT_EQ(fresh.counters().reads_before_localization, 2u);
+  EXPECT_TRUE(fresh.localized());
   FloorLocalizerParams bad;
   bad.estimators = {"qekf", "ukf"};
   EXPECT_THROW(FloorLocalizer(map, DetectionArea::circle(0.1), bad), std::invalid_argument);

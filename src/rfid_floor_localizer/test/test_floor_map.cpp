@@ -129,3 +129,17 @@ TEST(FloorMap, LoadErrorsNameFileAndProblem) {
   e = loadError(writeFile("floor_bad7.yaml", "name: empty\n"));
   EXPECT_NE(e.find("neither 'grid' nor 'tags'"), std::string::npos) << e;
 }
+
+// The shipped grid definition of the simulator's NaviFloor world lists the same tags at the same places as
+// the world's explicit list (both formats of one floor).
+TEST(FloorMap, ShippedNaviFloorGridMatchesTheWorldList) {
+  const FloorMap grid = FloorMap::loadYaml(NAVIFLOOR_GRID_FILE);
+  const FloorMap world = FloorMap::loadYaml(NAVIFLOOR_WORLD_FILE);
+  ASSERT_EQ(grid.size(), 1000u);
+  ASSERT_EQ(world.size(), grid.size());
+  for (const FloorTag& t : world.tags()) {
+    const FloorTag* g = grid.find(t.uid);
+    ASSERT_NE(g, nullptr) << t.uid;
+    EXPECT_NEAR((g->position - t.position).norm(), 0.0, 1e-9) << t.uid;
+  }
+}

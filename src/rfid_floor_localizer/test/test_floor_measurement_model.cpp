@@ -87,3 +87,21 @@ TEST(FloorMeasurementModel, RejectsBadParametersByName) {
   p.detection_probability = 0.0;
   EXPECT_THROW(FloorMeasurementModel(DetectionArea::circle(0.1), p), std::invalid_argument);
 }
+
+TEST(FloorMeasurementModel, AntennaOffsetFromDownwardOrFlatFrames) {
+  // The simulator's mount: 0.2 m ahead, 15 mm up, pitched by +90° so that x looks down.
+  Eigen::Isometry3d down = Eigen::Isometry3d::Identity();
+  down.translation() = Eigen::Vector3d(0.2, -0.1, 0.015);
+  down.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  Pose2 o = FloorMeasurementModel::antennaOffsetOnFloor(down);
+  EXPECT_NEAR(o.x(), 0.2, 1e-12);
+  EXPECT_NEAR(o.y(), -0.1, 1e-12);
+  EXPECT_NEAR(o.z(), 0.0, 1e-12);
+  // Looking down and turned by 30° about the robot's z axis.
+  down.linear() = (Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY())).toRotationMatrix();
+  EXPECT_NEAR(FloorMeasurementModel::antennaOffsetOnFloor(down).z(), 0.5, 1e-12);
+  // Flat (z up), yawed by −1 rad.
+  Eigen::Isometry3d flat = Eigen::Isometry3d::Identity();
+  flat.linear() = Eigen::AngleAxisd(-1.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  EXPECT_NEAR(FloorMeasurementModel::antennaOffsetOnFloor(flat).z(), -1.0, 1e-12);
+}

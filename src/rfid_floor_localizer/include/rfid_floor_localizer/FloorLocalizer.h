@@ -76,10 +76,11 @@ class FloorLocalizer {
  private:
   struct Poll {
     double stamp;
-    const FloorTag* tag;  // nullptr: polled, no usable tag
-    bool usable;          // false: dropped (multi-tag or unknown only): as if not polled
+    const FloorTag* tag;  // nullptr: polled, no tag
   };
+  static constexpr std::size_t kMaxPendingPolls = 1000;
   double couplingAt(double stamp);
+  void dropPollsUpTo(double stamp);
 
   const FloorMap& map_;
   FloorLocalizerParams params_;

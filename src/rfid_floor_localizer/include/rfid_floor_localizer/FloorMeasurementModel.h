@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "rfid_floor_localizer/Pose2.h"
 #include "rfid_sensor_model/DetectionArea.h"
@@ -32,6 +33,11 @@ class FloorMeasurementModel {
   using Jacobian = Eigen::Matrix<double, 2, 3>;
 
   FloorMeasurementModel(const rfid_sensor_model::DetectionArea& area, const FloorMeasurementParams& params = {});
+
+  // antenna_offset from the tf base_link -> antenna. The floor antenna frame looks down (x = boresight,
+  // doc/CONTRACTS.md) or lies flat; its y axis is horizontal either way, so the detection area's floor frame
+  // is (y turned by −90°, y) at the antenna's projection on the floor.
+  static Pose2 antennaOffsetOnFloor(const Eigen::Isometry3d& base_from_antenna);
 
   // Antenna pose in the map frame for robot pose x.
   Pose2 antennaPose(const Pose2& x) const { return compose(x, params_.antenna_offset); }

@@ -42,14 +42,6 @@ struct Event {
   std::vector<std::string> uids;
 };
 
-// The antenna frame looks down (x = boresight) or lies flat; its y axis is horizontal either way, so the
-// detection area's floor frame is (y rotated by −90°, y).
-Pose2 antennaOffsetOnFloor(const Eigen::Isometry3d& base_from_antenna) {
-  const Eigen::Vector3d y = base_from_antenna.linear().col(1);
-  return Pose2(base_from_antenna.translation().x(), base_from_antenna.translation().y(),
-               wrapAngle(std::atan2(y.y(), y.x()) - M_PI / 2));
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -111,7 +103,7 @@ int main(int argc, char** argv) {
       Eigen::Isometry3d t;
       std::string error;
       if (tf.lookup(config.base_frame, config.antenna_frame, ros::Time(0), t, &error)) {
-        config.localizer.measurement.antenna_offset = antennaOffsetOnFloor(t);
+        config.localizer.measurement.antenna_offset = FloorMeasurementModel::antennaOffsetOnFloor(t);
       } else if (!quiet) {
         std::cerr << "localize_floor: no tf " << config.base_frame << " -> " << config.antenna_frame
                   << " in the bag (" << error << "): antenna assumed at the robot centre\n";

@@ -1,0 +1,379 @@
+// ROS node around the core FloorLocalizer: /odom (+ /odom_coupling_error) and /rfid/floor_reads in,
+// /rfid_floor/<estimator>/pose, the MCPF particles, tf map -> odom (primary estimator), the floor tags as
+// markers and the bad-input counters as diagnostics out. Parameters: config/floor_localizer.yaml.
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <geometry_msgs/PoseArray.h>
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <geometry_msgs/Vector3Stamped.h>
+#include <nav_msgs/Odometry.h>
+#include <rfid_msgs/Inventory.h>
+#include <ros/ros.h>
+#include <tf2/utils.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <chrono>
+#include <map>
+#include <memory>
+
+#include "rfid_floor_localizer/FloorLocalizerConfig.h"
+#include "rfid_sensor_model/ros/InventoryConversion.h"
+#include "rfid_sensor_model/ros/ParamCheck.h"
+
+namespace rfid_floor_localizer {
+namespace {
+
+using rfid_sensor_model::readParam;
+
+geometry_msgs::Quaternion yawQuaternion(double yaw) {
+  geometry_msgs::Quaternion q;
+  q.z = std::sin(0.5 * yaw);
+  q.w = std::cos(0.5 * yaw);
+  return q;
+}
+
+// Reads every key of config/floor_localizer.yaml from the private namespace (defaults: the core structs).
+FloorLocalizerConfig readConfig(const ros::NodeHandle& pnh) {
+  FloorLocalizerConfig c;
+  FloorLocalizerParams& p = c.localizer;
+  std::string list;
+  if (pnh.getParam("estimators", list)) {
+    p.estimators = splitEstimatorList(list);
+  } else {
+    p.estimators = readParam<std::vector<std::string>>(pnh, "estimators", p.estimators);
+  }
+  c.primary = rfid_sensor_model::readParamChoice(pnh, "primary", c.primary, {"mcpf", "qekf", "qefir"});
+  p.mcpf.seed = static_cast<std::uint64_t>(readParam<int>(pnh, "seed", static_cast<int>(p.mcpf.seed), 0, 2147483647));
+  c.floor_map = readParam<std::string>(pnh, "floor_map", c.floor_map);
+  c.antenna_frame = readParam<std::string>(pnh, "antenna_frame", c.antenna_frame);
+  c.base_frame = readParam<std::string>(pnh, "base_frame", c.base_frame);
+  c.odom_frame = readParam<std::string>(pnh, "odom_frame", c.odom_frame);
+  c.map_frame = readParam<std::string>(pnh, "map_frame", c.map_frame);
+  c.detection_radius = readParam<double>(pnh, "detection_radius", c.detection_radius, 1e-3, 1.0);
+  XmlRpc::XmlRpcValue polygon;
+  if (pnh.getParam("detection_polygon", polygon)) {
+    auto number = [](XmlRpc::XmlRpcValue& v, bool& ok) {
+      if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) return static_cast<double>(v);
+      if (v.getType() == XmlRpc::XmlRpcValue::TypeInt) return static_cast<double>(static_cast<int>(v));
+      ok = false;
+      return 0.0;
+    };
+    bool ok = polygon.getType() == XmlRpc::XmlRpcValue::TypeArray;
+    for (int i = 0; ok && i < polygon.size(); ++i) {
+      ok = polygon[i].getType() == XmlRpc::XmlRpcValue::TypeArray && polygon[i].size() == 2;
+      if (ok) c.detection_polygon.emplace_back(number(polygon[i][0], ok), number(polygon[i][1], ok));
+    }
+    if (!ok || (!c.detection_polygon.empty() && c.detection_polygon.size() < 3)) {
+      rfid_sensor_model::failParam(pnh, "detection_polygon", "must be [] or a list of >= 3 [x, y] vertices (m)");
+    }
+  }
+  p.measurement.latency = readParam<double>(pnh, "latency", p.measurement.latency, 0.0, 1.0);
+  p.measurement.tag_placement_sigma = readParam<double>(pnh, "tag_placement_sigma", p.measurement.tag_placement_sigma, 0.0, 0.1);
+  p.measurement.detection_probability =
+      readParam<double>(pnh, "detection_probability", p.measurement.detection_probability, 1e-6, 1.0);
+  p.measurement.edge_sigma_min = readParam<double>(pnh, "edge_sigma_min", p.measurement.edge_sigma_min, 1e-6, 0.1);
+  std::vector<double> alpha(p.motion.alpha.data(), p.motion.alpha.data() + 12);
+  for (int i = 0; i < 12; ++i) alpha[static_cast<std::size_t>(i)] = p.motion.alpha(i / 4, i % 4);
+  alpha = readParam<std::vector<double>>(pnh, "motion_alpha", alpha);
+  if (alpha.size() != 12) rfid_sensor_model::failParam(pnh, "motion_alpha", "needs 12 numbers (3 x 4, row-major)");
+  for (int i = 0; i < 12; ++i) {
+    if (!(alpha[static_cast<std::size_t>(i)] >= 0.0)) rfid_sensor_model::failParam(pnh, "motion_alpha", "entries must be >= 0");
+    p.motion.alpha(i / 4, i % 4) = alpha[static_cast<std::size_t>(i)];
+  }
+  std::vector<double> smin = readParam<std::vector<double>>(
+      pnh, "motion_sigma_min", {p.motion.sigma_min.x(), p.motion.sigma_min.y(), p.motion.sigma_min.z()});
+  if (smin.size() != 3 || !(smin[0] > 0 && smin[1] > 0 && smin[2] > 0)) {
+    rfid_sensor_model::failParam(pnh, "motion_sigma_min", "needs 3 numbers > 0");
+  }
+  p.motion.sigma_min = Eigen::Vector3d(smin[0], smin[1], smin[2]);
+  c.use_coupling_error = readParam<bool>(pnh, "use_coupling_error", c.use_coupling_error);
+  p.mcpf.particles = readParam<int>(pnh, "mcpf_particles", p.mcpf.particles, 10, 1000000);
+  p.mcpf.resample_threshold = readParam<double>(pnh, "mcpf_resample_threshold", p.mcpf.resample_threshold, 1e-6, 1.0);
+  p.mcpf.likelihood_floor = readParam<double>(pnh, "mcpf_likelihood_floor", p.mcpf.likelihood_floor, 0.0, 0.999999);
+  p.mcpf.use_no_tag = readParam<bool>(pnh, "mcpf_use_no_tag", p.mcpf.use_no_tag);
+  p.qefir.horizon = readParam<int>(pnh, "qefir_horizon", p.qefir.horizon, 2, 100000);
+  p.global.min_baseline = readParam<double>(pnh, "min_baseline", p.global.min_baseline, 1e-3, 100.0);
+  p.max_translation_step = readParam<double>(pnh, "max_translation_step", p.max_translation_step, 1e-3, 100.0);
+  p.max_rotation_step = readParam<double>(pnh, "max_rotation_step", p.max_rotation_step, 1e-3, M_PI);
+  if (c.floor_map.empty()) rfid_sensor_model::failParam(pnh, "floor_map", "is required (path of the floor map YAML)");
+  try {
+    c.validate();
+  } catch (const std::invalid_argument& e) {
+    rfid_sensor_model::failParam(pnh, "", e.what());
+  }
+  return c;
+}
+
+class FloorLocalizerNode {
+ public:
+  FloorLocalizerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
+      : config_(readConfig(pnh)), tf_listener_(tf_buffer_), diagnostics_(nh, pnh) {
+    try {
+      map_ = std::make_unique<FloorMap>(FloorMap::loadYaml(config_.floor_map));
+    } catch (const std::exception& e) {
+      rfid_sensor_model::failParam(pnh, "floor_map", e.what());
+    }
+    publish_particles_ = readParam<bool>(pnh, "publish_particles", true);
+    publish_tf_ = readParam<bool>(pnh, "publish_tf", true);
+    particles_period_ = readParam<double>(pnh, "particles_period", 0.1, 0.0, 60.0);
+    marker_period_ = readParam<double>(pnh, "marker_period", 0.0, 0.0, 3600.0);
+    antenna_tf_timeout_ = readParam<double>(pnh, "antenna_tf_timeout", 3.0, 0.0, 600.0);
+    transform_tolerance_ = readParam<double>(pnh, "transform_tolerance", 0.1, 0.0, 10.0);
+
+    for (const std::string& e : config_.localizer.estimators) {
+      pose_pubs_[e] = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("rfid_floor/" + e + "/pose", 10);
+    }
+    if (publish_particles_) particles_pub_ = nh.advertise<geometry_msgs::PoseArray>("rfid_floor/mcpf/particles", 1);
+    markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("rfid_floor/floor_tags", 1, true);
+    odom_sub_ = nh.subscribe("odom", 200, &FloorLocalizerNode::onOdometry, this);
+    reads_sub_ = nh.subscribe("rfid/floor_reads", 200, &FloorLocalizerNode::onReads, this);
+    if (config_.use_coupling_error) coupling_sub_ = nh.subscribe("odom_coupling_error", 200, &FloorLocalizerNode::onCoupling, this);
+
+    diagnostics_.setHardwareID("rfid_floor_localizer");
+    diagnostics_.add("floor localizer", this, &FloorLocalizerNode::diagnose);
+    diag_timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { diagnostics_.force_update(); });
+    publishMarkers();
+    if (marker_period_ > 0.0) {
+      marker_timer_ = nh.createWallTimer(ros::WallDuration(marker_period_), [this](const ros::WallTimerEvent&) { publishMarkers(); });
+    }
+    start_ = std::chrono::steady_clock::now();
+    ROS_INFO_STREAM("rfid_floor_localizer: " << map_->size() << " floor tags from " << config_.floor_map
+                    << ", estimators " << list(config_.localizer.estimators) << ", primary " << config_.primary);
+  }
+
+  ~FloorLocalizerNode() {
+    if (localizer_) ROS_INFO_STREAM("rfid_floor_localizer: " << countersText());
+  }
+
+ private:
+  static std::string list(const std::vector<std::string>& v) {
+    std::string s;
+    for (const auto& x : v) s += (s.empty() ? "" : ",") + x;
+    return s;
+  }
+
+  // The localizer needs the antenna pose on the robot: built once tf has it (or, after the timeout, with
+  // the antenna assumed at the robot centre).
+  bool ready() {
+    if (localizer_) return true;
+    FloorLocalizerParams params = config_.localizer;
+    try {
+      const auto t = tf_buffer_.lookupTransform(config_.base_frame, config_.antenna_frame, ros::Time(0));
+      const auto& r = t.transform.rotation;
+      Eigen::Isometry3d base_from_antenna = Eigen::Isometry3d::Identity();
+      base_from_antenna.linear() = Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
+      base_from_antenna.translation() =
+          Eigen::Vector3d(t.transform.translation.x, t.transform.translation.y, t.transform.translation.z);
+      params.measurement.antenna_offset = FloorMeasurementModel::antennaOffsetOnFloor(base_from_antenna);
+    } catch (const tf2::TransformException& e) {
+      const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+      if (waited < antenna_tf_timeout_) {
+        ++messages_before_tf_;
+        return false;
+      }
+      ROS_WARN_STREAM("rfid_floor_localizer: no tf " << config_.base_frame << " -> " << config_.antenna_frame
+                      << " after " << antenna_tf_timeout_ << " s (" << e.what() << "): antenna at the robot centre");
+    }
+    localizer_ = std::make_unique<FloorLocalizer>(*map_, config_.detectionArea(), params);
+    const Pose2& o = params.measurement.antenna_offset;
+    ROS_INFO("rfid_floor_localizer: antenna at (%.3f, %.3f, %.1f deg) in %s", o.x(), o.y(), o.z() * 180 / M_PI,
+             config_.base_frame.c_str());
+    return true;
+  }
+
+  void onCoupling(const geometry_msgs::Vector3StampedConstPtr& msg) {
+    if (ready()) localizer_->addCouplingError(msg->header.stamp.toSec(), msg->vector.x);
+  }
+
+  void onReads(const rfid_msgs::InventoryConstPtr& msg) {
+    if (!ready()) return;
+    rfid_sensor_model::InventoryRound round;
+    std::string error;
+    if (!rfid_sensor_model::toInventoryRound(*msg, round, &error)) {
+      ++malformed_reads_;
+      ROS_WARN_STREAM_THROTTLE(5.0, "rfid_floor_localizer: malformed floor read dropped: " << error);
+      return;
+    }
+    std::vector<std::string> uids;
+    for (const auto& r : round.reads) uids.push_back(r.epc);
+    const std::size_t multi = localizer_->counters().multi_tag_reads, unknown = localizer_->counters().unknown_uids;
+    localizer_->addRead(round.stamp, uids);
+    if (localizer_->counters().multi_tag_reads > multi) {
+      ROS_WARN_STREAM_THROTTLE(5.0, "rfid_floor_localizer: " << uids.size() << " tags in one read (impossible on the "
+                               << "grid with this detection area): read dropped");
+    }
+    if (localizer_->counters().unknown_uids > unknown) {
+      ROS_WARN_STREAM_THROTTLE(5.0, "rfid_floor_localizer: tag not on the floor map ignored: " << list(uids));
+    }
+  }
+
+  void onOdometry(const nav_msgs::OdometryConstPtr& msg) {
+    if (!ready()) return;
+    const auto& p = msg->pose.pose;
+    const bool was_localized = localizer_->localized();
+    const std::size_t jumps = localizer_->counters().odometry_jumps;
+    const bool stepped = localizer_->addOdometry(msg->header.stamp.toSec(),
+                                                 Pose2(p.position.x, p.position.y, tf2::getYaw(p.orientation)));
+    if (localizer_->counters().odometry_jumps > jumps) {
+      ROS_WARN_THROTTLE(5.0, "rfid_floor_localizer: odometry jump dropped");
+    }
+    if (!stepped || !localizer_->localized()) return;
+    if (!was_localized) {
+      const Pose2 g = localizer_->globalLocalization().pose();
+      ROS_INFO("rfid_floor_localizer: global localization at (%.3f, %.3f, %.1f deg)", g.x(), g.y(), g.z() * 180 / M_PI);
+    }
+    for (const auto& e : localizer_->estimators()) publishPose(*e, msg->header.stamp);
+    if (publish_tf_) publishTf(msg->header.stamp);
+    if (publish_particles_) publishParticles(msg->header.stamp);
+  }
+
+  void publishPose(const FloorEstimator& e, const ros::Time& stamp) {
+    geometry_msgs::PoseWithCovarianceStamped m;
+    m.header.stamp = stamp;
+    m.header.frame_id = config_.map_frame;
+    const Pose2 x = e.pose();
+    m.pose.pose.position.x = x.x();
+    m.pose.pose.position.y = x.y();
+    m.pose.pose.orientation = yawQuaternion(x.z());
+    const Eigen::Matrix3d c = e.covariance();
+    const int idx[3] = {0, 1, 5};  // x, y, yaw in the 6 x 6 (x, y, z, roll, pitch, yaw)
+    for (int r = 0; r < 3; ++r) {
+      for (int k = 0; k < 3; ++k) m.pose.covariance[static_cast<std::size_t>(idx[r] * 6 + idx[k])] = c(r, k);
+    }
+    pose_pubs_[e.name()].publish(m);
+  }
+
+  void publishTf(const ros::Time& stamp) {
+    const FloorEstimator* primary = localizer_->estimator(config_.primary);
+    if (primary == nullptr) return;
+    const Pose2 t = localizer_->mapFromOdom(*primary);
+    geometry_msgs::TransformStamped m;
+    // Valid a little into the future, as amcl does, so that map -> base_link resolves at the newest odom.
+    m.header.stamp = stamp + ros::Duration(transform_tolerance_);
+    m.header.frame_id = config_.map_frame;
+    m.child_frame_id = config_.odom_frame;
+    m.transform.translation.x = t.x();
+    m.transform.translation.y = t.y();
+    m.transform.rotation = yawQuaternion(t.z());
+    tf_broadcaster_.sendTransform(m);
+  }
+
+  void publishParticles(const ros::Time& stamp) {
+    const auto* mcpf = dynamic_cast<const Mcpf*>(localizer_->estimator("mcpf"));
+    if (mcpf == nullptr || particles_pub_.getNumSubscribers() == 0) return;
+    if (!last_particles_.isZero() && (stamp - last_particles_).toSec() < particles_period_) return;
+    last_particles_ = stamp;
+    geometry_msgs::PoseArray a;
+    a.header.stamp = stamp;
+    a.header.frame_id = config_.map_frame;
+    a.poses.resize(mcpf->particles().size());
+    for (std::size_t i = 0; i < a.poses.size(); ++i) {
+      const Pose2& x = mcpf->particles()[i];
+      a.poses[i].position.x = x.x();
+      a.poses[i].position.y = x.y();
+      a.poses[i].orientation = yawQuaternion(x.z());
+    }
+    particles_pub_.publish(a);
+  }
+
+  void publishMarkers() {
+    visualization_msgs::MarkerArray array;
+    visualization_msgs::Marker tags;
+    tags.header.frame_id = config_.map_frame;
+    tags.header.stamp = ros::Time(0);
+    tags.ns = "floor_tags";
+    tags.id = 0;
+    tags.type = visualization_msgs::Marker::CUBE_LIST;
+    tags.action = visualization_msgs::Marker::ADD;
+    tags.pose.orientation.w = 1.0;
+    tags.scale.x = tags.scale.y = 0.045;  // NaviFloor tags are 45 mm squares
+    tags.scale.z = 0.002;
+    tags.color.r = 0.9f;
+    tags.color.g = 0.6f;
+    tags.color.b = 0.1f;
+    tags.color.a = 1.0f;
+    tags.points.reserve(map_->size());
+    for (const FloorTag& t : map_->tags()) {
+      geometry_msgs::Point p;
+      p.x = t.position.x();
+      p.y = t.position.y();
+      tags.points.push_back(p);
+    }
+    array.markers.push_back(tags);
+    markers_pub_.publish(array);
+  }
+
+  std::string countersText() const {
+    const FloorLocalizerCounters& c = localizer_->counters();
+    std::ostringstream s;
+    s << "odometry " << c.odometry_messages << ", steps " << c.steps << ", polls " << c.reads << " (" << c.tag_reads
+      << " with a tag), unknown UIDs " << c.unknown_uids << ", multi-tag reads " << c.multi_tag_reads
+      << ", odometry jumps " << c.odometry_jumps << ", out of order " << c.odometry_out_of_order
+      << ", reads before localization " << c.reads_before_localization << ", malformed " << malformed_reads_;
+    return s.str();
+  }
+
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
+    if (!localizer_) {
+      stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "waiting for tf " + config_.base_frame + " -> " + config_.antenna_frame);
+      stat.add("messages_before_tf", messages_before_tf_);
+      return;
+    }
+    const FloorLocalizerCounters& c = localizer_->counters();
+    if (!localizer_->localized()) {
+      stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "not localized yet (needs two distinct tags)");
+    } else if (c.multi_tag_reads + c.unknown_uids + c.odometry_jumps + malformed_reads_ > 0) {
+      stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "localized; bad input seen and dropped");
+    } else {
+      stat.summary(diagnostic_msgs::DiagnosticStatus::OK, "localized");
+    }
+    stat.add("odometry_messages", c.odometry_messages);
+    stat.add("steps", c.steps);
+    stat.add("reads", c.reads);
+    stat.add("tag_reads", c.tag_reads);
+    stat.add("unknown_uids", c.unknown_uids);
+    stat.add("multi_tag_reads", c.multi_tag_reads);
+    stat.add("odometry_jumps", c.odometry_jumps);
+    stat.add("odometry_out_of_order", c.odometry_out_of_order);
+    stat.add("reads_before_localization", c.reads_before_localization);
+    stat.add("malformed_reads", malformed_reads_);
+    stat.add("messages_before_tf", messages_before_tf_);
+  }
+
+  FloorLocalizerConfig config_;
+  std::unique_ptr<FloorMap> map_;
+  std::unique_ptr<FloorLocalizer> localizer_;
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  tf2_ros::TransformBroadcaster tf_broadcaster_;
+  diagnostic_updater::Updater diagnostics_;
+  std::map<std::string, ros::Publisher> pose_pubs_;
+  ros::Publisher particles_pub_, markers_pub_;
+  ros::Subscriber odom_sub_, reads_sub_, coupling_sub_;
+  ros::WallTimer diag_timer_, marker_timer_;
+  bool publish_particles_ = true, publish_tf_ = true;
+  double particles_period_ = 0.1, marker_period_ = 0.0, antenna_tf_timeout_ = 3.0, transform_tolerance_ = 0.1;
+  ros::Time last_particles_;
+  std::size_t messages_before_tf_ = 0, malformed_reads_ = 0;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace
+}  // namespace rfid_floor_localizer
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "rfid_floor_localizer");
+  ros::NodeHandle nh, pnh("~");
+  try {
+    rfid_floor_localizer::FloorLocalizerNode node(nh, pnh);
+    ros::spin();
+  } catch (const rfid_sensor_model::ParamError&) {
+    return 1;  // already reported with ROS_FATAL
+  } catch (const std::exception& e) {
+    ROS_FATAL_STREAM("rfid_floor_localizer: " << e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -45,6 +45,10 @@ if(RFID_BUILD_NODES)
   target_include_directories(rfid_floor_localizer_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(rfid_floor_localizer_node rfid_floor_localizer rfid_sensor_model_ros ${catkin_LIBRARIES})
   add_dependencies(rfid_floor_localizer_node ${catkin_EXPORTED_TARGETS})
+
+  find_package(benchmark REQUIRED)
+  add_executable(bench_rfid_floor_localizer bench/bench_rfid_floor_localizer.cpp)
+  target_link_libraries(bench_rfid_floor_localizer rfid_floor_localizer benchmark::benchmark)
 endif()
 
 if(CATKIN_ENABLE_TESTING)

@@ -33,6 +33,8 @@ add_library(rfid_sensor_model
   src/FingerprintModelFile.cpp
   src/FingerprintModelLearner.cpp
   src/HistogramKde.cpp
+  src/InventoryGrouper.cpp
+  src/MercuryReadParser.cpp
   src/ProgressBar.cpp
   src/TagWorld.cpp
   src/TumTrajectory.cpp
@@ -81,6 +83,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_detection_area.cpp
     test/test_error_statistics.cpp
     test/test_fingerprint.cpp
+    test/test_inventory_adapter_core.cpp
     test/test_learning.cpp
     test/test_model_files.cpp
     test/test_tag_world.cpp

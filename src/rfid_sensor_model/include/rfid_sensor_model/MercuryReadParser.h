@@ -1,0 +1,26 @@
+// The single-read string of the Mercury API ROS drivers (e.g. LibMercuryRFID, ThingMagic readers) on a
+// std_msgs/String: "<f>:<EPC>:<RSSI dBm>:<phase deg>:<freq kHz>:<tsHigh>:<tsLow>", for example
+// "0:390000010000000000000015:-75:101:865700:342:3772555736". The reader's clock in ms is
+// (tsHigh << 32) | tsLow. The first field is an integer whose meaning the driver defines (0 in every
+// recording we have); the adapter maps it to an antenna frame.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace rfid_sensor_model {
+
+struct MercuryRead {
+  long field = 0;             // the leading integer
+  std::string epc;            // upper-case hex
+  double rssi = 0.0;          // dBm
+  double phase = 0.0;         // rad in [0, 2 pi)
+  double frequency = 0.0;     // Hz
+  std::uint64_t reader_ms = 0;
+};
+
+// False (and *error set) on anything but 7 ':'-separated fields of the right kinds: a non-negative integer,
+// a non-empty hex EPC, finite RSSI/phase numbers, a frequency >= 0 and two unsigned 32-bit integers.
+bool parseMercuryRead(const std::string& text, MercuryRead& out, std::string* error = nullptr);
+
+}  // namespace rfid_sensor_model

@@ -17,8 +17,8 @@ odometry_wait: 2.0         # s, [0, 1e6]; a round newer odometry never covers is
 
 motion:                    # odometry motion model, standard deviations per step
   rot_per_rot: 0.05        # rad per rad turned, [0, 10]; paper 0.05
-  rot_per_trans: 0.02      # rad per m driven, [0, 10]
-  trans_per_trans: 0.05    # m per m driven (each axis), [0, 10]
+  rot_per_trans: 0.02      # rad per m driven, [0, 10]; 0.022 fitted on the corridor training run
+  trans_per_trans: 0.02    # m per m driven (each axis), [0, 10]; 0.018 fitted on the corridor training run
   trans_per_rot: 0.0       # m per rad turned, [0, 10]
   min_rot_std: 0.0         # rad per step, [0, 1]
   min_trans_std: 0.0       # m per step, [0, 1]

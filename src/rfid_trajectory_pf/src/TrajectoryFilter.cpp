@@ -61,6 +61,7 @@ StepReport TrajectoryFilter::step(double stamp, const Pose2D& u,
   }
   stamps_.push_back(stamp);
   StepReport report;
+  report.stamp = stamp;
   if (fingerprint != nullptr && !fingerprint->keys.empty()) correct(*fingerprint, report);
   report.effective_sample_size = effectiveSampleSize();
   return report;
@@ -84,6 +85,7 @@ void TrajectoryFilter::correct(const rfid_sensor_model::Fingerprint& fingerprint
   report.candidates = static_cast<int>(candidates_.size());
   if (!candidates_.empty()) {
     report.best_equ = candidates_.front().equ;
+    report.best_candidate_stamp = index_.stamp(candidates_.front().fingerprint);
     const int n = particleCount();
     log_weights_.resize(n);
     for (int i = 0; i < n; ++i) log_weights_[i] = std::log(weights_[i]);

@@ -14,7 +14,7 @@ namespace rfid_trajectory_pf {
 struct OdometryMotionParams {
   double rot_per_rot = 0.05;      // rad of heading std per rad turned (paper: 0.05)
   double rot_per_trans = 0.02;    // rad of heading std per m driven
-  double trans_per_trans = 0.05;  // m of position std (each axis) per m driven
+  double trans_per_trans = 0.02;  // m of position std (each axis) per m driven
   double trans_per_rot = 0.0;     // m of position std per rad turned
   double min_rot_std = 0.0;       // rad per step, added always (models a robot that slips while standing)
   double min_trans_std = 0.0;     // m per step

@@ -41,8 +41,10 @@ struct StampedPose2D {
 };
 
 struct StepReport {
+  double stamp = 0.0;
   int candidates = 0;            // similarity candidates used in the correction
   int best_equ = 0;              // EQU of the best candidate (0 if none)
+  double best_candidate_stamp = 0.0;  // when the best candidate's fingerprint was taken
   bool corrected = false;
   bool resampled = false;
   double effective_sample_size = 0.0;

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -27,9 +28,9 @@ const char* kUsage =
     "usage: estimate_trajectory --bag <run.bag> --model <fingerprint_model.yaml> --out <traj.tum>\n"
     "         [--particles N=1000] [--e-min k=5] [--s-max s=1] [--seed n=1] [--rot-noise-scale λ=0]\n"
     "         [--candidate-min-age s=10] [--oblivion-age s=0] [--resample-threshold f=0.05]\n"
-    "         [--rot-per-rot a=0.05] [--rot-per-trans a=0.02] [--trans-per-trans a=0.05]\n"
+    "         [--rot-per-rot a=0.05] [--rot-per-trans a=0.02] [--trans-per-trans a=0.02]\n"
     "         [--odom-topic /odom] [--inventory-topic /rfid/inventory]\n"
-    "         [--odometry-out <odom.tum>] [--stats-out <stats.json>] [--quiet]\n";
+    "         [--odometry-out <odom.tum>] [--stats-out <stats.json>] [--trace-out <steps.csv>] [--quiet]\n";
 
 double yawOf(const geometry_msgs::Quaternion& q) {
   return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
@@ -82,7 +83,7 @@ int main(int argc, char** argv) {
                                 "--rot-noise-scale", "--candidate-min-age", "--oblivion-age",
                                 "--resample-threshold", "--rot-per-rot", "--rot-per-trans",
                                 "--trans-per-trans", "--odom-topic", "--inventory-topic", "--odometry-out",
-                                "--stats-out"};
+                                "--stats-out", "--trace-out"};
   for (const auto& [k, v] : args) {
     bool ok = false;
     for (const char* n : known) ok |= k == n;
@@ -130,9 +131,22 @@ int main(int argc, char** argv) {
     std::vector<double> correction_ms;  // steps whose fingerprint had similarity candidates
     rfid_trajectory_pf::InventoryIntakeCounters intake;
     std::size_t messages = 0, odom_messages = 0;
+    std::unique_ptr<std::ofstream> trace;
+    if (args.count("--trace-out")) {
+      trace = std::make_unique<std::ofstream>(args["--trace-out"]);
+      *trace << "step,stamp,candidates,best_equ,candidate_stamp,n_eff,resampled,best_x,best_y\n";
+    }
     const auto consume = [&](const std::vector<rfid_trajectory_pf::StepReport>& reports) {
-      for (const auto& r : reports)
+      for (const auto& r : reports) {
         if (r.corrected) correction_ms.push_back(1e3 * r.correction_seconds);
+        if (trace) {
+          const auto& f = estimator.filter();
+          const auto best = f.particlePose(f.bestParticle());
+          *trace << f.stepCount() - reports.size() + (&r - reports.data()) + 1 << "," << std::fixed << r.stamp
+                 << "," << r.candidates << "," << r.best_equ << "," << r.best_candidate_stamp << ","
+                 << r.effective_sample_size << "," << r.resampled << "," << best.x << "," << best.y << "\n";
+        }
+      }
     };
     for (const rosbag::MessageInstance& m : view) {
       if (auto odom = m.instantiate<nav_msgs::Odometry>()) {

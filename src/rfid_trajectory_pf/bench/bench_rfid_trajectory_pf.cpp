@@ -1,0 +1,139 @@
+// Speed of the trajectory filter's correction step (candidate search in the inverted index, reweighting
+// through the ancestry tree's level-ancestor queries, resampling when due) as a function of the number of
+// particles N and of the number t of earlier fingerprints.
+//
+// The history is synthetic but shaped like a robot's: it drives along a line of "places" (0.3 m apart,
+// one inventory per place, ~20 tag/antenna keys seen per place, shared with the neighbouring places) in
+// out-and-back legs of 100 places, so that each fingerprint has similarity candidates from the outbound
+// pass, corrections and resamplings happen, and the lineages coalesce as in a real run.
+//   BM_CorrectionStep/N/t:        exploration — the robot keeps reaching new places (a warehouse day):
+//                                 every key's posting list stays short, whatever t.
+//   BM_CorrectionStepRevisit/N/t: the same 300 places over and over (one building all day): posting lists
+//                                 grow with t, the index's cost with them (still ≪ the paper's linear scan).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "rfid_sensor_model/FingerprintModel.h"
+#include "rfid_trajectory_pf/TrajectoryFilter.h"
+
+using namespace rfid_trajectory_pf;
+
+namespace {
+
+std::shared_ptr<const rfid_sensor_model::FingerprintModel> model() {
+  // p(Z = k | d): Gaussian in d whose width shrinks with k, shaped like Vorst & Zell's Fig. 2.
+  const int k_max = 30, bins = 101;
+  const double step = 0.1;
+  std::vector<double> table;
+  for (int k = 0; k <= k_max; ++k) {
+    const double sigma = 3.0 / (1.0 + 0.3 * k);
+    for (int i = 0; i < bins; ++i) table.push_back(std::exp(-0.5 * std::pow(i * step / sigma, 2)) / sigma);
+  }
+  return std::make_shared<rfid_sensor_model::FingerprintModel>(k_max, step, bins, table);
+}
+
+class SyntheticHistory {
+ public:
+  explicit SyntheticHistory(long period) : period_(period) {}
+
+  // Place index and odometry increment of step t: legs of 100 places out, 100 back.
+  long place(long t) const {
+    const long leg = t / 100, i = t % 100;
+    const long base = (leg / 2) * 100;  // each out-and-back pair advances by 100 new places
+    const long p = (leg % 2 == 0) ? base + i : base + 99 - i;
+    return period_ > 0 ? p % period_ : p;
+  }
+  // Increment from place(t - 1) to place(t) in the robot frame (heading +x out, -x back).
+  Pose2D increment(long t) const {
+    if (t % 200 == 100) return {0.0, 0.0, M_PI};   // end of the outbound leg: turn on the spot
+    if (t % 200 == 0 && t > 0) {                    // on to the next pair of legs
+      const double dx = 0.3 * static_cast<double>(place(t) - place(t - 1));
+      return {-dx, 0.0, M_PI};                      // facing -x: drive there, then turn round
+    }
+    return {0.3, 0.0, 0.0};
+  }
+  rfid_sensor_model::Fingerprint fingerprint(long t, double stamp) {
+    rfid_sensor_model::Fingerprint f;
+    f.stamp = stamp;
+    const long p = place(t);
+    for (long q = p - 2; q <= p + 2; ++q)
+      for (int tag = 0; tag < 2; ++tag)
+        for (std::uint16_t ant = 0; ant < 2; ++ant)
+          if (drop_(rng_) > 0.2)
+            f.keys.push_back(rfid_sensor_model::makeTagAntennaKey(static_cast<std::uint32_t>((q + 10) * 2 + tag), ant));
+    f.normalize();
+    return f;
+  }
+
+ private:
+  long period_;
+  std::mt19937 rng_{9};
+  std::uniform_real_distribution<double> drop_{0.0, 1.0};
+};
+
+void runCorrection(benchmark::State& state, long period) {
+  const int n = static_cast<int>(state.range(0));
+  const long history = state.range(1);
+  TrajectoryFilterParams p;
+  p.particles = n;
+  p.e_min = 5;
+  p.s_max = 1;
+  TrajectoryFilter filter(model(), p);
+  SyntheticHistory world(period);
+  filter.reset({}, 0.0);
+  long t = 0;
+  double stamp = 0.0;
+  for (; t < history; ++t) {
+    stamp += 0.7;
+    const auto f = world.fingerprint(t, stamp);
+    filter.step(stamp, world.increment(t), &f);
+  }
+  std::size_t corrections = 0, candidates = 0;
+  for (auto _ : state) {
+    stamp += 0.7;
+    const auto f = world.fingerprint(t, stamp);
+    const auto report = filter.step(stamp, world.increment(t), &f);
+    ++t;
+    corrections += report.corrected;
+    candidates += report.candidates;
+    state.SetIterationTime(report.correction_seconds);
+  }
+  state.counters["fingerprints"] = static_cast<double>(filter.index().size());
+  state.counters["corrected_share"] = static_cast<double>(corrections) / state.iterations();
+  state.counters["postings_visited"] = static_cast<double>(filter.index().lastPostingsVisited());
+  state.counters["live_nodes"] = static_cast<double>(filter.tree().liveNodes());
+  state.counters["resamplings"] = static_cast<double>(filter.resamplings());
+}
+
+void BM_CorrectionStep(benchmark::State& state) { runCorrection(state, 0); }
+void BM_CorrectionStepRevisit(benchmark::State& state) { runCorrection(state, 300); }
+
+}  // namespace
+
+// BM_CorrectionStep/1000 after 10,000 earlier fingerprints is the headline number (issue target 0.3 ms).
+BENCHMARK(BM_CorrectionStep)
+    ->ArgNames({"N", "t"})
+    ->Args({1000, 10000})
+    ->Args({1000, 1000})
+    ->Args({1000, 100000})
+    ->Args({30, 10000})
+    ->Args({100, 10000})
+    ->Args({300, 10000})
+    ->Args({3000, 10000})
+    ->Iterations(400)
+    ->UseManualTime()
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CorrectionStepRevisit)
+    ->ArgNames({"N", "t"})
+    ->Args({1000, 1000})
+    ->Args({1000, 10000})
+    ->Args({1000, 100000})
+    ->Iterations(400)
+    ->UseManualTime()
+    ->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_MAIN();

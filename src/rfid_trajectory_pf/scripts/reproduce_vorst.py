@@ -1,0 +1,291 @@
+#!/usr/bin/python3
+"""Reproduces the experiments of Vorst & Zell (Sect. VI) on the simulator's Vorst scenarios.
+
+The fingerprint model is learned on the corridor training run and the filter is tested on the 13 office
+loops. Each setting runs several times with different filter seeds (the simulated data of a loop stays
+the same, as the paper reran its filter on the same logs). Writes the tables into doc/RESULTS.md (between
+markers) and the plots (Fig. 5, 6, 7 of the paper) as PNG into doc/; bags and per-run outputs go to
+results/traj_repro/.
+"""
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import time
+from multiprocessing import Pool
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+PKG = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(PKG))
+LOOPS = ["%02d" % i for i in range(1, 14)]
+DATA_SEED = 1
+
+
+def sh(cmd):
+    res = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if res.returncode != 0:
+        sys.exit("failed (%d): %s\n%s" % (res.returncode, " ".join(cmd), res.stderr))
+    return res.stdout
+
+
+def prepare(args):
+    os.makedirs(args.out, exist_ok=True)
+    gen = os.path.join(args.devel, "lib/rfid_sim_reader/generate_dataset")
+    learn = os.path.join(args.devel, "lib/rfid_sensor_model/learn_fingerprint_model")
+    bags = {}
+    train = os.path.join(args.out, "corridor_training_s%d.bag" % DATA_SEED)
+    if not os.path.exists(train):
+        sh([gen, "--scenario", "vorst_corridor_training", "--seed", str(DATA_SEED), "--out", train, "--quiet"])
+    for loop in LOOPS:
+        bag = os.path.join(args.out, "office_loop%s_s%d.bag" % (loop, DATA_SEED))
+        if not os.path.exists(bag):
+            sh([gen, "--scenario", "vorst_office_loop" + loop, "--seed", str(DATA_SEED), "--out", bag, "--quiet"])
+        bags[loop] = bag
+    model = os.path.join(args.out, "vorst_fingerprint_model.yaml")
+    if not os.path.exists(model):
+        sh([learn, "--bag", train, "--out", model])
+    return bags, model
+
+
+def run_one(job):
+    """One filter run: estimate, evaluate against truth (and, once per loop, the odometry baseline)."""
+    devel, bag, model, out_prefix, flags, with_odometry = job
+    est = out_prefix + ".tum"
+    stats = out_prefix + ".stats.json"
+    cmd = [os.path.join(devel, "lib/rfid_trajectory_pf/estimate_trajectory"), "--bag", bag, "--model", model,
+           "--out", est, "--stats-out", stats, "--quiet"] + flags
+    if with_odometry:
+        cmd += ["--odometry-out", out_prefix + ".odom.tum"]
+    t0 = time.time()
+    sh(cmd)
+    wall = time.time() - t0
+    evaluate = os.path.join(devel, "lib/rfid_trajectory_pf/evaluate_trajectory")
+    truth = bag + ".truth.tum"
+    result = json.loads(sh([evaluate, "--estimate", est, "--truth", truth, "--json"]))
+    result["stats"] = json.load(open(stats))
+    result["wall_s"] = wall
+    if with_odometry:
+        result["odometry"] = json.loads(sh([evaluate, "--estimate", out_prefix + ".odom.tum", "--truth", truth, "--json"]))
+    return result
+
+
+def sweep(args, pool, bags, model, name, settings, loops, runs):
+    """settings: list of (label, flags). Returns {label: [result, ...]}."""
+    jobs, keys = [], []
+    for label, flags in settings:
+        for loop in loops:
+            for run in range(runs):
+                prefix = os.path.join(args.out, "runs", "%s_%s_loop%s_run%d" % (name, label, loop, run))
+                jobs.append((args.devel, bags[loop], model, prefix, flags + ["--seed", str(run + 1)], run == 0))
+                keys.append((label, loop, run))
+    os.makedirs(os.path.join(args.out, "runs"), exist_ok=True)
+    results = {}
+    for key, res in zip(keys, pool.map(run_one, jobs)):
+        res["loop"] = key[1]
+        results.setdefault(key[0], []).append(res)
+    return results
+
+
+def mean_std(xs):
+    return statistics.mean(xs), (statistics.stdev(xs) if len(xs) > 1 else 0.0)
+
+
+def read_tum(path):
+    pts = []
+    for line in open(path):
+        if line.startswith("#") or not line.strip():
+            continue
+        v = line.split()
+        pts.append((float(v[0]), float(v[1]), float(v[2])))
+    return pts
+
+
+def align(est, truth_pts, rotation, translation):
+    import math
+    c, s = math.cos(rotation), math.sin(rotation)
+    return [(c * x - s * y + translation[0], s * x + c * y + translation[1]) for _, x, y in est]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--devel", default=os.environ.get("RFID_DEVEL_DIR", os.path.join(ROOT, "devel")))
+    ap.add_argument("--out", default=os.path.join(ROOT, "results/traj_repro"))
+    ap.add_argument("--runs", type=int, default=3, help="filter seeds per N and loop, Table I (paper: 10)")
+    ap.add_argument("--grid-runs", type=int, default=2, help="filter seeds per setting and loop, Fig. 5 and 7")
+    ap.add_argument("--grid-loops", type=int, default=5, help="loops used for the e_min x s_max grid and the λ sweep")
+    ap.add_argument("--jobs", type=int, default=2)
+    args = ap.parse_args()
+    t_start = time.time()
+    bags, model = prepare(args)
+    sub = LOOPS[: args.grid_loops]
+    with Pool(args.jobs) as pool:
+        # Table I: number of particles, all 13 loops (the paper: 5 selected data sets).
+        particles = [30, 100, 300, 1000, 3000]
+        table1 = sweep(args, pool, bags, model, "N", [(str(n), ["--particles", str(n)]) for n in particles],
+                       LOOPS, args.runs)
+        # Fig. 5: e_min x s_max at N = 1000.
+        e_mins, s_maxs = [3, 5, 7, 9], [1, 2, 5]
+        grid = sweep(args, pool, bags, model, "grid",
+                     [("e%d_s%d" % (e, s), ["--e-min", str(e), "--s-max", str(s)]) for e in e_mins for s in s_maxs],
+                     sub, args.grid_runs)
+        # Fig. 7: rotational noise λ added to the odometry (and to the filter's model), N = 1000.
+        lambdas = [0.0, 0.1, 0.2, 0.3, 0.5]
+        rot = sweep(args, pool, bags, model, "rot", [("%.1f" % l, ["--rot-noise-scale", str(l)]) for l in lambdas],
+                    sub, args.grid_runs)
+    elapsed = time.time() - t_start
+
+    lines = []
+    w = lines.append
+    w("<!-- reproduce_vorst: begin (generated by scripts/reproduce_vorst.py; do not edit by hand) -->")
+    w("")
+    w("Data: `vorst_corridor_training` (model) and `vorst_office_loop01…13` (test), simulator seed %d; "
+      "%d filter seeds per N and loop for Table I, %d per setting and loop for the e_min × s_max grid and the "
+      "λ sweep (loops %s–%s) — the paper used 10; fewer here to keep the whole script at a few minutes on "
+      "2 cores. Defaults otherwise (e_min 5, s_max 1, N 1000, `config/trajectory_pf.yaml`). "
+      "Script wall time %.0f s." % (DATA_SEED, args.runs, args.grid_runs, sub[0], sub[-1], elapsed))
+    w("")
+    odo = [r["odometry"] for r in table1["1000"] if "odometry" in r]
+    w("### Table I — number of particles (13 loops × %d seeds)" % args.runs)
+    w("")
+    w("| N | residual error mean ± std (m) | maximum (m) | final deviation mean ± std (m) | correction step, mean of last 100 (ms) |")
+    w("|---|---|---|---|---|")
+    m, s = mean_std([o["mean_error"] for o in odo])
+    fm, fs = mean_std([o["final_deviation"] for o in odo])
+    w("| odometry alone | %.3f ± %.3f | %.3f | %.3f ± %.3f | – |" % (m, s, max(o["max_error"] for o in odo), fm, fs))
+    for n in particles:
+        rs = table1[str(n)]
+        m, s = mean_std([r["mean_error"] for r in rs])
+        fm, fs = mean_std([r["final_deviation"] for r in rs])
+        tm = statistics.mean([r["stats"]["mean_last100_correction_ms"] for r in rs])
+        w("| %d | %.3f ± %.3f | %.3f | %.3f ± %.3f | %.3f |" % (n, m, s, max(r["max_error"] for r in rs), fm, fs, tm))
+    w("")
+    w("Paper (Table I, real B21 data): N = 1000: 0.4706 ± 0.1492 m, max 0.8362 m, final 0.5455 ± 0.3599 m; "
+      "odometry alone 1.23 m mean residual, final deviation 3.40 m mean (7.63 m max).")
+    w("")
+    w("Per loop, N = 1000 (mean over seeds) vs. odometry:")
+    w("")
+    w("| loop | length (m) | odometry residual (m) | odometry final dev. (m) | estimate residual (m) | estimate final dev. (m) |")
+    w("|---|---|---|---|---|---|")
+    for loop in LOOPS:
+        rs = [r for r in table1["1000"] if r["loop"] == loop]
+        o = [r["odometry"] for r in rs if "odometry" in r][0]
+        info = {}
+        for line in open(bags[loop] + ".info.yaml"):
+            if ":" in line and not line.startswith("#"):
+                k, v = line.split(":", 1)
+                info[k.strip()] = v.strip()
+        w("| %s | %.0f | %.3f | %.3f | %.3f | %.3f |" % (loop, float(info.get("distance_m", "nan")), o["mean_error"],
+                                                      o["final_deviation"],
+                                                      statistics.mean(r["mean_error"] for r in rs),
+                                                      statistics.mean(r["final_deviation"] for r in rs)))
+    w("")
+    w("### Fig. 5 — e_min × s_max (N = 1000), mean residual error (m)")
+    w("")
+    w("| e_min \\ s_max | " + " | ".join(str(s) for s in s_maxs) + " |")
+    w("|---" * (len(s_maxs) + 1) + "|")
+    for e in e_mins:
+        w("| %d | " % e + " | ".join("%.3f" % statistics.mean(r["mean_error"] for r in grid["e%d_s%d" % (e, s)])
+                                     for s in s_maxs) + " |")
+    w("")
+    w("### Fig. 7 — rotational odometry noise λ (N = 1000)")
+    w("")
+    w("| λ | residual error mean (m) | final deviation mean ± std (m) | odometry residual (m) | odometry final dev. (m) |")
+    w("|---|---|---|---|---|")
+    for l in lambdas:
+        rs = rot["%.1f" % l]
+        fm, fs = mean_std([r["final_deviation"] for r in rs])
+        od = [r["odometry"] for r in rs if "odometry" in r]
+        w("| %.1f | %.3f | %.3f ± %.3f | %.3f | %.3f |" % (l, statistics.mean(r["mean_error"] for r in rs), fm, fs,
+                                                      statistics.mean(o["mean_error"] for o in od),
+                                                      statistics.mean(o["final_deviation"] for o in od)))
+    w("")
+    w("### Table II — mean time of the last 100 correction steps")
+    w("")
+    w("| N | " + " | ".join(str(n) for n in particles) + " |")
+    w("|---" * (len(particles) + 1) + "|")
+    w("| this filter (ms) | " + " | ".join(
+        "%.3f" % statistics.mean(r["stats"]["mean_last100_correction_ms"] for r in table1[str(n)]) for n in particles) + " |")
+    w("| whole run, wall (s) | " + " | ".join(
+        "%.2f" % statistics.mean(r["wall_s"] for r in table1[str(n)]) for n in particles) + " |")
+    w("| paper, 3 GHz (ms) | 0.9 | 1.0 | 1.1 | 1.6 | 3.4 |")
+    w("")
+    w("Plots: `doc/fig5_emin_smax.png`, `doc/fig6_trajectories.png`, `doc/fig7_rot_noise.png`.")
+    w("")
+    w("<!-- reproduce_vorst: end -->")
+    block = "\n".join(lines) + "\n"
+    print(block)
+
+    results_md = os.path.join(PKG, "doc/RESULTS.md")
+    text = open(results_md).read() if os.path.exists(results_md) else "# rfid_trajectory_pf results\n\n"
+    begin, end = "<!-- reproduce_vorst: begin", "<!-- reproduce_vorst: end -->"
+    if begin in text and end in text:
+        text = text[: text.index(begin)] + block.rstrip("\n") + text[text.index(end) + len(end):]
+    else:
+        text = text.rstrip("\n") + "\n\n## Reproduction of Vorst & Zell (scripts/reproduce_vorst.sh)\n\n" + block
+    open(results_md, "w").write(text)
+
+    # Fig. 5
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for s in s_maxs:
+        ax.plot(e_mins, [statistics.mean(r["mean_error"] for r in grid["e%d_s%d" % (e, s)]) for e in e_mins],
+                marker="o", label="s_max = %d" % s)
+    ax.set_xlabel("e_min")
+    ax.set_ylabel("mean residual error (m)")
+    ax.set_title("Fig. 5: similarity candidates (N = 1000)")
+    ax.grid(True, alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(PKG, "doc/fig5_emin_smax.png"), dpi=110)
+    # Fig. 7
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.errorbar(lambdas, [mean_std([r["final_deviation"] for r in rot["%.1f" % l]])[0] for l in lambdas],
+                yerr=[mean_std([r["final_deviation"] for r in rot["%.1f" % l]])[1] for l in lambdas],
+                marker="o", capsize=3, label="filter, final deviation")
+    ax.plot(lambdas, [statistics.mean(r["odometry"]["final_deviation"] for r in rot["%.1f" % l] if "odometry" in r)
+                      for l in lambdas], marker="s", label="odometry, final deviation")
+    ax.plot(lambdas, [statistics.mean(r["mean_error"] for r in rot["%.1f" % l]) for l in lambdas], marker="^",
+            label="filter, mean residual")
+    ax.set_xlabel("λ (added rotational noise, std λ·|Δθ|)")
+    ax.set_ylabel("m")
+    ax.set_title("Fig. 7: increased rotational noise (N = 1000)")
+    ax.grid(True, alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(PKG, "doc/fig7_rot_noise.png"), dpi=110)
+    # Fig. 6: the loop whose N = 1000 estimate is closest to the median residual, seed 1.
+    rs = sorted([r for r in table1["1000"] if "odometry" in r], key=lambda r: r["mean_error"])
+    pick = rs[len(rs) // 2]
+    loop = pick["loop"]
+    prefix = os.path.join(args.out, "runs", "N_1000_loop%s_run0" % loop)
+    truth = [(float(v[1]), float(v[2])) for v in
+             (l.split() for l in open(bags[loop] + ".truth.tum") if l.strip() and not l.startswith("#"))]
+    est = align(read_tum(prefix + ".tum"), truth, pick["rotation"], pick["translation"])
+    o = pick["odometry"]
+    odo = align(read_tum(prefix + ".odom.tum"), truth, o["rotation"], o["translation"])
+    fig, axes = plt.subplots(1, 2, figsize=(12, 5), sharex=True, sharey=True)
+    for ax, traj, label, err in ((axes[0], odo, "odometry", o["mean_error"]), (axes[1], est, "estimate (N = 1000)",
+                                                                              pick["mean_error"])):
+        ax.plot([p[0] for p in truth], [p[1] for p in truth], "k-", lw=1.5, label="truth")
+        ax.plot([p[0] for p in traj], [p[1] for p in traj], "-", lw=1.2, label=label)
+        ax.plot(traj[0][0], traj[0][1], "go")
+        ax.plot(traj[-1][0], traj[-1][1], "rx")
+        ax.set_title("loop %s: %s, mean residual %.2f m" % (loop, label, err))
+        ax.set_aspect("equal")
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="upper right")
+        ax.set_xlabel("x (m)")
+    axes[0].set_ylabel("y (m)")
+    fig.suptitle("Fig. 6: truth vs. odometry (left) and vs. the estimated trajectory (right), aligned")
+    fig.tight_layout()
+    fig.savefig(os.path.join(PKG, "doc/fig6_trajectories.png"), dpi=110)
+    print("reproduce_vorst: done in %.0f s" % (time.time() - t_start))
+
+
+if __name__ == "__main__":
+    main()

@@ -110,11 +110,9 @@ double UhfReader::obstacleLossDb(const Eigen::Vector3d& a, const Eigen::Vector3d
   return loss;
 }
 
-LinkBudget UhfReader::link(std::size_t tag, const Eigen::Isometry3d& antenna, double frequency,
-                           bool with_shadowing) const {
+LinkBudget UhfReader::freeLink(std::size_t tag, const Eigen::Isometry3d& antenna, double frequency) const {
   const Tag& t = world_.tags[tag];
-  const Eigen::Vector3d origin = antenna.translation();
-  const Eigen::Vector3d r = t.position - origin;
+  const Eigen::Vector3d r = t.position - antenna.translation();
   LinkBudget b;
   b.distance_m = r.norm();
   const double d = std::max(b.distance_m, params_.min_distance_m);
@@ -124,11 +122,22 @@ LinkBudget UhfReader::link(std::size_t tag, const Eigen::Isometry3d& antenna, do
   gain += params_.tag_gain_dbi + dipoleRelativeGainDb(axis_[tag].dot(dir_map), params_.tag_pattern_floor_db);
   gain -= params_.polarization_loss_db + mounting_loss_[tag];
   if (t.normal.squaredNorm() > 0.0 && t.normal.dot(-dir_map) < 0.0) gain -= params_.backside_loss_db;
-  if (!world_.obstacles.empty()) gain -= obstacleLossDb(origin, t.position);
-  if (with_shadowing) gain += shadowing_.valueDb(tag, origin);
   b.path_gain_db = gain - pathLossDb(d, frequency, params_.breakpoint_m, params_.path_loss_exponent_far);
+  return b;
+}
+
+void UhfReader::completeLink(std::size_t tag, const Eigen::Isometry3d& antenna, bool with_shadowing,
+                             LinkBudget& b) const {
+  if (!world_.obstacles.empty()) b.path_gain_db -= obstacleLossDb(antenna.translation(), world_.tags[tag].position);
+  if (with_shadowing) b.path_gain_db += shadowing_.valueDb(tag, antenna.translation());
   b.tag_power_dbm = params_.tx_power_dbm - params_.cable_loss_db + b.path_gain_db;
   b.reply_power_dbm = b.tag_power_dbm + b.path_gain_db - params_.backscatter_loss_db - params_.cable_loss_db;
+}
+
+LinkBudget UhfReader::link(std::size_t tag, const Eigen::Isometry3d& antenna, double frequency,
+                           bool with_shadowing) const {
+  LinkBudget b = freeLink(tag, antenna, frequency);
+  completeLink(tag, antenna, with_shadowing, b);
   return b;
 }
 
@@ -147,8 +156,14 @@ void UhfReader::dwell(int antenna, const Eigen::Isometry3d& pose, double t0, dou
   std::vector<Reply> decoded;
   int powered = 0;
   const double fading_margin = 3.0 * p.fading_sigma_db;
+  // Obstacles only attenuate and the shadowing field rarely exceeds 3 sigma: tags that cannot reach the
+  // threshold even so are skipped before the costly parts (what keeps the warehouse fast).
+  const double free_margin = fading_margin + 3.0 * p.shadowing_sigma_db;
+  const double tx = p.tx_power_dbm - p.cable_loss_db;
   for (std::size_t i : candidates_) {
-    const LinkBudget b = link(i, pose, frequency);
+    LinkBudget b = freeLink(i, pose, frequency);
+    if (tx + b.path_gain_db + free_margin < p.tag_sensitivity_dbm) continue;
+    completeLink(i, pose, true, b);
     if (b.tag_power_dbm + fading_margin < p.tag_sensitivity_dbm) continue;
     const double fade = p.fading_sigma_db * rng_.normal();
     if (b.tag_power_dbm + fade < p.tag_sensitivity_dbm) continue;

@@ -71,6 +71,10 @@ class UhfReader {
   void dwell(int antenna, const Eigen::Isometry3d& pose, double t0, double duration, double frequency,
              SimInventory& out);
   double obstacleLossDb(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
+  // Antenna and tag patterns, losses and path loss (no obstacles, no shadowing; powers not set).
+  LinkBudget freeLink(std::size_t tag, const Eigen::Isometry3d& antenna, double frequency) const;
+  // Adds obstacles and shadowing and sets the powers.
+  void completeLink(std::size_t tag, const Eigen::Isometry3d& antenna, bool with_shadowing, LinkBudget& b) const;
 
   UhfReaderParams params_;
   const World& world_;

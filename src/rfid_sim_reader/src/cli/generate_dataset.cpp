@@ -20,9 +20,42 @@ using namespace rfid_sim_reader;
 
 namespace {
 
+void printTable(const std::string& title, ParameterTable table, const std::string& indent) {
+  std::cout << indent << title << ":\n";
+  for (const auto& e : table.entries())
+    std::cout << indent << "  " << e.name << ": " << *e.value << "   # [" << e.min << ", " << e.max << "] " << e.doc << "\n";
+}
+
+// The defaults of every preset and component, with ranges and sources: config/presets.yaml is this output.
+void printPresets() {
+  std::cout << "# Defaults of rfid_sim_reader (generate_dataset --print-presets > config/presets.yaml).\n"
+               "# Scenario files override any of these by name (uhf_reader.parameters, hf_reader.parameters,\n"
+               "# robot.follower, robot.odometry, amcl). Values: default   # [min, max] unit, source.\n";
+  std::cout << "uhf_reader_presets:\n";
+  for (const char* name : {"impinj_speedway_r1000", "alien_alr8780"}) {
+    UhfReaderParams p = uhfReaderPreset(name);
+    printTable(name, p.table(), "  ");
+    std::cout << "    channels_hz: [";
+    for (std::size_t i = 0; i < p.channels_hz.size(); ++i) std::cout << (i ? ", " : "") << p.channels_hz[i];
+    std::cout << "]   # ETSI EN 302 208 channels (Tübingen)\n";
+  }
+  std::cout << "hf_reader_presets:\n";
+  HfReaderParams hf = hfReaderPreset("kts_srr1356");
+  printTable("kts_srr1356", hf.table(), "  ");
+  PathFollowerParams f;
+  printTable("follower", f.table(), "");
+  DiffDriveNoise d;
+  printTable("differential_odometry", d.table(), "");
+  MecanumNoise m;
+  printTable("mecanum_odometry", m.table(), "");
+  AmclParams a;
+  printTable("amcl", a.table(), "");
+}
+
 void usage() {
   std::cerr << "usage: generate_dataset [--world <world.yaml|name>] --scenario <scenario.yaml|name> --seed <n> "
                "--out <file.bag> [--quiet]\n"
+               "       generate_dataset --print-presets\n"
                "  --world defaults to the scenario's 'world'. Names resolve to "
             << packageDataDirectory() << "/{worlds,scenarios}/<name>.yaml\n";
 }
@@ -106,6 +139,10 @@ int main(int argc, char** argv) {
       }
     } else if (a == "--out") out = value();
     else if (a == "--quiet") quiet = true;
+    else if (a == "--print-presets") {
+      printPresets();
+      return 0;
+    }
     else if (a == "-h" || a == "--help") {
       usage();
       return 0;

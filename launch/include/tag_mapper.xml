@@ -1,0 +1,28 @@
+<launch>
+  <!-- The tag mapper (rfid_tag_mapper) with its documented defaults; shared by sim, replay and robot launches. -->
+  <arg name="model_file" default="$(find rfid_sensor_model)/models/liu_3d_combined.yaml"/>
+  <arg name="pose_source" default="tf"/>
+  <arg name="seed" default="0"/>
+  <arg name="map_file" default=""/>
+  <arg name="compact" default="true"/>
+  <arg name="threads" default="1"/>
+  <arg name="publish_rate" default="1.0"/>
+  <arg name="base_frame" default="base_link"/>
+  <arg name="amcl_pose_topic" default="/amcl_pose"/>
+  <arg name="odom_topic" default="/odom"/>
+  <arg name="inventory_topic" default="/rfid/inventory"/>
+  <node pkg="rfid_tag_mapper" type="rfid_tag_mapper" name="rfid_tag_mapper" output="screen">
+    <rosparam command="load" file="$(find rfid_tag_mapper)/config/tag_mapper.yaml"/>
+    <param name="model_file" value="$(arg model_file)"/>
+    <param name="pose_source" value="$(arg pose_source)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="map_file" value="$(arg map_file)"/>
+    <param name="compact/enabled" value="$(arg compact)"/>
+    <param name="threads" value="$(arg threads)"/>
+    <param name="publish_rate" value="$(arg publish_rate)"/>
+    <param name="base_frame" value="$(arg base_frame)"/>
+    <remap from="amcl_pose" to="$(arg amcl_pose_topic)"/>
+    <remap from="odom" to="$(arg odom_topic)"/>
+    <remap from="rfid/inventory" to="$(arg inventory_topic)"/>
+  </node>
+</launch>

@@ -1,0 +1,53 @@
+<launch>
+  <!-- Tag mapping on a real robot: no simulator. Needs a localizer (AMCL: /amcl_pose and tf map -> odom), the
+       robot's /odom, and a reader driver publishing rfid_msgs/Inventory rounds (reader_format:=inventory) or,
+       through rfid_sensor_model's inventory_adapter, single reads as ThingMagic Mercury API strings on
+       std_msgs/String (reader_format:=mercury). The antennas' mounting on the robot comes from here as static
+       tf (x along the boresight, REP 103); defaults are the Liu stereo pair looking left.
+       roslaunch launch/robot_tag_mapping.launch reader_topic:=/rfid/inventory model_file:=<model.yaml> -->
+  <arg name="rviz" default="false"/>
+  <arg name="model_file" default="$(find rfid_sensor_model)/models/liu_3d_combined.yaml"/>
+  <arg name="map_file" default="$(env HOME)/.ros/rfid_tag_map.yaml"/>
+  <arg name="seed" default="0"/>
+  <!-- localization: amcl (/amcl_pose + /odom, robust to a slow tf map -> odom) or tf (map -> antenna frames) -->
+  <arg name="pose_source" default="amcl"/>
+  <arg name="amcl_pose_topic" default="/amcl_pose"/>
+  <arg name="odom_topic" default="/odom"/>
+  <arg name="base_frame" default="base_link"/>
+  <!-- reader: inventory (rfid_msgs/Inventory on reader_topic) or mercury (std_msgs/String reads on reader_topic) -->
+  <arg name="reader_format" default="inventory"/>
+  <arg name="reader_topic" default="/rfid/inventory"/>
+  <arg name="adapter_args" default=""/>
+  <!-- antennas: frame names and "x y z yaw pitch roll" (m, rad) in base_frame; antenna_b_frame:="" for one -->
+  <arg name="antenna_a_frame" default="rfid_antenna_bottom"/>
+  <arg name="antenna_a_pose" default="0.1 0.25 0.35 1.5708 0 0"/>
+  <arg name="antenna_b_frame" default="rfid_antenna_top"/>
+  <arg name="antenna_b_pose" default="0.1 0.25 1.45 1.5708 0 0"/>
+
+  <arg name="check" value="$(eval reader_format in ['inventory', 'mercury'] or arg('reader_format_must_be_inventory_or_mercury'))"/>
+
+  <node pkg="tf2_ros" type="static_transform_publisher" name="antenna_a_tf"
+        args="$(arg antenna_a_pose) $(arg base_frame) $(arg antenna_a_frame)"/>
+  <node if="$(eval antenna_b_frame != '')" pkg="tf2_ros" type="static_transform_publisher" name="antenna_b_tf"
+        args="$(arg antenna_b_pose) $(arg base_frame) $(arg antenna_b_frame)"/>
+
+  <!-- Mercury API strings -> rfid_msgs/Inventory rounds on /rfid/inventory. -->
+  <node if="$(eval reader_format == 'mercury')" pkg="rfid_sensor_model" type="inventory_adapter"
+        name="inventory_adapter" output="screen" args="$(arg adapter_args)">
+    <param name="format" value="mercury"/>
+    <remap from="reads" to="$(arg reader_topic)"/>
+    <remap from="inventory" to="/rfid/inventory"/>
+  </node>
+
+  <include file="$(dirname)/include/tag_mapper.xml">
+    <arg name="model_file" value="$(arg model_file)"/>
+    <arg name="map_file" value="$(arg map_file)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="pose_source" value="$(arg pose_source)"/>
+    <arg name="amcl_pose_topic" value="$(arg amcl_pose_topic)"/>
+    <arg name="odom_topic" value="$(arg odom_topic)"/>
+    <arg name="base_frame" value="$(arg base_frame)"/>
+    <arg name="inventory_topic" value="$(eval '/rfid/inventory' if reader_format == 'mercury' else reader_topic)"/>
+  </include>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/rviz/tag_mapping.rviz"/>
+</launch>

@@ -50,6 +50,7 @@ if(RFID_BUILD_NODES)
     src/ros/BagLearning.cpp
     src/ros/BagTfBuffer.cpp
     src/ros/InventoryConversion.cpp
+    src/ros/MercuryBagConversion.cpp
   )
   target_include_directories(rfid_sensor_model_ros PUBLIC include)
   target_include_directories(rfid_sensor_model_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
@@ -57,7 +58,7 @@ if(RFID_BUILD_NODES)
   add_dependencies(rfid_sensor_model_ros ${catkin_EXPORTED_TARGETS})
 
   # Offline CLIs.
-  foreach(cli learn_antenna_model learn_fingerprint_model)
+  foreach(cli convert_mercury_bag learn_antenna_model learn_fingerprint_model)
     add_executable(${cli} src/nodes/${cli}.cpp)
     target_link_libraries(${cli} rfid_sensor_model_ros)
   endforeach()

@@ -128,3 +128,49 @@ TEST(BagTfBuffer, LooksUpChainedDynamicAndStaticTransforms) {
   EXPECT_FALSE(tf.lookup("map", "rfid_antenna_nowhere", ros::Time(1010.0), pose, &error));
   EXPECT_THROW(BagTfBuffer(rfid_sensor_model_test::tempPath("missing.bag")), std::runtime_error);
 }
+
+#include <rosbag/view.h>
+#include <std_msgs/String.h>
+
+#include "rfid_sensor_model/ros/MercuryBagConversion.h"
+
+TEST(MercuryBagConversion, GroupsStringsAndCopiesOtherTopics) {
+  const std::string in = rfid_sensor_model_test::tempPath("mercury_in.bag");
+  const std::string out = rfid_sensor_model_test::tempPath("mercury_out.bag");
+  {
+    rosbag::Bag bag(in, rosbag::bagmode::Write);
+    const char* reads[] = {"0:AA01:-60:10:865700:0:1", "0:AA02:-61:20:866300:0:2", "garbage",
+                           "0:AA01:-62:30:866900:0:3"};
+    const double times[] = {100.0, 100.3, 100.4, 100.7};
+    for (int i = 0; i < 4; ++i) {
+      std_msgs::String s;
+      s.data = reads[i];
+      bag.write("/rfid/rfid_detect", ros::Time(times[i]), s);
+    }
+    tf2_msgs::TFMessage tf;
+    tf.transforms.push_back(transform("odom", "base_link", 100.1, 0.0, 0.0, 0.0));
+    bag.write("/tf", ros::Time(100.1), tf);
+  }
+  MercuryBagConversionOptions o;
+  o.in = in;
+  o.out = out;
+  const MercuryBagConversionReport r = convertMercuryBag(o);
+  EXPECT_EQ(r.strings, 4);
+  EXPECT_EQ(r.bad_strings, 1);
+  EXPECT_EQ(r.rounds, 2);  // [100.0, 100.5) with AA01, AA02; [100.5, 101.0) with AA01
+  EXPECT_EQ(r.copied, 1);
+  rosbag::Bag bag(out, rosbag::bagmode::Read);
+  rosbag::View view(bag, rosbag::TopicQuery("/rfid/inventory"));
+  std::vector<rfid_msgs::Inventory> rounds;
+  for (const auto& m : view) rounds.push_back(*m.instantiate<rfid_msgs::Inventory>());
+  ASSERT_EQ(rounds.size(), 2u);
+  EXPECT_EQ(rounds[0].header.stamp, ros::Time(100.5));
+  ASSERT_EQ(rounds[0].reads.size(), 2u);
+  EXPECT_EQ(rounds[0].reads[1].epc, "AA02");
+  EXPECT_FLOAT_EQ(rounds[0].reads[1].rssi, -61.0f);
+  EXPECT_DOUBLE_EQ(rounds[0].reads[1].frequency, 866.3e6);
+  EXPECT_EQ(rounds[1].header.stamp, ros::Time(101.0));
+  EXPECT_EQ(rounds[1].reads[0].stamp, ros::Time(100.7));
+  rosbag::View tf_view(bag, rosbag::TopicQuery("/tf"));
+  EXPECT_EQ(tf_view.size(), 1u);
+}

@@ -21,6 +21,7 @@ fixed_height: 1.0         # m: height of every particle in 2D
 init_range: 0.0           # m: x/y radius of a new tag around the antenna; 0 = the model's maximum range
 collapse_detections: 3    # detections in a row that contradict every particle -> re-initialise the tag
 negative_information: true  # Sect. VI: non-detections of the round's other antennas, only if one detected
+likelihood_exponent: 1.0  # (0, 1]: scales every log-likelihood; 1 = the paper's Bayes update, < 1 tempers it
 
 # --- KLD-sampling (Sect. V; paper values) ---------------------------------------------------------------
 kld:

@@ -16,12 +16,13 @@ std::uint64_t rssiKey(double rssi) {
 }  // namespace
 
 CellLikelihoodTable::CellLikelihoodTable(std::shared_ptr<const rfid_sensor_model::AntennaModel> model,
-                                         std::size_t max_cached)
-    : model_(std::move(model)), max_cached_(max_cached) {
+                                         std::size_t max_cached, double exponent)
+    : model_(std::move(model)), max_cached_(max_cached), exponent_(exponent) {
   if (!model_) throw std::invalid_argument("CellLikelihoodTable: no model");
+  if (!(exponent_ > 0.0 && exponent_ <= 1.0)) throw std::invalid_argument("likelihood_exponent must be in (0, 1]");
   const int cells = model_->cellCount();
   auto miss = std::make_shared<Table>(cells + 1);
-  for (int c = -1; c < cells; ++c) (*miss)[c + 1] = static_cast<float>(std::log(model_->missLikelihood(c)));
+  for (int c = -1; c < cells; ++c) (*miss)[c + 1] = static_cast<float>(exponent_ * std::log(model_->missLikelihood(c)));
   miss_ = std::move(miss);
 }
 
@@ -29,7 +30,7 @@ std::shared_ptr<const CellLikelihoodTable::Table> CellLikelihoodTable::build(dou
   const int cells = model_->cellCount();
   auto table = std::make_shared<Table>(cells + 1);
   for (int c = -1; c < cells; ++c) {
-    (*table)[c + 1] = static_cast<float>(std::log(model_->detectionLikelihood(c, rssi)));
+    (*table)[c + 1] = static_cast<float>(exponent_ * std::log(model_->detectionLikelihood(c, rssi)));
   }
   return table;
 }

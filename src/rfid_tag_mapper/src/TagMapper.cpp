@@ -20,6 +20,9 @@ void TagMapperParams::validate() const {
          std::to_string(shard_index));
   }
   if (threads < 1 || threads > 64) fail("threads must be in [1, 64], got " + std::to_string(threads));
+  if (!(likelihood_exponent > 0.0 && likelihood_exponent <= 1.0)) {
+    fail("likelihood_exponent must be in (0, 1], got " + std::to_string(likelihood_exponent));
+  }
   if (batch_rounds < 1) fail("batch_rounds must be >= 1, got " + std::to_string(batch_rounds));
   if (!(std::isfinite(rss_min) && std::isfinite(rss_max) && rss_min < rss_max)) {
     fail("rss_min/rss_max must be finite with rss_min < rss_max");
@@ -36,14 +39,14 @@ TagMapper::~TagMapper() = default;
 
 void TagMapper::setModel(std::shared_ptr<const rfid_sensor_model::AntennaModel> model) {
   flush();
-  default_table_ = model ? std::make_shared<CellLikelihoodTable>(std::move(model)) : nullptr;
+  default_table_ = model ? std::make_shared<CellLikelihoodTable>(std::move(model), 512, params_.likelihood_exponent) : nullptr;
 }
 
 void TagMapper::setAntennaModel(const std::string& frame,
                                 std::shared_ptr<const rfid_sensor_model::AntennaModel> model) {
   flush();
   if (model) {
-    antenna_tables_[frame] = std::make_shared<CellLikelihoodTable>(std::move(model));
+    antenna_tables_[frame] = std::make_shared<CellLikelihoodTable>(std::move(model), 512, params_.likelihood_exponent);
   } else {
     antenna_tables_.erase(frame);
   }

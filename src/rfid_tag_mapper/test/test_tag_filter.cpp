@@ -243,3 +243,15 @@ TEST(TagFilter, FastCellIndexingAgreesWithTheModel) {
   }
   EXPECT_GT(compared, 2900);
 }
+
+TEST(TagFilter, LikelihoodExponentTempersTheUpdate) {
+  CellLikelihoodTable table(test::nearFarModel(0.8f, 0.2f), 512, 0.5);
+  TagFilter f(params3D(), 1);
+  f.setParticles({{0.5, 0.0, 0.0}, {2.5, 0.0, 0.0}}, {1.0, 1.0});
+  f.processRound({DetectionInput{&table, pose(0, 0, 0), NAN}}, {}, nullptr);
+  const auto w = f.weights();
+  // p^0.5: sqrt(0.8) : sqrt(0.2) = 2 : 1.
+  EXPECT_NEAR(w[0], 2.0 / 3.0, 1e-6);
+  EXPECT_NEAR(w[1], 1.0 / 3.0, 1e-6);
+  EXPECT_THROW(CellLikelihoodTable(test::nearFarModel(0.8f, 0.2f), 512, 0.0), std::invalid_argument);
+}

@@ -18,8 +18,10 @@ class CellLikelihoodTable {
  public:
   using Table = std::vector<float>;
   // max_cached: distinct RSS values kept; beyond it, detection() computes tables without caching them.
+  // exponent: every log-likelihood is multiplied by it (1: the paper's Bayes update; < 1 tempers the
+  // updates, because successive reads of a tag are not independent as Eq. 3 assumes).
   explicit CellLikelihoodTable(std::shared_ptr<const rfid_sensor_model::AntennaModel> model,
-                               std::size_t max_cached = 512);
+                               std::size_t max_cached = 512, double exponent = 1.0);
 
   const rfid_sensor_model::AntennaModel& model() const { return *model_; }
   // log p(m | cell) for a detection with `rssi` dBm (NaN: detection rate only).
@@ -33,6 +35,7 @@ class CellLikelihoodTable {
 
   std::shared_ptr<const rfid_sensor_model::AntennaModel> model_;
   std::size_t max_cached_;
+  double exponent_;
   std::shared_ptr<const Table> miss_;
   mutable std::mutex mutex_;
   mutable std::map<std::uint64_t, std::shared_ptr<const Table>> by_rssi_;

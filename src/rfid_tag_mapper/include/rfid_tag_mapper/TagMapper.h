@@ -27,6 +27,7 @@ struct TagMapperParams {
   TagFilterParams filter;
   KldParams kld;
   bool negative_information = true;  // Sect. VI
+  double likelihood_exponent = 1.0;  // (0, 1]: log-likelihoods are scaled by it (1 = the paper)
   int shard_count = 1;
   int shard_index = 0;
   int threads = 1;                   // worker threads (partitions of the tags)

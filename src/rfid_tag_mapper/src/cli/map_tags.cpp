@@ -7,6 +7,7 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -41,11 +42,19 @@ const char* kUsage = R"(usage: map_tags --bag <run.bag> --model <model.yaml> --o
   --z-levels n           n discrete heights instead of a continuous range (Table I uses 13 over 0..2.4)
   --fixed-height z       height of the 2D filter (default 1.0)
   --init-range r         x/y radius of a new tag, m (default: the model's maximum range)
+  --exponent a           likelihood exponent in (0, 1] (default 1: the paper's update)
   --compact on|off       keep converged tags as compact Gaussians (default off)
   --map-frame f          (default map)
   --topic t              (default /rfid/inventory)
   --stats                print one line of key=value statistics to stdout
 )";
+
+// CPU seconds of this process (all threads): on a shared machine wall time says little.
+double cpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
 
 bool onOff(const std::string& name, const std::string& v) {
   if (v == "on" || v == "true" || v == "1") return true;
@@ -98,7 +107,7 @@ int main(int argc, char** argv) {
     static const std::vector<std::string> known = {
         "bag", "model", "out", "dims", "particles", "kld", "kld-epsilon", "kld-kmin", "kld-bin", "negative",
         "antennas", "seed", "threads", "z-min", "z-max", "z-levels", "fixed-height", "init-range", "compact",
-        "map-frame", "topic"};
+        "map-frame", "topic", "exponent"};
     for (const auto& [k, v] : args) {
       if (std::find(known.begin(), known.end(), k) == known.end()) throw std::invalid_argument("unknown option --" + k);
     }
@@ -121,6 +130,7 @@ int main(int argc, char** argv) {
     p.filter.z_levels = std::stoi(get("z-levels", "0"));
     p.filter.fixed_height = std::stod(get("fixed-height", "1.0"));
     p.filter.init_range = std::stod(get("init-range", "0"));
+    p.likelihood_exponent = std::stod(get("exponent", "1"));
     p.filter.compact_enabled = onOff("--compact", get("compact", "off"));
     const std::string map_frame = get("map-frame", "map");
     const std::string topic = get("topic", "/rfid/inventory");
@@ -135,7 +145,7 @@ int main(int argc, char** argv) {
     rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{topic}));
     rfid_sensor_model::ProgressBar bar("map_tags", static_cast<long long>(view.size()));
     long long messages = 0, malformed = 0;
-    double mapping_seconds = 0.0;
+    double mapping_seconds = 0.0, mapping_cpu = 0.0;
     std::map<std::pair<std::string, double>, std::optional<Eigen::Isometry3d>> cache;
     const TagMapper::PoseLookup poses = [&](const std::string& frame, double stamp) {
       const auto key = std::make_pair(frame, stamp);
@@ -159,12 +169,16 @@ int main(int argc, char** argv) {
       }
       cache.clear();
       const auto t0 = std::chrono::steady_clock::now();
+      const double c0 = cpuSeconds();
       mapper.processRound(round, poses);
+      mapping_cpu += cpuSeconds() - c0;
       mapping_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       bar.update(messages);
     }
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = cpuSeconds();
     const auto estimates = mapper.estimates();
+    mapping_cpu += cpuSeconds() - c0;
     mapping_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     bar.finish();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -175,17 +189,17 @@ int main(int argc, char** argv) {
     getrusage(RUSAGE_SELF, &usage);
     std::fprintf(stderr,
                  "map_tags: %zu tags from %lld rounds, %lld detections (+%lld non-detections) in %.2f s "
-                 "(mapping %.2f s: %.0f detections/s); skipped reads: %lld unknown antenna, %lld no pose, "
+                 "(mapping %.2f s wall, %.2f s CPU: %.0f detections per CPU second); skipped reads: %lld unknown antenna, %lld no pose, "
                  "%lld bad RSS; %lld NaN RSS; %lld re-initialised; %lld time jumps back; wrote %s\n",
                  estimates.size(), s.rounds, s.detections_applied, s.misses_applied, wall, mapping_seconds,
-                 s.detections_applied / std::max(mapping_seconds, 1e-9), s.reads_unknown_antenna,
+                 mapping_cpu, s.detections_applied / std::max(mapping_cpu, 1e-9), s.reads_unknown_antenna,
                  s.reads_no_pose, s.reads_bad_rss, s.reads_nan_rss, s.reinitializations, s.time_jumps_back,
                  get("out").c_str());
     if (stats_line) {
       std::printf("tags=%zu rounds=%lld detections=%lld misses=%lld wall_s=%.4f mapping_s=%.4f "
-                  "detections_per_s=%.1f particle_bytes=%zu peak_rss_kb=%ld no_pose=%lld malformed=%lld\n",
+                  "mapping_cpu_s=%.4f detections_per_cpu_s=%.1f particle_bytes=%zu peak_rss_kb=%ld no_pose=%lld malformed=%lld\n",
                   estimates.size(), s.rounds, s.detections_applied, s.misses_applied, wall, mapping_seconds,
-                  s.detections_applied / std::max(mapping_seconds, 1e-9), mapper.particleMemoryBytes(),
+                  mapping_cpu, s.detections_applied / std::max(mapping_cpu, 1e-9), mapper.particleMemoryBytes(),
                   usage.ru_maxrss, s.reads_no_pose, malformed);
     }
   } catch (const std::exception& e) {

@@ -1,5 +1,5 @@
 <launch>
-  <!-- Replays a bag into one estimator: rosbag play --clock with /use_sim_time true, so the node sees the
+  <!-- Replays a bag into one estimator: rosbag play (with clock) with /use_sim_time true, so the node sees the
        recorded header stamps exactly as the offline twin (map_tags, estimate_trajectory, localize_floor) does.
        roslaunch launch/replay.launch bag:=<file.bag> pipeline:=tag_mapping|trajectory|floor [rviz:=true]
          [rate:=1] [delay:=2] [seed:=] [paths:=true] (paths: draw /ground_truth/odom and raw odometry) -->
@@ -45,5 +45,6 @@
     <arg name="seed" value="$(arg seed)"/>
   </include>
   <include if="$(arg paths)" file="$(dirname)/include/paths.xml"/>
+  <include if="$(eval pipeline == 'floor')" file="$(dirname)/include/floor_paths.xml"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/rviz/$(arg pipeline).rviz"/>
 </launch>

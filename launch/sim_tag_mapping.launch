@@ -2,8 +2,9 @@
   <!-- Liu et al. 3D tag mapping on the simulator: differential-drive robot following the scenario path, the
        AMCL stand-in (tf map -> odom, /amcl_pose), the stereo antenna pair as static tf from the scenario, the
        simulated UHF reader (/rfid/inventory) and the tag mapper (/rfid/tag_map, markers, particles).
-       roslaunch launch/sim_tag_mapping.launch [rviz:=true] [scenario:=liu_b110] [world:=] [seed:=1] -->
+       roslaunch launch/sim_tag_mapping.launch [rviz:=true] [scenario:=liu_b110] [world:=] [seed:=1] [speed:=1] -->
   <arg name="rviz" default="false"/>
+  <arg name="speed" default="1"/>  <!-- > 1: simulated time running this many times faster than real time -->
   <arg name="scenario" default="liu_b110"/>
   <arg name="world" default=""/>
   <arg name="seed" default="1"/>
@@ -11,6 +12,9 @@
   <arg name="pose_source" default="tf"/>
   <arg name="map_file" default=""/>
 
+  <include file="$(dirname)/include/sim_clock.xml">
+    <arg name="speed" value="$(arg speed)"/>
+  </include>
   <include file="$(find rfid_sim_reader)/launch/sim_uhf.launch">
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="world" value="$(arg world)"/>

@@ -120,9 +120,9 @@ mecanum_odometry:
   alpha_theta_theta: 0.05   # [0, 2] Heß & Röhrig Eq. 5: sigma_theta per |delta theta|
   alpha_theta_phi: 0.002   # [0, 2] Heß & Röhrig Eq. 5: sigma_theta per |delta phi|
   coupling_per_distance: 0.2   # [0, 10] rad/m, std of the coupling error increment
-  scale_x_sigma: 0   # [0, 0.5] fraction, systematic x scale (per run)
-  scale_y_sigma: 0   # [0, 0.5] fraction, systematic y scale (per run)
-  scale_yaw_sigma: 0   # [0, 0.5] fraction, systematic yaw scale (per run)
+  scale_x_sigma: 0.01   # [0, 0.5] fraction, systematic x scale (per run)
+  scale_y_sigma: 0.03   # [0, 0.5] fraction, systematic y scale (per run)
+  scale_yaw_sigma: 0.02   # [0, 0.5] fraction, systematic yaw scale (per run)
 amcl:
   sigma_xy: 0.05   # [0, 5] m, std of the position error
   sigma_yaw: 0.02   # [0, 1] rad, std of the heading error

@@ -2,7 +2,8 @@
 // the odometry plus independent Gaussian noise ε (Eq. 4) whose standard deviations are the α matrix
 // times the absolute increments (Δx_R, Δy_R, Δθ_R, Δφ_e) (Eq. 5); the coupling error φ_e of the four
 // wheels is measured by the encoders and published. The α relation is applied per odometry sample, as in
-// the paper. Optional per-run systematic scale errors (roller slip) are off by default.
+// the paper. Per-run systematic scale errors (roller slip) come on top (set their sigmas to 0 for the
+// pure Eq. 4-7 model).
 #pragma once
 
 #include "rfid_sim_reader/ParameterTable.h"
@@ -21,9 +22,11 @@ struct MecanumNoise {
                                        0.01, 0.02, 0.05, 0.002)
                                           .finished();
   double coupling_per_distance = 0.2;  // rad/m: std of Δφ_e per metre moved (wheel-speed mismatch)
-  double scale_x_sigma = 0.0;          // per-run systematic scale errors (fractions)
-  double scale_y_sigma = 0.0;
-  double scale_yaw_sigma = 0.0;
+  // Per-run systematic scale errors (fractions): roller slip makes Mecanum dead reckoning drift, more
+  // sideways than forwards (chosen; beyond Eqs. 4-7, which describe only the random part).
+  double scale_x_sigma = 0.01;
+  double scale_y_sigma = 0.03;
+  double scale_yaw_sigma = 0.02;
 
   ParameterTable table();  // alpha_<row>_<col> with row in {x, y, theta}, col in {x, y, theta, phi}
 };

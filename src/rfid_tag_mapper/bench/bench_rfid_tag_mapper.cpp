@@ -43,6 +43,8 @@ Eigen::Isometry3d antennaPose() {
   return t;
 }
 
+// Updates as in a real run: the antenna moves along a path and the RSS changes from read to read, so every
+// update touches other cells of another of 46 likelihood tables (a fixed pose would keep them in L1).
 void runUpdate(benchmark::State& state, bool three_d) {
   CellLikelihoodTable table(syntheticModel(three_d));
   TagFilterParams p;
@@ -50,10 +52,19 @@ void runUpdate(benchmark::State& state, bool three_d) {
   p.particles = static_cast<int>(state.range(0));
   TagFilter f(p, 1);
   f.initializeUniform(Eigen::Vector3d(0.0, 0.0, 0.9), table.model().maxRange());
-  const Eigen::Isometry3d pose = antennaPose();
-  const auto lik = table.detection(-62.0);
+  std::vector<Eigen::Isometry3d> poses(97);
+  std::vector<std::shared_ptr<const CellLikelihoodTable::Table>> tables;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    poses[i] = antennaPose();
+    poses[i].translation().x() += -3.0 + 0.0625 * i;
+    poses[i].linear() = Eigen::AngleAxisd(0.4 + 0.02 * i, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  }
+  for (int rss = -80; rss <= -35; ++rss) tables.push_back(table.detection(rss));
+  std::size_t k = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(f.applyLogLikelihood(table.model(), pose, lik->data()));
+    benchmark::DoNotOptimize(
+        f.applyLogLikelihood(table.model(), poses[k % poses.size()], tables[k % tables.size()]->data()));
+    ++k;
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));
   state.counters["bytes_per_particle"] = static_cast<double>(f.memoryBytes() - sizeof(TagFilter)) / f.size();

@@ -1,7 +1,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <regex>
 
 #include "TestTempDir.h"
 #include "rfid_sensor_model/AntennaModelFile.h"
@@ -32,6 +31,20 @@ AntennaModel combinedModel() {
   info.smoothing = "beta prior";
   info.observations = 12345;
   return AntennaModel(ModelDims::k3D, ModelType::kCombined, g, p, mu, sd, info, 0.002);
+}
+
+// `text` with the first occurrence of `from` replaced by `to` (unchanged if absent).
+std::string replaceFirst(const std::string& text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  if (at == std::string::npos) return text;
+  return text.substr(0, at) + to + text.substr(at + from.size());
+}
+
+// `text` without the line starting with `prefix`.
+std::string dropLine(const std::string& text, const std::string& prefix) {
+  const auto at = text.find("\n" + prefix);
+  if (at == std::string::npos) return text;
+  return text.substr(0, at) + text.substr(text.find('\n', at + 1));
 }
 
 template <class F>
@@ -94,8 +107,7 @@ TEST(AntennaModelFile, RefusesCorruptFiles) {
   const std::string text = readText(good);
   const std::string bad = tempPath("bad.yaml");
   auto corrupt = [&](const std::string& from, const std::string& to) {
-    const std::string changed = std::regex_replace(text, std::regex(from), to,
-                                                   std::regex_constants::format_first_only);
+    const std::string changed = to == "<drop line>" ? dropLine(text, from) : replaceFirst(text, from, to);
     EXPECT_NE(changed, text) << "pattern " << from << " did not match";
     writeText(bad, changed);
     return errorOf([&] { loadAntennaModel(bad); });
@@ -103,9 +115,9 @@ TEST(AntennaModelFile, RefusesCorruptFiles) {
   std::string e = corrupt("version: 1", "version: 2");
   EXPECT_NE(e.find(bad), std::string::npos) << e;
   EXPECT_NE(e.find("unsupported version 2"), std::string::npos) << e;
-  e = corrupt("p_detect: \\[0, ", "p_detect: [");
+  e = corrupt("p_detect: [0, ", "p_detect: [");
   EXPECT_NE(e.find("p_detect has 23 values, expected 24"), std::string::npos) << e;
-  e = corrupt("rss_mean: \\[-80, ", "rss_mean: [.nan, ");
+  e = corrupt("rss_mean: [-80, ", "rss_mean: [.nan, ");
   EXPECT_NE(e.find("rss_mean[0] must be finite"), std::string::npos) << e;
   e = corrupt("dims: 3", "dims: 3\ncolour: blue");
   EXPECT_NE(e.find("unknown key 'colour'"), std::string::npos) << e;
@@ -113,13 +125,13 @@ TEST(AntennaModelFile, RefusesCorruptFiles) {
   EXPECT_NE(e.find("type must be"), std::string::npos) << e;
   e = corrupt("format: rfid_sensor_model/antenna_model", "format: something_else");
   EXPECT_NE(e.find("format is 'something_else'"), std::string::npos) << e;
-  e = corrupt("cells: \\[3, 4, 2\\]", "cells: [3, 4, 3]");
+  e = corrupt("cells: [3, 4, 2]", "cells: [3, 4, 3]");
   EXPECT_NE(e.find("expected 36"), std::string::npos) << e;
-  e = corrupt("rss_std: \\[0.300000012", "rss_std: [-1");
+  e = corrupt("rss_std: [0.300000012", "rss_std: [-1");
   EXPECT_NE(e.find("rss_std[0]"), std::string::npos) << e;
-  e = corrupt("rss_std: [^\\n]*\\n", "");
+  e = corrupt("rss_std:", "<drop line>");
   EXPECT_NE(e.find("needs rss_mean and rss_std"), std::string::npos) << e;
-  e = corrupt("p_detect: \\[0, ", "p_detect: [0, 0, [");
+  e = corrupt("p_detect: [0, ", "p_detect: [0, 0, [");
   EXPECT_NE(e.find(bad), std::string::npos) << e;  // YAML syntax error still names the file
   e = errorOf([&] { loadAntennaModel(tempPath("does_not_exist.yaml")); });
   EXPECT_NE(e.find("does_not_exist.yaml: cannot open"), std::string::npos) << e;
@@ -166,8 +178,7 @@ TEST(FingerprintModelFile, RefusesCorruptFiles) {
   const std::string text = readText(good);
   const std::string bad = tempPath("fp_bad.yaml");
   auto corrupt = [&](const std::string& from, const std::string& to) {
-    const std::string changed = std::regex_replace(text, std::regex(from), to,
-                                                   std::regex_constants::format_first_only);
+    const std::string changed = to == "<drop line>" ? dropLine(text, from) : replaceFirst(text, from, to);
     EXPECT_NE(changed, text) << "pattern " << from << " did not match";
     writeText(bad, changed);
     return errorOf([&] { loadFingerprintModel(bad); });
@@ -179,13 +190,13 @@ TEST(FingerprintModelFile, RefusesCorruptFiles) {
   EXPECT_NE(e.find("k_max + 1 = 5 rows"), std::string::npos) << e;
   e = corrupt("distance_bins: 5", "distance_bins: 6");
   EXPECT_NE(e.find("table row 0 has 5 values, expected 6"), std::string::npos) << e;
-  e = corrupt("\\[0.33333333333333331", "[-0.5");
+  e = corrupt("[0.33333333333333331", "[-0.5");
   EXPECT_NE(e.find("negative"), std::string::npos) << e;
-  e = corrupt("\\[0.33333333333333331", "[.inf");
+  e = corrupt("[0.33333333333333331", "[.inf");
   EXPECT_NE(e.find("must be finite"), std::string::npos) << e;
   e = corrupt("k_max: 3", "k_max: 3\nkmax: 3");
   EXPECT_NE(e.find("unknown key 'kmax'"), std::string::npos) << e;
-  e = corrupt("distance_step: 0.25\n", "");
+  e = corrupt("distance_step:", "<drop line>");
   EXPECT_NE(e.find("missing key 'distance_step'"), std::string::npos) << e;
 }
 

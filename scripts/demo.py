@@ -72,6 +72,9 @@ def trajectory(rows):
                          "--json"], capture=True)[0])
     od = json.loads(run([tool("rfid_trajectory_pf", "evaluate_trajectory"), "--estimate", odo, "--truth", truth,
                          "--json"], capture=True)[0])
+    for name, ev in (("pf", pf), ("odom", od)):
+        with open(os.path.join(OUT, "trajectory", f"loop01.{name}.alignment.json"), "w") as f:
+            json.dump(ev, f)
     rows.append(("Trajectory (Vorst)", "residual error, N = 1000 (one office loop, one seed)", "0.47 m",
                  f"{pf['mean_error']:.3f} m"))
     rows.append(("", "residual error, odometry alone", "1.23 m", f"{od['mean_error']:.3f} m"))

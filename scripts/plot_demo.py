@@ -2,6 +2,8 @@
 """Plots of the demo's results: the tag map against the world, the trajectory against truth and odometry,
 and the floor estimators' error CDFs. Usage: plot_demo.py <demo-out-dir>"""
 import csv
+import json
+import math
 import os
 import sys
 
@@ -47,13 +49,25 @@ def plot_map(out, map_path, world_path):
     fig.savefig(os.path.join(out, "tag_map.png"), dpi=110)
 
 
+def aligned_xy(path, alignment_path):
+    """The trajectory moved by the rigid 2D transform that evaluate_trajectory found (written by demo.py)."""
+    r = read_tum(path)
+    if alignment_path is None:
+        return [v[1] for v in r], [v[2] for v in r]
+    a = json.load(open(alignment_path))
+    c, s = math.cos(a["rotation"]), math.sin(a["rotation"])
+    tx, ty = a["translation"]
+    return ([c * v[1] - s * v[2] + tx for v in r], [s * v[1] + c * v[2] + ty for v in r])
+
+
 def plot_trajectory(out, truth, odo, est):
     fig, ax = plt.subplots(figsize=(8, 6))
-    for path, label, style in ((truth, "ground truth", "k-"), (odo, "odometry", "tab:orange"),
-                               (est, "RFID fingerprint PF (aligned frame)", "tab:blue")):
-        r = read_tum(path)
-        ax.plot([v[1] for v in r], [v[2] for v in r], style if style.endswith("-") else "-",
-                color=None if style.endswith("-") else style, label=label, lw=1.2)
+    for path, label, color in ((truth, "ground truth", "k"), (odo, "odometry", "tab:orange"),
+                               (est, "RFID fingerprint PF", "tab:blue")):
+        alignment = None if path == truth else path.replace(".tum", ".alignment.json")
+        xs, ys = aligned_xy(path, alignment)
+        ax.plot(xs, ys, "-", color=color, label=label + ("" if path == truth else " (aligned to the truth)"),
+                lw=1.2)
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")

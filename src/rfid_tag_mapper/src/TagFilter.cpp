@@ -196,11 +196,12 @@ void updateLoop(int n, const std::int16_t* qx, const std::int16_t* qy, const std
     const float ux = a(0, 0) * x + a(0, 1) * y + a(0, 2) * z + b.x();
     const float uy = a(1, 0) * x + a(1, 1) * y + a(1, 2) * z + b.y();
     bool inside = ux >= 0.0f && ux < nx && uy >= 0.0f && uy < ny;
-    int cell = static_cast<int>(ux) + sx * static_cast<int>(uy);
+    // Converted only inside the grid (float -> int of an out-of-range value is undefined).
+    int cell = inside ? static_cast<int>(ux) + sx * static_cast<int>(uy) : 0;
     if (kModel3D) {
       const float uz = a(2, 0) * x + a(2, 1) * y + a(2, 2) * z + b.z();
       inside = inside && uz >= 0.0f && uz < nz;
-      cell += sxy * static_cast<int>(uz);
+      cell = inside ? cell + sxy * static_cast<int>(uz) : 0;
     }
     const float ll = log_lik[inside ? cell + 1 : 0];
     max_ll = std::max(max_ll, ll);

@@ -8,8 +8,8 @@ grid:
   cell_size: [0.5, 0.5, 0.5]
   cells: [20, 16, 8]
 info:
-  source: "/tmp/tmp.Y7Kh0JKIbv/train.bag"
-  created: "2026-12-13T08:52:17Z"
+  source: "/tmp/tmp.vD9ktHGz4x/train.bag"
+  created: "2026-12-13T09:37:02Z"
   antennas: "rfid_antenna_bottom,rfid_antenna_top"
   smoothing: "beta prior towards the 3x3x3 neighbourhood rate, m = 2.000000; rss shrinkage m = 3.000000, min std = 1.000000 dB"
   observations: 189092

@@ -3,6 +3,7 @@
 # robot.follower, robot.odometry, amcl). Values: default   # [min, max] unit, source.
 uhf_reader_presets:
   impinj_speedway_r1000:
+    ports: 4   # [1, 64] antenna ports (Speedway R1000: 4, ALR-8780: 4)
     tx_power_dbm: 30   # [0, 33] dBm conducted at the port; R1000 max 30 dBm, ALR-8780 2 W EIRP
     cable_loss_db: 1   # [0, 10] dB, coax to the antenna, typical 1 dB
     antenna_gain_dbi: 6   # [-10, 15] dBi (dBic) peak gain of the circular patch
@@ -42,6 +43,7 @@ uhf_reader_presets:
     ghost_rate: 0.01   # [0, 10] expected ghost reads (far tags via reflections) per dwell
     channels_hz: [8.657e+08, 8.663e+08, 8.669e+08, 8.675e+08]   # ETSI EN 302 208 channels (Tübingen)
   alien_alr8780:
+    ports: 4   # [1, 64] antenna ports (Speedway R1000: 4, ALR-8780: 4)
     tx_power_dbm: 28   # [0, 33] dBm conducted at the port; R1000 max 30 dBm, ALR-8780 2 W EIRP
     cable_loss_db: 1   # [0, 10] dB, coax to the antenna, typical 1 dB
     antenna_gain_dbi: 6   # [-10, 15] dBi (dBic) peak gain of the circular patch

@@ -154,6 +154,13 @@ Scenario loadScenario(const std::string& path) {
     const YAML::Node ants = r.sequence("antennas");
     for (std::size_t i = 0; i < ants.size(); ++i) s.uhf_antennas.push_back(readMount(r.element(ants[i], i, "antennas")));
     if (s.uhf_antennas.empty()) r.fail(ants, "antennas must not be empty");
+    if (static_cast<double>(s.uhf_antennas.size()) > s.uhf.ports)
+      r.fail(ants, "the " + s.uhf.model + " has " + std::to_string(static_cast<int>(s.uhf.ports)) + " antenna ports, " +
+                       std::to_string(s.uhf_antennas.size()) + " antennas given");
+    for (std::size_t i = 0; i < s.uhf_antennas.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j)
+        if (s.uhf_antennas[i].frame == s.uhf_antennas[j].frame)
+          r.fail(ants[i], "duplicate antenna frame '" + s.uhf_antennas[i].frame + "'");
     r.finish();
     try {
       s.uhf.validate();

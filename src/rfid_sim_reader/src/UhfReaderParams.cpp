@@ -6,6 +6,7 @@ namespace rfid_sim_reader {
 
 ParameterTable UhfReaderParams::table() {
   ParameterTable t("uhf reader '" + model + "'");
+  t.add("ports", ports, 1.0, 64.0, "antenna ports (Speedway R1000: 4, ALR-8780: 4)");
   t.add("tx_power_dbm", tx_power_dbm, 0.0, 33.0, "dBm conducted at the port; R1000 max 30 dBm, ALR-8780 2 W EIRP");
   t.add("cable_loss_db", cable_loss_db, 0.0, 10.0, "dB, coax to the antenna, typical 1 dB");
   t.add("antenna_gain_dbi", antenna_gain_dbi, -10.0, 15.0, "dBi (dBic) peak gain of the circular patch");

@@ -113,6 +113,10 @@ TEST(ScenarioLoader, RefusesBadInputNamingLineAndProblem) {
   m = scenarioRefusal("start: [0, 0, 0]", "start: [0, .inf, 0]");
   EXPECT_NE(m.find(":5:"), std::string::npos) << m;
   EXPECT_NE(m.find("must be finite"), std::string::npos) << m;
+  m = scenarioRefusal("    - {frame: rfid_antenna_top, xyz: [0, 0, 1], rpy: [0, 0, 0]}\n",
+                      "    - {frame: rfid_antenna_top, xyz: [0, 0, 1], rpy: [0, 0, 0]}\n"
+                      "    - {frame: rfid_antenna_top, xyz: [0, 0, 2], rpy: [0, 0, 0]}\n");
+  EXPECT_NE(m.find(":13: uhf_reader: duplicate antenna frame 'rfid_antenna_top'"), std::string::npos) << m;
   m = scenarioRefusal("start: [0, 0, 0]", "start: [0, 0]");
   EXPECT_NE(m.find("'start' must have 3 numbers"), std::string::npos) << m;
 }

@@ -58,7 +58,7 @@ Scenario loadScenario(const std::string& path);
 // Waypoints of a square path with one corner at `origin`, rotated by `angle` (rad), clockwise or not.
 std::vector<Eigen::Vector2d> squarePath(const Eigen::Vector2d& origin, double side, double angle, bool clockwise,
                                         int laps);
-// Boustrophedon coverage of a rectangle with lanes `spacing` apart, lanes rotated by `angle`.
+// Boustrophedon coverage of a rectangle with lanes along x, `spacing` apart.
 std::vector<Eigen::Vector2d> lawnmowerPath(const Eigen::Vector2d& min, const Eigen::Vector2d& max, double spacing);
 
 }  // namespace rfid_sim_reader

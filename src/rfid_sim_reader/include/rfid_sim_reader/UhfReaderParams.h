@@ -11,6 +11,7 @@ namespace rfid_sim_reader {
 
 struct UhfReaderParams {
   std::string model = "impinj_speedway_r1000";
+  double ports = 4.0;  // antenna ports of the reader
   // Forward link.
   double tx_power_dbm = 30.0;
   double cable_loss_db = 1.0;

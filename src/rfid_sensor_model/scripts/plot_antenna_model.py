@@ -39,7 +39,8 @@ def main():
                 slices.append((iz, lo[2] + (iz + 0.5) * size[2]))
     has_rss = 'rss_mean' in m
     columns = 2 if has_rss else 1
-    fig, axes = plt.subplots(len(slices), columns, figsize=(5.2 * columns, 2.9 * len(slices)), squeeze=False)
+    height = 2.9 * len(slices) + 0.4
+    fig, axes = plt.subplots(len(slices), columns, figsize=(5.2 * columns, height), squeeze=False)
     for row, (iz, zc) in enumerate(slices):
         label = '2D model' if zc is None else f'z = {zc:+.2f} m'
         ax = axes[row][0]
@@ -68,7 +69,7 @@ def main():
     title = args.title or f"{os.path.basename(args.model)}: {m['dims']}D {m['type']} model, " \
                           f"{info.get('observations', '?')} observations, antennas {info.get('antennas', '?')}"
     fig.suptitle(title, fontsize=9)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0, 1, 1 - 0.4 / height))
     fig.savefig(args.out, dpi=110)
     print(f'plot_antenna_model: wrote {args.out}')
 

@@ -130,3 +130,22 @@ TEST(AntennaModel, ConstructorRejectsInconsistentInput) {
     EXPECT_NE(std::string(e.what()).find("16"), std::string::npos) << e.what();
   }
 }
+
+#include "rfid_sensor_model/AntennaModelScore.h"
+
+TEST(AntennaModelScore, HandComputedLogLikelihoodAndBrier) {
+  std::vector<float> p(16, 0.5f);
+  p[0] = 0.8f;
+  const AntennaModel m(ModelDims::k3D, ModelType::kCombined, smallGrid(), p, std::vector<float>(16, -60.0f),
+                       std::vector<float>(16, 2.0f));
+  AntennaModelScore s(m);
+  s.add({0.1, -0.4, -0.4}, true, -60.0);   // cell 0, p = 0.8: log 0.8; combined log(0.8 * 0.19947)
+  s.add({0.1, -0.4, -0.4}, false, NAN);    // log 0.2
+  s.add({5.0, 0.0, 0.0}, false, NAN);      // outside: p = floor, log(1 - 0.001)
+  EXPECT_EQ(s.observations(), 3);
+  EXPECT_EQ(s.detections(), 1);
+  EXPECT_EQ(s.outsideGrid(), 1);
+  EXPECT_NEAR(s.meanDetectionLogLikelihood(), (std::log(0.8) + std::log(0.2) + std::log(0.999)) / 3.0, 1e-6);
+  EXPECT_NEAR(s.meanCombinedLogLikelihoodOfDetections(), std::log(0.8 * 0.19947114020071635), 1e-6);
+  EXPECT_NEAR(s.brierScore(), (0.04 + 0.64 + 1e-6) / 3.0, 1e-6);
+}

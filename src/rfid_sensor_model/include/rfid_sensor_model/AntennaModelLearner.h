@@ -30,8 +30,10 @@ struct AntennaModelLearnerParams {
   // 3D default: x [-2, 8], y [-4, 4], z [-2, 2] m in 0.25 m cells (the Speedway reads up to ~8 m). For a
   // 2D model cells.z must be 1; like its lookup, its learning ignores z (all tag heights pooled).
   AntennaGrid grid;
-  double prior_strength = 2.0;       // m, pseudo-observations of the neighbourhood prior, >= 0
-  double rss_prior_strength = 3.0;   // pseudo-detections of the RSS prior, >= 0
+  // Chosen by held-out log-likelihood (README "Sparse cells"): m = 0 / 2 / 50 / 300 scored -0.213 / -0.171 /
+  // -0.160 / -0.160 per observation on a test route the model was not learned from.
+  double prior_strength = 50.0;      // m, pseudo-observations of the neighbourhood prior, >= 0
+  double rss_prior_strength = 30.0;  // pseudo-detections of the RSS prior, >= 0
   double min_rss_std = 1.0;          // dB, > 0: the reader quantizes RSS, so sigma below ~1 dB is noise
   double floor_probability = AntennaModel::kDefaultFloorProbability;
 

@@ -26,8 +26,8 @@ int main(int argc, char** argv) {
   cl.option("pose-topic", "nav_msgs/Odometry topic with the base pose in the world frame (default: tf "
             "world frame -> antenna, the robot's own localization)", "");
   cl.option("inventory-topic", "rfid_msgs/Inventory topic", "/rfid/inventory");
-  cl.option("prior-strength", "pseudo-observations of the neighbourhood Beta prior per cell", "2");
-  cl.option("rss-prior-strength", "pseudo-detections of the neighbourhood RSS prior per cell", "3");
+  cl.option("prior-strength", "pseudo-observations of the neighbourhood Beta prior per cell", "50");
+  cl.option("rss-prior-strength", "pseudo-detections of the neighbourhood RSS prior per cell", "30");
   cl.option("min-rss-std", "lower bound of the per-cell RSS standard deviation (dB)", "1");
   cl.option("floor", "floor probability of the lookups", "0.001");
   try {

@@ -97,6 +97,17 @@ std::vector<StampedPose> readOdometryTrajectory(const std::string& path, const s
 
 AntennaBagLearningReport learnAntennaModelFromBag(const AntennaBagLearningOptions& options,
                                                   AntennaModelLearner& learner) {
+  return forEachAntennaObservation(options, [&](const AntennaObservation& o) {
+    if (o.extra_rss_sample) {
+      learner.addRssSample(o.tag_in_antenna, o.rssi);
+    } else {
+      learner.add(o.tag_in_antenna, o.detected, o.rssi);
+    }
+  });
+}
+
+AntennaBagLearningReport forEachAntennaObservation(const AntennaBagLearningOptions& options,
+                                                   const std::function<void(const AntennaObservation&)>& visit) {
   const TagWorld world = TagWorld::read(options.world);
   std::unordered_set<std::string> excluded;
   for (const auto& epc : options.exclude) {
@@ -118,7 +129,8 @@ AntennaBagLearningReport learnAntennaModelFromBag(const AntennaBagLearningOption
 
   AntennaBagLearningReport report;
   std::set<std::string> used_antennas;
-  ProgressBar progress("learning antenna model", static_cast<long long>(rounds.size()));
+  ProgressBar progress("antenna observations", static_cast<long long>(rounds.size()));
+  AntennaObservation observation;
   for (const InventoryRound& round : rounds) {
     progress.update(++report.inventories);
     for (const TagReadData& r : round.reads) {
@@ -170,15 +182,26 @@ AntennaBagLearningReport learnAntennaModelFromBag(const AntennaBagLearningOption
         if (first_rssi.emplace(r.epc, r.rssi).second) continue;
         extra_rss.push_back(&r);
       }
+      observation.antenna = &antenna;
       for (const WorldTag& tag : world.tags()) {
         if (excluded.count(tag.epc) != 0) continue;
-        const Eigen::Vector3d in_antenna = antenna_from_map * tag.position;
         const auto it = first_rssi.find(tag.epc);
-        learner.add(in_antenna, it != first_rssi.end(), it != first_rssi.end() ? it->second : 0.0);
+        observation.tag_in_antenna = antenna_from_map * tag.position;
+        observation.detected = it != first_rssi.end();
+        observation.rssi = observation.detected ? it->second : 0.0;
+        observation.extra_rss_sample = false;
+        observation.epc = &tag.epc;
+        visit(observation);
       }
       for (const TagReadData* r : extra_rss) {
         const WorldTag* tag = world.find(r->epc);
-        if (tag != nullptr && excluded.count(tag->epc) == 0) learner.addRssSample(antenna_from_map * tag->position, r->rssi);
+        if (tag == nullptr || excluded.count(tag->epc) != 0) continue;
+        observation.tag_in_antenna = antenna_from_map * tag->position;
+        observation.detected = true;
+        observation.rssi = r->rssi;
+        observation.extra_rss_sample = true;
+        observation.epc = &tag->epc;
+        visit(observation);
       }
     }
     if (used) ++report.rounds_used;

@@ -4,6 +4,7 @@
 // (nav_msgs/Odometry, e.g. /ground_truth/odom) or tf for the robot's pose in the map.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -36,8 +37,23 @@ struct AntennaBagLearningReport {
   std::string first_pose_error;        // the first tf failure, for the message
 };
 
-// Fills `learner` from the bag; throws std::runtime_error naming the bag/world on unusable input (no
-// inventory, no antenna pose at all, an excluded EPC that is not in the world, ...).
+// One reference tag seen (or not) by one antenna in one round, in the antenna's frame.
+struct AntennaObservation {
+  Eigen::Vector3d tag_in_antenna = Eigen::Vector3d::Zero();
+  bool detected = false;
+  double rssi = 0.0;              // dBm of the (first) read if detected
+  bool extra_rss_sample = false;  // a further read of an already reported detection: only its RSS counts
+  const std::string* epc = nullptr;
+  const std::string* antenna = nullptr;
+};
+
+// Walks the bag as the learner sees it: every (round, queried antenna with a pose, world tag not excluded).
+// Throws std::runtime_error naming the bag/world on unusable input (no inventory, no antenna pose at all, an
+// excluded EPC that is not in the world, ...). `options.params` is not used.
+AntennaBagLearningReport forEachAntennaObservation(const AntennaBagLearningOptions& options,
+                                                   const std::function<void(const AntennaObservation&)>& visit);
+
+// Fills `learner` from the bag (forEachAntennaObservation into AntennaModelLearner::add / addRssSample).
 AntennaBagLearningReport learnAntennaModelFromBag(const AntennaBagLearningOptions& options,
                                                   AntennaModelLearner& learner);
 

@@ -14,15 +14,18 @@
   <arg name="amcl_pose_topic" default="/amcl_pose"/>
   <arg name="odom_topic" default="/odom"/>
   <arg name="base_frame" default="base_link"/>
+  <arg name="map_frame" default="map"/>  <!-- e.g. odom on a robot without a localizer (pose_source:=tf) -->
   <!-- reader: inventory (rfid_msgs/Inventory on reader_topic) or mercury (std_msgs/String reads on reader_topic) -->
   <arg name="reader_format" default="inventory"/>
   <arg name="reader_topic" default="/rfid/inventory"/>
-  <arg name="adapter_args" default=""/>
   <!-- antennas: frame names and "x y z yaw pitch roll" (m, rad) in base_frame; antenna_b_frame:="" for one -->
   <arg name="antenna_a_frame" default="rfid_antenna_bottom"/>
   <arg name="antenna_a_pose" default="0.1 0.25 0.35 1.5708 0 0"/>
   <arg name="antenna_b_frame" default="rfid_antenna_top"/>
   <arg name="antenna_b_pose" default="0.1 0.25 1.45 1.5708 0 0"/>
+  <!-- adapter (reader_format:=mercury) -->
+  <arg name="adapter_window" default="0.5"/>  <!-- s: reads within one window form one round -->
+  <arg name="adapter_antenna_frames" default="[$(arg antenna_a_frame)]"/>  <!-- by the string's antenna index -->
 
   <arg name="check" value="$(eval reader_format in ['inventory', 'mercury'] or arg('reader_format_must_be_inventory_or_mercury'))"/>
 
@@ -31,13 +34,18 @@
   <node if="$(eval antenna_b_frame != '')" pkg="tf2_ros" type="static_transform_publisher" name="antenna_b_tf"
         args="$(arg antenna_b_pose) $(arg base_frame) $(arg antenna_b_frame)"/>
 
-  <!-- Mercury API strings -> rfid_msgs/Inventory rounds on /rfid/inventory. -->
-  <node if="$(eval reader_format == 'mercury')" pkg="rfid_sensor_model" type="inventory_adapter"
-        name="inventory_adapter" output="screen" args="$(arg adapter_args)">
-    <param name="format" value="mercury"/>
-    <remap from="reads" to="$(arg reader_topic)"/>
-    <remap from="inventory" to="/rfid/inventory"/>
-  </node>
+  <!-- Mercury API strings -> rfid_msgs/Inventory rounds on /rfid/inventory (rfid_sensor_model's adapter, its
+       defaults from config/inventory_adapter.yaml; rounds by a time window, antenna by the string's index). -->
+  <group if="$(eval reader_format == 'mercury')">
+    <node pkg="rfid_sensor_model" type="inventory_adapter" name="inventory_adapter" output="screen">
+      <rosparam command="load" file="$(find rfid_sensor_model)/config/inventory_adapter.yaml"/>
+      <param name="input_topic" value="$(arg reader_topic)"/>
+      <param name="output_topic" value="/rfid/inventory"/>
+      <param name="base_frame" value="$(arg base_frame)"/>
+      <param name="window" value="$(arg adapter_window)"/>
+      <rosparam param="antenna_frames" subst_value="true">$(arg adapter_antenna_frames)</rosparam>
+    </node>
+  </group>
 
   <include file="$(dirname)/include/tag_mapper.xml">
     <arg name="model_file" value="$(arg model_file)"/>
@@ -47,6 +55,7 @@
     <arg name="amcl_pose_topic" value="$(arg amcl_pose_topic)"/>
     <arg name="odom_topic" value="$(arg odom_topic)"/>
     <arg name="base_frame" value="$(arg base_frame)"/>
+    <arg name="map_frame" value="$(arg map_frame)"/>
     <arg name="inventory_topic" value="$(eval '/rfid/inventory' if reader_format == 'mercury' else reader_topic)"/>
   </include>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/rviz/tag_mapping.rviz"/>

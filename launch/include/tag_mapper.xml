@@ -8,6 +8,7 @@
   <arg name="threads" default="1"/>
   <arg name="publish_rate" default="1.0"/>
   <arg name="base_frame" default="base_link"/>
+  <arg name="map_frame" default="map"/>
   <arg name="amcl_pose_topic" default="/amcl_pose"/>
   <arg name="odom_topic" default="/odom"/>
   <arg name="inventory_topic" default="/rfid/inventory"/>
@@ -21,6 +22,7 @@
     <param name="threads" value="$(arg threads)"/>
     <param name="publish_rate" value="$(arg publish_rate)"/>
     <param name="base_frame" value="$(arg base_frame)"/>
+    <param name="map_frame" value="$(arg map_frame)"/>
     <remap from="amcl_pose" to="$(arg amcl_pose_topic)"/>
     <remap from="odom" to="$(arg odom_topic)"/>
     <remap from="rfid/inventory" to="$(arg inventory_topic)"/>

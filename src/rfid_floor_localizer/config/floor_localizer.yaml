@@ -51,9 +51,13 @@ mcpf_use_no_tag: true
 
 # QEFIR horizon N in odometry steps, [2, 100000]; N_opt ~ 200 in the paper (Fig. 6).
 qefir_horizon: 200
+# Length unit (m) in which the QEFIR's G_s = I and R = I hold, (0, 1000]: it weighs position against
+# heading in G_s (1 m against 1 rad by default; 0.001 would be the paper's millimetres, worse here).
+qefir_length_unit: 1.0
 
-# Global localization: shortest odometry baseline between the first two tags, m, (0, 100].
-min_baseline: 0.2
+# Global localization: shortest odometry baseline between the first two tags, m, (0, 100]. Along a grid
+# line, the baseline from one tag's centre to the next tag's first detection is pitch - R = 0.15 m.
+min_baseline: 0.1
 # Larger odometry increments per message are jumps and are dropped (m, (0, 100]; rad, (0, pi]).
 max_translation_step: 0.5
 max_rotation_step: 1.0

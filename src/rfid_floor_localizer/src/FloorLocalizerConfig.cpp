@@ -58,7 +58,7 @@ FloorLocalizerConfig loadFloorLocalizerConfig(const std::string& path, FloorLoca
       "estimators", "primary", "seed", "floor_map", "detection_radius", "detection_polygon", "antenna_frame",
       "base_frame", "odom_frame", "map_frame", "latency", "tag_placement_sigma", "detection_probability",
       "edge_sigma_min", "motion_alpha", "motion_sigma_min", "mcpf_particles", "mcpf_resample_threshold",
-      "mcpf_likelihood_floor", "mcpf_use_no_tag", "qefir_horizon", "min_baseline", "max_translation_step",
+      "mcpf_likelihood_floor", "mcpf_use_no_tag", "qefir_horizon", "qefir_length_unit", "min_baseline", "max_translation_step",
       "max_rotation_step", "use_coupling_error", "publish_particles", "publish_tf", "marker_period", "particles_period",
       "antenna_tf_timeout", "transform_tolerance"};
   try {
@@ -110,6 +110,7 @@ FloorLocalizerConfig loadFloorLocalizerConfig(const std::string& path, FloorLoca
     if (root["mcpf_particles"]) p.mcpf.particles = root["mcpf_particles"].as<int>();
     if (root["mcpf_use_no_tag"]) p.mcpf.use_no_tag = root["mcpf_use_no_tag"].as<bool>();
     if (root["qefir_horizon"]) p.qefir.horizon = root["qefir_horizon"].as<int>();
+    if (root["qefir_length_unit"]) p.qefir.length_unit = root["qefir_length_unit"].as<double>();
     config.validate();
   } catch (const YAML::Exception& e) {
     throw fail(std::string("bad value: ") + e.what());

@@ -58,14 +58,20 @@ bool GlobalLocalization::addDetection(const std::string& uid, const Eigen::Vecto
   }
   const Eigen::Vector2d dt = tag_position - first_tag_, ds = seen - first_seen;
   const double rotation = wrapAngle(std::atan2(dt.y(), dt.x()) - std::atan2(ds.y(), ds.x()));
-  const Eigen::Vector2d translation = tag_position - rotation2(rotation) * seen;
+  // The second tag is seen on entering its area, so it lies ahead of the antenna: for a straight pass at a
+  // uniformly distributed lateral offset through a disc of radius R, on average by π R / 4 along the
+  // motion (≈ the baseline direction). Shifting along the baseline leaves the heading as it is.
+  const double entry_depth = 0.25 * M_PI * std::sqrt(measurement_.area().area() / M_PI);
+  const Eigen::Vector2d seen_tag = seen + entry_depth * ds.normalized();
+  const Eigen::Vector2d translation = tag_position - rotation2(rotation) * seen_tag;
   map_from_odom_ = Pose2(translation.x(), translation.y(), rotation);
   pose_ = compose(map_from_odom_, odom_pose);
   baseline_ = baseline;
 
+  // Position: the area's spread about the entry estimate plus R. Heading: both ends of the tag-to-tag
+  // direction are uncertain by that spread across it.
   const Eigen::Matrix2d position_cov = measurement_.areaCovariance() + measurement_.noiseCovariance(0.0);
-  // Both ends of the baseline are uncertain by the position covariance.
-  const double heading_var = 2.0 * 0.5 * position_cov.trace() / (baseline * baseline);
+  const double heading_var = 2.0 * 0.5 * position_cov.trace() / (tag_distance * tag_distance);
   covariance_.setZero();
   covariance_.topLeftCorner<2, 2>() = position_cov;
   covariance_(2, 2) = heading_var;

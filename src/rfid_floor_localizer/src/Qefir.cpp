@@ -10,6 +10,9 @@ void QefirParams::validate() const {
   if (horizon < 2 || horizon > 100000) {
     throw std::invalid_argument("qefir horizon must be in [2, 100000] steps, got " + std::to_string(horizon));
   }
+  if (!(length_unit > 0.0 && length_unit <= 1000.0)) {
+    throw std::invalid_argument("qefir length_unit must be in (0, 1000] m, got " + std::to_string(length_unit));
+  }
 }
 
 Qefir::Qefir(const MecanumMotionModel& motion, const FloorMeasurementModel& measurement, const QefirParams& params)
@@ -17,13 +20,16 @@ Qefir::Qefir(const MecanumMotionModel& motion, const FloorMeasurementModel& meas
   params_.validate();
   steps_.resize(static_cast<std::size_t>(params_.horizon));
   estimates_.resize(static_cast<std::size_t>(params_.horizon) + 1);
-  gain_scale_ = 0.5 * measurement_.areaCovariance().trace();
+  unit_variance_ = params_.length_unit * params_.length_unit;
+  g_start_ = Eigen::Vector3d(unit_variance_, unit_variance_, 1.0).asDiagonal();
+  // G is the error covariance for measurement noise u² I: rescale to the area's Σ.
+  gain_scale_ = 0.5 * measurement_.areaCovariance().trace() / unit_variance_;
 }
 
 void Qefir::initialize(const Pose2& pose, const Eigen::Matrix3d& covariance) {
   bootstrap_.initialize(pose, covariance);
   x_ = bootstrap_.pose();
-  g_ = Eigen::Matrix3d::Identity();
+  g_ = g_start_;
   steps_seen_ = 0;
   estimates_[0] = x_;
 }
@@ -41,7 +47,7 @@ void Qefir::step(const FloorStep& step) {
   // Horizon l = s+1 … k with s = k − N, started from this filter's own estimate at s.
   const std::size_t s = steps_seen_ - n;
   Pose2 x = estimates_[s % (n + 1)];
-  Eigen::Matrix3d g = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d g = g_start_;
   Eigen::Matrix3d phi, w;
   Eigen::Vector2d z_hat;
   FloorMeasurementModel::Jacobian h;
@@ -56,12 +62,12 @@ void Qefir::step(const FloorStep& step) {
     }
     measurement_.predictWithJacobian(x, st.tag_position, z_hat, h);
     const Eigen::Matrix<double, 3, 2> ph = p_bar * h.transpose();
-    const Eigen::Matrix2d innovation_gain = Eigen::Matrix2d::Identity() + h * ph;
+    const Eigen::Matrix2d innovation_gain = unit_variance_ * Eigen::Matrix2d::Identity() + h * ph;
     const Eigen::Matrix<double, 3, 2> k = ph * innovation_gain.inverse();
     g = p_bar - k * ph.transpose();
     g = 0.5 * (g + g.transpose()).eval();
     if (!measurement_.inArea(z_hat)) {
-      // G Hᵀ = P̄Hᵀ(I + HP̄Hᵀ)⁻¹ = k, so x += G Hᵀ Δy needs no second product.
+      // G Hᵀ R⁻¹ = P̄Hᵀ(R + HP̄Hᵀ)⁻¹ = k, so x += G Hᵀ Δy (in units where R = I) needs no second product.
       x += k * (measurement_.areaMean() - z_hat);
       x.z() = wrapAngle(x.z());
     }

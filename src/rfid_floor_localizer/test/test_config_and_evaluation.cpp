@@ -36,6 +36,8 @@ TEST(FloorLocalizerConfig, ShippedDefaultsLoadAndMatchTheStructs) {
   EXPECT_EQ(c.localizer.estimators, d.localizer.estimators);
   EXPECT_EQ(c.primary, d.primary);
   EXPECT_EQ(c.localizer.qefir.horizon, 200);
+  EXPECT_DOUBLE_EQ(c.localizer.qefir.length_unit, d.localizer.qefir.length_unit);
+  EXPECT_DOUBLE_EQ(c.localizer.global.min_baseline, d.localizer.global.min_baseline);
   EXPECT_EQ(c.localizer.mcpf.particles, 1000);
   EXPECT_EQ(c.localizer.motion.alpha, d.localizer.motion.alpha);
   EXPECT_DOUBLE_EQ(c.localizer.measurement.latency, d.localizer.measurement.latency);

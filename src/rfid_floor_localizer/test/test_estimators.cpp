@@ -103,6 +103,46 @@ TEST(Qefir, HorizonRerunFromUnitGainHandCase) {
   EXPECT_NEAR(f.noisePowerGain()(0, 0), 1.0, 1e-12);
 }
 
+TEST(Qefir, LengthUnitWeighsHeadingAgainstPosition) {
+  const MecanumMotionModel motion;
+  const FloorMeasurementModel meas(DetectionArea::circle(0.1), quietReader());
+  // One step with the tag 0.2 m to the left (ẑ = (0, 0.2) at θ = 0): H = [[-1, 0, 0], [0, -1, 0]] has no
+  // heading column there (the antenna is at the centre), so the y row alone: gain u² / (u² + u²) = 1/2
+  // whatever the unit, y moves by 0.1. Then a step of 1 m forward makes the heading observable.
+  for (double unit : {1.0, 0.01}) {
+    QefirParams params;
+    params.horizon = 2;
+    params.length_unit = unit;
+    Qefir f(motion, meas, params);
+    f.initialize(Pose2(0, 0, 0), Eigen::Matrix3d::Identity() * 1e-4);
+    f.step(standStill());
+    f.step(standStill(ReaderObservation::kTag, {0.0, 0.2}));
+    EXPECT_NEAR(f.pose().y(), 0.1, 1e-9) << unit;
+  }
+  // 1 m forward, then the tag 0.2 m to the left: Δy = (0, −0.2). The motion couples heading into y:
+  // P̄ = Φ diag(u², u², 1) Φᵀ has P̄_yy = u² + 1, P̄_yθ = 1. In metres heading and y share the correction;
+  // in centimetres (u = 0.01) the heading, uncertain by 1 rad against 1 cm, takes almost all of it.
+  double heading[2];
+  int i = 0;
+  for (double unit : {1.0, 0.01}) {
+    QefirParams params;
+    params.horizon = 2;
+    params.length_unit = unit;
+    Qefir f(motion, meas, params);
+    f.initialize(Pose2(0, 0, 0), Eigen::Matrix3d::Identity() * 1e-4);
+    FloorStep forward = standStill();
+    forward.u << 1.0, 0.0, 0.0, 0.0;
+    f.step(forward);
+    f.step(standStill(ReaderObservation::kTag, {1.0, 0.2}));
+    heading[i++] = f.pose().z();
+  }
+  // u = 1: P̄ = [[1,0,0],[0,2,1],[0,1,1]], H = [[-1,0,0.2],[0,-1,0]], S = I + HP̄Hᵀ = [[2.04,-0.2],[-0.2,3]];
+  // the θ row of P̄Hᵀ is (0.2, −1), S⁻¹ Δy = (−0.04, −0.408) / det S with det S = 6.08:
+  // θ += (0.2 · −0.04 + 0.408) / 6.08 = 0.4 / 6.08 = 0.0657895.
+  EXPECT_NEAR(heading[0], 0.4 / 6.08, 1e-6);
+  EXPECT_GT(heading[1], 0.19);
+}
+
 TEST(Qefir, RejectsTooShortHorizon) {
   const MecanumMotionModel motion;
   const FloorMeasurementModel meas(DetectionArea::circle(0.1), quietReader());

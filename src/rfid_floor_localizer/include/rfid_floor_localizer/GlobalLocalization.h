@@ -6,7 +6,8 @@
 //
 // The robot crosses a tag's area over several polls: the first tag's antenna position is the mean over
 // all its consecutive detections (the closest approach on a straight pass), the second tag's is its first
-// detection so that estimation starts at once.
+// detection, moved ahead along the motion by the mean depth at which a pass enters the area, so that
+// estimation starts at once.
 #pragma once
 
 #include <Eigen/Core>
@@ -19,8 +20,9 @@ namespace rfid_floor_localizer {
 
 struct GlobalLocalizationParams {
   // Shortest odometry baseline between the two detections (m) that fixes the heading; a shorter one
-  // starts over with the second tag as the first.
-  double min_baseline = 0.2;  // (0, 100]
+  // starts over with the second tag as the first. Along a grid line the baseline from one tag's centre to
+  // the next tag's first detection is only pitch − R = 0.15 m.
+  double min_baseline = 0.1;  // (0, 100]
   void validate() const;
 };
 

@@ -17,6 +17,10 @@ namespace rfid_floor_localizer {
 
 struct QefirParams {
   int horizon = 200;  // N, steps; [2, 100000]
+  // The length unit (m) in which G_s = I and R = I hold. The EFIR ignores noise statistics, but G = I
+  // still weighs position against heading by the units: in metres 1 m against 1 rad, in millimetres (the
+  // paper's figures) 1 mm against 1 rad. In SI: G_s = diag(u², u², 1), R = u² I.
+  double length_unit = 1.0;  // (0, 1000]
   void validate() const;
 };
 
@@ -48,6 +52,8 @@ class Qefir : public FloorEstimator {
   Pose2 x_ = Pose2::Zero();
   Eigen::Matrix3d g_ = Eigen::Matrix3d::Identity();
   double gain_scale_ = 1.0;
+  Eigen::Matrix3d g_start_ = Eigen::Matrix3d::Identity();
+  double unit_variance_ = 1.0;
 };
 
 }  // namespace rfid_floor_localizer

@@ -94,6 +94,7 @@ FloorLocalizerConfig readConfig(const ros::NodeHandle& pnh) {
   p.mcpf.likelihood_floor = readParam<double>(pnh, "mcpf_likelihood_floor", p.mcpf.likelihood_floor, 0.0, 0.999999);
   p.mcpf.use_no_tag = readParam<bool>(pnh, "mcpf_use_no_tag", p.mcpf.use_no_tag);
   p.qefir.horizon = readParam<int>(pnh, "qefir_horizon", p.qefir.horizon, 2, 100000);
+  p.qefir.length_unit = readParam<double>(pnh, "qefir_length_unit", p.qefir.length_unit, 1e-6, 1000.0);
   p.global.min_baseline = readParam<double>(pnh, "min_baseline", p.global.min_baseline, 1e-3, 100.0);
   p.max_translation_step = readParam<double>(pnh, "max_translation_step", p.max_translation_step, 1e-3, 100.0);
   p.max_rotation_step = readParam<double>(pnh, "max_rotation_step", p.max_rotation_step, 1e-3, M_PI);

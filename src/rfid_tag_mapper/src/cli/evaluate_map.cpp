@@ -6,29 +6,29 @@
 #include <iostream>
 #include <string>
 
+#include <rfid_sensor_model/CommandLine.h>
 #include <rfid_sensor_model/ErrorStatistics.h>
 #include <rfid_sensor_model/TagWorld.h>
 
 #include "rfid_tag_mapper/TagMapFile.h"
 
 int main(int argc, char** argv) {
+  rfid_sensor_model::CommandLine cl("evaluate_map", "errors of a tag map against the world's tag positions");
+  cl.option("map", "tag map YAML (map_tags, the node)", "", true);
+  cl.option("world", "world YAML with the true tag positions", "", true);
+  cl.flag("json", "print JSON instead of a table");
   std::string map_path, world_path;
   bool json = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--json") {
-      json = true;
-    } else if (a == "--map" && i + 1 < argc) {
-      map_path = argv[++i];
-    } else if (a == "--world" && i + 1 < argc) {
-      world_path = argv[++i];
-    } else {
-      std::cerr << "usage: evaluate_map --map <map.yaml> --world <world.yaml> [--json]\n";
-      return a == "--help" || a == "-h" ? 0 : 2;
+  try {
+    if (!cl.parse(argc, argv)) {
+      std::cout << cl.help();
+      return 0;
     }
-  }
-  if (map_path.empty() || world_path.empty()) {
-    std::cerr << "usage: evaluate_map --map <map.yaml> --world <world.yaml> [--json]\n";
+    map_path = cl.get("map");
+    world_path = cl.get("world");
+    json = cl.given("json");
+  } catch (const std::exception& e) {
+    std::cerr << e.what() << "\n" << cl.help();
     return 2;
   }
   try {

@@ -16,6 +16,7 @@
 
 #include <rfid_msgs/Inventory.h>
 #include <rfid_sensor_model/AntennaModelFile.h>
+#include <rfid_sensor_model/CommandLine.h>
 #include <rfid_sensor_model/ProgressBar.h>
 #include <rfid_sensor_model/ros/BagTfBuffer.h>
 #include <rfid_sensor_model/ros/InventoryConversion.h>
@@ -27,28 +28,6 @@ using namespace rfid_tag_mapper;
 
 namespace {
 
-const char* kUsage = R"(usage: map_tags --bag <run.bag> --model <model.yaml> --out <map.yaml> [options]
-  --dims 2|3             filter dimension (default 3); 2: fixed height
-  --particles N          particles of a new tag (default 13000 in 3D, 1000 in 2D)
-  --kld on|off           KLD-sampling (default on)
-  --kld-epsilon e        KLD epsilon (default 0.01)
-  --kld-kmin k           KLD k_min (default 1000)
-  --kld-bin b            KLD bin edge, m (default 0.5)
-  --negative on|off      negative information, Sect. VI (default on)
-  --antennas a,b         antenna frames to use (default: all)
-  --seed n               random seed (default 0)
-  --threads n            worker threads (default 2; the result does not depend on it)
-  --z-min z --z-max z    height range of a new 3D tag (default 0, 3)
-  --z-levels n           n discrete heights instead of a continuous range (Table I uses 13 over 0..2.4)
-  --fixed-height z       height of the 2D filter (default 1.0)
-  --init-range r         x/y radius of a new tag, m (default: the model's maximum range)
-  --exponent a           likelihood exponent in (0, 1] (default 1: the paper's update)
-  --compact on|off       keep converged tags as compact Gaussians (default off)
-  --map-frame f          (default map)
-  --topic t              (default /rfid/inventory)
-  --stats                print one line of key=value statistics to stdout
-)";
-
 // CPU seconds of this process (all threads): on a shared machine wall time says little.
 double cpuSeconds() {
   timespec ts{};
@@ -56,84 +35,70 @@ double cpuSeconds() {
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
-bool onOff(const std::string& name, const std::string& v) {
-  if (v == "on" || v == "true" || v == "1") return true;
-  if (v == "off" || v == "false" || v == "0") return false;
-  throw std::invalid_argument(name + " must be on or off, got '" + v + "'");
-}
-
-std::vector<std::string> splitList(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    if (!item.empty()) out.push_back(item);
-  }
-  return out;
+bool onOff(const rfid_sensor_model::CommandLine& cl, const std::string& name) {
+  const std::string v = cl.get(name);
+  if (v == "on") return true;
+  if (v == "off") return false;
+  throw rfid_sensor_model::CommandLineError("--" + name + " must be on or off, got '" + v + "'");
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::map<std::string, std::string> args;
-  bool stats_line = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
-      std::cout << kUsage;
+  rfid_sensor_model::CommandLine cl("map_tags", "maps the tags of a bag with the rfid_tag_mapper core (offline twin)");
+  cl.option("bag", "bag with /rfid/inventory, /tf, /tf_static", "", true);
+  cl.option("model", "antenna model YAML (learn_antenna_model)", "", true);
+  cl.option("out", "tag map YAML to write", "", true);
+  cl.option("dims", "filter dimension: 3, or 2 (fixed height)", "3");
+  cl.option("particles", "particles of a new tag (default 13000 in 3D, 1000 in 2D)", "");
+  cl.option("kld", "KLD-sampling on|off", "on");
+  cl.option("kld-epsilon", "KLD epsilon", "0.01");
+  cl.option("kld-kmin", "KLD k_min", "1000");
+  cl.option("kld-bin", "KLD bin edge (m)", "0.5");
+  cl.option("negative", "negative information (Sect. VI) on|off", "on");
+  cl.option("antennas", "comma-separated antenna frames to use (default: all)", "");
+  cl.option("seed", "random seed", "0");
+  cl.option("threads", "worker threads (the result does not depend on it)", "2");
+  cl.option("z-min", "lowest height of a new 3D tag (m)", "0");
+  cl.option("z-max", "highest height of a new 3D tag (m)", "3");
+  cl.option("z-levels", "0: continuous heights; n >= 2: n equally spaced heights (Table I: 13 over 0..2.4)", "0");
+  cl.option("fixed-height", "height of the 2D filter (m)", "1.0");
+  cl.option("init-range", "x/y radius of a new tag (m); 0: the model's maximum range", "0");
+  cl.option("exponent", "likelihood exponent in (0, 1]; 1: the paper's update", "1");
+  cl.option("compact", "keep converged tags as compact Gaussians on|off", "off");
+  cl.option("map-frame", "map frame", "map");
+  cl.option("topic", "inventory topic", "/rfid/inventory");
+  cl.flag("stats", "print one line of key=value statistics to stdout");
+  try {
+    if (!cl.parse(argc, argv)) {
+      std::cout << cl.help();
       return 0;
     }
-    if (a == "--stats") {
-      stats_line = true;
-      continue;
-    }
-    if (a.rfind("--", 0) != 0 || i + 1 >= argc) {
-      std::cerr << "map_tags: unexpected argument '" << a << "'\n" << kUsage;
-      return 2;
-    }
-    args[a.substr(2)] = argv[++i];
-  }
-  const auto get = [&](const std::string& k, const std::string& d = "") {
-    auto it = args.find(k);
-    return it == args.end() ? d : it->second;
-  };
-  for (const char* required : {"bag", "model", "out"}) {
-    if (get(required).empty()) {
-      std::cerr << "map_tags: --" << required << " is required\n" << kUsage;
-      return 2;
-    }
-  }
-  try {
-    static const std::vector<std::string> known = {
-        "bag", "model", "out", "dims", "particles", "kld", "kld-epsilon", "kld-kmin", "kld-bin", "negative",
-        "antennas", "seed", "threads", "z-min", "z-max", "z-levels", "fixed-height", "init-range", "compact",
-        "map-frame", "topic", "exponent"};
-    for (const auto& [k, v] : args) {
-      if (std::find(known.begin(), known.end(), k) == known.end()) throw std::invalid_argument("unknown option --" + k);
-    }
     TagMapperParams p;
-    const std::string dims = get("dims", "3");
-    if (dims != "2" && dims != "3") throw std::invalid_argument("--dims must be 2 or 3");
-    p.filter.dims = dims == "2" ? FilterDims::k2D : FilterDims::k3D;
-    p.filter.particles = std::stoi(get("particles", dims == "2" ? "1000" : "13000"));
-    p.kld.enabled = onOff("--kld", get("kld", "on"));
-    p.kld.epsilon = std::stod(get("kld-epsilon", "0.01"));
-    p.kld.k_min = std::stoi(get("kld-kmin", "1000"));
-    p.kld.bin_size = std::stod(get("kld-bin", "0.5"));
-    p.negative_information = onOff("--negative", get("negative", "on"));
-    p.antennas = splitList(get("antennas"));
-    p.seed = std::stoull(get("seed", "0"));
-    p.threads = std::stoi(get("threads", "2"));
+    const int dims = static_cast<int>(cl.getInt("dims", 2, 3));
+    p.filter.dims = dims == 2 ? FilterDims::k2D : FilterDims::k3D;
+    p.filter.particles = cl.given("particles") ? static_cast<int>(cl.getInt("particles", 1, 10000000))
+                                               : (dims == 2 ? 1000 : 13000);
+    p.kld.enabled = onOff(cl, "kld");
+    p.kld.epsilon = cl.getDouble("kld-epsilon", 1e-6, 1.0);
+    p.kld.k_min = static_cast<int>(cl.getInt("kld-kmin", 1, 10000000));
+    p.kld.bin_size = cl.getDouble("kld-bin", 0.01, 100.0);
+    p.negative_information = onOff(cl, "negative");
+    p.antennas = cl.getList("antennas");
+    p.seed = static_cast<std::uint64_t>(cl.getInt("seed", 0, 1LL << 62));
+    p.threads = static_cast<int>(cl.getInt("threads", 1, 64));
     p.batch_rounds = 256;
-    p.filter.z_min = std::stod(get("z-min", "0"));
-    p.filter.z_max = std::stod(get("z-max", "3"));
-    p.filter.z_levels = std::stoi(get("z-levels", "0"));
-    p.filter.fixed_height = std::stod(get("fixed-height", "1.0"));
-    p.filter.init_range = std::stod(get("init-range", "0"));
-    p.likelihood_exponent = std::stod(get("exponent", "1"));
-    p.filter.compact_enabled = onOff("--compact", get("compact", "off"));
-    const std::string map_frame = get("map-frame", "map");
-    const std::string topic = get("topic", "/rfid/inventory");
+    p.filter.z_min = cl.getDouble("z-min", -100.0, 100.0);
+    p.filter.z_max = cl.getDouble("z-max", -100.0, 100.0);
+    p.filter.z_levels = static_cast<int>(cl.getInt("z-levels", 0, 1000));
+    p.filter.fixed_height = cl.getDouble("fixed-height", -100.0, 100.0);
+    p.filter.init_range = cl.getDouble("init-range", 0.0, 1000.0);
+    p.likelihood_exponent = cl.getDouble("exponent", 1e-6, 1.0);
+    p.filter.compact_enabled = onOff(cl, "compact");
+    const bool stats_line = cl.given("stats");
+    const auto get = [&](const std::string& k) { return cl.get(k); };
+    const std::string map_frame = get("map-frame");
+    const std::string topic = get("topic");
 
     auto model = std::make_shared<rfid_sensor_model::AntennaModel>(rfid_sensor_model::loadAntennaModel(get("model")));
     TagMapper mapper(p);
@@ -202,6 +167,9 @@ int main(int argc, char** argv) {
                   mapping_cpu, s.detections_applied / std::max(mapping_cpu, 1e-9), mapper.particleMemoryBytes(),
                   usage.ru_maxrss, s.reads_no_pose, malformed);
     }
+  } catch (const rfid_sensor_model::CommandLineError& e) {
+    std::cerr << e.what() << "\n" << cl.help();
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "map_tags: " << e.what() << "\n";
     return 1;

@@ -21,13 +21,13 @@ shoot_inside_x() {
   roslaunch -p "$port" "$launch_file" rviz:=true seed:="$seed" speed:="$speed" >"$log" 2>&1 &
   local pid=$!
   trap 'kill -INT $pid 2>/dev/null || true; wait $pid 2>/dev/null || true' EXIT
-  # rviz's window first (a loaded machine may take a while), then the pipeline's activity.
+  # rviz's window first (a loaded machine may take a while): the screen is black (one colour) until it draws.
   local waited=0
-  until xwininfo -root -tree 2>/dev/null | grep -qi '"[^"]*rviz[^"]*"'; do
-    sleep 1
-    waited=$((waited + 1))
+  until [ "$(import -window root "$png" 2>/dev/null && convert "$png" -format %k info: 2>/dev/null || echo 0)" -gt 16 ]; do
+    sleep 2
+    waited=$((waited + 2))
     if [ $waited -ge 90 ] || ! kill -0 "$pid" 2>/dev/null; then
-      echo "screenshots.sh: no rviz window after $waited s; see $log" >&2
+      echo "screenshots.sh: rviz drew nothing in $waited s; see $log" >&2
       return 1
     fi
   done

@@ -25,6 +25,7 @@ export bin out
 
 # One run: dataset (kept if present: the generator is deterministic), the three estimators, their errors.
 run_one() {
+  set -eo pipefail
   local scenario="$1" seed="$2" base="$out/$1_s$2"
   [ -f "$base.bag" ] || "$bin/rfid_sim_reader/generate_dataset" --scenario "$scenario" --seed "$seed" --out "$base.bag" >/dev/null
   "$bin/rfid_floor_localizer/localize_floor" --bag "$base.bag" --floor "$RFID_ROOT/src/rfid_floor_localizer/config/navifloor_floor.yaml" \
@@ -36,6 +37,7 @@ run_one() {
 }
 # The QEFIR alone with horizon N on the Heß scenario.
 run_horizon() {
+  set -eo pipefail
   local seed="$1" n="$2" base="$out/navifloor_square_cw5_s$1"
   "$bin/rfid_floor_localizer/localize_floor" --bag "$base.bag" --floor "$RFID_ROOT/src/rfid_floor_localizer/config/navifloor_floor.yaml" \
     --out "$base.N$n" --estimators qefir --horizon "$n" --quiet
@@ -44,10 +46,10 @@ run_horizon() {
 export -f run_one run_horizon
 
 for s in $scenarios; do for seed in $(seq 1 "$seeds"); do echo "$s $seed"; done; done |
-  xargs -P "$jobs" -n 2 bash -c 'run_one "$0" "$1"'
+  xargs -P "$jobs" -n 2 bash -ec 'run_one "$0" "$1"'
 echo "reproduce_hess: estimators done after $((SECONDS - start)) s"
 for seed in $(seq 1 "$seeds"); do for n in $horizons; do echo "$seed $n"; done; done |
-  xargs -P "$jobs" -n 2 bash -c 'run_horizon "$0" "$1"'
+  xargs -P "$jobs" -n 2 bash -ec 'run_horizon "$0" "$1"'
 echo "reproduce_hess: horizon sweep done after $((SECONDS - start)) s"
 /usr/bin/python3 "$here/reproduce_hess.py" --results "$out" --doc "$pkg/doc" --seeds "$seeds" \
   --scenarios $scenarios --horizons $horizons \

@@ -1,4 +1,4 @@
-// Speed of the trajectory filter's correction step (candidate search in the inverted index, reweighting
+// Speed of the trajectory filter's correction step (thread CPU time, reported as manual time) (candidate search in the inverted index, reweighting
 // through the ancestry tree's level-ancestor queries, resampling when due) as a function of the number of
 // particles N and of the number t of earlier fingerprints.
 //
@@ -93,6 +93,7 @@ void runCorrection(benchmark::State& state, long period) {
     filter.step(stamp, world.increment(t), &f);
   }
   std::size_t corrections = 0, candidates = 0;
+  double corrected_seconds = 0.0;
   for (auto _ : state) {
     stamp += 0.7;
     const auto f = world.fingerprint(t, stamp);
@@ -100,10 +101,13 @@ void runCorrection(benchmark::State& state, long period) {
     ++t;
     corrections += report.corrected;
     candidates += report.candidates;
+    if (report.corrected) corrected_seconds += report.correction_seconds;
     state.SetIterationTime(report.correction_seconds);
   }
   state.counters["fingerprints"] = static_cast<double>(filter.index().size());
   state.counters["corrected_share"] = static_cast<double>(corrections) / state.iterations();
+  // Time of the steps that reweighted (had a similarity candidate); "Time" averages over all steps.
+  state.counters["us_per_reweighting"] = corrections > 0 ? 1e6 * corrected_seconds / corrections : 0.0;
   state.counters["postings_visited"] = static_cast<double>(filter.index().lastPostingsVisited());
   state.counters["live_nodes"] = static_cast<double>(filter.tree().liveNodes());
   state.counters["resamplings"] = static_cast<double>(filter.resamplings());

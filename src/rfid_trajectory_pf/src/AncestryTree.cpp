@@ -26,6 +26,7 @@ AncestryTree::NodeId AncestryTree::createRoot(const Pose2D& pose) {
   n.pose = pose;
   n.refs = 1;
   n.jump = id;
+  n.jump_depth = 0;
   return id;
 }
 
@@ -42,6 +43,7 @@ AncestryTree::NodeId AncestryTree::createChild(NodeId parent, const Pose2D& pose
   const NodeId j1 = p.jump;
   const NodeId j2 = nodes_[j1].jump;
   n.jump = (p.depth - nodes_[j1].depth == nodes_[j1].depth - nodes_[j2].depth) ? j2 : parent;
+  n.jump_depth = nodes_[n.jump].depth;
   return id;
 }
 
@@ -64,44 +66,28 @@ AncestryTree::NodeId AncestryTree::ancestorAt(NodeId node, std::uint32_t depth) 
   if (depth > nodes_[node].depth) throw std::out_of_range("AncestryTree::ancestorAt: depth below node");
   while (nodes_[node].depth > depth) {
     const Node& n = nodes_[node];
-    node = nodes_[n.jump].depth >= depth ? n.jump : n.parent;
+    node = n.jump_depth >= depth ? n.jump : n.parent;
   }
   return node;
 }
 
 void AncestryTree::ancestorsAt(const std::vector<NodeId>& leaves, std::uint32_t depth,
                                std::vector<NodeId>& out) const {
-  out.resize(leaves.size());
-  if (++query_counter_ == 0) {  // wrapped: forget every cached answer
-    for (const Node& n : nodes_) n.memo_query = 0;
-    query_counter_ = 1;
-  }
-  const std::uint32_t q = query_counter_;
-  for (std::size_t i = 0; i < leaves.size(); ++i) {
-    NodeId node = leaves[i];
-    if (depth > nodes_[node].depth) throw std::out_of_range("AncestryTree::ancestorsAt: depth below node");
-    walk_.clear();
-    NodeId result = kNoNode;
-    // The walk from a node depends only on its depth and the target depth, so two leaves' walks
-    // coincide from their first shared node on: stop there and reuse its answer.
-    while (true) {
-      const Node& n = nodes_[node];
-      if (n.memo_query == q) {
-        result = n.memo_result;
-        break;
+  out = leaves;
+  const std::size_t n = out.size();
+  for (const NodeId leaf : leaves)
+    if (depth > nodes_[leaf].depth) throw std::out_of_range("AncestryTree::ancestorsAt: depth below node");
+  // One step for every particle per pass: the loads of one pass do not depend on each other.
+  bool moved = true;
+  while (moved) {
+    moved = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Node& node = nodes_[out[i]];
+      if (node.depth > depth) {
+        out[i] = node.jump_depth >= depth ? node.jump : node.parent;
+        moved = true;
       }
-      if (n.depth == depth) {
-        result = node;
-        break;
-      }
-      walk_.push_back(node);
-      node = nodes_[n.jump].depth >= depth ? n.jump : n.parent;
     }
-    for (NodeId visited : walk_) {
-      nodes_[visited].memo_query = q;
-      nodes_[visited].memo_result = result;
-    }
-    out[i] = result;
   }
 }
 

@@ -1,7 +1,7 @@
 #include "rfid_trajectory_pf/TrajectoryFilter.h"
 
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
@@ -67,8 +67,17 @@ StepReport TrajectoryFilter::step(double stamp, const Pose2D& u,
   return report;
 }
 
+namespace {
+// CPU time of this thread: on a shared machine the wall clock would count other processes' time slices.
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+}  // namespace
+
 void TrajectoryFilter::correct(const rfid_sensor_model::Fingerprint& fingerprint, StepReport& report) {
-  const auto start = std::chrono::steady_clock::now();
+  const double start = threadCpuSeconds();
   const double stamp = stamps_.back();
   const auto step_now = static_cast<std::uint32_t>(stamps_.size() - 1);
   if (params_.oblivion_age > 0.0) {
@@ -108,8 +117,7 @@ void TrajectoryFilter::correct(const rfid_sensor_model::Fingerprint& fingerprint
       report.resampled = true;
     }
   }
-  report.correction_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.correction_seconds = threadCpuSeconds() - start;
 }
 
 double TrajectoryFilter::effectiveSampleSize() const {

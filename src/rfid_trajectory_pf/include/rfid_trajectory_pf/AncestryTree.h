@@ -6,8 +6,9 @@
 //
 // The correction step needs x_j of every particle, the ancestor at depth j of its newest node. Each node
 // also carries a jump pointer (Myers' skew-binary scheme), so that this level-ancestor query takes
-// O(log(t - j)) steps instead of t - j; a batch query over all particles additionally stops at the first
-// node another particle's walk already resolved.
+// O(log(t - j)) steps instead of t - j. A node also stores its jump target's depth, so each step reads one
+// node only, and the batch query advances all particles one step at a time: their loads are independent,
+// so the memory system overlaps the cache misses instead of paying them one after another.
 #pragma once
 
 #include <cstddef>
@@ -39,7 +40,7 @@ class AncestryTree {
 
   // The ancestor of `node` at depth `depth` (<= depth(node)), O(log(depth(node) - depth)).
   NodeId ancestorAt(NodeId node, std::uint32_t depth) const;
-  // ancestorAt(leaves[i], depth) for every i into `out`, sharing the walks of leaves with common ancestors.
+  // ancestorAt(leaves[i], depth) for every i into `out`.
   void ancestorsAt(const std::vector<NodeId>& leaves, std::uint32_t depth, std::vector<NodeId>& out) const;
   // The poses from the root down to `node` (depth(node) + 1 entries).
   std::vector<Pose2D> path(NodeId node) const;
@@ -56,10 +57,8 @@ class AncestryTree {
     NodeId parent = kNoNode;
     NodeId jump = kNoNode;
     std::uint32_t depth = 0;
+    std::uint32_t jump_depth = 0;
     std::uint32_t refs = 0;
-    // Batch query cache: the answer found for query number memo_query.
-    mutable std::uint32_t memo_query = 0;
-    mutable NodeId memo_result = kNoNode;
   };
 
   NodeId allocate();
@@ -67,8 +66,6 @@ class AncestryTree {
   std::vector<Node> nodes_;
   std::vector<NodeId> free_;
   std::size_t live_ = 0;
-  mutable std::uint32_t query_counter_ = 0;
-  mutable std::vector<NodeId> walk_;
 };
 
 }  // namespace rfid_trajectory_pf

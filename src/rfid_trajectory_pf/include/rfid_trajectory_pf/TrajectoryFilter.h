@@ -48,7 +48,7 @@ struct StepReport {
   bool corrected = false;
   bool resampled = false;
   double effective_sample_size = 0.0;
-  double correction_seconds = 0.0;  // candidate search + reweighting + resampling (steady clock)
+  double correction_seconds = 0.0;  // candidate search + reweighting + resampling (thread CPU time)
 };
 
 class TrajectoryFilter {

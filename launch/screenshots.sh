@@ -52,7 +52,7 @@ for p in "${pipelines[@]}"; do
   case "$p" in
     tag_mapping) seconds="${SHOT_SECONDS_TAG_MAPPING:-60}"; speed="${SHOT_SPEED_TAG_MAPPING:-4}" ;;
     trajectory) seconds="${SHOT_SECONDS_TRAJECTORY:-50}"; speed="${SHOT_SPEED_TRAJECTORY:-4}" ;;
-    floor) seconds="${SHOT_SECONDS_FLOOR:-25}"; speed="${SHOT_SPEED_FLOOR:-2}" ;;
+    floor) seconds="${SHOT_SECONDS_FLOOR:-55}"; speed="${SHOT_SPEED_FLOOR:-1}" ;;
     *) echo "screenshots.sh: unknown pipeline '$p' (tag_mapping|trajectory|floor)" >&2; exit 2 ;;
   esac
   port=$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("", 0)); print(s.getsockname()[1])')

@@ -59,7 +59,8 @@ if(RFID_BUILD_NODES)
   add_dependencies(rfid_sensor_model_ros ${catkin_EXPORTED_TARGETS})
 
   # Offline CLIs.
-  foreach(cli convert_mercury_bag evaluate_antenna_model learn_antenna_model learn_fingerprint_model)
+  foreach(cli convert_mercury_bag evaluate_antenna_model evaluate_fingerprint_model learn_antenna_model
+      learn_fingerprint_model)
     add_executable(${cli} src/nodes/${cli}.cpp)
     target_link_libraries(${cli} rfid_sensor_model_ros)
   endforeach()

@@ -43,6 +43,8 @@ class FingerprintModelLearner {
   // Adds a training fingerprint taken at `position` (map frame x/y, m). The keys are normalized here.
   void add(Fingerprint fingerprint, const Eigen::Vector2d& position);
   std::size_t size() const { return fingerprints_.size(); }
+  const std::vector<Fingerprint>& fingerprints() const { return fingerprints_; }
+  const std::vector<Eigen::Vector2d>& positions() const { return positions_; }
 
   // Throws std::runtime_error with fewer than 2 fingerprints or when all positions coincide.
   FingerprintModelLearning learn(FingerprintModelInfo info = {}) const;

@@ -27,7 +27,7 @@ run_suite() {
   "$here/build.sh" "$mode" run_tests -j1 || true
   # The top-level launch files belong to no catkin package: their rostests run here, into the same results.
   if [ "$mode" = release ] && [ -x "$RFID_ROOT/launch/test/run_launch_tests.sh" ]; then
-    ( rfid_source_devel && "$RFID_ROOT/launch/test/run_launch_tests.sh" "$build_dir/test_results/launch" ) \
+    ( rfid_source_devel && "$RFID_ROOT/launch/test/run_launch_tests.sh" "$build_dir/test_results" ) \
       || launch_rc=$?
   fi
   local summary rc=0

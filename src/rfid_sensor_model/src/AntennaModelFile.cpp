@@ -6,7 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "AtomicFile.h"
+#include "rfid_sensor_model/AtomicFile.h"
 #include "YamlChecks.h"
 
 namespace rfid_sensor_model {

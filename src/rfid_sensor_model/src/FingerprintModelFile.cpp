@@ -5,7 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "AtomicFile.h"
+#include "rfid_sensor_model/AtomicFile.h"
 #include "YamlChecks.h"
 
 namespace rfid_sensor_model {

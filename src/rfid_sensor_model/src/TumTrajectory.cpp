@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "AtomicFile.h"
+#include "rfid_sensor_model/AtomicFile.h"
 
 namespace rfid_sensor_model {
 

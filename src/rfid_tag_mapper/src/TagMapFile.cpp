@@ -1,7 +1,7 @@
 #include "rfid_tag_mapper/TagMapFile.h"
 
-#include <fcntl.h>
-#include <unistd.h>
+#include "rfid_sensor_model/AtomicFile.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cerrno>
@@ -16,42 +16,6 @@ namespace {
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
   throw std::runtime_error("tag map " + path + ": " + what);
-}
-
-// Temporary file, fsync, rename, fsync of the folder.
-void writeAtomically(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) fail(path, "cannot create " + tmp + ": " + std::strerror(errno));
-  std::size_t written = 0;
-  while (written < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const std::string err = std::strerror(errno);
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      fail(path, "write failed: " + err);
-    }
-    written += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    const std::string err = std::strerror(errno);
-    ::unlink(tmp.c_str());
-    fail(path, "fsync/close failed: " + err);
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string err = std::strerror(errno);
-    ::unlink(tmp.c_str());
-    fail(path, "rename failed: " + err);
-  }
-  const auto slash = path.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
-  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd >= 0) {
-    ::fsync(dfd);
-    ::close(dfd);
-  }
 }
 
 }  // namespace
@@ -79,7 +43,7 @@ std::string tagMapToYaml(const std::vector<TagEstimate>& tags, const std::string
 }
 
 void saveTagMap(const std::string& path, const std::vector<TagEstimate>& tags, const std::string& frame) {
-  writeAtomically(path, tagMapToYaml(tags, frame));
+  rfid_sensor_model::writeFileAtomically(path, tagMapToYaml(tags, frame));
 }
 
 std::vector<TagEstimate> loadTagMap(const std::string& path, std::string* frame) {

@@ -18,7 +18,8 @@ total_failed=0
 run_suite() {
   local mode="$1" build_dir="$2" launch_rc=0
   rm -rf "$build_dir/test_results"
-  if ! "$here/build.sh" "$mode" tests; then
+  # `tests` alone builds only what the gtests link; the rostests and launch tests run the CLIs and nodes too.
+  if ! "$here/build.sh" "$mode" all tests; then
     echo "test.sh: $mode: the build failed" >&2
     total_failed=$((total_failed + 1))
     return 1

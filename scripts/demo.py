@@ -60,27 +60,40 @@ def tag_mapping(rows):
 
 
 def trajectory(rows):
-    bag = generate("vorst_office_loop01", 1)
-    est = os.path.join(OUT, "trajectory", "loop01.pf.tum")
-    odo = os.path.join(OUT, "trajectory", "loop01.odom.tum")
-    os.makedirs(os.path.dirname(est), exist_ok=True)
-    _, secs = run([tool("rfid_trajectory_pf", "estimate_trajectory"), "--bag", bag, "--model",
-                   os.path.join(MODELS, "vorst_corridor_fingerprint.yaml"), "--out", est,
-                   "--odometry-out", odo, "--particles", "1000", "--seed", "1", "--quiet"])
-    truth = bag + ".truth.tum"
-    pf = json.loads(run([tool("rfid_trajectory_pf", "evaluate_trajectory"), "--estimate", est, "--truth", truth,
-                         "--json"], capture=True)[0])
-    od = json.loads(run([tool("rfid_trajectory_pf", "evaluate_trajectory"), "--estimate", odo, "--truth", truth,
-                         "--json"], capture=True)[0])
-    for name, ev in (("pf", pf), ("odom", od)):
-        with open(os.path.join(OUT, "trajectory", f"loop01.{name}.alignment.json"), "w") as f:
-            json.dump(ev, f)
-    rows.append(("Trajectory (Vorst)", "residual error, N = 1000 (one office loop, one seed)", "0.47 m",
-                 f"{pf['mean_error']:.3f} m"))
-    rows.append(("", "residual error, odometry alone", "1.23 m", f"{od['mean_error']:.3f} m"))
+    """All 13 office loops (seed 1), as the paper's Table I averages over its test runs."""
+    os.makedirs(os.path.join(OUT, "trajectory"), exist_ok=True)
+    pf_err, od_err, pf_final, od_final, secs = [], [], [], [], 0.0
+    for loop in range(1, 14):
+        name = f"loop{loop:02d}"
+        bag = generate(f"vorst_office_{name}", 1)
+        est = os.path.join(OUT, "trajectory", f"{name}.pf.tum")
+        odo = os.path.join(OUT, "trajectory", f"{name}.odom.tum")
+        _, t = run([tool("rfid_trajectory_pf", "estimate_trajectory"), "--bag", bag, "--model",
+                    os.path.join(MODELS, "vorst_corridor_fingerprint.yaml"), "--out", est,
+                    "--odometry-out", odo, "--particles", "1000", "--seed", "1", "--quiet"])
+        secs += t
+        truth = bag + ".truth.tum"
+        pf = json.loads(run([tool("rfid_trajectory_pf", "evaluate_trajectory"), "--estimate", est, "--truth",
+                             truth, "--json"], capture=True)[0])
+        od = json.loads(run([tool("rfid_trajectory_pf", "evaluate_trajectory"), "--estimate", odo, "--truth",
+                             truth, "--json"], capture=True)[0])
+        for kind, ev in (("pf", pf), ("odom", od)):
+            with open(os.path.join(OUT, "trajectory", f"{name}.{kind}.alignment.json"), "w") as f:
+                json.dump(ev, f)
+        pf_err.append(pf["mean_error"])
+        od_err.append(od["mean_error"])
+        pf_final.append(pf["final_deviation"])
+        od_final.append(od["final_deviation"])
+
+    def mean(v):
+        return sum(v) / len(v)
+
+    rows.append(("Trajectory (Vorst)", "residual error, N = 1000 (13 office loops, seed 1)", "0.47 m",
+                 f"{mean(pf_err):.3f} m"))
+    rows.append(("", "residual error, odometry alone", "1.23 m", f"{mean(od_err):.3f} m"))
     rows.append(("", "final loop deviation, N = 1000 / odometry", "0.55 / 3.40 m",
-                 f"{pf['final_deviation']:.2f} / {od['final_deviation']:.2f} m"))
-    rows.append(("", "offline twin wall time (N = 1000)", "-", f"{secs:.1f} s"))
+                 f"{mean(pf_final):.2f} / {mean(od_final):.2f} m"))
+    rows.append(("", "offline twin wall time per loop (N = 1000)", "-", f"{secs / 13:.1f} s"))
 
 
 def floor(rows):

@@ -60,21 +60,25 @@ def aligned_xy(path, alignment_path):
     return ([c * v[1] - s * v[2] + tx for v in r], [s * v[1] + c * v[2] + ty for v in r])
 
 
-def plot_trajectory(out, truth, odo, est):
-    fig, ax = plt.subplots(figsize=(8, 6))
-    for path, label, color in ((truth, "ground truth", "k"), (odo, "odometry", "tab:orange"),
-                               (est, "RFID fingerprint PF", "tab:blue")):
-        alignment = None if path == truth else path.replace(".tum", ".alignment.json")
-        xs, ys = aligned_xy(path, alignment)
-        ax.plot(xs, ys, "-", color=color, label=label + ("" if path == truth else " (aligned to the truth)"),
-                lw=1.2)
-    ax.set_aspect("equal")
-    ax.set_xlabel("x (m)")
-    ax.set_ylabel("y (m)")
-    ax.set_title("Office loop: trajectory from odometry and RFID fingerprints")
-    ax.legend(loc="best")
+def plot_trajectory(out, loops):
+    """One panel per office loop: truth, and odometry and the filter each aligned to the truth."""
+    fig, axes = plt.subplots(1, len(loops), figsize=(7 * len(loops), 5.5))
+    for ax, loop in zip(axes, loops):
+        truth = os.path.join(out, "data", f"vorst_office_{loop}_s1.bag.truth.tum")
+        for kind, label, color in (("truth", "ground truth", "k"), ("odom", "odometry", "tab:orange"),
+                                   ("pf", "RFID fingerprint PF", "tab:blue")):
+            path = truth if kind == "truth" else os.path.join(out, "trajectory", f"{loop}.{kind}.tum")
+            alignment = None if kind == "truth" else path.replace(".tum", ".alignment.json")
+            xs, ys = aligned_xy(path, alignment)
+            ax.plot(xs, ys, "-", color=color, lw=1.2,
+                    label=label + ("" if kind == "truth" else " (aligned to the truth)"))
+        ax.set_aspect("equal")
+        ax.set_xlabel("x (m)")
+        ax.set_ylabel("y (m)")
+        ax.set_title(f"Office {loop}: odometry and RFID fingerprints only")
+        ax.legend(loc="best", fontsize=8)
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "trajectory.png"), dpi=110)
+    fig.savefig(os.path.join(out, "trajectory.png"), dpi=100)
 
 
 def plot_floor_cdfs(out, prefix):
@@ -101,9 +105,8 @@ def main():
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     worlds = os.path.join(root, "src", "rfid_sim_reader", "worlds")
     plot_map(out, os.path.join(out, "tag_mapping", "map_3d_combined.yaml"), os.path.join(worlds, "liu_lab.yaml"))
-    plot_trajectory(out, os.path.join(out, "data", "vorst_office_loop01_s1.bag.truth.tum"),
-                    os.path.join(out, "trajectory", "loop01.odom.tum"),
-                    os.path.join(out, "trajectory", "loop01.pf.tum"))
+    # loop01 returns to the start only once, at a right angle; loop05 passes the same places again.
+    plot_trajectory(out, ["loop01", "loop05"])
     plot_floor_cdfs(out, os.path.join(out, "floor", "square_cw5"))
     print(f"plots: {out}/tag_map.png, trajectory.png, floor_cdf.png")
 

@@ -68,4 +68,21 @@ bool parseMercuryRead(const std::string& text, MercuryRead& out, std::string* er
   return true;
 }
 
+bool toTagRead(const MercuryRead& read, const std::vector<std::string>& antenna_frames, double stamp,
+               TagReadData& out) {
+  std::size_t antenna = 0;
+  if (antenna_frames.empty()) return false;
+  if (antenna_frames.size() > 1) {
+    if (read.field < 0 || static_cast<std::size_t>(read.field) >= antenna_frames.size()) return false;
+    antenna = static_cast<std::size_t>(read.field);
+  }
+  out.epc = read.epc;
+  out.antenna = antenna_frames[antenna];
+  out.rssi = read.rssi;
+  out.phase = read.phase;
+  out.frequency = read.frequency;
+  out.stamp = stamp;
+  return true;
+}
+
 }  // namespace rfid_sensor_model

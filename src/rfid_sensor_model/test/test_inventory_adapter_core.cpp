@@ -113,3 +113,22 @@ TEST(InventoryGrouper, RefusesUnknownAntennasAndBadParams) {
   p.antennas.clear();
   EXPECT_THROW(InventoryGrouper{p}, std::invalid_argument);
 }
+
+TEST(MercuryReadParser, ToTagReadMapsThePortToAnAntennaFrame) {
+  rfid_sensor_model::MercuryRead r;
+  ASSERT_TRUE(rfid_sensor_model::parseMercuryRead("1:390000010000000000000015:-75:101:865700:342:3772555736", r));
+  rfid_sensor_model::TagReadData d;
+  // One frame takes every read, whatever the port.
+  ASSERT_TRUE(rfid_sensor_model::toTagRead(r, {"rfid_antenna"}, 12.5, d));
+  EXPECT_EQ(d.antenna, "rfid_antenna");
+  EXPECT_EQ(d.epc, "390000010000000000000015");
+  EXPECT_DOUBLE_EQ(d.rssi, -75.0);
+  EXPECT_DOUBLE_EQ(d.frequency, 865.7e6);
+  EXPECT_DOUBLE_EQ(d.stamp, 12.5);
+  // Several frames: port 1 is the second; a port beyond the list or no frame at all is refused.
+  ASSERT_TRUE(rfid_sensor_model::toTagRead(r, {"a0", "a1"}, 0.0, d));
+  EXPECT_EQ(d.antenna, "a1");
+  r.field = 2;
+  EXPECT_FALSE(rfid_sensor_model::toTagRead(r, {"a0", "a1"}, 0.0, d));
+  EXPECT_FALSE(rfid_sensor_model::toTagRead(r, {}, 0.0, d));
+}

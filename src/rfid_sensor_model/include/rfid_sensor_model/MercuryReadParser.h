@@ -7,6 +7,9 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
+
+#include "rfid_sensor_model/InventoryRound.h"
 
 namespace rfid_sensor_model {
 
@@ -22,5 +25,10 @@ struct MercuryRead {
 // False (and *error set) on anything but 7 ':'-separated fields of the right kinds: a non-negative integer,
 // a non-empty hex EPC, finite RSSI/phase numbers, a frequency >= 0 and two unsigned 32-bit integers.
 bool parseMercuryRead(const std::string& text, MercuryRead& out, std::string* error = nullptr);
+
+// The read as one TagReadData stamped `stamp`: with one antenna frame every read is its; with several the
+// leading field is the port index. False when the field names no configured frame (or none is configured).
+bool toTagRead(const MercuryRead& read, const std::vector<std::string>& antenna_frames, double stamp,
+               TagReadData& out);
 
 }  // namespace rfid_sensor_model

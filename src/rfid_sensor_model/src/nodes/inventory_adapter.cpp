@@ -58,24 +58,13 @@ class InventoryAdapter {
                                                                                    << " so far)");
       return;
     }
-    // One antenna: every read is its. Several: the leading field is the antenna port index.
-    std::size_t antenna = 0;
-    if (antennas_.size() > 1) {
-      if (r.field < 0 || static_cast<std::size_t>(r.field) >= antennas_.size()) {
-        ++bad_;
-        ROS_WARN_STREAM_THROTTLE(5.0, "inventory_adapter: read from port " << r.field << " but only "
-                                                                           << antennas_.size() << " antenna_frames");
-        return;
-      }
-      antenna = static_cast<std::size_t>(r.field);
-    }
     TagReadData d;
-    d.epc = r.epc;
-    d.antenna = antennas_[antenna];
-    d.rssi = r.rssi;
-    d.phase = r.phase;
-    d.frequency = r.frequency;
-    d.stamp = ros::Time::now().toSec();
+    if (!toTagRead(r, antennas_, ros::Time::now().toSec(), d)) {
+      ++bad_;
+      ROS_WARN_STREAM_THROTTLE(5.0, "inventory_adapter: read from port " << r.field << " but only "
+                                                                         << antennas_.size() << " antenna_frames");
+      return;
+    }
     std::vector<InventoryRound> rounds;
     grouper_->add(d, rounds);
     publish(rounds);

@@ -51,21 +51,11 @@ MercuryBagConversionReport convertMercuryBag(const MercuryBagConversionOptions& 
       ++report.bad_strings;
       continue;
     }
-    std::size_t antenna = 0;
-    if (antennas.size() > 1) {
-      if (r.field < 0 || static_cast<std::size_t>(r.field) >= antennas.size()) {
-        ++report.bad_strings;
-        continue;
-      }
-      antenna = static_cast<std::size_t>(r.field);
-    }
     TagReadData d;
-    d.epc = r.epc;
-    d.antenna = antennas[antenna];
-    d.rssi = r.rssi;
-    d.phase = r.phase;
-    d.frequency = r.frequency;
-    d.stamp = m.getTime().toSec();
+    if (!toTagRead(r, antennas, m.getTime().toSec(), d)) {
+      ++report.bad_strings;
+      continue;
+    }
     grouper.add(d, rounds);
     write_rounds();
   }

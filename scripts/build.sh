@@ -1,7 +1,8 @@
 #!/bin/bash
-# Builds the catkin workspace. Usage: scripts/build.sh [release|sanitize]
+# Builds the catkin workspace. Usage: scripts/build.sh [release|sanitize|fuzz] [make targets...]
 #   release  (default) optimised build of everything (libraries, nodes, CLIs, tests, benchmarks)
-#   sanitize ASan + UBSan debug build of the ROS-free core libraries and their gtests, in build_asan/
+#   sanitize ASan + UBSan build of everything (nodes and rostests too), in build_asan/
+#   fuzz     clang + libFuzzer + ASan + UBSan build of the ROS-free cores and the fuzz targets, in build_fuzz/
 # Environment: RFID_JOBS (default: number of cores), RFID_PACKAGES (semicolon list: build only these).
 set -eo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/env.sh"
@@ -12,13 +13,22 @@ case "$mode" in
   release)
     args+=(-DCMAKE_BUILD_TYPE=Release -DRFID_BUILD_NODES=ON) ;;
   sanitize)
-    export RFID_BUILD_DIR="$RFID_ROOT/build_asan" RFID_DEVEL_DIR="$RFID_ROOT/devel_asan"
+    export RFID_BUILD_DIR="${RFID_ASAN_BUILD_DIR:-$RFID_ROOT/build_asan}" RFID_DEVEL_DIR="${RFID_ASAN_DEVEL_DIR:-$RFID_ROOT/devel_asan}"
     san="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
-    args+=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DRFID_BUILD_NODES=OFF
+    args+=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DRFID_BUILD_NODES="${RFID_SANITIZE_NODES:-ON}"
            "-DCMAKE_CXX_FLAGS=$san" "-DCMAKE_C_FLAGS=$san"
            "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined"
            "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined") ;;
-  *) echo "build.sh: unknown mode '$mode' (release|sanitize)" >&2; exit 2 ;;
+  fuzz)
+    export RFID_BUILD_DIR="${RFID_FUZZ_BUILD_DIR:-$RFID_ROOT/build_fuzz}" RFID_DEVEL_DIR="${RFID_FUZZ_DEVEL_DIR:-$RFID_ROOT/devel_fuzz}"
+    san="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g"
+    args=(-DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_ENABLE_TESTING=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
+          -DRFID_BUILD_NODES=OFF -DRFID_BUILD_FUZZERS=ON
+          -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
+          "-DCMAKE_CXX_FLAGS=$san" "-DCMAKE_C_FLAGS=$san"
+          "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined"
+          "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined") ;;
+  *) echo "build.sh: unknown mode '$mode' (release|sanitize|fuzz)" >&2; exit 2 ;;
 esac
 if [ -n "${RFID_PACKAGES:-}" ]; then args+=("-DCATKIN_WHITELIST_PACKAGES=$RFID_PACKAGES"); fi
 cd "$RFID_ROOT"

@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.10)
 project(rfid_sensor_model)
 
 find_package(catkin REQUIRED COMPONENTS rfid_msgs roscpp rosbag tf2 tf2_ros tf2_msgs geometry_msgs
-  nav_msgs sensor_msgs visualization_msgs std_msgs)
+  nav_msgs sensor_msgs visualization_msgs std_msgs diagnostic_updater)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
@@ -16,7 +16,7 @@ catkin_package(
   INCLUDE_DIRS include ${EIGEN3_INCLUDE_DIR}
   LIBRARIES ${RFID_SENSOR_MODEL_LIBRARIES}
   CATKIN_DEPENDS rfid_msgs roscpp rosbag tf2 tf2_ros tf2_msgs geometry_msgs nav_msgs sensor_msgs
-    visualization_msgs std_msgs
+    visualization_msgs std_msgs diagnostic_updater
   DEPENDS YAML_CPP)
 
 # ROS-free core: observation models, their learning and their files. No ROS header may appear here.
@@ -28,6 +28,7 @@ add_library(rfid_sensor_model
   src/AtomicFile.cpp
   src/CommandLine.cpp
   src/DetectionArea.cpp
+  src/DropCounters.cpp
   src/ErrorStatistics.cpp
   src/Fingerprint.cpp
   src/FingerprintModel.cpp
@@ -38,6 +39,7 @@ add_library(rfid_sensor_model
   src/MercuryReadParser.cpp
   src/ProgressBar.cpp
   src/TagWorld.cpp
+  src/TimeJumpDetector.cpp
   src/TumTrajectory.cpp
   src/YamlChecks.cpp
 )
@@ -92,6 +94,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_learning.cpp
     test/test_model_files.cpp
     test/test_tag_world.cpp
+    test/test_time_jump.cpp
     test/test_tum_trajectory.cpp
   )
   target_link_libraries(test_rfid_sensor_model_core rfid_sensor_model gtest_main)
@@ -115,3 +118,6 @@ if(CATKIN_ENABLE_TESTING AND RFID_BUILD_NODES)
   target_include_directories(test_inventory_adapter SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   add_dependencies(test_inventory_adapter inventory_adapter ${catkin_EXPORTED_TARGETS})
 endif()
+
+# libFuzzer targets, one per file loader (scripts/build.sh fuzz; scripts/fuzz.sh runs them).
+rfid_add_fuzzer(fuzz_antenna_model_file fuzz/fuzz_antenna_model_file.cpp LIBS rfid_sensor_model)

@@ -18,6 +18,7 @@
   <depend>sensor_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>std_msgs</depend>
+  <depend>diagnostic_updater</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <test_depend>rostest</test_depend>

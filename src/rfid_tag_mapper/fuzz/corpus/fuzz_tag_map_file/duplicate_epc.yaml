@@ -1,0 +1,4 @@
+frame: map
+tags:
+  - {epc: "AB", position: [0, 0, 1], covariance: [1, 0, 0, 0, 1, 0, 0, 0, 1], detections: 1}
+  - {epc: "AB", position: [1, 0, 1], covariance: [1, 0, 0, 0, 1, 0, 0, 0, 1], detections: 2}

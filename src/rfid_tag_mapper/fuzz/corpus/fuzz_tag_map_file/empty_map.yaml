@@ -1,0 +1,2 @@
+frame: odom
+tags: []

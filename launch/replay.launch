@@ -2,7 +2,9 @@
   <!-- Replays a bag into one estimator: rosbag play (with clock) with /use_sim_time true, so the node sees the
        recorded header stamps exactly as the offline twin (map_tags, estimate_trajectory, localize_floor) does.
        roslaunch launch/replay.launch bag:=<file.bag> pipeline:=tag_mapping|trajectory|floor [rviz:=true]
-         [rate:=1] [delay:=2] [seed:=] [paths:=true] (paths: draw /ground_truth/odom and raw odometry) -->
+         [rate:=1] [delay:=2] [seed:=] [paths:=true] [loop:=false]
+       (paths: draw /ground_truth/odom and raw odometry; loop: rosbag play -l, time jumps back at each restart
+       and the estimator resets with a warning) -->
   <arg name="bag"/>
   <arg name="pipeline"/>
   <arg name="rviz" default="false"/>
@@ -11,6 +13,7 @@
   <arg name="start" default="0.0"/>
   <arg name="required" default="false"/>
   <arg name="paths" default="true"/>
+  <arg name="loop" default="false"/>
   <!-- estimator settings (defaults as in the sim launch files and the offline twins' defaults) -->
   <arg name="model_file" default="$(find rfid_sensor_model)/models/liu_3d_combined.yaml"/>
   <arg name="pose_source" default="tf"/>
@@ -26,7 +29,7 @@
 
   <param name="/use_sim_time" value="true"/>
   <node pkg="rosbag" type="play" name="player" output="screen" required="$(arg required)"
-        args="--clock -q -d $(arg delay) -r $(arg rate) -s $(arg start) $(arg bag)"/>
+        args="--clock -q -d $(arg delay) -r $(arg rate) -s $(arg start) $(eval '-l' if loop else '') $(arg bag)"/>
 
   <include if="$(eval pipeline == 'tag_mapping')" file="$(dirname)/include/tag_mapper.xml">
     <arg name="model_file" value="$(arg model_file)"/>

@@ -1,8 +1,8 @@
 #!/bin/bash
 # The test command: installs what is missing, builds, runs every test, exits non-zero on any failure and
 # when no test ran at all.
-#   scripts/test.sh              release build: all gtests and rostests; then the ASan+UBSan build of the
-#                                ROS-free cores with their gtests
+#   scripts/test.sh              release build: all gtests, rostests and launch tests; then the same suite
+#                                again on the ASan+UBSan build (build_asan/, devel_asan/)
 #   RFID_SANITIZE=0 scripts/test.sh   skip the sanitizer stage
 #   RFID_SANITIZE=only scripts/test.sh  only the sanitizer stage
 set -eo pipefail
@@ -16,7 +16,7 @@ total_failed=0
 
 # Runs one configuration's tests and adds its counts; returns non-zero on failure or zero tests.
 run_suite() {
-  local mode="$1" build_dir="$2" launch_rc=0
+  local mode="$1" build_dir="$2" devel_dir="$3" launch_rc=0
   rm -rf "$build_dir/test_results"
   # `tests` alone builds only what the gtests link; the rostests and launch tests run the CLIs and nodes too.
   if ! "$here/build.sh" "$mode" all tests; then
@@ -27,9 +27,9 @@ run_suite() {
   # Tests that start ROS nodes or use both cores must not compete with each other: one at a time.
   "$here/build.sh" "$mode" run_tests -j1 || true
   # The top-level launch files belong to no catkin package: their rostests run here, into the same results.
-  if [ "$mode" = release ] && [ -x "$RFID_ROOT/launch/test/run_launch_tests.sh" ]; then
-    ( rfid_source_devel && "$RFID_ROOT/launch/test/run_launch_tests.sh" "$build_dir/test_results" ) \
-      || launch_rc=$?
+  if [ -x "$RFID_ROOT/launch/test/run_launch_tests.sh" ]; then
+    ( export RFID_DEVEL_DIR="$devel_dir" && rfid_source_devel \
+        && "$RFID_ROOT/launch/test/run_launch_tests.sh" "$build_dir/test_results" ) || launch_rc=$?
   fi
   local summary rc=0
   summary=$(catkin_test_results "$build_dir/test_results" --all 2>&1) || rc=$?
@@ -54,12 +54,14 @@ run_suite() {
 
 status=0
 if [ "$sanitize" != "only" ]; then
-  run_suite release "$RFID_BUILD_DIR" || status=1
+  run_suite release "$RFID_BUILD_DIR" "$RFID_DEVEL_DIR" || status=1
 fi
 if [ "$sanitize" != "0" ]; then
+  # Leaks inside the ROS client libraries (static singletons torn down after main) are not ours: see the file.
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1"
-  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-  run_suite sanitize "$RFID_ROOT/build_asan" || status=1
+  export LSAN_OPTIONS="suppressions=$here/sanitizers/lsan.supp:print_suppressions=0"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$here/sanitizers/ubsan.supp"
+  run_suite sanitize "$RFID_ROOT/build_asan" "$RFID_ROOT/devel_asan" || status=1
 fi
 echo "${total_passed} passed, ${total_failed} failed"
 exit $status

@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.10)
 project(rfid_tag_mapper)
 
 find_package(catkin REQUIRED COMPONENTS rfid_msgs rfid_sensor_model roscpp rosbag tf2 tf2_ros tf2_msgs
-  tf2_geometry_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs std_msgs std_srvs)
+  tf2_geometry_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs std_msgs std_srvs diagnostic_updater)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
@@ -54,6 +54,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_chi_square.cpp
     test/test_kld_sampler.cpp
     test/test_tag_filter.cpp
+    test/test_tag_map_file.cpp
     test/test_tag_mapper.cpp
   )
   target_link_libraries(test_rfid_tag_mapper_core rfid_tag_mapper gtest_main)
@@ -66,4 +67,12 @@ if(CATKIN_ENABLE_TESTING AND RFID_BUILD_NODES)
   target_include_directories(test_tag_mapper_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   add_dependencies(test_tag_mapper_node rfid_tag_mapper_node ${catkin_EXPORTED_TARGETS})
   add_rostest(test/tag_mapper_node_amcl.test DEPENDENCIES test_tag_mapper_node)
+  # Reliability (Python tests; they read the node's memory, kill it, drive /clock): a 20,000 reads/s burst,
+  # kill -9 during autosaves, sim time at 0 and jumping back.
+  add_rostest(test/tag_mapper_load.test DEPENDENCIES rfid_tag_mapper_node)
+  add_rostest(test/tag_mapper_crash.test DEPENDENCIES rfid_tag_mapper_node)
+  add_rostest(test/tag_mapper_time.test DEPENDENCIES rfid_tag_mapper_node)
 endif()
+
+# libFuzzer target of the tag map loader (scripts/build.sh fuzz; scripts/fuzz.sh runs it).
+rfid_add_fuzzer(fuzz_tag_map_file fuzz/fuzz_tag_map_file.cpp LIBS rfid_tag_mapper)

@@ -7,6 +7,12 @@ map_frame: map            # frame of the map and of the published estimates
 pose_source: tf           # tf: tf map -> <antenna frame> at each read's stamp; amcl: /amcl_pose + /odom
 base_frame: base_link     # robot frame (pose_source amcl: static tf base_frame -> antenna frames)
 tf_wait: 0.5              # s: an inventory waits at most this long for its poses to arrive on tf
+queue_size: 200           # rounds waiting for the filters; when full the oldest is dropped (queue_overflow)
+max_future: 5.0           # s: rounds (reads) stamped more than this ahead of the clock are dropped
+max_age: 60.0             # s: rounds (reads) older than this are dropped (0 = off; <= 110, the tf buffer)
+time_jump_tolerance: 1.0  # s: the clock or the stamps going back by more than this is a jump (reset)
+stalled_clock_wait: 1.0   # s (wall): a clock standing still this long (bag ended, paused, sim time 0) ends
+                          # the wait for poses: the waiting rounds are processed
 antennas: []              # antenna frames to use; [] = every antenna (e.g. [rfid_antenna_top] for one)
 rss_min: -100.0           # dBm: reads with RSS outside [rss_min, rss_max] are counted and skipped
 rss_max: 0.0
@@ -54,5 +60,6 @@ particle_tags: ["*"]      # tags whose particles go to /rfid/tag_particles; ["*"
 particles_max_points: 50000
 marker_sigma: 2.0         # covariance ellipsoids span +- this many standard deviations
 map_file: ""              # autosave / resume file ("" = off); also the default of the save/load services
-autosave_period: 30.0     # s (0 = off)
+autosave_period: 30.0     # s of wall time (0 = off); also a final save at shutdown when on
 resume: true              # load map_file at start if it exists
+diagnostics_period: 1.0   # s of wall time between /diagnostics updates

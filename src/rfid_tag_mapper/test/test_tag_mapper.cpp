@@ -96,6 +96,40 @@ TEST(TagMapper, NegativeInformationCanBeSwitchedOff) {
   EXPECT_EQ(mapper.stats().misses_applied, 0);
 }
 
+TEST(TagMapper, MinUpdateDistanceSkipsReadsFromNearlyTheSamePlace) {
+  TagMapperParams p = smallParams();
+  p.min_update_distance = 0.3;
+  TagMapper mapper(p);
+  mapper.setModel(test::heightModel());
+  // Round 1 at x = 0: A1 detected by bottom (applied) + top's miss (applied).
+  mapper.processRound(round(1.0, {read("A1", "bottom")}), stereoPoses(0.0));
+  const auto w1 = mapper.filter("A1")->weights();
+  // Round 2 at x = 0.2 (moved 0.2 <= 0.3 m): both the detection and the miss are skipped, weights unchanged.
+  mapper.processRound(round(2.0, {read("A1", "bottom")}), stereoPoses(0.2));
+  EXPECT_EQ(mapper.stats().detections_applied, 1);
+  EXPECT_EQ(mapper.stats().misses_applied, 1);
+  EXPECT_EQ(mapper.stats().detections_too_close, 1);
+  EXPECT_EQ(mapper.stats().misses_too_close, 1);
+  const auto w2 = mapper.filter("A1")->weights();
+  for (std::size_t i = 0; i < w1.size(); ++i) ASSERT_EQ(w2[i], w1[i]);
+  // Round 3 at x = 0.35: 0.35 m from the last applied update (x = 0, not x = 0.2): both applied again.
+  mapper.processRound(round(3.0, {read("A1", "bottom")}), stereoPoses(0.35));
+  EXPECT_EQ(mapper.stats().detections_applied, 2);
+  EXPECT_EQ(mapper.stats().misses_applied, 2);
+  // At x = 0.5 both antennas detect A1; each is 0.15 m from its own last update of A1 (bottom's detection,
+  // top's miss, both at x = 0.35): both skipped, and no miss since both saw it.
+  mapper.processRound(round(4.0, {read("A1", "bottom"), read("A1", "top")}), stereoPoses(0.5));
+  EXPECT_EQ(mapper.stats().detections_applied, 2);
+  EXPECT_EQ(mapper.stats().detections_too_close, 3);
+  // Another tag keeps its own distances: B1 at x = 0.5 is new, so its detection is applied.
+  mapper.processRound(round(5.0, {read("B1", "top")}), stereoPoses(0.5));
+  EXPECT_EQ(mapper.stats().detections_applied, 3);
+  // Resetting a tag forgets its last update positions.
+  EXPECT_TRUE(mapper.resetTag("A1"));
+  mapper.processRound(round(6.0, {read("A1", "bottom")}), stereoPoses(0.5));
+  EXPECT_EQ(mapper.stats().detections_applied, 4);
+}
+
 TEST(TagMapper, StereoPairLocalisesHeightAndXY) {
   // Simulated reads from the heightModel itself: a tag at (1.5, 0.5, 1.2) (cell z of bottom: [0, 1) -> 0.8,
   // of top: [-1, 0) -> 0.4), seen while the robot passes by.

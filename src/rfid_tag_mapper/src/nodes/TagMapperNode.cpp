@@ -6,9 +6,15 @@
 #include <sensor_msgs/point_cloud2_iterator.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <signal.h>
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cerrno>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 #include <rfid_sensor_model/AntennaModelFile.h>
@@ -90,18 +96,29 @@ TagMapperNode::TagMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   p.rss_max = readParam(pnh_, "rss_max", 0.0, p.rss_min, 50.0);
   p.antennas = readParam(pnh_, "antennas", std::vector<std::string>{});
   map_frame_ = readParam<std::string>(pnh_, "map_frame", "map");
+  if (map_frame_.empty()) rfid_sensor_model::failParam(pnh_, "map_frame", "must not be empty");
   base_frame_ = readParam<std::string>(pnh_, "base_frame", "base_link");
+  if (base_frame_.empty()) rfid_sensor_model::failParam(pnh_, "base_frame", "must not be empty");
   pose_source_ = readParamChoice(pnh_, "pose_source", "tf", {"tf", "amcl"});
   tf_wait_ = readParam(pnh_, "tf_wait", 0.5, 0.0, 10.0);
+  queue_size_ = static_cast<std::size_t>(readParam(pnh_, "queue_size", 200, 1, 1000000));
+  max_future_ = readParam(pnh_, "max_future", 5.0, 0.0, 3600.0);
+  // The tf buffer keeps 120 s: a round older than that can never get a pose, so max_age stays below it.
+  max_age_ = readParam(pnh_, "max_age", 60.0, 0.0, 110.0);
+  const double jump_tolerance = readParam(pnh_, "time_jump_tolerance", 1.0, 0.0, 3600.0);
+  stalled_clock_wait_ = readParam(pnh_, "stalled_clock_wait", 1.0, 0.05, 60.0);
   map_file_ = readParam<std::string>(pnh_, "map_file", "");
   particle_tags_ = readParam(pnh_, "particle_tags", std::vector<std::string>{"*"});
   particles_max_points_ = readParam(pnh_, "particles_max_points", 50000, 0, 10000000);
   marker_scale_sigma_ = readParam(pnh_, "marker_sigma", 2.0, 0.1, 10.0);
   const double publish_rate = readParam(pnh_, "publish_rate", 1.0, 0.01, 100.0);
-  const double autosave_period = readParam(pnh_, "autosave_period", 30.0, 0.0, 86400.0);
+  autosave_period_ = readParam(pnh_, "autosave_period", 30.0, 0.0, 86400.0);
   const bool resume = readParam(pnh_, "resume", true);
+  const double diagnostics_period = readParam(pnh_, "diagnostics_period", 1.0, 0.05, 60.0);
   const std::string model_file = readParam<std::string>(pnh_, "model_file", "");
   if (model_file.empty()) rfid_sensor_model::failParam(pnh_, "model_file", "is required (an antenna model YAML)");
+  stamp_jumps_ = rfid_sensor_model::TimeJumpDetector(jump_tolerance);
+  clock_jumps_ = rfid_sensor_model::TimeJumpDetector(jump_tolerance);
 
   try {
     mapper_ = std::make_unique<TagMapper>(p);
@@ -113,20 +130,36 @@ TagMapperNode::TagMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   ROS_INFO_STREAM("rfid_tag_mapper: " << dims << "D, " << p.filter.particles << " particles, KLD "
                                       << (p.kld.enabled ? "on" : "off") << ", negative information "
                                       << (p.negative_information ? "on" : "off") << ", shard " << p.shard_index
-                                      << "/" << p.shard_count << ", poses from " << pose_source_);
+                                      << "/" << p.shard_count << ", poses from " << pose_source_ << ", queue of "
+                                      << queue_size_ << " rounds");
+  if (!map_file_.empty()) removeTornTemporaryFiles();
   if (resume && !map_file_.empty() && std::ifstream(map_file_).good()) {
     try {
       const int n = mapper_->load(loadTagMap(map_file_));
-      ROS_INFO_STREAM("rfid_tag_mapper: resumed " << n << " tags from " << map_file_);
+      resume_status_ = "resumed " + std::to_string(n) + " tags from " + map_file_;
+      ROS_INFO_STREAM("rfid_tag_mapper: " << resume_status_);
     } catch (const std::exception& e) {
-      ROS_ERROR_STREAM("rfid_tag_mapper: cannot resume from " << map_file_ << ": " << e.what() << " (starting empty)");
+      // Autosave would overwrite the file with the new, empty map: keep it for the user instead.
+      const std::string aside = map_file_ + ".unreadable." + std::to_string(static_cast<long long>(ros::WallTime::now().toSec()));
+      const bool moved = std::rename(map_file_.c_str(), aside.c_str()) == 0;
+      resume_status_ = std::string("cannot resume: ") + e.what() + (moved ? "; moved it to " + aside : "") + " (started empty)";
+      ROS_ERROR_STREAM("rfid_tag_mapper: " << resume_status_);
     }
+  }
+  snapshot_.tags = mapper_->tagCount();
+  last_clock_change_ = ros::WallTime::now();
+
+  diagnostics_ = std::make_unique<rfid_sensor_model::NodeDiagnostics>(
+      nh_, pnh_, "rfid_tag_mapper", "tag mapper",
+      [this](diagnostic_updater::DiagnosticStatusWrapper& stat) { fillDiagnostics(stat); }, diagnostics_period);
+  for (const char* kind : {"malformed_inventory", "queue_overflow", "future_round", "stale_round", "future_read",
+                           "stale_read", "unknown_antenna", "no_pose", "bad_rss"}) {
+    diagnostics_->declare(kind);
   }
 
   map_pub_ = nh_.advertise<rfid_msgs::TagMap>("rfid/tag_map", 1, true);
   marker_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("rfid/tag_markers", 1, true);
   particle_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("rfid/tag_particles", 1, true);
-  inventory_sub_ = nh_.subscribe("rfid/inventory", 100, &TagMapperNode::inventoryCallback, this);
   if (pose_source_ == "amcl") {
     amcl_sub_ = nh_.subscribe("amcl_pose", 10, &TagMapperNode::amclCallback, this);
     odom_sub_ = nh_.subscribe("odom", 200, &TagMapperNode::odomCallback, this);
@@ -134,74 +167,243 @@ TagMapperNode::TagMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   save_srv_ = pnh_.advertiseService("save_map", &TagMapperNode::saveMapService, this);
   load_srv_ = pnh_.advertiseService("load_map", &TagMapperNode::loadMapService, this);
   reset_srv_ = pnh_.advertiseService("reset_tag", &TagMapperNode::resetTagService, this);
-  publish_timer_ = nh_.createTimer(ros::Duration(1.0 / publish_rate), [this](const ros::TimerEvent&) { publish(); });
-  pending_timer_ = nh_.createTimer(ros::Duration(0.05), [this](const ros::TimerEvent&) { processPending(false); });
-  if (autosave_period > 0.0 && !map_file_.empty()) {
-    autosave_timer_ = nh_.createTimer(ros::Duration(autosave_period), [this](const ros::TimerEvent&) {
-      std::string message;
-      if (!saveMap(map_file_, message)) ROS_ERROR_STREAM_THROTTLE(60.0, "rfid_tag_mapper: autosave: " << message);
-    });
+  // Wall timers: the map and the autosave keep coming while sim time is paused, 0 or jumps back.
+  publish_timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / publish_rate), [this](const ros::WallTimerEvent&) { publish(); });
+  if (autosave_period_ > 0.0 && !map_file_.empty()) {
+    autosave_timer_ = nh_.createWallTimer(ros::WallDuration(autosave_period_), [this](const ros::WallTimerEvent&) { autosave(); });
   }
+  worker_ = std::thread([this] { workerLoop(); });
+  // The subscriber has its own queue and thread, so that a burst of inventories only ever meets the
+  // bounded queue and never delays the timers and services of the main spinner.
+  ros::SubscribeOptions so = ros::SubscribeOptions::create<rfid_msgs::Inventory>(
+      "rfid/inventory", 100, [this](const rfid_msgs::Inventory::ConstPtr& msg) { inventoryCallback(msg); },
+      ros::VoidPtr(), &inventory_queue_);
+  inventory_sub_ = nh_.subscribe(so);
+  inventory_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &inventory_queue_);
+  inventory_spinner_->start();
+}
+
+TagMapperNode::~TagMapperNode() {
+  inventory_sub_.shutdown();
+  if (inventory_spinner_) inventory_spinner_->stop();
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex_);
+    stop_ = true;  // the worker processes what is queued without waiting for poses, then ends
+  }
+  queue_cv_.notify_all();
+  if (worker_.joinable()) worker_.join();
+  if (autosave_period_ > 0.0 && !map_file_.empty()) {
+    std::string message;
+    if (saveMap(map_file_, message)) {
+      ROS_INFO_STREAM("rfid_tag_mapper: final save: " << message);
+    } else {
+      ROS_ERROR_STREAM("rfid_tag_mapper: final save: " << message);
+    }
+  }
+  if (diagnostics_) ROS_INFO_STREAM("rfid_tag_mapper: dropped " << diagnostics_->summary());
 }
 
 void TagMapperNode::inventoryCallback(const rfid_msgs::Inventory::ConstPtr& msg) {
-  pending_.push_back(msg);
-  if (pending_.size() > 10000) {
-    ROS_WARN_THROTTLE(5.0, "rfid_tag_mapper: more than 10000 inventories wait for poses; dropping the oldest");
-    pending_.pop_front();
+  const double stamp = msg->header.stamp.toSec();
+  const double now = ros::Time::now().toSec();
+  const bool clock_ok = std::isfinite(now) && now > 0.0;
+  rfid_msgs::Inventory::ConstPtr use = msg;
+  if (stamp > 0.0 && clock_ok) {  // a zero stamp is refused as malformed by the worker
+    if (stamp > now + max_future_) {
+      diagnostics_->drop("future_round", "stamp " + std::to_string(stamp) + " is " + std::to_string(stamp - now) +
+                                             " s ahead of the clock (max_future " + std::to_string(max_future_) + ")");
+      return;
+    }
+    if (max_age_ > 0.0 && stamp < now - max_age_) {
+      diagnostics_->drop("stale_round", "stamp " + std::to_string(stamp) + " is " + std::to_string(now - stamp) +
+                                            " s old (max_age " + std::to_string(max_age_) + ")");
+      return;
+    }
+    // Reads with their own stamp: the same limits, read by read (copy only when one fails).
+    std::uint64_t future = 0, stale = 0;
+    for (const auto& r : msg->reads) {
+      const double t = r.stamp.toSec();
+      if (t <= 0.0) continue;
+      future += t > now + max_future_;
+      stale += max_age_ > 0.0 && t < now - max_age_;
+    }
+    if (future + stale > 0) {
+      auto copy = boost::make_shared<rfid_msgs::Inventory>(*msg);
+      copy->reads.clear();
+      for (const auto& r : msg->reads) {
+        const double t = r.stamp.toSec();
+        if (t > 0.0 && (t > now + max_future_ || (max_age_ > 0.0 && t < now - max_age_))) continue;
+        copy->reads.push_back(r);
+      }
+      if (future > 0) diagnostics_->drop("future_read", "read stamps ahead of the clock by more than max_future", future);
+      if (stale > 0) diagnostics_->drop("stale_read", "read stamps older than max_age", stale);
+      use = copy;
+    }
   }
-  processPending(false);
+  std::uint64_t overflow = 0;
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex_);
+    if (stamp > 0.0 && stamp_jumps_.observe(stamp) == rfid_sensor_model::TimeJumpDetector::Result::kJumpBack) {
+      ++stamp_jump_count_;
+      Item marker;
+      marker.reset = true;
+      marker.seq = next_seq_++;
+      marker.reason = "inventory stamps jumped back to " + std::to_string(stamp);
+      queue_.push_back(std::move(marker));
+      ++markers_queued_;
+    }
+    Item item;
+    item.msg = use;
+    item.seq = next_seq_++;
+    queue_.push_back(std::move(item));
+    ++rounds_queued_;
+    // Full: the oldest round goes (reset markers stay, they separate two time lines).
+    while (rounds_queued_ > queue_size_) {
+      auto it = std::find_if(queue_.begin(), queue_.end(), [](const Item& i) { return !i.reset; });
+      queue_.erase(it);
+      --rounds_queued_;
+      ++overflow;
+    }
+  }
+  queue_cv_.notify_one();
+  if (overflow > 0) {
+    diagnostics_->drop("queue_overflow", "more than queue_size = " + std::to_string(queue_size_) +
+                                             " rounds wait; dropped the oldest", overflow);
+  }
 }
 
-void TagMapperNode::processPending(bool force) {
+void TagMapperNode::watchClock() {
   const double now = ros::Time::now().toSec();
-  while (!pending_.empty()) {
-    const auto& msg = *pending_.front();
-    const double stamp = msg.header.stamp.toSec();
-    bool ready = force || now - stamp > tf_wait_ || now < stamp - 1.0;  // waited long enough, or clock jumped
-    if (!ready) {
-      if (pose_source_ == "amcl") {
-        ready = !odom_.empty() && odom_.back().stamp >= stamp;
-      } else {
-        ready = !msg.antennas.empty() && tf_buffer_.canTransform(map_frame_, msg.antennas.front(), msg.header.stamp);
-      }
-    }
-    if (!ready) break;
-    const auto front = pending_.front();
-    pending_.pop_front();
-    processOne(*front);
+  if (now != last_clock_) {
+    last_clock_ = now;
+    last_clock_change_ = ros::WallTime::now();
   }
+  const auto r = clock_jumps_.observe(now);
+  clock_valid_ = r != rfid_sensor_model::TimeJumpDetector::Result::kInvalid;
+  if (r == rfid_sensor_model::TimeJumpDetector::Result::kJumpBack) {
+    ++clock_jump_count_;
+    std::lock_guard<std::mutex> lock(queue_mutex_);
+    Item marker;
+    marker.reset = true;
+    marker.seq = next_seq_++;
+    marker.reason = "the clock jumped back to " + std::to_string(now);
+    queue_.push_back(std::move(marker));
+    ++markers_queued_;
+  }
+}
+
+bool TagMapperNode::poseReady(const rfid_msgs::Inventory& msg) {
+  if (msg.antennas.empty() || msg.header.stamp.isZero()) return true;  // malformed: counted at once
+  if (pose_source_ == "amcl") {
+    std::lock_guard<std::mutex> lock(pose_mutex_);
+    return !odom_.empty() && odom_.back().stamp >= msg.header.stamp.toSec();
+  }
+  for (const auto& frame : msg.antennas) {
+    if (frame.empty() || !tf_buffer_.canTransform(map_frame_, frame, msg.header.stamp)) return false;
+  }
+  return true;
+}
+
+void TagMapperNode::workerLoop() {
+  std::optional<Item> current;
+  while (true) {
+    watchClock();
+    bool forced = false;
+    {
+      std::unique_lock<std::mutex> lock(queue_mutex_);
+      if (!current) {
+        queue_cv_.wait_for(lock, std::chrono::milliseconds(50), [this] { return stop_ || !queue_.empty(); });
+        if (queue_.empty()) {
+          if (stop_) break;
+          continue;
+        }
+        current = std::move(queue_.front());
+        queue_.pop_front();
+        if (current->reset) {
+          --markers_queued_;
+        } else {
+          --rounds_queued_;
+        }
+        worker_busy_ = true;
+      }
+      // Rounds before a time jump, before a flush (save_map, shutdown) or at the end of a bag do not wait
+      // for poses any longer: they are processed now (what has no pose is counted), not lost.
+      forced = stop_ || current->seq <= flush_seq_ || markers_queued_ > 0;
+    }
+    if (current->reset) {
+      resetPoseBuffers(current->reason);
+    } else {
+      const auto& msg = *current->msg;
+      const double stamp = msg.header.stamp.toSec();
+      const double now = ros::Time::now().toSec();
+      const bool stalled = (ros::WallTime::now() - last_clock_change_).toSec() > stalled_clock_wait_;
+      const bool ready = forced || stalled || (clock_valid_ && now - stamp > tf_wait_) || poseReady(msg);
+      if (!ready) {
+        std::unique_lock<std::mutex> lock(queue_mutex_);
+        queue_cv_.wait_for(lock, std::chrono::milliseconds(10));
+        continue;
+      }
+      processOne(msg);
+    }
+    {
+      std::lock_guard<std::mutex> lock(queue_mutex_);
+      processed_seq_ = current->seq;
+      worker_busy_ = false;
+    }
+    current.reset();
+    done_cv_.notify_all();
+  }
+  std::lock_guard<std::mutex> lock(queue_mutex_);
+  worker_busy_ = false;
+  done_cv_.notify_all();
+}
+
+bool TagMapperNode::flushQueue(double timeout) {
+  std::unique_lock<std::mutex> lock(queue_mutex_);
+  const std::uint64_t target = next_seq_ - 1;
+  flush_seq_ = std::max(flush_seq_, target);
+  queue_cv_.notify_all();
+  return done_cv_.wait_for(lock, std::chrono::duration<double>(timeout), [&] {
+    return processed_seq_ >= target || (queue_.empty() && !worker_busy_);
+  });
 }
 
 void TagMapperNode::resetPoseBuffers(const std::string& why) {
   ++pose_resets_;
-  ROS_WARN_STREAM_THROTTLE(10.0, "rfid_tag_mapper: " << why << ": clearing the pose buffers (" << pose_resets_ << " so far)");
+  ROS_WARN_STREAM("rfid_tag_mapper: " << why << ": clearing the pose buffers (reset " << pose_resets_
+                                      << "); rounds queued before were processed first");
   tf_buffer_.clear();
-  odom_.clear();
-  amcl_.clear();
+  {
+    std::lock_guard<std::mutex> lock(pose_mutex_);
+    odom_.clear();
+    amcl_.clear();
+  }
+  std::lock_guard<std::mutex> lock(mapper_mutex_);
+  newest_stamp_ = 0.0;
 }
 
 void TagMapperNode::processOne(const rfid_msgs::Inventory& msg) {
   rfid_sensor_model::InventoryRound round;
   std::string error;
   if (!rfid_sensor_model::toInventoryRound(msg, round, &error)) {
-    ++malformed_;
-    ROS_WARN_STREAM_THROTTLE(10.0, "rfid_tag_mapper: skipping malformed inventory (" << malformed_ << " so far): " << error);
+    diagnostics_->drop("malformed_inventory", error);
     return;
   }
-  if (last_inventory_stamp_ >= 0.0 && round.stamp < last_inventory_stamp_) {
-    resetPoseBuffers("inventory time jumped back by " + std::to_string(last_inventory_stamp_ - round.stamp) + " s");
+  RoundStatus s;
+  std::vector<std::string> events;
+  {
+    std::lock_guard<std::mutex> lock(mapper_mutex_);
+    newest_stamp_ = std::max(newest_stamp_, round.stamp);
+    s = mapper_->processRound(round, [this](const std::string& frame, double stamp) { return antennaPose(frame, stamp); });
+    events = mapper_->takeEvents();
+    std::lock_guard<std::mutex> snap(snapshot_mutex_);
+    snapshot_.stats = mapper_->stats();
+    snapshot_.tags = mapper_->tagCount();
   }
-  last_inventory_stamp_ = round.stamp;
-  newest_stamp_ = std::max(newest_stamp_, round.stamp);
-  const RoundStatus s = mapper_->processRound(
-      round, [this](const std::string& frame, double stamp) { return antennaPose(frame, stamp); });
-  const auto& st = mapper_->stats();
-  if (s.unknown_antenna) ROS_WARN_STREAM_THROTTLE(10.0, "rfid_tag_mapper: reads from antennas without a model: " << st.reads_unknown_antenna << " so far");
-  if (s.no_pose) ROS_WARN_STREAM_THROTTLE(10.0, "rfid_tag_mapper: reads without an antenna pose near their stamp: " << st.reads_no_pose << " so far");
-  if (s.bad_rss) ROS_WARN_STREAM_THROTTLE(10.0, "rfid_tag_mapper: reads with RSS outside [rss_min, rss_max]: " << st.reads_bad_rss << " so far");
-  if (s.nan_rss) ROS_WARN_STREAM_THROTTLE(10.0, "rfid_tag_mapper: reads without RSS (used as detections only): " << st.reads_nan_rss << " so far");
-  for (const auto& event : mapper_->takeEvents()) ROS_WARN_STREAM_THROTTLE(1.0, "rfid_tag_mapper: " << event);
+  if (s.unknown_antenna) diagnostics_->drop("unknown_antenna", "reads from antennas without a model", s.unknown_antenna);
+  if (s.no_pose) diagnostics_->drop("no_pose", "reads without an antenna pose near their stamp", s.no_pose);
+  if (s.bad_rss) diagnostics_->drop("bad_rss", "reads with RSS outside [rss_min, rss_max] or infinite", s.bad_rss);
+  for (const auto& event : events) ROS_WARN_STREAM_THROTTLE(1.0, "rfid_tag_mapper: " << event);
 }
 
 std::optional<Eigen::Isometry3d> TagMapperNode::antennaPose(const std::string& frame, double stamp) {
@@ -217,8 +419,9 @@ std::optional<Eigen::Isometry3d> TagMapperNode::antennaPose(const std::string& f
   }
 }
 
-std::optional<Eigen::Isometry3d> TagMapperNode::basePoseFromAmcl(double stamp) const {
+std::optional<Eigen::Isometry3d> TagMapperNode::basePoseFromAmcl(double stamp) {
   // map->base(t) = amcl(t_a) * odom(t_a)^-1 * odom(t), t_a the newest AMCL update not after t.
+  std::lock_guard<std::mutex> lock(pose_mutex_);
   const StampedIso* a = nullptr;
   for (auto it = amcl_.rbegin(); it != amcl_.rend(); ++it) {
     if (it->stamp <= stamp) {
@@ -237,23 +440,39 @@ std::optional<Eigen::Isometry3d> TagMapperNode::basePoseFromAmcl(double stamp) c
 
 void TagMapperNode::amclCallback(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg) {
   const double t = msg->header.stamp.toSec();
-  if (!amcl_.empty() && t < amcl_.back().stamp) resetPoseBuffers("/amcl_pose time jumped back");
+  bool jumped = false;
+  {
+    std::lock_guard<std::mutex> lock(pose_mutex_);
+    jumped = !amcl_.empty() && t < amcl_.back().stamp;
+  }
+  if (jumped) resetPoseBuffers("/amcl_pose time jumped back");
+  std::lock_guard<std::mutex> lock(pose_mutex_);
   amcl_.push_back({t, toIso(msg->pose.pose)});
   while (amcl_.size() > 50) amcl_.pop_front();
 }
 
 void TagMapperNode::odomCallback(const nav_msgs::Odometry::ConstPtr& msg) {
   const double t = msg->header.stamp.toSec();
-  if (!odom_.empty() && t < odom_.back().stamp) resetPoseBuffers("/odom time jumped back");
+  bool jumped = false;
+  {
+    std::lock_guard<std::mutex> lock(pose_mutex_);
+    jumped = !odom_.empty() && t < odom_.back().stamp;
+  }
+  if (jumped) resetPoseBuffers("/odom time jumped back");
+  std::lock_guard<std::mutex> lock(pose_mutex_);
   odom_.push_back({t, toIso(msg->pose.pose)});
   while (!odom_.empty() && odom_.front().stamp < t - 60.0) odom_.pop_front();
 }
 
 void TagMapperNode::publish() {
-  const auto tags = mapper_->estimates();
+  std::vector<TagEstimate> tags;
   rfid_msgs::TagMap map;
+  {
+    std::lock_guard<std::mutex> lock(mapper_mutex_);
+    tags = mapper_->estimates();
+    map.header.stamp = ros::Time(newest_stamp_);
+  }
   map.header.frame_id = map_frame_;
-  map.header.stamp = ros::Time(newest_stamp_);
   for (const auto& t : tags) {
     rfid_msgs::TagEstimate e;
     e.epc = t.epc;
@@ -325,9 +544,11 @@ void TagMapperNode::publishMarkers(const std::vector<TagEstimate>& tags, const r
 }
 
 void TagMapperNode::publishParticles(const ros::Time& stamp) {
+  std::vector<std::array<float, 4>> points;  // x, y, z, weight relative to the tag's largest
+  {
+  std::lock_guard<std::mutex> lock(mapper_mutex_);  // the filters' particles are read in place
   std::vector<std::string> epcs = particle_tags_;
   if (std::find(epcs.begin(), epcs.end(), "*") != epcs.end()) epcs = mapper_->epcs();
-  std::vector<std::array<float, 4>> points;  // x, y, z, weight relative to the tag's largest
   for (const auto& epc : epcs) {
     const TagFilter* f = mapper_->filter(epc);
     if (f == nullptr || f->size() == 0) continue;
@@ -340,6 +561,7 @@ void TagMapperNode::publishParticles(const ros::Time& stamp) {
       points.push_back({static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()),
                         static_cast<float>(w[i] / w_max)});
     }
+  }
   }
   sensor_msgs::PointCloud2 cloud;
   cloud.header.frame_id = map_frame_;
@@ -367,18 +589,110 @@ bool TagMapperNode::saveMap(const std::string& path, std::string& message) {
     message = "no path given and no map_file configured";
     return false;
   }
+  std::vector<TagEstimate> tags;
+  {
+    std::lock_guard<std::mutex> lock(mapper_mutex_);
+    tags = mapper_->estimates();
+  }
+  std::lock_guard<std::mutex> lock(save_mutex_);
+  const bool own_file = path == map_file_;
   try {
-    const auto tags = mapper_->estimates();
-    saveTagMap(path, tags, map_frame_);
+    saveTagMap(path, tags, map_frame_);  // temporary file, fsync, rename: a kill leaves the old map whole
     message = "wrote " + std::to_string(tags.size()) + " tags to " + path;
+    if (own_file) {
+      last_save_ = ros::WallTime::now();
+      last_save_tags_ = tags.size();
+      ++saves_;
+      last_save_error_.clear();
+    }
     return true;
   } catch (const std::exception& e) {
     message = e.what();
+    if (own_file) {
+      ++save_failures_;
+      last_save_error_ = message;
+    }
     return false;
   }
 }
 
+void TagMapperNode::autosave() {
+  std::string message;
+  if (!saveMap(map_file_, message)) ROS_ERROR_STREAM_THROTTLE(60.0, "rfid_tag_mapper: autosave: " << message);
+}
+
+void TagMapperNode::removeTornTemporaryFiles() {
+  // writeFileAtomically writes <map_file>.tmp.<pid>; one left behind was being written when its process died,
+  // so it is never loaded. Those of dead processes are removed, anything else with that prefix is only named.
+  namespace fs = std::filesystem;
+  const fs::path map_path(map_file_);
+  const fs::path folder = map_path.has_parent_path() ? map_path.parent_path() : fs::path(".");
+  const std::string prefix = map_path.filename().string() + ".tmp";
+  std::error_code ec;
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string suffix = name.size() > prefix.size() + 1 ? name.substr(prefix.size() + 1) : "";
+    const bool numeric = !suffix.empty() && std::all_of(suffix.begin(), suffix.end(), [](char c) { return c >= '0' && c <= '9'; });
+    const bool dead = numeric && suffix.size() < 10 && ::kill(static_cast<pid_t>(std::stol(suffix)), 0) != 0 && errno == ESRCH;
+    if (dead && fs::remove(it->path(), ec)) {
+      ROS_WARN_STREAM("rfid_tag_mapper: removed " << it->path().string()
+                      << ", a temporary map file of a process that died while saving (not loaded)");
+    } else {
+      ROS_WARN_STREAM("rfid_tag_mapper: ignoring " << it->path().string() << " (not the map file; not loaded)");
+    }
+  }
+}
+
+void TagMapperNode::fillDiagnostics(diagnostic_updater::DiagnosticStatusWrapper& stat) {
+  Snapshot snap;
+  {
+    std::lock_guard<std::mutex> lock(snapshot_mutex_);
+    snap = snapshot_;
+  }
+  std::size_t queued = 0;
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex_);
+    queued = rounds_queued_ + (worker_busy_ ? 1 : 0);
+  }
+  stat.add("tags", snap.tags);
+  stat.add("rounds_processed", snap.stats.rounds);
+  stat.add("reads_processed", snap.stats.reads);
+  stat.add("detections_applied", snap.stats.detections_applied);
+  stat.add("misses_applied", snap.stats.misses_applied);
+  stat.add("reads_nan_rss", snap.stats.reads_nan_rss);
+  stat.add("reads_other_shard", snap.stats.reads_other_shard);
+  stat.add("reads_filtered_antenna", snap.stats.reads_filtered_antenna);
+  stat.add("reinitializations", snap.stats.reinitializations);
+  stat.add("queue_length", queued);
+  stat.add("queue_size", queue_size_);
+  stat.add("clock_valid", clock_valid_ ? "true" : "false");
+  stat.add("time_jumps_clock", clock_jump_count_.load());
+  stat.add("time_jumps_stamps", stamp_jump_count_.load());
+  stat.add("pose_resets", pose_resets_.load());
+  {
+    std::lock_guard<std::mutex> lock(save_mutex_);
+    stat.add("map_file", map_file_.empty() ? "(none)" : map_file_);
+    stat.add("autosaves", saves_);
+    stat.add("autosave_failures", save_failures_);
+    if (saves_ > 0) {
+      stat.add("last_autosave_wall_time", last_save_.toSec());
+      stat.add("last_autosave_age", (ros::WallTime::now() - last_save_).toSec());
+      stat.add("last_autosave_tags", last_save_tags_);
+    } else {
+      stat.add("last_autosave_wall_time", "never");
+      stat.add("last_autosave_age", "never");
+      stat.add("last_autosave_tags", 0);
+    }
+    if (!last_save_error_.empty()) stat.mergeSummary(diagnostic_msgs::DiagnosticStatus::ERROR, "autosave failed: " + last_save_error_);
+    stat.add("resume", resume_status_.empty() ? "(nothing to resume)" : resume_status_);
+  }
+  if (!clock_valid_) stat.mergeSummary(diagnostic_msgs::DiagnosticStatus::WARN, "waiting for the clock (time is 0)");
+}
+
 bool TagMapperNode::saveMapService(rfid_msgs::SaveMap::Request& req, rfid_msgs::SaveMap::Response& res) {
+  // Rounds still waiting for their poses belong in the map the caller asks for.
+  if (!flushQueue(10.0)) ROS_WARN("rfid_tag_mapper: save_map: the queue did not drain within 10 s; saving what is processed");
   res.success = saveMap(req.path.empty() ? map_file_ : req.path, res.message);
   return true;
 }
@@ -387,7 +701,14 @@ bool TagMapperNode::loadMapService(rfid_msgs::LoadMap::Request& req, rfid_msgs::
   const std::string path = req.path.empty() ? map_file_ : req.path;
   try {
     if (path.empty()) throw std::runtime_error("no path given and no map_file configured");
-    const int n = mapper_->load(loadTagMap(path));
+    const auto tags = loadTagMap(path);
+    int n = 0;
+    {
+      std::lock_guard<std::mutex> lock(mapper_mutex_);
+      n = mapper_->load(tags);
+      std::lock_guard<std::mutex> snap(snapshot_mutex_);
+      snapshot_.tags = mapper_->tagCount();
+    }
     res.success = true;
     res.message = "loaded " + std::to_string(n) + " tags from " + path;
     publish();
@@ -399,14 +720,19 @@ bool TagMapperNode::loadMapService(rfid_msgs::LoadMap::Request& req, rfid_msgs::
 }
 
 bool TagMapperNode::resetTagService(rfid_msgs::ResetTag::Request& req, rfid_msgs::ResetTag::Response& res) {
-  if (req.epc == "*") {
-    const std::size_t n = mapper_->tagCount();
-    mapper_->resetAll();
-    res.success = true;
-    res.message = "reset " + std::to_string(n) + " tags";
-  } else {
-    res.success = mapper_->resetTag(req.epc);
-    res.message = res.success ? "reset " + req.epc : "unknown tag " + req.epc;
+  {
+    std::lock_guard<std::mutex> lock(mapper_mutex_);
+    if (req.epc == "*") {
+      const std::size_t n = mapper_->tagCount();
+      mapper_->resetAll();
+      res.success = true;
+      res.message = "reset " + std::to_string(n) + " tags";
+    } else {
+      res.success = mapper_->resetTag(req.epc);
+      res.message = res.success ? "reset " + req.epc : "unknown tag " + req.epc;
+    }
+    std::lock_guard<std::mutex> snap(snapshot_mutex_);
+    snapshot_.tags = mapper_->tagCount();
   }
   publish();
   return true;

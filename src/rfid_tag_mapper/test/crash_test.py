@@ -1,0 +1,174 @@
+#!/usr/bin/python3
+"""rostest: the autosaved map survives kill -9 at any moment.
+
+The test starts the tag mapper itself (autosave every 0.2 s), feeds it inventories of a growing set of tags,
+and kills it with SIGKILL at a random moment, KILLS times. After every kill the map file must be a complete,
+valid map (it is the last complete save: saves go through a temporary file, fsync and rename), and the
+restarted node must resume every tag of it unchanged (its first published map, before any new input, holds
+each saved tag with the same position, covariance and detections). Before one restart a garbage
+`<map>.tmp.torn` and a torn copy of the map named like a dead process's temporary file are put next to the
+map: the node must ignore both (and remove the dead process's one).
+"""
+import math
+import os
+import random
+import re
+import signal
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+import unittest
+
+import roslib.packages
+import rospy
+import rostest
+import yaml
+from geometry_msgs.msg import TransformStamped
+from rfid_msgs.msg import Inventory, TagMap
+from tf2_msgs.msg import TFMessage
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import node_probe  # noqa: E402
+
+KILLS = 6
+HEX = re.compile(r"^[0-9A-F]+$")
+
+
+def check_map_file(test, path):
+    """The file is a complete, valid tag map; returns {epc: tag}."""
+    with open(path) as f:
+        text = f.read()
+    doc = yaml.safe_load(text)
+    test.assertEqual(sorted(doc.keys()), ["frame", "tags"], path)
+    tags = {}
+    for t in doc["tags"]:
+        test.assertEqual(sorted(t.keys()), ["covariance", "detections", "epc", "position"])
+        test.assertTrue(HEX.match(t["epc"]), t)
+        test.assertEqual(len(t["position"]), 3)
+        test.assertEqual(len(t["covariance"]), 9)
+        test.assertTrue(all(math.isfinite(v) for v in t["position"] + t["covariance"]), t)
+        test.assertGreaterEqual(t["detections"], 0)
+        test.assertNotIn(t["epc"], tags)
+        tags[t["epc"]] = t
+    return tags
+
+
+class CrashTest(unittest.TestCase):
+    def setUp(self):
+        self.folder = tempfile.mkdtemp(prefix="rfid_tag_mapper_crash_")
+        self.map_file = os.path.join(self.folder, "map.yaml")
+        self.lock = threading.Lock()
+        self.maps = []  # (arrival time, TagMap)
+        rospy.Subscriber("rfid/tag_map", TagMap, self.on_map, queue_size=10)
+        tf = TFMessage()
+        for name, z in (("rfid_antenna_top", 1.5), ("rfid_antenna_bottom", 0.5)):
+            t = TransformStamped()
+            t.header.frame_id = "map"
+            t.child_frame_id = name
+            t.transform.translation.z = z
+            t.transform.rotation.w = 1.0
+            tf.transforms.append(t)
+        self.tf_pub = rospy.Publisher("tf_static", TFMessage, queue_size=1, latch=True)
+        self.tf_pub.publish(tf)
+        self.pub = rospy.Publisher("rfid/inventory", Inventory, queue_size=100)
+        model = os.path.join(roslib.packages.get_pkg_dir("rfid_tag_mapper"), "test", "data", "liu_rostest_model.yaml")
+        for k, v in {"model_file": model, "map_file": self.map_file, "autosave_period": 0.2, "publish_rate": 5.0,
+                     "dims": "3", "particles": 3000, "resume": True}.items():
+            rospy.set_param("/rfid_tag_mapper/" + k, v)
+        self.binary = roslib.packages.find_node("rfid_tag_mapper", "rfid_tag_mapper")[0]
+        self.node = None
+        self.starts = 0
+
+    def tearDown(self):
+        if self.node is not None and self.node.poll() is None:
+            self.node.send_signal(signal.SIGINT)
+            self.node.wait(20)
+
+    def on_map(self, msg):
+        with self.lock:
+            self.maps.append((time.monotonic(), msg))
+
+    def start(self):
+        started = time.monotonic()
+        self.log_path = os.path.join(self.folder, "node_%d.log" % self.starts)
+        self.starts += 1
+        with open(self.log_path, "w") as log:
+            self.node = subprocess.Popen([self.binary, "__name:=rfid_tag_mapper"], stdout=log, stderr=subprocess.STDOUT)
+        return started
+
+    def node_log(self):
+        with open(self.log_path) as f:
+            return f.read()[-3000:]
+
+    def first_map_after(self, t, timeout=30.0):
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            with self.lock:
+                for arrived, m in self.maps:
+                    if arrived > t:
+                        return m
+            self.assertIsNone(self.node.poll(), "the node exited: " + self.node_log())
+            time.sleep(0.05)
+        self.fail("no map from the restarted node; its log:\n" + self.node_log())
+
+    def test_kill_minus_9_repeatedly(self):
+        rng = random.Random(7)
+        saved = {}          # the last complete save, read after the previous kill
+        dead_pid = None
+        epc_count = 10
+        kills = 0
+        for cycle in range(KILLS + 1):
+            if cycle == 2:
+                # Garbage next to the map: a torn temporary file of the killed node, and an unrelated one.
+                with open(self.map_file) as f:
+                    text = f.read()
+                torn_dead = "%s.tmp.%d" % (self.map_file, dead_pid)
+                with open(torn_dead, "w") as f:
+                    f.write(text[: len(text) // 2])
+                with open(self.map_file + ".tmp.torn", "w") as f:
+                    f.write("frame: map\ntags: [ {epc: \"E2\", position: [1, 2")
+            started = self.start()
+            first = self.first_map_after(started)
+            got = {t.epc: t for t in first.tags}
+            for epc, t in saved.items():
+                self.assertIn(epc, got, "cycle %d: tag %s of the last save was lost" % (cycle, epc))
+                g = got[epc]
+                self.assertLess(max(abs(a - b) for a, b in zip(t["position"], (g.position.x, g.position.y, g.position.z))), 1e-6)
+                self.assertLess(max(abs(a - b) for a, b in zip(t["covariance"], g.covariance)), 1e-9)
+                self.assertEqual(t["detections"], g.detections)
+            self.assertEqual(len(got), len(saved), "cycle %d: the resumed map has tags that were not saved" % cycle)
+            if cycle == 2:
+                self.assertFalse(os.path.exists(torn_dead), "the dead process's temporary file was not removed")
+                self.assertTrue(os.path.exists(self.map_file + ".tmp.torn"))
+            if cycle == KILLS:
+                break
+            # Feed it (new tags each cycle), then kill it at a random moment.
+            while self.pub.get_num_connections() == 0:
+                time.sleep(0.02)
+            epc_count += 10
+            epcs = ["E2000017221101441890%04X" % i for i in range(epc_count)]
+            kill_at = time.monotonic() + rng.uniform(0.5, 2.5)
+            while time.monotonic() < kill_at:
+                self.pub.publish(node_probe.inventory(rospy.Time.now(), epcs, 1))
+                time.sleep(0.02)
+            dead_pid = self.node.pid
+            self.node.send_signal(signal.SIGKILL)
+            self.node.wait(10)
+            self.assertEqual(self.node.returncode, -signal.SIGKILL)
+            kills += 1
+            self.assertTrue(os.path.exists(self.map_file), "cycle %d: no map file after the kill" % cycle)
+            before = saved
+            saved = check_map_file(self, self.map_file)
+            self.assertTrue(set(before) <= set(saved), "cycle %d: a saved tag vanished from the file" % cycle)
+            torn = [f for f in os.listdir(self.folder) if ".tmp." in f and not f.endswith(".torn")]
+            print("kill %d after %.2f s: %d tags in the last save, temporary files left: %s" %
+                  (kills, time.monotonic() - started, len(saved), torn or "none"))
+        self.assertEqual(kills, KILLS)
+        self.assertGreater(len(saved), 10)
+
+
+if __name__ == "__main__":
+    rospy.init_node("crash_test")
+    rostest.rosrun("rfid_tag_mapper", "crash_test", CrashTest, sys.argv)

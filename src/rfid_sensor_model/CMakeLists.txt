@@ -27,6 +27,9 @@ add_library(rfid_sensor_model
   src/AntennaModelScore.cpp
   src/AtomicFile.cpp
   src/CommandLine.cpp
+  src/CsvPoseLog.cpp
+  src/CsvReadLog.cpp
+  src/CsvRows.cpp
   src/DetectionArea.cpp
   src/DropCounters.cpp
   src/ErrorStatistics.cpp
@@ -38,6 +41,7 @@ add_library(rfid_sensor_model
   src/InventoryGrouper.cpp
   src/MercuryReadParser.cpp
   src/ProgressBar.cpp
+  src/ReaderClockCheck.cpp
   src/TagWorld.cpp
   src/TimeJumpDetector.cpp
   src/TumTrajectory.cpp
@@ -52,6 +56,8 @@ if(RFID_BUILD_NODES)
   add_library(rfid_sensor_model_ros
     src/ros/BagLearning.cpp
     src/ros/BagTfBuffer.cpp
+    src/ros/CsvBagImport.cpp
+    src/ros/InventoryBagWriter.cpp
     src/ros/InventoryConversion.cpp
     src/ros/MercuryBagConversion.cpp
   )
@@ -61,7 +67,7 @@ if(RFID_BUILD_NODES)
   add_dependencies(rfid_sensor_model_ros ${catkin_EXPORTED_TARGETS})
 
   # Offline CLIs.
-  foreach(cli convert_mercury_bag evaluate_antenna_model evaluate_fingerprint_model learn_antenna_model
+  foreach(cli convert_mercury_bag evaluate_antenna_model evaluate_fingerprint_model import_csv learn_antenna_model
       learn_fingerprint_model)
     add_executable(${cli} src/nodes/${cli}.cpp)
     target_link_libraries(${cli} rfid_sensor_model_ros)
@@ -87,6 +93,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_rfid_sensor_model_core
     test/test_antenna_model.cpp
     test/test_command_line.cpp
+    test/test_csv_logs.cpp
     test/test_detection_area.cpp
     test/test_error_statistics.cpp
     test/test_fingerprint.cpp
@@ -105,7 +112,7 @@ endif()
 
 if(CATKIN_ENABLE_TESTING AND RFID_BUILD_NODES)
   find_package(rostest REQUIRED)
-  catkin_add_gtest(test_rfid_sensor_model_ros test/test_bag_learning.cpp test/test_ros_glue.cpp)
+  catkin_add_gtest(test_rfid_sensor_model_ros test/test_bag_learning.cpp test/test_csv_bag_import.cpp test/test_ros_glue.cpp)
   target_link_libraries(test_rfid_sensor_model_ros rfid_sensor_model_ros gtest_main)
   add_rostest_gtest(test_param_check test/param_check.test test/test_param_check.cpp)
   target_link_libraries(test_param_check rfid_sensor_model_ros)
@@ -117,7 +124,17 @@ if(CATKIN_ENABLE_TESTING AND RFID_BUILD_NODES)
   target_link_libraries(test_inventory_adapter ${catkin_LIBRARIES})
   target_include_directories(test_inventory_adapter SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   add_dependencies(test_inventory_adapter inventory_adapter ${catkin_EXPORTED_TARGETS})
+  add_rostest_gtest(test_inventory_adapter_drops test/inventory_adapter_drops.test test/test_inventory_adapter_drops.cpp)
+  target_link_libraries(test_inventory_adapter_drops ${catkin_LIBRARIES})
+  target_include_directories(test_inventory_adapter_drops SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  add_dependencies(test_inventory_adapter_drops inventory_adapter ${catkin_EXPORTED_TARGETS})
 endif()
 
 # libFuzzer targets, one per file loader (scripts/build.sh fuzz; scripts/fuzz.sh runs them).
 rfid_add_fuzzer(fuzz_antenna_model_file fuzz/fuzz_antenna_model_file.cpp LIBS rfid_sensor_model)
+rfid_add_fuzzer(fuzz_fingerprint_model_file fuzz/fuzz_fingerprint_model_file.cpp LIBS rfid_sensor_model)
+rfid_add_fuzzer(fuzz_tag_world fuzz/fuzz_tag_world.cpp LIBS rfid_sensor_model)
+rfid_add_fuzzer(fuzz_tum_trajectory fuzz/fuzz_tum_trajectory.cpp LIBS rfid_sensor_model)
+rfid_add_fuzzer(fuzz_mercury_read fuzz/fuzz_mercury_read.cpp LIBS rfid_sensor_model)
+rfid_add_fuzzer(fuzz_csv_reads fuzz/fuzz_csv_reads.cpp LIBS rfid_sensor_model)
+rfid_add_fuzzer(fuzz_csv_poses fuzz/fuzz_csv_poses.cpp LIBS rfid_sensor_model)

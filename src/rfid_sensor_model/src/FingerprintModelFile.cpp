@@ -82,14 +82,19 @@ FingerprintModel loadFingerprintModel(const std::string& path, std::vector<doubl
   if (!table_node.IsSequence() || static_cast<long long>(table_node.size()) != k_max + 1) {
     fail(path, table_node, "table must be a sequence of k_max + 1 = " + std::to_string(k_max + 1) + " rows");
   }
+  if (!std::isfinite(step * static_cast<double>(bins - 1))) {
+    fail(path, root["distance_step"], "distance_step * (distance_bins - 1) is not finite");
+  }
+  // No reserve from the header's numbers: a file claiming 1e7 bins but holding one row must be refused by
+  // the size check below, not by a failed allocation first.
   std::vector<double> table;
-  table.reserve(static_cast<std::size_t>((k_max + 1) * bins));
   long long k = 0;
   for (const auto& row : table_node) {
     const auto values = readFiniteSequence(path, row, "table row " + std::to_string(k), bins);
     for (long long b = 0; b < bins; ++b) {
-      if (values[b] < 0.0) {
-        fail(path, row, "table row " + std::to_string(k) + " value " + std::to_string(b) + " is negative");
+      if (values[b] < 0.0 || values[b] > 1.0) {
+        fail(path, row, "table row " + std::to_string(k) + " value " + std::to_string(b) + " = " +
+                            std::to_string(values[b]) + " is not a probability in [0, 1]");
       }
     }
     table.insert(table.end(), values.begin(), values.end());

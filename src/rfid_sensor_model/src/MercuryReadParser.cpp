@@ -28,9 +28,12 @@ bool parseUnsigned(const std::string& s, unsigned long long max, unsigned long l
 
 }  // namespace
 
-bool parseMercuryRead(const std::string& text, MercuryRead& out, std::string* error) {
-  auto fail = [&](const std::string& what) {
-    if (error != nullptr) *error = "'" + text + "': " + what;
+bool parseMercuryRead(const std::string& text, MercuryRead& out, std::string* error, MercuryReadProblem* problem) {
+  if (problem != nullptr) *problem = MercuryReadProblem::kNone;
+  auto fail = [&](const std::string& what, MercuryReadProblem kind = MercuryReadProblem::kMalformed) {
+    // A driver may send anything; the message quotes at most 200 bytes of it.
+    if (error != nullptr) *error = "'" + text.substr(0, 200) + (text.size() > 200 ? "...'" : "'") + ": " + what;
+    if (problem != nullptr) *problem = kind;
     return false;
   };
   std::vector<std::string> fields;
@@ -52,7 +55,7 @@ bool parseMercuryRead(const std::string& text, MercuryRead& out, std::string* er
   if (!parseUnsigned(fields[0], 0x7fffffffULL, field)) return fail("field 1 is not a non-negative integer");
   r.field = static_cast<long>(field);
   if (!normalizeEpc(fields[1], r.epc)) return fail("the EPC is not a non-empty hex string");
-  if (!parseNumber(fields[2], r.rssi)) return fail("the RSSI is not a finite number");
+  if (!parseNumber(fields[2], r.rssi)) return fail("the RSSI is not a finite number", MercuryReadProblem::kBadRssi);
   double phase_deg = 0.0, frequency_khz = 0.0;
   if (!parseNumber(fields[3], phase_deg)) return fail("the phase is not a finite number");
   if (!parseNumber(fields[4], frequency_khz) || frequency_khz < 0.0) return fail("the frequency is not a number >= 0");
@@ -60,9 +63,11 @@ bool parseMercuryRead(const std::string& text, MercuryRead& out, std::string* er
     return fail("the timestamp fields are not unsigned 32-bit integers");
   }
   constexpr double kTwoPi = 6.283185307179586;
-  r.phase = std::fmod(phase_deg * kTwoPi / 360.0, kTwoPi);
+  r.phase = std::fmod(phase_deg / 360.0 * kTwoPi, kTwoPi);  // divided first: no overflow for 1e308 deg
   if (r.phase < 0.0) r.phase += kTwoPi;
   r.frequency = frequency_khz * 1e3;
+  // Finite in kHz can still overflow in Hz (1e307).
+  if (!std::isfinite(r.frequency)) return fail("the frequency is too large");
   r.reader_ms = (static_cast<std::uint64_t>(high) << 32) | low;
   out = std::move(r);
   return true;

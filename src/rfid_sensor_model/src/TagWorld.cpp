@@ -8,6 +8,38 @@
 
 namespace rfid_sensor_model {
 
+namespace {
+
+// The simulator's own keys of the shared world schema (rfid_sim_reader/README.md "World files"): accepted,
+// not interpreted here. Any other key is refused, so that a misspelt key (`tag:`, `positon:`) is an error
+// instead of silently dropped tags.
+const std::vector<std::string> kSimulatorWorldKeys{"name", "description", "source", "bounds", "obstacles"};
+const std::vector<std::string> kSimulatorTagKeys{"normal", "axis", "mounting_loss_db"};
+
+void acceptKeys(const std::string& path, const YAML::Node& map, const std::string& where,
+                const std::vector<std::string>& used, const std::vector<std::string>& tolerated,
+                const std::string& prefix, std::vector<std::string>& ignored) {
+  std::vector<std::string> seen;
+  for (const auto& entry : map) {
+    if (!entry.first.IsScalar()) yaml_checks::fail(path, entry.first, "a key in " + where + " is not a string");
+    const std::string key = entry.first.Scalar();
+    if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
+      yaml_checks::fail(path, entry.first, "duplicate key '" + key + "' in " + where);
+    }
+    seen.push_back(key);
+    if (std::find(used.begin(), used.end(), key) != used.end()) continue;
+    if (std::find(tolerated.begin(), tolerated.end(), key) == tolerated.end()) {
+      std::string list;
+      for (const auto& k : used) list += (list.empty() ? "" : ", ") + k;
+      for (const auto& k : tolerated) list += ", " + k;
+      yaml_checks::fail(path, entry.first, "unknown key '" + key + "' in " + where + " (allowed: " + list + ")");
+    }
+    ignored.push_back(prefix + key);
+  }
+}
+
+}  // namespace
+
 bool normalizeEpc(const std::string& epc, std::string& out) {
   if (epc.empty()) return false;
   out.resize(epc.size());
@@ -52,10 +84,7 @@ TagWorld TagWorld::read(const std::string& path) {
   const YAML::Node root = loadFile(path);
   if (!root.IsMap()) fail(path, root, "a world file must be a map with 'frame' and 'tags'");
   std::vector<std::string> ignored;
-  for (const auto& entry : root) {
-    const std::string key = entry.first.Scalar();
-    if (key != "frame" && key != "tags") ignored.push_back(key);
-  }
+  acceptKeys(path, root, "the world", {"frame", "tags"}, kSimulatorWorldKeys, "", ignored);
   const std::string frame = readString(path, child(path, root, "frame", "the world"), "frame");
   const YAML::Node tags_node = child(path, root, "tags", "the world");
   if (!tags_node.IsSequence()) fail(path, tags_node, "tags must be a sequence of {epc, position}");
@@ -65,10 +94,7 @@ TagWorld TagWorld::read(const std::string& path) {
   for (const auto& t : tags_node) {
     const std::string where = "tags[" + std::to_string(i) + "]";
     if (!t.IsMap()) fail(path, t, where + " must be a map with epc and position");
-    for (const auto& entry : t) {
-      const std::string key = entry.first.Scalar();
-      if (key != "epc" && key != "position") ignored.push_back("tags[]." + key);
-    }
+    acceptKeys(path, t, where, {"epc", "position"}, kSimulatorTagKeys, "tags[].", ignored);
     WorldTag tag;
     tag.line = t.Mark().line + 1;
     tag.epc = readString(path, child(path, t, "epc", where), where + ".epc");

@@ -58,6 +58,9 @@ std::vector<StampedPose> readTum(const std::string& path) {
     }
     poses.push_back(p);
   }
+  if (in.bad()) throw std::runtime_error(path + ": read error after line " + std::to_string(line_number));
+  // A file without a single pose is an empty or truncated file, never a trajectory.
+  if (poses.empty()) throw std::runtime_error(path + ": no poses (empty file or only comments)");
   return poses;
 }
 

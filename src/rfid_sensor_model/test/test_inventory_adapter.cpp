@@ -1,8 +1,10 @@
+#include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
 #include <rfid_msgs/Inventory.h>
 #include <ros/ros.h>
 
 #include <cmath>
+#include <map>
 #include <set>
 
 // The real recording at 4x: 1932 reads of 10 tags over 40.7 s, RSSI -79..-41 dBm, four EU channels.
@@ -11,6 +13,14 @@ TEST(InventoryAdapter, RealMercuryBagBecomesInventoryRounds) {
   std::vector<rfid_msgs::Inventory> rounds;
   ros::Subscriber sub = nh.subscribe<rfid_msgs::Inventory>(
       "/rfid/inventory", 1000, [&](const rfid_msgs::Inventory::ConstPtr& m) { rounds.push_back(*m); });
+  std::map<std::string, std::string> diagnostics;
+  ros::Subscriber diag = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
+      "/diagnostics", 100, [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
+        for (const auto& s : m->status) {
+          if (s.name.find("inventory adapter") == std::string::npos) continue;
+          for (const auto& kv : s.values) diagnostics[kv.key] = kv.value;
+        }
+      });
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(22.0);
   while (rounds.size() < 40 && ros::WallTime::now() < deadline) {
     ros::spinOnce();
@@ -54,6 +64,16 @@ TEST(InventoryAdapter, RealMercuryBagBecomesInventoryRounds) {
   EXPECT_GE(reads, 40u * 10u);
   EXPECT_GE(epcs.size(), 5u);
   EXPECT_LE(epcs.size(), 10u);
+  // The real recording is clean: nothing dropped, its reader clock agrees with the arrival times.
+  while (diagnostics.count("reads_accepted") == 0 && ros::WallTime::now() < deadline + ros::WallDuration(5.0)) {
+    ros::spinOnce();
+    ros::WallDuration(0.05).sleep();
+  }
+  for (const char* kind : {"malformed_string", "bad_rssi", "unknown_antenna_port", "read_from_past",
+                           "read_from_future", "no_clock"}) {
+    EXPECT_EQ(diagnostics["dropped_" + std::string(kind)], "0") << kind;
+  }
+  EXPECT_NE(diagnostics["reads_accepted"], "0");
 }
 
 int main(int argc, char** argv) {

@@ -4,6 +4,7 @@
 
 #include "rfid_sensor_model/InventoryGrouper.h"
 #include "rfid_sensor_model/MercuryReadParser.h"
+#include "rfid_sensor_model/ReaderClockCheck.h"
 
 using namespace rfid_sensor_model;
 
@@ -34,8 +35,27 @@ TEST(MercuryReadParser, RefusesMalformedStrings) {
   EXPECT_FALSE(parseMercuryRead("0:3900:-75:101:865700:-1:1", r, &error));
   EXPECT_FALSE(parseMercuryRead("0:3900:-75:101:865700:4294967296:1", r, &error));
   EXPECT_FALSE(parseMercuryRead("-1:3900:-75:101:865700:0:1", r, &error));
-  EXPECT_FALSE(parseMercuryRead("0:3900:nan:101:865700:0:1", r, &error));
   EXPECT_FALSE(parseMercuryRead("", r, &error));
+  // The kind of problem, for the adapter's drop counters.
+  MercuryReadProblem problem = MercuryReadProblem::kNone;
+  EXPECT_FALSE(parseMercuryRead("0:3900:nan:101:865700:0:1", r, &error, &problem));
+  EXPECT_EQ(problem, MercuryReadProblem::kBadRssi);
+  EXPECT_FALSE(parseMercuryRead("0:3900:-inf:101:865700:0:1", r, &error, &problem));
+  EXPECT_EQ(problem, MercuryReadProblem::kBadRssi);
+  EXPECT_FALSE(parseMercuryRead("0:3900:-75:101:865700:0", r, &error, &problem));
+  EXPECT_EQ(problem, MercuryReadProblem::kMalformed);
+  // A huge phase still wraps into [0, 2 pi); a frequency finite in kHz but infinite in Hz is refused.
+  ASSERT_TRUE(parseMercuryRead("0:3900:-75:1e308:865700:0:1", r, &error, &problem)) << error;
+  EXPECT_GE(r.phase, 0.0);
+  EXPECT_LT(r.phase, 2 * M_PI);
+  EXPECT_FALSE(parseMercuryRead("0:3900:-75:10:1e307:0:1", r, &error, &problem));
+  EXPECT_NE(error.find("the frequency is too large"), std::string::npos) << error;
+  EXPECT_EQ(problem, MercuryReadProblem::kMalformed);
+  // A long junk string is quoted only in part.
+  EXPECT_FALSE(parseMercuryRead(std::string(1000, 'x'), r, &error));
+  EXPECT_LT(error.size(), 260u);
+  EXPECT_TRUE(parseMercuryRead("0:3900:-75:101:865700:0:1", r, &error, &problem));
+  EXPECT_EQ(problem, MercuryReadProblem::kNone);
 }
 
 namespace {
@@ -131,4 +151,35 @@ TEST(MercuryReadParser, ToTagReadMapsThePortToAnAntennaFrame) {
   r.field = 2;
   EXPECT_FALSE(rfid_sensor_model::toTagRead(r, {"a0", "a1"}, 0.0, d));
   EXPECT_FALSE(rfid_sensor_model::toTagRead(r, {}, 0.0, d));
+}
+
+TEST(ReaderClockCheck, RefusesReadsFromThePastAndFutureAndReanchors) {
+  // Reader clock 1000 s behind the host, 0.1 s latency jitter; tolerance 5 s, re-anchor after 3 reads.
+  ReaderClockCheck c(5.0, 3);
+  using R = ReaderClockCheck::Result;
+  EXPECT_EQ(c.check(2000.0, 1000.0), R::kOk);  // anchors at 1000
+  EXPECT_EQ(c.check(2001.1, 1001.0), R::kOk);  // offset 1000.1: within 5 s, usual offset moves by 2 %
+  EXPECT_NEAR(c.offset(), 1000.002, 1e-9);
+  // A buffered read taken 60 s before it arrived: from the past; a reader time 10 s ahead: from the future.
+  EXPECT_EQ(c.check(2002.0, 942.0), R::kFromPast);
+  EXPECT_EQ(c.check(2002.1, 1012.1), R::kFromFuture);
+  EXPECT_EQ(c.check(2002.2, 1002.1), R::kOk);
+  // The reader reboots (its clock restarts at 0): two reads refused, the third agreeing one re-anchors.
+  EXPECT_EQ(c.check(2003.0, 0.5), R::kFromPast);
+  EXPECT_EQ(c.check(2003.1, 0.6), R::kFromPast);
+  EXPECT_EQ(c.check(2003.2, 0.7), R::kOk);
+  EXPECT_EQ(c.reanchors(), 1u);
+  EXPECT_NEAR(c.offset(), 2002.5, 1e-9);
+  EXPECT_EQ(c.check(2003.3, 0.8), R::kOk);
+  // Refused reads that disagree with each other never re-anchor.
+  EXPECT_EQ(c.check(2004.0, 100.0), R::kFromFuture);
+  EXPECT_EQ(c.check(2004.1, 900.0), R::kFromFuture);
+  EXPECT_EQ(c.check(2004.2, 50.0), R::kFromFuture);
+  EXPECT_EQ(c.reanchors(), 1u);
+  EXPECT_EQ(c.check(2004.3, std::nan("")), R::kFromFuture);
+  c.reset();
+  EXPECT_EQ(c.check(10.0, 5.0), R::kOk);  // anchors anew
+  EXPECT_NEAR(c.offset(), 5.0, 1e-12);
+  EXPECT_THROW(ReaderClockCheck(0.0, 3), std::invalid_argument);
+  EXPECT_THROW(ReaderClockCheck(1.0, 0), std::invalid_argument);
 }

@@ -174,7 +174,7 @@ TEST(FingerprintModelFile, RoundTripIsExact) {
 
 TEST(FingerprintModelFile, RefusesCorruptFiles) {
   const std::string good = tempPath("fp_good.yaml");
-  saveFingerprintModel(good, fingerprintModel());
+  saveFingerprintModel(good, fingerprintModel(), {0.7, 0.2, 0.05, 0.05});
   const std::string text = readText(good);
   const std::string bad = tempPath("fp_bad.yaml");
   auto corrupt = [&](const std::string& from, const std::string& to) {
@@ -191,7 +191,27 @@ TEST(FingerprintModelFile, RefusesCorruptFiles) {
   e = corrupt("distance_bins: 5", "distance_bins: 6");
   EXPECT_NE(e.find("table row 0 has 5 values, expected 6"), std::string::npos) << e;
   e = corrupt("[0.33333333333333331", "[-0.5");
-  EXPECT_NE(e.find("negative"), std::string::npos) << e;
+  EXPECT_NE(e.find("table row 0 value 0 = -0.500000 is not a probability in [0, 1]"), std::string::npos) << e;
+  e = corrupt("[0.33333333333333331", "[1.5");
+  EXPECT_NE(e.find("table row 0 value 0 = 1.500000 is not a probability in [0, 1]"), std::string::npos) << e;
+  // A header claiming huge rows must be refused by the size check, not by an allocation.
+  e = corrupt("distance_bins: 5", "distance_bins: 10000000");
+  EXPECT_NE(e.find("table row 0 has 5 values, expected 10000000"), std::string::npos) << e;
+  e = corrupt("k_max: 3", "k_max: three");
+  EXPECT_NE(e.find(bad + ":"), std::string::npos) << e;
+  EXPECT_NE(e.find("k_max must be an integer, got 'three'"), std::string::npos) << e;
+  e = corrupt("k_max: 3", "k_max: 3\nk_max: 3");
+  EXPECT_NE(e.find("duplicate key 'k_max'"), std::string::npos) << e;
+  e = corrupt("distance_step: 0.25", "distance_step: 1e308");
+  EXPECT_NE(e.find("distance_step * (distance_bins - 1) is not finite"), std::string::npos) << e;
+  e = corrupt("prior: [0.69999999999999996", "prior: [1.5");
+  EXPECT_NE(e.find("prior values must be in [0, 1]"), std::string::npos) << e;
+  e = corrupt("prior: [", "prior: [0.5, ");
+  EXPECT_NE(e.find("prior has 5 values, expected 4"), std::string::npos) << e;
+  // Truncated in the middle of the table.
+  writeText(bad, text.substr(0, text.find("table:") + 30));
+  e = errorOf([&] { loadFingerprintModel(bad); });
+  EXPECT_NE(e.find(bad + ":"), std::string::npos) << e;
   e = corrupt("[0.33333333333333331", "[.inf");
   EXPECT_NE(e.find("must be finite"), std::string::npos) << e;
   e = corrupt("k_max: 3", "k_max: 3\nkmax: 3");

@@ -29,7 +29,7 @@ TEST(TagWorld, ReadsTagsAndToleratesSimulatorKeys) {
             "obstacles:\n  - {type: box, min: [1, 1], max: [2, 2]}\n"
             "tags:\n"
             "  - {epc: e2000001, position: [1.0, 2.0, 0.5]}\n"
-            "  - epc: \"E2000002\"\n    position: [-3, 0.25, 2.5]\n    orientation: [0, 0, 1]\n");
+            "  - epc: \"E2000002\"\n    position: [-3, 0.25, 2.5]\n    normal: [0, 0, 1]\n");
   const TagWorld w = TagWorld::read(path);
   EXPECT_EQ(w.frame(), "map");
   ASSERT_EQ(w.tags().size(), 2u);
@@ -39,7 +39,7 @@ TEST(TagWorld, ReadsTagsAndToleratesSimulatorKeys) {
   ASSERT_NE(w.find("e2000002"), nullptr);
   EXPECT_EQ(w.find("E2000002")->line, 8);
   EXPECT_EQ(w.find("E2000003"), nullptr);
-  EXPECT_EQ(w.ignoredKeys(), (std::vector<std::string>{"bounds", "name", "obstacles", "tags[].orientation"}));
+  EXPECT_EQ(w.ignoredKeys(), (std::vector<std::string>{"bounds", "name", "obstacles", "tags[].normal"}));
 }
 
 TEST(TagWorld, RefusesBadWorldsNamingFileAndLine) {
@@ -61,6 +61,21 @@ TEST(TagWorld, RefusesBadWorldsNamingFileAndLine) {
   EXPECT_NE(e.find("missing key 'tags'"), std::string::npos) << e;
   e = errorOf("frame: map\ntags: [\n");
   EXPECT_NE(e.find(path + ":"), std::string::npos) << e;
+  // Unknown and duplicate keys, at the top and per tag; wrong types.
+  EXPECT_EQ(errorOf("frame: map\ntag: []\ntags: []\n"),
+            path + ":2: unknown key 'tag' in the world (allowed: frame, tags, name, description, source, bounds, "
+                   "obstacles)");
+  EXPECT_EQ(errorOf("frame: map\ntags:\n  - {epc: AB, position: [1, 2, 3], orientation: [0, 0, 1]}\n"),
+            path + ":3: unknown key 'orientation' in tags[0] (allowed: epc, position, normal, axis, "
+                   "mounting_loss_db)");
+  EXPECT_EQ(errorOf("frame: map\nframe: odom\ntags: []\n"), path + ":2: duplicate key 'frame' in the world");
+  EXPECT_EQ(errorOf("frame: map\ntags:\n  - {epc: AB, position: [1, 2, 3], epc: AC}\n"),
+            path + ":3: duplicate key 'epc' in tags[0]");
+  EXPECT_EQ(errorOf("frame: map\ntags: {epc: AB}\n"), path + ":2: tags must be a sequence of {epc, position}");
+  EXPECT_EQ(errorOf("frame: [map]\ntags: []\n"), path + ":1: frame must be a string");
+  EXPECT_EQ(errorOf("frame: map\ntags:\n  - {epc: AB, position: [1, x, 3]}\n"),
+            path + ":3: tags[0].position[1] must be a number, got 'x'");
+  EXPECT_EQ(errorOf(""), path + ": a world file must be a map with 'frame' and 'tags'");
 }
 
 TEST(TagWorld, NormalizeEpc) {

@@ -69,3 +69,26 @@ TEST(TumTrajectory, ReadsCommentsAndRefusesMalformedLines) {
   ASSERT_EQ(readTum(path).size(), 1u);
   EXPECT_THROW(readTum(tempPath("missing.tum")), std::runtime_error);
 }
+
+TEST(TumTrajectory, RefusalsNameFileLineAndProblem) {
+  const std::string path = tempPath("bad2.tum");
+  auto error = [&](const std::string& text) -> std::string {
+    writeText(path, text);
+    try {
+      readTum(path);
+    } catch (const std::runtime_error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string fewer = ": expected 8 numbers 't x y z qx qy qz qw', got fewer or a non-number";
+  EXPECT_EQ(error("1 0 0 0 0 0 0 1\n2 0 0 0 0 0"), path + ":2" + fewer);  // truncated last line
+  EXPECT_EQ(error("1 0 0 x 0 0 0 1\n"), path + ":1" + fewer);
+  EXPECT_EQ(error("1 0 0 0 0 0 0 1 5\n"), path + ":1: extra text '5' after 8 numbers");
+  EXPECT_EQ(error("1 0 1e999 0 0 0 0 1\n"), path + ":1" + fewer);  // out of range: not a double
+  EXPECT_EQ(error("1 0 0 0 0 0 0.5 0.5\n"), path + ":1: quaternion is not normalized (norm 0.707107)");
+  EXPECT_EQ(error("2 0 0 0 0 0 0 1\n# c\n1.5 0 0 0 0 0 0 1\n"),
+            path + ":3: stamp 1.500000 is earlier than the previous line's");
+  EXPECT_EQ(error(""), path + ": no poses (empty file or only comments)");
+  EXPECT_EQ(error("# t x y z qx qy qz qw\n"), path + ": no poses (empty file or only comments)");
+}

@@ -22,9 +22,14 @@ struct MercuryRead {
   std::uint64_t reader_ms = 0;
 };
 
-// False (and *error set) on anything but 7 ':'-separated fields of the right kinds: a non-negative integer,
-// a non-empty hex EPC, finite RSSI/phase numbers, a frequency >= 0 and two unsigned 32-bit integers.
-bool parseMercuryRead(const std::string& text, MercuryRead& out, std::string* error = nullptr);
+// Why a string was refused: the adapter counts a bad RSSI apart from a malformed string.
+enum class MercuryReadProblem { kNone, kMalformed, kBadRssi };
+
+// False (and *error, *problem set) on anything but 7 ':'-separated fields of the right kinds: a non-negative
+// integer, a non-empty hex EPC, a finite RSSI (else kBadRssi), a finite phase, a frequency >= 0 whose Hz
+// value is finite, and two unsigned 32-bit integers.
+bool parseMercuryRead(const std::string& text, MercuryRead& out, std::string* error = nullptr,
+                      MercuryReadProblem* problem = nullptr);
 
 // The read as one TagReadData stamped `stamp`: with one antenna frame every read is its; with several the
 // leading field is the port index. False when the field names no configured frame (or none is configured).

@@ -1,8 +1,9 @@
 // The reference tags of a world file (doc/CONTRACTS.md): `frame`, `tags: [{epc, position: [x, y, z]}, ...]`.
-// World files are shared with the simulator, which adds keys of its own (`name`, `bounds`, `obstacles`, and
-// per tag e.g. an orientation): those are tolerated and listed in ignoredKeys(), never interpreted here.
-// What the estimators rely on is checked strictly: a missing frame or field, a duplicate EPC, a non-hex EPC
-// or a non-finite position is refused with "<file>:<line>: <problem>".
+// World files are shared with the simulator, which adds keys of its own (`name`, `description`, `source`,
+// `bounds`, `obstacles`; per tag `normal`, `axis`, `mounting_loss_db`): those are accepted and listed in
+// ignoredKeys(), never interpreted here. Everything else is checked strictly: an unknown or duplicate key,
+// a missing frame or field, a duplicate EPC, a non-hex EPC or a non-finite position is refused with
+// "<file>:<line>: <problem>".
 #pragma once
 
 #include <Eigen/Core>

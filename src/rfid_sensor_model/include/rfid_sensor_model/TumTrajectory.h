@@ -15,7 +15,9 @@ struct StampedPose {
   double yaw() const;
 };
 
-// Throws std::runtime_error naming the file and line on malformed or non-finite input.
+// Throws std::runtime_error "<file>:<line>: <problem>" on fewer or more than 8 numbers, a non-number, a
+// non-finite value, a quaternion that is not normalized, a stamp earlier than the previous line's, and
+// "<file>: ..." on a file without poses.
 std::vector<StampedPose> readTum(const std::string& path);
 // Writes to `path.tmp` and renames, so a reader never sees a half-written file.
 void writeTum(const std::string& path, const std::vector<StampedPose>& poses);

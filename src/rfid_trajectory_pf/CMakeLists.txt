@@ -2,14 +2,14 @@ cmake_minimum_required(VERSION 3.10)
 project(rfid_trajectory_pf)
 
 find_package(catkin REQUIRED COMPONENTS rfid_msgs rfid_sensor_model roscpp rosbag tf2 tf2_ros tf2_msgs
-  tf2_geometry_msgs geometry_msgs nav_msgs std_msgs)
+  tf2_geometry_msgs geometry_msgs nav_msgs std_msgs diagnostic_updater diagnostic_msgs)
 find_package(Eigen3 REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rfid_trajectory_pf
   CATKIN_DEPENDS rfid_msgs rfid_sensor_model roscpp rosbag tf2 tf2_ros tf2_msgs tf2_geometry_msgs
-    geometry_msgs nav_msgs std_msgs)
+    geometry_msgs nav_msgs std_msgs diagnostic_updater diagnostic_msgs)
 
 # ROS-free core: the trajectory particle filter and its evaluation. No ROS header may appear here.
 add_library(rfid_trajectory_pf
@@ -20,6 +20,7 @@ add_library(rfid_trajectory_pf
   src/OdometryTracker.cpp
   src/SystematicResampler.cpp
   src/TrajectoryAlignment.cpp
+  src/TrajectoryConfigFile.cpp
   src/TrajectoryEstimator.cpp
   src/TrajectoryFilter.cpp
 )
@@ -36,8 +37,11 @@ if(CATKIN_ENABLE_TESTING)
     test/test_trajectory_filter.cpp
     test/test_trajectory_estimator.cpp
     test/test_systematic_resampler.cpp
+    test/test_trajectory_config_file.cpp
   )
   target_link_libraries(test_rfid_trajectory_pf_core rfid_trajectory_pf gtest_main)
+  target_compile_definitions(test_rfid_trajectory_pf_core PRIVATE
+    RFID_TRAJECTORY_PF_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
 endif()
 
 if(RFID_BUILD_NODES)
@@ -63,6 +67,11 @@ if(CATKIN_ENABLE_TESTING AND RFID_BUILD_NODES)
   find_package(rostest REQUIRED)
   add_rostest_gtest(test_trajectory_pf_node test/trajectory_pf_node.test test/test_trajectory_pf_node.cpp)
   target_link_libraries(test_trajectory_pf_node rfid_trajectory_pf_ros)
+  # The node under use_sim_time: clock 0 at start-up, a jump back (rosbag play --loop).
+  find_package(rosgraph_msgs REQUIRED)
+  add_rostest_gtest(test_trajectory_pf_sim_time test/trajectory_pf_sim_time.test test/test_trajectory_pf_sim_time.cpp)
+  target_include_directories(test_trajectory_pf_sim_time SYSTEM PRIVATE ${rosgraph_msgs_INCLUDE_DIRS})
+  target_link_libraries(test_trajectory_pf_sim_time rfid_trajectory_pf_ros)
 endif()
 
 if(RFID_BUILD_NODES)

@@ -17,8 +17,11 @@
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>
   <depend>std_msgs</depend>
+  <depend>diagnostic_updater</depend>
+  <depend>diagnostic_msgs</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <test_depend>rostest</test_depend>
+  <test_depend>rosgraph_msgs</test_depend>
   <test_depend>gtest</test_depend>
 </package>

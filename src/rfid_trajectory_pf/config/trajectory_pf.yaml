@@ -1,6 +1,7 @@
 # Defaults of the rfid_trajectory_pf node (Vorst & Zell trajectory particle filter). Every value here is
 # also the default in the code (TrajectoryFilterParams, OdometryMotionParams, OdometryTrackerParams,
-# TrajectoryEstimatorParams); the offline twin estimate_trajectory takes the same values as flags.
+# TrajectoryEstimatorParams); the offline twin reads this file with `estimate_trajectory --config` (flags
+# override single values).
 
 # Fingerprint model file written by rfid_sensor_model's learn_fingerprint_model (required, no default).
 # model: /path/to/fingerprint_model.yaml
@@ -14,6 +15,7 @@ oblivion_age: 0.0          # s, [0, 1e12]; > 0 forgets older fingerprints (paper
 seed: 1                    # random seed of the filter, [0, 2^31)
 rot_noise_scale: 0.0       # λ (paper Fig. 7): corrupts odometry rotation by N(0, (λ|Δθ|)^2), widens the model, [0, 10]
 odometry_wait: 2.0         # s, [0, 1e6]; a round newer odometry never covers is processed this late with the newest pose
+max_pending: 1000          # rounds waiting for odometry at most, [1, 1e6]; beyond, the oldest is dropped (queue_overflow)
 
 motion:                    # odometry motion model, standard deviations per step
   rot_per_rot: 0.05        # rad per rad turned, [0, 10]; paper 0.05
@@ -36,3 +38,8 @@ odom_frame: odom
 publish_tf: false          # tf map -> odom from the best particle (off: another localizer may own it)
 publish_particles: true    # geometry_msgs/PoseArray of the particles' current poses
 path_every: 1              # publish the Path every n-th step (the Path costs O(t) to build), [1, 1e6]
+
+# Time checks of the node (the offline twin reads bags in order and ignores these keys).
+time_jump_tolerance: 1.0   # s, [0, 1e6]; odometry stamps or ros::Time::now() going back by more restart the filter
+future_tolerance: 5.0      # s, [0, 1e9]; messages stamped more than this after ros::Time::now() are dropped; 0 = off
+max_message_age: 0.0       # s, [0, 1e12]; messages stamped more than this before ros::Time::now() are dropped; 0 = off

@@ -23,6 +23,9 @@ void TrajectoryEstimatorParams::validate() const {
   if (!(std::isfinite(rot_noise_scale) && rot_noise_scale >= 0.0 && rot_noise_scale <= 10.0))
     throw std::invalid_argument("parameter rot_noise_scale = " + std::to_string(rot_noise_scale) +
                                 " out of range [0, 10]");
+  if (!(max_pending >= 1 && max_pending <= 1000000))
+    throw std::invalid_argument("parameter max_pending = " + std::to_string(max_pending) +
+                                " out of range [1, 1000000]");
 }
 
 TrajectoryEstimator::TrajectoryEstimator(std::shared_ptr<const rfid_sensor_model::FingerprintModel> model,
@@ -65,6 +68,36 @@ void TrajectoryEstimator::addInventory(const rfid_sensor_model::InventoryRound& 
     return;
   }
   pending_.insert(pos, round);
+  while (pending_.size() > static_cast<std::size_t>(params_.max_pending)) {
+    pending_.pop_front();
+    ++counters_.inventories_queue_overflow;
+  }
+}
+
+void TrajectoryEstimator::restart() {
+  corrections_before_ += filter_.corrections();
+  resamplings_before_ += filter_.resamplings();
+  odometry_before_ = odometryCounters();
+  counters_.inventories_discarded_at_restart += pending_.size();
+  ++counters_.restarts;
+  pending_.clear();
+  odometry_ = OdometryTracker(params_.odometry);
+  filter_.reset(Pose2D{}, 0.0);  // frees the old trajectories and fingerprints now, not at the next odometry
+  corruption_rng_.seed(params_.filter.seed ^ 0x9E3779B97F4A7C15ull);
+  started_ = false;
+  last_step_stamp_ = 0.0;
+  last_odom_pose_ = Pose2D{};
+  odometry_trajectory_.clear();
+}
+
+OdometryCounters TrajectoryEstimator::odometryCounters() const {
+  OdometryCounters c = odometry_.counters();
+  c.messages += odometry_before_.messages;
+  c.out_of_order += odometry_before_.out_of_order;
+  c.jumps += odometry_before_.jumps;
+  c.gaps += odometry_before_.gaps;
+  c.non_finite += odometry_before_.non_finite;
+  return c;
 }
 
 std::vector<StepReport> TrajectoryEstimator::process(bool flush) {
@@ -107,8 +140,8 @@ void TrajectoryEstimator::stepWith(const rfid_sensor_model::InventoryRound& roun
 
 EstimatorCounters TrajectoryEstimator::counters() const {
   EstimatorCounters c = counters_;
-  c.corrections = filter_.corrections();
-  c.resamplings = filter_.resamplings();
+  c.corrections = corrections_before_ + filter_.corrections();
+  c.resamplings = resamplings_before_ + filter_.resamplings();
   c.reads_unknown_antenna = builder_.unknownAntennaReads();
   return c;
 }

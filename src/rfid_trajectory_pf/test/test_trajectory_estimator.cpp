@@ -122,3 +122,65 @@ TEST(TrajectoryEstimator, OdometryJumpAddsNoMotion) {
   for (std::size_t i = 0; i < clean.size(); ++i) worst = std::max(worst, distance(clean[i].pose, jumped[i].pose));
   EXPECT_LT(worst, 0.5);
 }
+
+TEST(TrajectoryEstimator, RestartStartsOverWithTheSameResultAndKeepsCounters) {
+  // Time running backwards (rosbag play --loop): after restart() the same data gives the same trajectory
+  // as a fresh estimator, and the counters keep what was counted before.
+  const auto run = test::makeRectangleRun(1, 0.01);
+  auto p = params();
+  p.filter.particles = 100;
+  TrajectoryEstimator est(test::proximityModel(0.7), p);
+  const auto feed = [&run](TrajectoryEstimator& e) {
+    for (std::size_t s = 0; s < run.stamps.size(); ++s) {
+      e.addOdometry(run.stamps[s], run.odometry[s]);
+      e.addInventory(run.rounds[s]);
+      e.process();
+    }
+    e.process(true);
+  };
+  feed(est);
+  const auto first = est.filter().bestTrajectory();
+  const auto steps_first = est.counters().steps;
+  const auto corrections_first = est.counters().corrections;
+  ASSERT_GT(corrections_first, 0u);
+  est.addInventory(run.rounds.back());  // waits (no newer odometry): discarded by the restart
+  est.addInventory(round(run.stamps.back() + 100.0, {"ant0"}, {}));
+  est.restart();
+  EXPECT_FALSE(est.started());
+  EXPECT_EQ(est.pendingRounds(), 0u);
+  // Without the restart every message of the replay would be refused as out of order.
+  feed(est);
+  const auto second = est.filter().bestTrajectory();
+  ASSERT_EQ(second.size(), first.size());
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    EXPECT_EQ(second[i].stamp, first[i].stamp);
+    EXPECT_NEAR(second[i].pose.x, first[i].pose.x, 1e-12);
+    EXPECT_NEAR(second[i].pose.y, first[i].pose.y, 1e-12);
+  }
+  const auto c = est.counters();
+  EXPECT_EQ(c.restarts, 1u);
+  EXPECT_EQ(c.steps, 2 * steps_first);
+  EXPECT_EQ(c.corrections, 2 * corrections_first);
+  // Per feed the first round (at the first odometry stamp, x_0's) is not after the start; plus
+  // run.rounds.back() again.
+  EXPECT_EQ(c.inventories_out_of_order, 3u);
+  EXPECT_EQ(c.inventories_discarded_at_restart, 1u);
+  EXPECT_EQ(est.odometryCounters().messages, 2 * run.stamps.size());
+}
+
+TEST(TrajectoryEstimator, QueueOverflowDropsTheOldestRounds) {
+  auto p = params();
+  p.max_pending = 3;
+  p.odometry_wait = 1e6;  // nothing is processed stale: rounds only wait
+  TrajectoryEstimator est(test::proximityModel(0.7), p);
+  est.addOdometry(1.0, {0, 0, 0});
+  for (int i = 1; i <= 5; ++i) est.addInventory(round(1.0 + i, {"a"}, {{"E1", "a"}}));
+  EXPECT_EQ(est.pendingRounds(), 3u);
+  EXPECT_EQ(est.counters().inventories_queue_overflow, 2u);
+  est.addOdometry(10.0, {9.0, 0, 0});
+  const auto reports = est.process();
+  ASSERT_EQ(reports.size(), 3u);
+  EXPECT_EQ(reports.front().stamp, 4.0);  // rounds at 2 and 3 were dropped
+  p.max_pending = 0;
+  EXPECT_THROW(TrajectoryEstimator(test::proximityModel(0.7), p), std::invalid_argument);
+}

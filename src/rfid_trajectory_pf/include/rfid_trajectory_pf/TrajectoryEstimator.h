@@ -30,6 +30,10 @@ struct TrajectoryEstimatorParams {
   // λ of Vorst & Zell Fig. 7: adds N(0, (λ·|Δθ|)²) to the rotation of each odometry increment before the
   // filter sees it, and widens the filter's rotational noise to hypot(rot_per_rot, λ)·|Δθ| to match.
   double rot_noise_scale = 0.0;
+  // Rounds waiting for odometry at most; beyond that the oldest is dropped (counted as queue overflow), so
+  // a node whose odometry stopped cannot grow without bound.
+  int max_pending = 1000;
+  // Throws std::invalid_argument naming the parameter, its value and the allowed range.
   void validate() const;
 };
 
@@ -39,7 +43,10 @@ struct EstimatorCounters {
   std::size_t inventories_empty = 0;         // prediction-only steps
   std::size_t inventories_no_odometry = 0;   // dropped: before any odometry
   std::size_t inventories_stale_odometry = 0;  // processed with the newest (older) odometry
+  std::size_t inventories_queue_overflow = 0;  // dropped: more than max_pending rounds waiting
+  std::size_t inventories_discarded_at_restart = 0;  // waiting rounds thrown away by restart()
   std::size_t reads_unknown_antenna = 0;     // dropped reads
+  std::size_t restarts = 0;
   std::size_t steps = 0;
   std::size_t corrections = 0;
   std::size_t resamplings = 0;
@@ -56,9 +63,17 @@ class TrajectoryEstimator {
   // reports of the steps taken, in order.
   std::vector<StepReport> process(bool flush = false);
 
+  // Starts over as if newly constructed (same parameters and seed), keeping the counters: for time
+  // running backwards (rosbag play --loop, /clock reset), where the old trajectory and the buffered
+  // odometry would otherwise refuse every new message as out of order. The next odometry message is x_0.
+  void restart();
+
   bool started() const { return started_; }
+  std::size_t pendingRounds() const { return pending_.size(); }
   const TrajectoryFilter& filter() const { return filter_; }
   const OdometryTracker& odometry() const { return odometry_; }
+  // The odometry tracker's counters summed over every restart.
+  OdometryCounters odometryCounters() const;
   // Odometry pose (jump-corrected) at the last step: map→odom = best pose ⊕ inverse(this).
   const Pose2D& lastOdometryPose() const { return last_odom_pose_; }
   // Odometry poses at every step (the dead-reckoning baseline at the same stamps as the estimate).
@@ -80,6 +95,9 @@ class TrajectoryEstimator {
   Pose2D last_odom_pose_;
   std::vector<StampedPose2D> odometry_trajectory_;
   EstimatorCounters counters_;
+  // What the filter, the tracker and the builder counted before the last restart (they start from 0).
+  std::size_t corrections_before_ = 0, resamplings_before_ = 0;
+  OdometryCounters odometry_before_;
 };
 
 }  // namespace rfid_trajectory_pf

@@ -19,6 +19,7 @@
 #include "rfid_sensor_model/FingerprintModelFile.h"
 #include "rfid_sensor_model/ProgressBar.h"
 #include "rfid_sensor_model/TumTrajectory.h"
+#include "rfid_trajectory_pf/TrajectoryConfigFile.h"
 #include "rfid_trajectory_pf/TrajectoryEstimator.h"
 #include "rfid_trajectory_pf/ros/InventoryIntake.h"
 
@@ -26,9 +27,11 @@ namespace {
 
 const char* kUsage =
     "usage: estimate_trajectory --bag <run.bag> --model <fingerprint_model.yaml> --out <traj.tum>\n"
+    "         [--config <trajectory_pf.yaml>]  (the node's parameter file; the options below override it)\n"
     "         [--particles N=1000] [--e-min k=5] [--s-max s=1] [--seed n=1] [--rot-noise-scale λ=0]\n"
     "         [--candidate-min-age s=10] [--oblivion-age s=0] [--resample-threshold f=0.05]\n"
     "         [--rot-per-rot a=0.05] [--rot-per-trans a=0.02] [--trans-per-trans a=0.02]\n"
+    "         [--odometry-wait s=2]\n"
     "         [--odom-topic /odom] [--inventory-topic /rfid/inventory]\n"
     "         [--odometry-out <odom.tum>] [--stats-out <stats.json>] [--trace-out <steps.csv>] [--quiet]\n";
 
@@ -79,7 +82,7 @@ int main(int argc, char** argv) {
     }
     args[a] = argv[++i];
   }
-  static const char* known[] = {"--bag", "--model", "--out", "--particles", "--e-min", "--s-max", "--seed",
+  static const char* known[] = {"--bag", "--config", "--model", "--odometry-wait", "--out", "--particles", "--e-min", "--s-max", "--seed",
                                 "--rot-noise-scale", "--candidate-min-age", "--oblivion-age",
                                 "--resample-threshold", "--rot-per-rot", "--rot-per-trans",
                                 "--trans-per-trans", "--odom-topic", "--inventory-topic", "--odometry-out",
@@ -92,12 +95,19 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (!args.count("--bag") || !args.count("--model") || !args.count("--out")) {
+  if (!args.count("--bag") || !args.count("--out")) {
     std::cerr << kUsage;
     return 2;
   }
   try {
     rfid_trajectory_pf::TrajectoryEstimatorParams p;
+    if (args.count("--config")) {
+      const auto config = rfid_trajectory_pf::loadTrajectoryConfig(args["--config"]);
+      p = config.estimator;
+      if (!args.count("--model") && !config.model.empty()) args["--model"] = config.model;
+    }
+    if (!args.count("--model"))
+      throw std::invalid_argument("--model is required (or a `model` key in the --config file)");
     auto& f = p.filter;
     const double particles = number(args, "--particles", f.particles);
     const double e_min = number(args, "--e-min", f.e_min);
@@ -117,6 +127,7 @@ int main(int argc, char** argv) {
     f.motion.rot_per_trans = number(args, "--rot-per-trans", f.motion.rot_per_trans);
     f.motion.trans_per_trans = number(args, "--trans-per-trans", f.motion.trans_per_trans);
     p.rot_noise_scale = number(args, "--rot-noise-scale", p.rot_noise_scale);
+    p.odometry_wait = number(args, "--odometry-wait", p.odometry_wait);
     const std::string odom_topic = args.count("--odom-topic") ? args["--odom-topic"] : "/odom";
     const std::string inv_topic = args.count("--inventory-topic") ? args["--inventory-topic"] : "/rfid/inventory";
 
@@ -194,7 +205,8 @@ int main(int argc, char** argv) {
          << ", \"inventories_stale_odometry\": " << c.inventories_stale_odometry
          << ", \"reads_unknown_antenna\": " << c.reads_unknown_antenna + intake.dropped_reads << ", \"odometry_messages\": " << odom_messages
          << ", \"odometry_out_of_order\": " << oc.out_of_order << ", \"odometry_jumps\": " << oc.jumps
-         << ", \"odometry_gaps\": " << oc.gaps << "}";
+         << ", \"odometry_gaps\": " << oc.gaps << ", \"odometry_non_finite\": " << oc.non_finite
+         << ", \"inventories_queue_overflow\": " << c.inventories_queue_overflow << "}";
     if (args.count("--stats-out")) {
       std::ofstream s(args["--stats-out"]);
       s << json.str() << "\n";

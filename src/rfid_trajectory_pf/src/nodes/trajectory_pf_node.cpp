@@ -1,6 +1,8 @@
 // ROS node around TrajectoryEstimator: /odom and /rfid/inventory in; the most likely particle's trajectory
 // (nav_msgs/Path), the particles (PoseArray), the current pose with covariance and optionally tf map→odom
-// out. Time comes from message headers only, so rosbag play --clock and the offline twin agree.
+// out. Time comes from message headers only, so rosbag play --clock and the offline twin agree; the clock
+// (ros::Time::now()) is only watched: time running backwards restarts the filter, messages stamped far from
+// it are dropped. Every refused input is counted on /diagnostics (rfid_sensor_model::NodeDiagnostics).
 #include <ros/ros.h>
 #include <geometry_msgs/PoseArray.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
@@ -11,9 +13,15 @@
 #include <tf2_ros/transform_broadcaster.h>
 
 #include <cmath>
+#include <map>
 #include <memory>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "rfid_sensor_model/FingerprintModelFile.h"
+#include "rfid_sensor_model/TimeJumpDetector.h"
+#include "rfid_sensor_model/ros/NodeDiagnostics.h"
 #include "rfid_sensor_model/ros/ParamCheck.h"
 #include "rfid_trajectory_pf/TrajectoryEstimator.h"
 #include "rfid_trajectory_pf/ros/InventoryIntake.h"
@@ -42,6 +50,13 @@ double yawOf(const geometry_msgs::Quaternion& q) {
   return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
 }
 
+// Drop kinds on /diagnostics (dropped_<kind>); the README's diagnostics table explains each.
+const char* const kDropKinds[] = {
+    "inventory_invalid",      "unknown_antenna",        "inventory_empty",       "inventory_out_of_order",
+    "inventory_before_odometry", "inventory_stale_odometry", "queue_overflow",    "discarded_at_restart",
+    "odometry_out_of_order",  "odometry_non_finite",    "odometry_jump",         "odometry_gap",
+    "stamp_not_set",          "stamp_future",           "stamp_too_old"};
+
 class TrajectoryPfNode {
  public:
   TrajectoryPfNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
@@ -68,12 +83,22 @@ class TrajectoryPfNode {
     o.horizon = readParam(pnh, "odometry/horizon", o.horizon, 1.0, 1e9);
     p.odometry_wait = readParam(pnh, "odometry_wait", p.odometry_wait, 0.0, 1e6);
     p.rot_noise_scale = readParam(pnh, "rot_noise_scale", p.rot_noise_scale, 0.0, 10.0);
+    p.max_pending = readParam(pnh, "max_pending", p.max_pending, 1, 1000000);
     p.antennas = readParam(pnh, "antennas", std::vector<std::string>{});
+    for (const auto& a : p.antennas)
+      if (a.empty()) rfid_sensor_model::failParam(pnh, "antennas", "contains an empty frame name");
     map_frame_ = readParam<std::string>(pnh, "map_frame", "map");
     odom_frame_ = readParam<std::string>(pnh, "odom_frame", "odom");
+    if (map_frame_.empty()) rfid_sensor_model::failParam(pnh, "map_frame", "must not be empty");
+    if (odom_frame_.empty()) rfid_sensor_model::failParam(pnh, "odom_frame", "must not be empty");
     publish_tf_ = readParam(pnh, "publish_tf", false);
     publish_particles_ = readParam(pnh, "publish_particles", true);
     path_every_ = readParam(pnh, "path_every", 1, 1, 1000000);
+    const double jump_tolerance = readParam(pnh, "time_jump_tolerance", 1.0, 0.0, 1e6);
+    future_tolerance_ = readParam(pnh, "future_tolerance", 5.0, 0.0, 1e9);
+    max_message_age_ = readParam(pnh, "max_message_age", 0.0, 0.0, 1e12);
+    odom_time_ = rfid_sensor_model::TimeJumpDetector(jump_tolerance);
+    clock_time_ = rfid_sensor_model::TimeJumpDetector(jump_tolerance);
     const std::string model_path = readParam<std::string>(pnh, "model", "");
     if (model_path.empty()) rfid_sensor_model::failParam(pnh, "model", "is required (a fingerprint model file)");
     std::shared_ptr<rfid_sensor_model::FingerprintModel> model;
@@ -88,39 +113,167 @@ class TrajectoryPfNode {
       ROS_FATAL_STREAM(e.what());
       throw;
     }
-    path_pub_ = nh.advertise<nav_msgs::Path>("rfid/trajectory", 1, true);
+    diagnostics_ = std::make_unique<rfid_sensor_model::NodeDiagnostics>(
+        nh, pnh, "rfid_trajectory_pf", "trajectory filter",
+        [this](diagnostic_updater::DiagnosticStatusWrapper& stat) { fillStatus(stat); });
+    for (const char* kind : kDropKinds) diagnostics_->declare(kind);
+    path_pub_ = nh.advertise<nav_msgs::Path>("rfid/trajectory", 5, true);
     particles_pub_ = nh.advertise<geometry_msgs::PoseArray>("rfid/trajectory_particles", 1);
     pose_pub_ = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("rfid/trajectory_pose", 10);
     odom_sub_ = nh.subscribe("odom", 1000, &TrajectoryPfNode::onOdometry, this);
     inventory_sub_ = nh.subscribe("rfid/inventory", 1000, &TrajectoryPfNode::onInventory, this);
-    report_timer_ = nh.createWallTimer(ros::WallDuration(30.0), [this](const ros::WallTimerEvent&) { report(); });
+    // Wall timer: a clock that jumps back while no message arrives (paused bag) is noticed as well.
+    clock_timer_ = nh.createWallTimer(ros::WallDuration(0.2), [this](const ros::WallTimerEvent&) { checkClock(); });
     ROS_INFO("rfid_trajectory_pf: %d particles, e_min %d, s_max %d, model %s", f.particles, f.e_min, f.s_max,
              model_path.c_str());
   }
 
-  ~TrajectoryPfNode() { report(); }
+  ~TrajectoryPfNode() {
+    syncCounters();
+    ROS_INFO("rfid_trajectory_pf: %zu steps, %zu corrections, %zu resamplings, %llu time jumps; dropped: %s",
+             estimator_->counters().steps, estimator_->counters().corrections, estimator_->counters().resamplings,
+             static_cast<unsigned long long>(time_jumps_), diagnostics_->summary().c_str());
+  }
 
  private:
+  // False (and counted) if a message stamp cannot be used: unset, or too far from ros::Time::now().
+  bool usableStamp(double t, const char* what) {
+    if (!(t > 0.0)) {
+      diagnostics_->drop("stamp_not_set", std::string(what) + " with stamp 0");
+      return false;
+    }
+    const double now = ros::Time::now().toSec();
+    if (now <= 0.0) return true;  // sim time before the first /clock: nothing to compare with
+    if (future_tolerance_ > 0.0 && t > now + future_tolerance_) {
+      diagnostics_->drop("stamp_future", std::string(what) + " stamped " + std::to_string(t - now) + " s after now");
+      return false;
+    }
+    if (max_message_age_ > 0.0 && t < now - max_message_age_) {
+      diagnostics_->drop("stamp_too_old", std::string(what) + " stamped " + std::to_string(now - t) + " s before now");
+      return false;
+    }
+    return true;
+  }
+
+  // ros::Time::now() going back (rosbag play --loop, /clock restarted): restart if the filter holds data
+  // from after the new clock (it would refuse every new message as out of order).
+  void checkClock() {
+    const double now = ros::Time::now().toSec();
+    if (clock_time_.observe(now) != rfid_sensor_model::TimeJumpDetector::Result::kJumpBack) return;
+    const double newest = estimator_->started() ? estimator_->odometry().newestStamp() : 0.0;
+    if (newest > now + clock_time_.tolerance()) {
+      held_odometry_.clear();
+      restart("ros::Time::now() went back to " + std::to_string(now) + " s, the filter's odometry reaches " +
+              std::to_string(newest) + " s");
+      odom_time_.reset();
+    }
+  }
+
+  void restart(const std::string& reason) {
+    ++time_jumps_;
+    last_jump_ = reason;
+    last_jump_wall_ = ros::WallTime::now();
+    ROS_WARN("rfid_trajectory_pf: time jump (%s): restarting the filter, a new trajectory begins", reason.c_str());
+    estimator_->restart();
+    steps_ = last_path_step_ = 0;
+    syncCounters();
+    nav_msgs::Path empty;  // tells viewers the old trajectory is gone
+    empty.header.stamp = ros::Time::now();
+    empty.header.frame_id = map_frame_;
+    path_pub_.publish(empty);
+  }
+
   void onOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
-    const auto& pose = msg->pose.pose;
-    estimator_->addOdometry(msg->header.stamp.toSec(), {pose.position.x, pose.position.y, yawOf(pose.orientation)});
+    checkClock();
+    const double t = msg->header.stamp.toSec();
+    if (!usableStamp(t, "odometry")) return;
+    const auto& q = msg->pose.pose;
+    const Pose2D pose{q.position.x, q.position.y, yawOf(q.orientation)};
     if (base_frame_.empty() && !msg->child_frame_id.empty()) base_frame_ = msg->child_frame_id;
+    const auto seen = odom_time_.observe(t);
+    const bool behind = estimator_->started() && t < estimator_->odometry().newestStamp() - odom_time_.tolerance();
+    if (behind && (seen == rfid_sensor_model::TimeJumpDetector::Result::kJumpBack || !held_odometry_.empty())) {
+      // Odometry from well before the filter's: one stray message is refused as out of order, but
+      // kJumpConfirm in a row are time having gone back (rosbag play --loop without --clock).
+      held_odometry_.push_back({t, pose});
+      if (held_odometry_.size() < kJumpConfirm) return;
+      const auto held = std::move(held_odometry_);
+      held_odometry_.clear();
+      restart("odometry stamps went back to " + std::to_string(held.front().stamp) + " s from " +
+              std::to_string(estimator_->odometry().newestStamp()) + " s");
+      for (const auto& h : held) estimator_->addOdometry(h.stamp, h.pose);
+      process();
+      return;
+    }
+    for (const auto& h : held_odometry_) estimator_->addOdometry(h.stamp, h.pose);  // strays: out of order
+    held_odometry_.clear();
+    estimator_->addOdometry(t, pose);
     process();
   }
 
   void onInventory(const rfid_msgs::Inventory::ConstPtr& msg) {
+    checkClock();
+    if (!usableStamp(msg->header.stamp.toSec(), "inventory")) return;
     rfid_sensor_model::InventoryRound round;
     std::string error;
     if (!rfid_trajectory_pf::intakeInventory(*msg, round, intake_, &error)) {
-      ROS_WARN_THROTTLE(10.0, "rfid_trajectory_pf: dropping invalid inventory (%s)", error.c_str());
+      syncCounters(error);
       return;
     }
     estimator_->addInventory(round);
     process();
   }
 
+  // Moves what the estimator and the intake counted since the last call into the diagnostics.
+  void syncCounters(const std::string& detail = "") {
+    const auto c = estimator_->counters();
+    const auto o = estimator_->odometryCounters();
+    const std::pair<const char*, std::size_t> now[] = {
+        {"inventory_invalid", intake_.rejected},
+        {"unknown_antenna", c.reads_unknown_antenna + intake_.dropped_reads},
+        {"inventory_empty", c.inventories_empty},
+        {"inventory_out_of_order", c.inventories_out_of_order},
+        {"inventory_before_odometry", c.inventories_no_odometry},
+        {"inventory_stale_odometry", c.inventories_stale_odometry},
+        {"queue_overflow", c.inventories_queue_overflow},
+        {"discarded_at_restart", c.inventories_discarded_at_restart},
+        {"odometry_out_of_order", o.out_of_order},
+        {"odometry_non_finite", o.non_finite},
+        {"odometry_jump", o.jumps},
+        {"odometry_gap", o.gaps}};
+    for (const auto& [kind, count] : now) {
+      std::size_t& seen = reported_[kind];
+      if (count > seen) diagnostics_->drop(kind, detail, count - seen);
+      seen = count;
+    }
+  }
+
+  void fillStatus(diagnostic_updater::DiagnosticStatusWrapper& stat) {
+    syncCounters();
+    const auto c = estimator_->counters();
+    const auto& filter = estimator_->filter();
+    const bool recent_jump = time_jumps_ > 0 && (ros::WallTime::now() - last_jump_wall_).toSec() < 60.0;
+    if (recent_jump) {
+      stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "time jump, filter restarted: " + last_jump_);
+    } else if (!estimator_->started()) {
+      stat.mergeSummary(diagnostic_msgs::DiagnosticStatus::OK, "waiting for odometry");
+    }
+    stat.add("time_jumps", time_jumps_);
+    stat.add("last_time_jump", last_jump_.empty() ? "none" : last_jump_);
+    stat.add("steps", c.steps);
+    stat.add("steps_since_restart", steps_);
+    stat.add("corrections", c.corrections);
+    stat.add("resamplings", c.resamplings);
+    stat.add("particles", filter.particleCount());
+    stat.add("fingerprints", filter.index().size());
+    stat.add("pending_rounds", estimator_->pendingRounds());
+    stat.add("last_step_stamp", estimator_->started() ? filter.lastStamp() : 0.0);
+    stat.add("clock", ros::Time::now().toSec());
+  }
+
   void process() {
     const auto reports = estimator_->process();
+    syncCounters();
     if (reports.empty()) return;
     steps_ += reports.size();
     const auto& filter = estimator_->filter();
@@ -175,28 +328,25 @@ class TrajectoryPfNode {
     }
   }
 
-  void report() const {
-    const auto c = estimator_->counters();
-    const auto& o = estimator_->odometry().counters();
-    ROS_INFO("rfid_trajectory_pf: %zu steps, %zu corrections, %zu resamplings; inventories %zu (invalid %zu, "
-             "out of order %zu, empty %zu, before odometry %zu, stale odometry %zu), reads from unknown antennas "
-             "%zu; odometry %zu (out of order %zu, jumps %zu, gaps %zu, non-finite %zu)",
-             c.steps, c.corrections, c.resamplings, c.inventories + intake_.rejected, intake_.rejected,
-             c.inventories_out_of_order, c.inventories_empty, c.inventories_no_odometry,
-             c.inventories_stale_odometry, c.reads_unknown_antenna + intake_.dropped_reads, o.messages, o.out_of_order, o.jumps, o.gaps,
-             o.non_finite);
-  }
-
   std::unique_ptr<rfid_trajectory_pf::TrajectoryEstimator> estimator_;
+  std::unique_ptr<rfid_sensor_model::NodeDiagnostics> diagnostics_;
   ros::Publisher path_pub_, particles_pub_, pose_pub_;
   ros::Subscriber odom_sub_, inventory_sub_;
-  ros::WallTimer report_timer_;
+  ros::WallTimer clock_timer_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
   std::string map_frame_, odom_frame_, base_frame_;
   bool publish_tf_ = false, publish_particles_ = true;
   int path_every_ = 1;
+  double future_tolerance_ = 5.0, max_message_age_ = 0.0;
   std::size_t steps_ = 0, last_path_step_ = 0;
   rfid_trajectory_pf::InventoryIntakeCounters intake_;
+  rfid_sensor_model::TimeJumpDetector odom_time_, clock_time_;
+  std::uint64_t time_jumps_ = 0;
+  std::string last_jump_;
+  ros::WallTime last_jump_wall_;
+  std::map<std::string, std::size_t> reported_;
+  static constexpr std::size_t kJumpConfirm = 3;
+  std::vector<rfid_trajectory_pf::StampedPose2D> held_odometry_;  // suspected jump, not confirmed yet
 };
 
 }  // namespace

@@ -23,7 +23,9 @@ add_library(rfid_floor_localizer
   src/Mcpf.cpp
   src/GlobalLocalization.cpp
   src/FloorLocalizer.cpp
+  src/FloorPipeline.cpp
   src/FloorLocalizerConfig.cpp
+  src/YamlFields.cpp
   src/PoseEvaluation.cpp
 )
 target_include_directories(rfid_floor_localizer PUBLIC include)
@@ -59,7 +61,10 @@ if(CATKIN_ENABLE_TESTING)
     test/test_estimators.cpp
     test/test_global_localization.cpp
     test/test_floor_localizer.cpp
+    test/test_floor_pipeline.cpp
     test/test_config_and_evaluation.cpp
+    test/test_floor_map_file.cpp
+    test/test_floor_localizer_config_file.cpp
   )
   target_link_libraries(test_rfid_floor_localizer_core rfid_floor_localizer gtest_main)
   target_compile_definitions(test_rfid_floor_localizer_core PRIVATE
@@ -74,4 +79,14 @@ if(CATKIN_ENABLE_TESTING AND RFID_BUILD_NODES)
   target_include_directories(test_floor_localizer_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_floor_localizer_node ${catkin_LIBRARIES})
   add_dependencies(test_floor_localizer_node ${catkin_EXPORTED_TARGETS} rfid_floor_localizer_node)
+  add_rostest_gtest(test_floor_localizer_time_jump test/floor_localizer_time_jump.test test/test_floor_localizer_time_jump.cpp)
+  target_include_directories(test_floor_localizer_time_jump SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_floor_localizer_time_jump rfid_floor_localizer ${catkin_LIBRARIES})
+  add_dependencies(test_floor_localizer_time_jump ${catkin_EXPORTED_TARGETS} rfid_floor_localizer_node)
+  target_compile_definitions(test_floor_localizer_time_jump PRIVATE
+    NAVIFLOOR_GRID_FILE="${CMAKE_CURRENT_SOURCE_DIR}/config/navifloor_floor.yaml")
 endif()
+
+# libFuzzer targets, one per file loader (scripts/build.sh fuzz; scripts/fuzz.sh runs them).
+rfid_add_fuzzer(fuzz_floor_map fuzz/fuzz_floor_map.cpp LIBS rfid_floor_localizer)
+rfid_add_fuzzer(fuzz_floor_localizer_config fuzz/fuzz_floor_localizer_config.cpp LIBS rfid_floor_localizer)

@@ -62,10 +62,24 @@ min_baseline: 0.1
 max_translation_step: 0.5
 max_rotation_step: 1.0
 
-# Node only. Publish the MCPF particles (PoseArray, at most every particles_period s of message time, only
-# while someone subscribes), tf map -> odom (stamped transform_tolerance s ahead, as amcl does), and the
-# floor tags as markers every marker_period s (0: once, latched). The antenna pose comes from tf; after
-# antenna_tf_timeout s (wall clock) without it the antenna is assumed at the robot centre (with a warning).
+# Processing order (node and localize_floor alike): every input waits until the newest odometry stamp is
+# reorder_delay s past it, then runs in stamp order (coupling error, then polls, then the odometry of a
+# stamp), so that the node gives the offline twin's result whatever order the topics arrive in. Poses come
+# out this much later; inputs later than that are dropped (from_past). [0, 10] s.
+reorder_delay: 0.1
+# Odometry stamped this far before the newest one is a jump back in time (rosbag play --loop, a bag after a
+# live run): all estimators are reset and start again from a new global localization. (0, 3600] s.
+time_jump_tolerance: 1.0
+
+# Node only. Inputs stamped more than future_tolerance s ahead of the ROS clock are dropped (from_future;
+# not checked while the clock is 0, i.e. use_sim_time before the first /clock). [0, 3600] s.
+future_tolerance: 0.5
+# Publish the MCPF particles (PoseArray, at most every particles_period s of message time, [0, 60], only
+# while someone subscribes), tf map -> odom (stamped reorder_delay + transform_tolerance s after its
+# odometry step, i.e. transform_tolerance beyond the newest odometry, as amcl does; [0, 10]), and the floor
+# tags as markers every marker_period s (0: once, latched; [0, 3600]). The antenna pose comes from tf; after
+# antenna_tf_timeout s (wall clock, [0, 600]) without it the antenna is assumed at the robot centre (with a
+# warning).
 publish_particles: true
 particles_period: 0.1
 publish_tf: true

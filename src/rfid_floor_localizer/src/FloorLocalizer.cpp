@@ -67,25 +67,35 @@ double FloorLocalizer::couplingAt(double stamp) {
   return last_coupling_;
 }
 
-void FloorLocalizer::addRead(double stamp, const std::vector<std::string>& uids) {
-  ++counters_.reads;
-  const FloorTag* tag = nullptr;
+FloorReadCheck checkFloorRead(const FloorMap& map, const std::vector<std::string>& uids) {
+  FloorReadCheck check;
   std::size_t known = 0;
   for (const std::string& uid : uids) {
-    const FloorTag* t = map_.find(uid);
+    const FloorTag* t = map.find(uid);
     if (t == nullptr) {
-      ++counters_.unknown_uids;
+      ++check.unknown;
       continue;
     }
     ++known;
-    tag = t;
+    check.tag = t;
   }
   if (uids.size() >= 2) {
-    ++counters_.multi_tag_reads;
-    return;
+    check.multi = true;
+    check.use = false;
+    check.tag = nullptr;
   }
   // A tag the map does not know gives neither a position nor "no tag": as if not polled.
-  if (!uids.empty() && known == 0) return;
+  if (!uids.empty() && known == 0) check.use = false;
+  return check;
+}
+
+void FloorLocalizer::addRead(double stamp, const std::vector<std::string>& uids) {
+  ++counters_.reads;
+  const FloorReadCheck check = checkFloorRead(map_, uids);
+  counters_.unknown_uids += check.unknown;
+  if (check.multi) ++counters_.multi_tag_reads;
+  if (!check.use) return;
+  const FloorTag* tag = check.tag;
   if (!std::isfinite(stamp)) return;
   if (tag != nullptr) ++counters_.tag_reads;
   // Kept in stamp order (polls arrive almost in order, so this inserts at or near the back); a bounded
@@ -108,7 +118,9 @@ bool FloorLocalizer::addOdometry(double stamp, const Pose2& odom_pose) {
     last_odom_ = odom_pose;
     last_coupling_ = couplingAt(stamp);
     // Polls before the first odometry have no pose to go with: only their counters remain.
+    const std::size_t before = pending_.size();
     dropPollsUpTo(stamp);
+    counters_.polls_before_odometry += before - pending_.size();
     return false;
   }
   if (stamp <= last_stamp_) {

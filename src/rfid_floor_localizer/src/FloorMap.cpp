@@ -1,5 +1,7 @@
 #include "rfid_floor_localizer/FloorMap.h"
 
+#include "YamlFields.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cctype>
@@ -46,7 +48,13 @@ FloorMap FloorMap::fromGrid(const FloorGridDefinition& grid) {
                                 " x " + std::to_string(grid.columns));
   }
   const std::uint64_t count = static_cast<std::uint64_t>(grid.rows) * static_cast<std::uint64_t>(grid.columns);
-  if (count > 10000000u) throw std::invalid_argument("grid has more than 10^7 tags");
+  if (count > static_cast<std::uint64_t>(kMaxTags)) {
+    throw std::invalid_argument("grid has more than " + std::to_string(kMaxTags) + " tags");
+  }
+  const Eigen::Vector2d far = grid.origin.cwiseAbs() + grid.pitch * Eigen::Vector2d(grid.columns, grid.rows);
+  if (!(far.maxCoeff() <= kMaxCoordinate)) {
+    throw std::invalid_argument("grid reaches beyond +-10^6 m");
+  }
   if (grid.uid_digits < 1 || grid.uid_digits > 16) {
     throw std::invalid_argument("grid.uid_digits must be in [1, 16], got " + std::to_string(grid.uid_digits));
   }
@@ -67,20 +75,43 @@ FloorMap FloorMap::fromGrid(const FloorGridDefinition& grid) {
   return fromTags(std::move(tags));
 }
 
-FloorMap FloorMap::fromTags(std::vector<FloorTag> tags) {
+FloorMap FloorMap::fromTags(std::vector<FloorTag> tags, const std::vector<std::string>* places) {
+  auto where = [&](std::size_t i) {
+    return places != nullptr && i < places->size() ? (*places)[i] : "tag " + std::to_string(i);
+  };
+  if (tags.size() > static_cast<std::size_t>(kMaxTags)) {
+    throw std::invalid_argument("more than " + std::to_string(kMaxTags) + " tags");
+  }
   FloorMap map;
   map.by_uid_.reserve(tags.size());
   for (std::size_t i = 0; i < tags.size(); ++i) {
     FloorTag& t = tags[i];
     t.uid = normalizeUid(t.uid);
     if (t.uid.empty() || !isHex(t.uid)) {
-      throw std::invalid_argument("tag " + std::to_string(i) + ": UID must be non-empty hex, got '" + t.uid + "'");
+      throw std::invalid_argument(where(i) + ": UID must be non-empty hex, got '" + t.uid + "'");
     }
-    if (!t.position.allFinite()) throw std::invalid_argument("tag " + t.uid + ": position is not finite");
-    if (!map.by_uid_.emplace(t.uid, i).second) throw std::invalid_argument("duplicate tag UID " + t.uid);
+    if (!t.position.allFinite()) throw std::invalid_argument(where(i) + ": tag " + t.uid + ": position is not finite");
+    // Far beyond any floor; keeps the bucket index arithmetic finite.
+    if (!(t.position.cwiseAbs().maxCoeff() <= kMaxCoordinate)) {
+      throw std::invalid_argument(where(i) + ": tag " + t.uid + ": position beyond +-10^6 m");
+    }
+    const auto [it, inserted] = map.by_uid_.emplace(t.uid, i);
+    if (!inserted) throw std::invalid_argument(where(i) + ": duplicate tag UID " + t.uid + " (also " + where(it->second) + ")");
   }
   map.tags_ = std::move(tags);
   map.buildIndex();
+  // Two tags in one place would make every read of there ambiguous: a copy-paste error in the file.
+  if (map.min_spacing_ < kMinSpacing) {
+    for (std::size_t i = 0; i < map.tags_.size(); ++i) {
+      map.forEachTagNear(map.tags_[i].position, kMinSpacing, [&](const FloorTag& o) {
+        const std::size_t j = static_cast<std::size_t>(&o - map.tags_.data());
+        if (j > i && (o.position - map.tags_[i].position).norm() < kMinSpacing) {
+          throw std::invalid_argument(where(j) + ": tag " + o.uid + " lies within 1 mm of tag " + map.tags_[i].uid +
+                                      " (" + where(i) + "): duplicate position");
+        }
+      });
+    }
+  }
   return map;
 }
 
@@ -138,59 +169,54 @@ const FloorTag* FloorMap::find(const std::string& uid) const {
 }
 
 FloorMap FloorMap::loadYaml(const std::string& path) {
-  auto fail = [&](const std::string& problem) -> std::runtime_error {
-    return std::runtime_error("floor map " + path + ": " + problem);
-  };
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw fail(std::string("cannot read: ") + e.what());
+  const YamlFields yaml("floor map", path);
+  const YAML::Node root = yaml.load();
+  // The world file schema (doc/CONTRACTS.md) is accepted as it is: its simulator-only keys are ignored.
+  yaml.checkKeys(root, "", {"frame", "grid", "tags", "name", "bounds", "obstacles"});
+  if (root["frame"] && yaml.string(root["frame"], "frame") != "map") {
+    yaml.fail("frame", root["frame"], "must be 'map', got '" + root["frame"].Scalar() + "'");
   }
-  if (!root.IsMap()) throw fail("top level must be a mapping with 'grid' and/or 'tags'");
-  if (root["frame"] && root["frame"].as<std::string>("") != "map") {
-    throw fail("frame must be 'map', got '" + root["frame"].as<std::string>("") + "'");
-  }
-  if (!root["grid"] && !root["tags"]) throw fail("neither 'grid' nor 'tags' given");
+  if (!root["grid"] && !root["tags"]) yaml.fail("neither 'grid' nor 'tags' given");
   std::vector<FloorTag> tags;
+  std::vector<std::string> places;  // where each tag came from, for the messages of fromTags
+  if (const YAML::Node g = root["grid"]) {
+    yaml.checkKeys(g, "grid", {"origin", "pitch", "rows", "columns", "uid_prefix", "uid_first", "uid_digits"},
+                   {"origin", "pitch", "rows", "columns", "uid_prefix"});
+    FloorGridDefinition def;
+    const std::vector<double> o = yaml.finiteSequence(g["origin"], "grid.origin", 2, 2);
+    def.origin = Eigen::Vector2d(o[0], o[1]);
+    def.pitch = yaml.finite(g["pitch"], "grid.pitch");
+    def.rows = static_cast<int>(yaml.integer(g["rows"], "grid.rows", 1, kMaxTags));
+    def.columns = static_cast<int>(yaml.integer(g["columns"], "grid.columns", 1, kMaxTags));
+    def.uid_prefix = yaml.string(g["uid_prefix"], "grid.uid_prefix");
+    if (g["uid_first"]) def.uid_first = yaml.unsignedInteger(g["uid_first"], "grid.uid_first");
+    if (g["uid_digits"]) def.uid_digits = static_cast<int>(yaml.integer(g["uid_digits"], "grid.uid_digits", 1, 16));
+    try {
+      tags = fromGrid(def).tags();
+    } catch (const std::invalid_argument& e) {
+      yaml.fail("grid", g, e.what());
+    }
+    places.assign(tags.size(), "grid");
+  }
+  if (const YAML::Node list = root["tags"]) {
+    if (!list.IsSequence()) yaml.fail("tags", list, "must be a list of {epc, position}");
+    if (tags.size() + list.size() > static_cast<std::size_t>(kMaxTags)) {
+      yaml.fail("tags", list, "more than " + std::to_string(kMaxTags) + " tags");
+    }
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string place = "tags[" + std::to_string(i) + "]";
+      const YAML::Node t = list[i];
+      // `normal` (tag orientation) belongs to the world schema; the floor localizer does not use it.
+      yaml.checkKeys(t, place, {"epc", "position", "normal"}, {"epc", "position"});
+      const std::vector<double> p = yaml.finiteSequence(t["position"], place + ".position", 2, 3);
+      tags.push_back({yaml.string(t["epc"], place + ".epc"), Eigen::Vector2d(p[0], p[1])});
+      places.push_back(place + " (line " + std::to_string(t.Mark().line + 1) + ")");
+    }
+  }
   try {
-    if (const YAML::Node g = root["grid"]) {
-      if (!g.IsMap()) throw fail("'grid' must be a mapping");
-      for (const char* key : {"origin", "pitch", "rows", "columns", "uid_prefix"}) {
-        if (!g[key]) throw fail(std::string("grid.") + key + " is missing");
-      }
-      FloorGridDefinition def;
-      const YAML::Node o = g["origin"];
-      if (!o.IsSequence() || o.size() != 2) throw fail("grid.origin must be [x, y]");
-      def.origin = Eigen::Vector2d(o[0].as<double>(), o[1].as<double>());
-      def.pitch = g["pitch"].as<double>();
-      def.rows = g["rows"].as<int>();
-      def.columns = g["columns"].as<int>();
-      def.uid_prefix = g["uid_prefix"].as<std::string>();
-      if (g["uid_first"]) def.uid_first = g["uid_first"].as<std::uint64_t>();
-      if (g["uid_digits"]) def.uid_digits = g["uid_digits"].as<int>();
-      const FloorMap grid = fromGrid(def);
-      tags = grid.tags();
-    }
-    if (const YAML::Node list = root["tags"]) {
-      if (!list.IsSequence()) throw fail("'tags' must be a list");
-      for (std::size_t i = 0; i < list.size(); ++i) {
-        const YAML::Node t = list[i];
-        if (!t.IsMap() || !t["epc"] || !t["position"]) {
-          throw fail("tags[" + std::to_string(i) + "] needs 'epc' and 'position'");
-        }
-        const YAML::Node p = t["position"];
-        if (!p.IsSequence() || p.size() < 2 || p.size() > 3) {
-          throw fail("tags[" + std::to_string(i) + "].position must be [x, y] or [x, y, z]");
-        }
-        tags.push_back({t["epc"].as<std::string>(), Eigen::Vector2d(p[0].as<double>(), p[1].as<double>())});
-      }
-    }
-    return fromTags(std::move(tags));
+    return fromTags(std::move(tags), &places);
   } catch (const std::invalid_argument& e) {
-    throw fail(e.what());
-  } catch (const YAML::Exception& e) {
-    throw fail(std::string("bad value: ") + e.what());
+    yaml.fail(e.what());
   }
 }
 

@@ -1,6 +1,5 @@
 #include <gtest/gtest.h>
 
-#include <fstream>
 
 #include "rfid_floor_localizer/FloorLocalizerConfig.h"
 #include "rfid_floor_localizer/PoseEvaluation.h"
@@ -8,19 +7,6 @@
 using namespace rfid_floor_localizer;
 
 namespace {
-std::string writeFile(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
-std::string configError(const std::string& text) {
-  try {
-    loadFloorLocalizerConfig(writeFile("cfg_bad.yaml", text));
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
-}
 rfid_sensor_model::StampedPose at(double t, double x, double y, double yaw) {
   rfid_sensor_model::StampedPose p;
   p.stamp = t;
@@ -42,16 +28,6 @@ TEST(FloorLocalizerConfig, ShippedDefaultsLoadAndMatchTheStructs) {
   EXPECT_EQ(c.localizer.motion.alpha, d.localizer.motion.alpha);
   EXPECT_DOUBLE_EQ(c.localizer.measurement.latency, d.localizer.measurement.latency);
   EXPECT_DOUBLE_EQ(c.detection_radius, 0.1);
-}
-
-TEST(FloorLocalizerConfig, RefusesUnknownKeysAndBadValuesByName) {
-  EXPECT_NE(configError("qefir_horizn: 100\n").find("unknown key 'qefir_horizn'"), std::string::npos);
-  EXPECT_NE(configError("qefir_horizon: 1\n").find("horizon must be in [2, 100000]"), std::string::npos);
-  EXPECT_NE(configError("motion_alpha: [1, 2, 3]\n").find("12 numbers"), std::string::npos);
-  EXPECT_NE(configError("estimators: [qekf]\nprimary: mcpf\n").find("primary 'mcpf'"), std::string::npos);
-  EXPECT_NE(configError("latency: fast\n").find("bad value"), std::string::npos);
-  const FloorLocalizerConfig c = loadFloorLocalizerConfig(writeFile("cfg_ok.yaml", "estimators: \"qekf, qefir\"\nprimary: qekf\n"));
-  EXPECT_EQ(c.localizer.estimators, (std::vector<std::string>{"qekf", "qefir"}));
 }
 
 TEST(PoseEvaluation, ErrorsAgainstInterpolatedTruthWithoutAlignment) {

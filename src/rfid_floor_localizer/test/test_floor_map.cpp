@@ -29,15 +29,6 @@ std::string writeFile(const std::string& name, const std::string& text) {
   return path;
 }
 
-std::string loadError(const std::string& path) {
-  try {
-    FloorMap::loadYaml(path);
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
-}
-
 }  // namespace
 
 TEST(FloorMap, GridUidSchemeAndPositions) {
@@ -105,29 +96,6 @@ TEST(FloorMap, LoadsGridAndWorldTagList) {
   EXPECT_DOUBLE_EQ(map.find("ABCDEE")->position.x(), 5.25);
   ASSERT_NE(map.find("E004001B"), nullptr);  // last grid tag: 16 + 11 = 27
   EXPECT_DOUBLE_EQ(map.find("E004001B")->position.y(), 2.5);
-}
-
-TEST(FloorMap, LoadErrorsNameFileAndProblem) {
-  const std::string missing_pitch =
-      writeFile("floor_bad1.yaml", "grid: {origin: [0, 0], rows: 3, columns: 4, uid_prefix: E0}\n");
-  std::string e = loadError(missing_pitch);
-  EXPECT_NE(e.find(missing_pitch), std::string::npos) << e;
-  EXPECT_NE(e.find("grid.pitch is missing"), std::string::npos) << e;
-
-  e = loadError(writeFile("floor_bad2.yaml", "tags:\n  - {epc: A1, position: [.nan, 0]}\n"));
-  EXPECT_NE(e.find("not finite"), std::string::npos) << e;
-  e = loadError(writeFile("floor_bad3.yaml", "tags:\n  - {epc: A1, position: [1, 0]}\n  - {epc: a1, position: [2, 0]}\n"));
-  EXPECT_NE(e.find("duplicate tag UID A1"), std::string::npos) << e;
-  e = loadError(writeFile("floor_bad4.yaml", "frame: odom\ntags: []\n"));
-  EXPECT_NE(e.find("frame must be 'map'"), std::string::npos) << e;
-  e = loadError(writeFile("floor_bad5.yaml", "tags: [ {epc: A1, position: [1, 0] \n"));
-  EXPECT_NE(e.find("cannot read"), std::string::npos) << e;
-  e = loadError(writeFile("floor_bad6.yaml", "grid: {origin: [0, 0], pitch: abc, rows: 3, columns: 4, uid_prefix: E0}\n"));
-  EXPECT_NE(e.find("bad value"), std::string::npos) << e;
-  e = loadError(::testing::TempDir() + "/does_not_exist.yaml");
-  EXPECT_NE(e.find("cannot read"), std::string::npos) << e;
-  e = loadError(writeFile("floor_bad7.yaml", "name: empty\n"));
-  EXPECT_NE(e.find("neither 'grid' nor 'tags'"), std::string::npos) << e;
 }
 
 // The shipped grid definition of the simulator's NaviFloor world lists the same tags at the same places as

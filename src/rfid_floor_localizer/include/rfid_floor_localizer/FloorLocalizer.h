@@ -44,8 +44,18 @@ struct FloorLocalizerCounters {
   std::size_t unknown_uids = 0;        // UIDs not on the floor map
   std::size_t multi_tag_reads = 0;     // polls with two or more tags (dropped)
   std::size_t reads_before_localization = 0;  // tag polls consumed by the global localization
+  std::size_t polls_before_odometry = 0;      // polls that ended before the first odometry (no pose: dropped)
   std::size_t global_localizations = 0;
 };
+
+// What a poll's UIDs mean on this floor (one rule for FloorLocalizer::addRead and FloorPipeline).
+struct FloorReadCheck {
+  const FloorTag* tag = nullptr;  // the one known tag; nullptr: no tag (or refused)
+  std::size_t unknown = 0;        // UIDs not on the map
+  bool multi = false;             // two or more UIDs: impossible on the grid, the poll is refused
+  bool use = true;                // false: refused (multi), or only unknown UIDs (as if not polled)
+};
+FloorReadCheck checkFloorRead(const FloorMap& map, const std::vector<std::string>& uids);
 
 class FloorLocalizer {
  public:

@@ -45,9 +45,16 @@ class FloorMap {
   FloorMap() = default;
   // Throws std::invalid_argument on an invalid definition, empty or non-hex UIDs, duplicates, NaN.
   static FloorMap fromGrid(const FloorGridDefinition& grid);
-  static FloorMap fromTags(std::vector<FloorTag> tags);
-  // Throws std::runtime_error "floor map <path>: <problem>" on unreadable or invalid files.
+  // `places` (optional, one per tag) names where each tag came from in the messages.
+  static FloorMap fromTags(std::vector<FloorTag> tags, const std::vector<std::string>* places = nullptr);
+  // Throws std::runtime_error "floor map <path>: <place> (line n): <problem>" on unreadable or invalid
+  // files: unknown or duplicate keys, missing fields, wrong types, non-finite numbers, wrong sizes,
+  // duplicate UIDs or positions (within 1 mm), more than kMaxTags tags, YAML syntax errors (truncation).
   static FloorMap loadYaml(const std::string& path);
+
+  static constexpr long long kMaxTags = 1000000;      // a 250 m x 250 m floor at 250 mm
+  static constexpr double kMaxCoordinate = 1.0e6;     // m
+  static constexpr double kMinSpacing = 1.0e-3;       // m: closer tags are duplicates
 
   // UID of the grid tag (row, column) under `grid`'s scheme.
   static std::string gridUid(const FloorGridDefinition& grid, int row, int column);

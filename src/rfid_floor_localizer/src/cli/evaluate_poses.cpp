@@ -8,17 +8,11 @@
 #include <string>
 
 #include "rfid_floor_localizer/PoseEvaluation.h"
+#include "rfid_sensor_model/CommandLine.h"
 
 using namespace rfid_floor_localizer;
 
 namespace {
-
-const char* kUsage =
-    "usage: evaluate_poses --estimate <x.tum> --truth <truth.tum> [--json] [--cdf <out.csv>]\n"
-    "         [--series <out.csv>] [--skip <seconds>]\n"
-    "  --cdf     empirical CDF: columns quantity (position_m | heading_deg), error, fraction\n"
-    "  --series  errors over time: columns t, position_m, heading_deg\n"
-    "  --skip    ignore the first <seconds> of the estimate (default 0)\n";
 
 void printSummary(const char* name, const rfid_sensor_model::ErrorStatistics& s, double scale, bool json,
                   bool last) {
@@ -38,29 +32,30 @@ void printSummary(const char* name, const rfid_sensor_model::ErrorStatistics& s,
 }  // namespace
 
 int main(int argc, char** argv) {
+  rfid_sensor_model::CommandLine cl("evaluate_poses",
+                                    "position and heading errors of an estimate against the truth (no alignment)");
+  cl.option("estimate", "estimated trajectory (TUM)", "", true);
+  cl.option("truth", "true trajectory (TUM, e.g. <bag>.truth.tum)", "", true);
+  cl.flag("json", "print JSON instead of text");
+  cl.option("cdf", "write the empirical CDFs: columns quantity (position_m | heading_deg), error, fraction");
+  cl.option("series", "write the errors over time: columns t, position_m, heading_deg");
+  cl.option("skip", "ignore the first <seconds> of the estimate", "0");
   std::string estimate_path, truth_path, cdf_path, series_path;
   bool json = false;
   double skip = 0.0;
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto next = [&]() -> std::string {
-        if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
-        return argv[++i];
-      };
-      if (a == "--estimate") estimate_path = next();
-      else if (a == "--truth") truth_path = next();
-      else if (a == "--json") json = true;
-      else if (a == "--cdf") cdf_path = next();
-      else if (a == "--series") series_path = next();
-      else if (a == "--skip") skip = std::stod(next());
-      else if (a == "-h" || a == "--help") { std::cout << kUsage; return 0; }
-      else throw std::invalid_argument("unknown argument " + a);
+    if (!cl.parse(argc, argv)) {
+      std::cout << cl.help();
+      return 0;
     }
-    if (estimate_path.empty() || truth_path.empty()) throw std::invalid_argument("--estimate and --truth are required");
-    if (!(skip >= 0.0)) throw std::invalid_argument("--skip must be >= 0");
+    estimate_path = cl.get("estimate");
+    truth_path = cl.get("truth");
+    json = cl.given("json");
+    cdf_path = cl.get("cdf");
+    series_path = cl.get("series");
+    skip = cl.getDouble("skip", 0.0, 1e9);
   } catch (const std::exception& e) {
-    std::cerr << "evaluate_poses: " << e.what() << "\n" << kUsage;
+    std::cerr << e.what() << "\n" << cl.help();
     return 2;
   }
   try {

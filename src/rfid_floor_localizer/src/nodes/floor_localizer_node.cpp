@@ -1,7 +1,9 @@
 // ROS node around the core FloorLocalizer: /odom (+ /odom_coupling_error) and /rfid/floor_reads in,
 // /rfid_floor/<estimator>/pose, the MCPF particles, tf map -> odom (primary estimator), the floor tags as
-// markers and the bad-input counters as diagnostics out. Parameters: config/floor_localizer.yaml.
-#include <diagnostic_updater/diagnostic_updater.h>
+// markers and what was dropped (rfid_sensor_model::NodeDiagnostics) as diagnostics out. Parameters:
+// config/floor_localizer.yaml. The inputs go through FloorPipeline, the same processing order as the offline
+// twin (localize_floor), so that a replayed bag gives the twin's poses; a jump back in time (rosbag play
+// --loop) resets the estimators there.
 #include <geometry_msgs/PoseArray.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <geometry_msgs/TransformStamped.h>
@@ -15,11 +17,15 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include <chrono>
+#include <deque>
 #include <map>
 #include <memory>
+#include <sstream>
 
 #include "rfid_floor_localizer/FloorLocalizerConfig.h"
+#include "rfid_floor_localizer/FloorPipeline.h"
 #include "rfid_sensor_model/ros/InventoryConversion.h"
+#include "rfid_sensor_model/ros/NodeDiagnostics.h"
 #include "rfid_sensor_model/ros/ParamCheck.h"
 
 namespace rfid_floor_localizer {
@@ -98,6 +104,16 @@ FloorLocalizerConfig readConfig(const ros::NodeHandle& pnh) {
   p.global.min_baseline = readParam<double>(pnh, "min_baseline", p.global.min_baseline, 1e-3, 100.0);
   p.max_translation_step = readParam<double>(pnh, "max_translation_step", p.max_translation_step, 1e-3, 100.0);
   p.max_rotation_step = readParam<double>(pnh, "max_rotation_step", p.max_rotation_step, 1e-3, M_PI);
+  c.pipeline.reorder_delay = readParam<double>(pnh, "reorder_delay", c.pipeline.reorder_delay, 0.0, 10.0);
+  c.pipeline.time_jump_tolerance =
+      readParam<double>(pnh, "time_jump_tolerance", c.pipeline.time_jump_tolerance, 1e-3, 3600.0);
+  c.publish_particles = readParam<bool>(pnh, "publish_particles", c.publish_particles);
+  c.publish_tf = readParam<bool>(pnh, "publish_tf", c.publish_tf);
+  c.particles_period = readParam<double>(pnh, "particles_period", c.particles_period, 0.0, 60.0);
+  c.marker_period = readParam<double>(pnh, "marker_period", c.marker_period, 0.0, 3600.0);
+  c.antenna_tf_timeout = readParam<double>(pnh, "antenna_tf_timeout", c.antenna_tf_timeout, 0.0, 600.0);
+  c.transform_tolerance = readParam<double>(pnh, "transform_tolerance", c.transform_tolerance, 0.0, 10.0);
+  c.future_tolerance = readParam<double>(pnh, "future_tolerance", c.future_tolerance, 0.0, 3600.0);
   if (c.floor_map.empty()) rfid_sensor_model::failParam(pnh, "floor_map", "is required (path of the floor map YAML)");
   try {
     c.validate();
@@ -110,42 +126,37 @@ FloorLocalizerConfig readConfig(const ros::NodeHandle& pnh) {
 class FloorLocalizerNode {
  public:
   FloorLocalizerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
-      : config_(readConfig(pnh)), tf_listener_(tf_buffer_), diagnostics_(nh, pnh) {
+      : config_(readConfig(pnh)),
+        tf_listener_(tf_buffer_),
+        diagnostics_(nh, pnh, "rfid_floor_localizer", "floor localizer",
+                     [this](diagnostic_updater::DiagnosticStatusWrapper& stat) { status(stat); }) {
+    for (const std::string& kind : FloorPipeline::dropKinds()) diagnostics_.declare(kind);
     try {
       map_ = std::make_unique<FloorMap>(FloorMap::loadYaml(config_.floor_map));
     } catch (const std::exception& e) {
       rfid_sensor_model::failParam(pnh, "floor_map", e.what());
     }
-    publish_particles_ = readParam<bool>(pnh, "publish_particles", true);
-    publish_tf_ = readParam<bool>(pnh, "publish_tf", true);
-    particles_period_ = readParam<double>(pnh, "particles_period", 0.1, 0.0, 60.0);
-    marker_period_ = readParam<double>(pnh, "marker_period", 0.0, 0.0, 3600.0);
-    antenna_tf_timeout_ = readParam<double>(pnh, "antenna_tf_timeout", 3.0, 0.0, 600.0);
-    transform_tolerance_ = readParam<double>(pnh, "transform_tolerance", 0.1, 0.0, 10.0);
-
     for (const std::string& e : config_.localizer.estimators) {
       pose_pubs_[e] = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("rfid_floor/" + e + "/pose", 10);
     }
-    if (publish_particles_) particles_pub_ = nh.advertise<geometry_msgs::PoseArray>("rfid_floor/mcpf/particles", 1);
+    if (config_.publish_particles) particles_pub_ = nh.advertise<geometry_msgs::PoseArray>("rfid_floor/mcpf/particles", 1);
     markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("rfid_floor/floor_tags", 1, true);
     odom_sub_ = nh.subscribe("odom", 200, &FloorLocalizerNode::onOdometry, this);
     reads_sub_ = nh.subscribe("rfid/floor_reads", 200, &FloorLocalizerNode::onReads, this);
     if (config_.use_coupling_error) coupling_sub_ = nh.subscribe("odom_coupling_error", 200, &FloorLocalizerNode::onCoupling, this);
 
-    diagnostics_.setHardwareID("rfid_floor_localizer");
-    diagnostics_.add("floor localizer", this, &FloorLocalizerNode::diagnose);
-    diag_timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { diagnostics_.force_update(); });
     publishMarkers();
-    if (marker_period_ > 0.0) {
-      marker_timer_ = nh.createWallTimer(ros::WallDuration(marker_period_), [this](const ros::WallTimerEvent&) { publishMarkers(); });
+    if (config_.marker_period > 0.0) {
+      marker_timer_ = nh.createWallTimer(ros::WallDuration(config_.marker_period), [this](const ros::WallTimerEvent&) { publishMarkers(); });
     }
     start_ = std::chrono::steady_clock::now();
     ROS_INFO_STREAM("rfid_floor_localizer: " << map_->size() << " floor tags from " << config_.floor_map
-                    << ", estimators " << list(config_.localizer.estimators) << ", primary " << config_.primary);
+                    << ", estimators " << list(config_.localizer.estimators) << ", primary " << config_.primary
+                    << ", reorder delay " << config_.pipeline.reorder_delay << " s");
   }
 
   ~FloorLocalizerNode() {
-    if (localizer_) ROS_INFO_STREAM("rfid_floor_localizer: " << countersText());
+    if (pipeline_) ROS_INFO_STREAM("rfid_floor_localizer: " << countersText() << "; dropped: " << diagnostics_.summary());
   }
 
  private:
@@ -156,9 +167,9 @@ class FloorLocalizerNode {
   }
 
   // The localizer needs the antenna pose on the robot: built once tf has it (or, after the timeout, with
-  // the antenna assumed at the robot centre).
+  // the antenna assumed at the robot centre). Inputs before that are dropped (before_localization).
   bool ready() {
-    if (localizer_) return true;
+    if (pipeline_) return true;
     FloorLocalizerParams params = config_.localizer;
     try {
       const auto t = tf_buffer_.lookupTransform(config_.base_frame, config_.antenna_frame, ros::Time(0));
@@ -170,22 +181,39 @@ class FloorLocalizerNode {
       params.measurement.antenna_offset = FloorMeasurementModel::antennaOffsetOnFloor(base_from_antenna);
     } catch (const tf2::TransformException& e) {
       const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-      if (waited < antenna_tf_timeout_) {
-        ++messages_before_tf_;
+      if (waited < config_.antenna_tf_timeout) {
+        diagnostics_.drop("before_localization", "no tf " + config_.base_frame + " -> " + config_.antenna_frame + " yet");
         return false;
       }
       ROS_WARN_STREAM("rfid_floor_localizer: no tf " << config_.base_frame << " -> " << config_.antenna_frame
-                      << " after " << antenna_tf_timeout_ << " s (" << e.what() << "): antenna at the robot centre");
+                      << " after " << config_.antenna_tf_timeout << " s (" << e.what() << "): antenna at the robot centre");
     }
-    localizer_ = std::make_unique<FloorLocalizer>(*map_, config_.detectionArea(), params);
+    // The antenna pose is kept across resets (a static transform: tf may forget it on a jump back in time).
+    pipeline_ = std::make_unique<FloorPipeline>(*map_, config_.detectionArea(), params, config_.pipeline);
+    pipeline_->onDrop([this](const std::string& kind, const std::string& detail) { diagnostics_.drop(kind, detail); });
+    pipeline_->onStep([this](double stamp, bool first) { onStep(stamp, first); });
+    pipeline_->onReset([this](double from, double to) { onReset(from, to); });
     const Pose2& o = params.measurement.antenna_offset;
     ROS_INFO("rfid_floor_localizer: antenna at (%.3f, %.3f, %.1f deg) in %s", o.x(), o.y(), o.z() * 180 / M_PI,
              config_.base_frame.c_str());
     return true;
   }
 
+  // Refuses inputs stamped ahead of the clock: they would hold back the order of everything after them.
+  // While the clock is 0 (use_sim_time before the first /clock) there is nothing to compare with.
+  bool fromFuture(const ros::Time& stamp, const char* what) {
+    const double now = ros::Time::now().toSec();
+    if (now <= 0.0 || stamp.toSec() <= now + config_.future_tolerance) return false;
+    std::ostringstream s;
+    s.precision(12);
+    s << what << " stamped " << stamp.toSec() << ", clock at " << now;
+    diagnostics_.drop("from_future", s.str());
+    return true;
+  }
+
   void onCoupling(const geometry_msgs::Vector3StampedConstPtr& msg) {
-    if (ready()) localizer_->addCouplingError(msg->header.stamp.toSec(), msg->vector.x);
+    if (!ready() || fromFuture(msg->header.stamp, "coupling error")) return;
+    pipeline_->addCouplingError(msg->header.stamp.toSec(), msg->vector.x);
   }
 
   void onReads(const rfid_msgs::InventoryConstPtr& msg) {
@@ -193,41 +221,53 @@ class FloorLocalizerNode {
     rfid_sensor_model::InventoryRound round;
     std::string error;
     if (!rfid_sensor_model::toInventoryRound(*msg, round, &error)) {
-      ++malformed_reads_;
-      ROS_WARN_STREAM_THROTTLE(5.0, "rfid_floor_localizer: malformed floor read dropped: " << error);
+      diagnostics_.drop("malformed", "floor read: " + error);
       return;
     }
+    if (fromFuture(msg->header.stamp, "floor read")) return;
     std::vector<std::string> uids;
     for (const auto& r : round.reads) uids.push_back(r.epc);
-    const std::size_t multi = localizer_->counters().multi_tag_reads, unknown = localizer_->counters().unknown_uids;
-    localizer_->addRead(round.stamp, uids);
-    if (localizer_->counters().multi_tag_reads > multi) {
-      ROS_WARN_STREAM_THROTTLE(5.0, "rfid_floor_localizer: " << uids.size() << " tags in one read (impossible on the "
-                               << "grid with this detection area): read dropped");
-    }
-    if (localizer_->counters().unknown_uids > unknown) {
-      ROS_WARN_STREAM_THROTTLE(5.0, "rfid_floor_localizer: tag not on the floor map ignored: " << list(uids));
-    }
+    pipeline_->addRead(round.stamp, uids);
   }
 
   void onOdometry(const nav_msgs::OdometryConstPtr& msg) {
-    if (!ready()) return;
+    if (!ready() || fromFuture(msg->header.stamp, "odometry")) return;
     const auto& p = msg->pose.pose;
-    const bool was_localized = localizer_->localized();
-    const std::size_t jumps = localizer_->counters().odometry_jumps;
-    const bool stepped = localizer_->addOdometry(msg->header.stamp.toSec(),
-                                                 Pose2(p.position.x, p.position.y, tf2::getYaw(p.orientation)));
-    if (localizer_->counters().odometry_jumps > jumps) {
-      ROS_WARN_THROTTLE(5.0, "rfid_floor_localizer: odometry jump dropped");
-    }
-    if (!stepped || !localizer_->localized()) return;
-    if (!was_localized) {
-      const Pose2 g = localizer_->globalLocalization().pose();
+    // The exact stamp to publish the poses of this step with (the pipeline works in seconds).
+    stamps_.emplace_back(msg->header.stamp.toSec(), msg->header.stamp);
+    while (stamps_.size() > 10000) stamps_.pop_front();
+    pipeline_->addOdometry(msg->header.stamp.toSec(), Pose2(p.position.x, p.position.y, tf2::getYaw(p.orientation)));
+  }
+
+  ros::Time stampOf(double seconds) {
+    while (!stamps_.empty() && stamps_.front().first < seconds) stamps_.pop_front();
+    if (!stamps_.empty() && stamps_.front().first == seconds) return stamps_.front().second;
+    ros::Time t;
+    t.fromSec(seconds);
+    return t;
+  }
+
+  void onStep(double seconds, bool first) {
+    const FloorLocalizer& loc = pipeline_->localizer();
+    if (first) {
+      const Pose2 g = loc.globalLocalization().pose();
       ROS_INFO("rfid_floor_localizer: global localization at (%.3f, %.3f, %.1f deg)", g.x(), g.y(), g.z() * 180 / M_PI);
     }
-    for (const auto& e : localizer_->estimators()) publishPose(*e, msg->header.stamp);
-    if (publish_tf_) publishTf(msg->header.stamp);
-    if (publish_particles_) publishParticles(msg->header.stamp);
+    const ros::Time stamp = stampOf(seconds);
+    for (const auto& e : loc.estimators()) publishPose(*e, stamp);
+    if (config_.publish_tf) publishTf(stamp);
+    if (config_.publish_particles) publishParticles(stamp);
+  }
+
+  void onReset(double from, double to) {
+    ROS_WARN("rfid_floor_localizer: time jumped back from %.3f to %.3f s (bag looped or restarted?): all "
+             "estimators reset, waiting for a new global localization", from, to);
+    std::ostringstream s;
+    s.precision(12);
+    s << from << " -> " << to;
+    last_jump_ = s.str();
+    last_particles_ = ros::Time();
+    stamps_.clear();
   }
 
   void publishPose(const FloorEstimator& e, const ros::Time& stamp) {
@@ -247,12 +287,14 @@ class FloorLocalizerNode {
   }
 
   void publishTf(const ros::Time& stamp) {
-    const FloorEstimator* primary = localizer_->estimator(config_.primary);
+    const FloorLocalizer& loc = pipeline_->localizer();
+    const FloorEstimator* primary = loc.estimator(config_.primary);
     if (primary == nullptr) return;
-    const Pose2 t = localizer_->mapFromOdom(*primary);
+    const Pose2 t = loc.mapFromOdom(*primary);
     geometry_msgs::TransformStamped m;
-    // Valid a little into the future, as amcl does, so that map -> base_link resolves at the newest odom.
-    m.header.stamp = stamp + ros::Duration(transform_tolerance_);
+    // Valid a little beyond the newest odometry, as amcl does, so that map -> base_link resolves there: the
+    // step is reorder_delay behind the newest odometry.
+    m.header.stamp = stamp + ros::Duration(config_.pipeline.reorder_delay + config_.transform_tolerance);
     m.header.frame_id = config_.map_frame;
     m.child_frame_id = config_.odom_frame;
     m.transform.translation.x = t.x();
@@ -262,9 +304,11 @@ class FloorLocalizerNode {
   }
 
   void publishParticles(const ros::Time& stamp) {
-    const auto* mcpf = dynamic_cast<const Mcpf*>(localizer_->estimator("mcpf"));
+    const auto* mcpf = dynamic_cast<const Mcpf*>(pipeline_->localizer().estimator("mcpf"));
     if (mcpf == nullptr || particles_pub_.getNumSubscribers() == 0) return;
-    if (!last_particles_.isZero() && (stamp - last_particles_).toSec() < particles_period_) return;
+    if (!last_particles_.isZero() && stamp >= last_particles_ && (stamp - last_particles_).toSec() < config_.particles_period) {
+      return;
+    }
     last_particles_ = stamp;
     geometry_msgs::PoseArray a;
     a.header.stamp = stamp;
@@ -307,57 +351,49 @@ class FloorLocalizerNode {
   }
 
   std::string countersText() const {
-    const FloorLocalizerCounters& c = localizer_->counters();
+    const FloorLocalizerCounters& c = pipeline_->localizer().counters();
     std::ostringstream s;
     s << "odometry " << c.odometry_messages << ", steps " << c.steps << ", polls " << c.reads << " (" << c.tag_reads
-      << " with a tag), unknown UIDs " << c.unknown_uids << ", multi-tag reads " << c.multi_tag_reads
-      << ", odometry jumps " << c.odometry_jumps << ", out of order " << c.odometry_out_of_order
-      << ", reads before localization " << c.reads_before_localization << ", malformed " << malformed_reads_;
+      << " with a tag) since the last reset, time jumps " << pipeline_->timeJumps();
     return s.str();
   }
 
-  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
-    if (!localizer_) {
-      stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "waiting for tf " + config_.base_frame + " -> " + config_.antenna_frame);
-      stat.add("messages_before_tf", messages_before_tf_);
+  // The node's own values; the dropped_<kind> counters are added by NodeDiagnostics.
+  void status(diagnostic_updater::DiagnosticStatusWrapper& stat) {
+    if (!pipeline_) {
+      stat.mergeSummary(diagnostic_msgs::DiagnosticStatus::WARN,
+                        "waiting for tf " + config_.base_frame + " -> " + config_.antenna_frame);
+      stat.add("localized", false);
       return;
     }
-    const FloorLocalizerCounters& c = localizer_->counters();
-    if (!localizer_->localized()) {
-      stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "not localized yet (needs two distinct tags)");
-    } else if (c.multi_tag_reads + c.unknown_uids + c.odometry_jumps + malformed_reads_ > 0) {
-      stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "localized; bad input seen and dropped");
-    } else {
-      stat.summary(diagnostic_msgs::DiagnosticStatus::OK, "localized");
-    }
+    const FloorLocalizer& loc = pipeline_->localizer();
+    const FloorLocalizerCounters& c = loc.counters();
+    if (!loc.localized()) stat.mergeSummary(diagnostic_msgs::DiagnosticStatus::WARN, "not localized yet (needs two distinct tags)");
+    stat.add("localized", loc.localized());
+    stat.add("time_jumps", pipeline_->timeJumps());
+    stat.add("last_time_jump", last_jump_.empty() ? std::string("none") : last_jump_);
     stat.add("odometry_messages", c.odometry_messages);
     stat.add("steps", c.steps);
     stat.add("reads", c.reads);
     stat.add("tag_reads", c.tag_reads);
-    stat.add("unknown_uids", c.unknown_uids);
-    stat.add("multi_tag_reads", c.multi_tag_reads);
-    stat.add("odometry_jumps", c.odometry_jumps);
-    stat.add("odometry_out_of_order", c.odometry_out_of_order);
-    stat.add("reads_before_localization", c.reads_before_localization);
-    stat.add("malformed_reads", malformed_reads_);
-    stat.add("messages_before_tf", messages_before_tf_);
+    stat.add("reads_for_global_localization", c.reads_before_localization);
+    stat.add("queued", pipeline_->queued());
   }
 
   FloorLocalizerConfig config_;
   std::unique_ptr<FloorMap> map_;
-  std::unique_ptr<FloorLocalizer> localizer_;
+  std::unique_ptr<FloorPipeline> pipeline_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
-  diagnostic_updater::Updater diagnostics_;
+  rfid_sensor_model::NodeDiagnostics diagnostics_;
   std::map<std::string, ros::Publisher> pose_pubs_;
   ros::Publisher particles_pub_, markers_pub_;
   ros::Subscriber odom_sub_, reads_sub_, coupling_sub_;
-  ros::WallTimer diag_timer_, marker_timer_;
-  bool publish_particles_ = true, publish_tf_ = true;
-  double particles_period_ = 0.1, marker_period_ = 0.0, antenna_tf_timeout_ = 3.0, transform_tolerance_ = 0.1;
+  ros::WallTimer marker_timer_;
   ros::Time last_particles_;
-  std::size_t messages_before_tf_ = 0, malformed_reads_ = 0;
+  std::deque<std::pair<double, ros::Time>> stamps_;
+  std::string last_jump_;
   std::chrono::steady_clock::time_point start_;
 };
 

@@ -104,7 +104,7 @@ TEST(FloorLocalizerNode, TracksTheTruthAndCountsBadInput) {
     }
     if (!tf_seen && tf.canTransform("map", "odom", ros::Time(0))) tf_seen = true;
     // The bag is over once no pose arrived for 3 s.
-    if (n > 500 && (ros::WallTime::now() - last_growth).toSec() > 3.0 && !diag(c, "multi_tag_reads").empty()) break;
+    if (n > 500 && (ros::WallTime::now() - last_growth).toSec() > 3.0 && !diag(c, "dropped_multi_tag_read").empty()) break;
   }
   ASSERT_TRUE(injected) << "the node published fewer than 100 QEFIR poses";
   for (const std::string name : {"mcpf", "qekf", "qefir"}) {
@@ -121,10 +121,11 @@ TEST(FloorLocalizerNode, TracksTheTruthAndCountsBadInput) {
   EXPECT_TRUE(tf_seen);
   EXPECT_EQ(c.particles, 1000u);
   EXPECT_EQ(c.marker_points, 1000u);
-  EXPECT_EQ(diag(c, "unknown_uids"), "1");
-  EXPECT_EQ(diag(c, "multi_tag_reads"), "1");
-  EXPECT_EQ(diag(c, "odometry_jumps"), "0");
-  EXPECT_NE(diag(c, "reads_before_localization"), "0");
+  EXPECT_EQ(diag(c, "dropped_unknown_uid"), "1");
+  EXPECT_EQ(diag(c, "dropped_multi_tag_read"), "1");
+  EXPECT_EQ(diag(c, "dropped_odometry_jump"), "0");
+  EXPECT_EQ(diag(c, "dropped_from_past"), "0");
+  EXPECT_NE(diag(c, "reads_for_global_localization"), "0");
 }
 
 int main(int argc, char** argv) {

@@ -157,8 +157,12 @@ class LoadTest(unittest.TestCase):
               (len(maps), max_gap(maps), len(diags), max_gap(diags)))
         print("diagnostics at the end: %s" % s)
 
-        self.assertLessEqual(peak[0] - rss_before, RSS_BOUND)
-        self.assertLessEqual(rss_after - rss_before, RSS_BOUND)
+        if node_probe.sanitized(pid):
+            # ASan keeps freed memory in a quarantine (256 MB) and adds shadow memory: RSS says nothing here.
+            print("AddressSanitizer build: RSS not checked")
+        else:
+            self.assertLessEqual(peak[0] - rss_before, RSS_BOUND)
+            self.assertLessEqual(rss_after - rss_before, RSS_BOUND)
         for x in statuses:
             self.assertLessEqual(int(x["queue_length"]), int(x["queue_size"]) + 1)  # + the round in work
         self.assertEqual(processed + overflow, sent)  # nothing lost without being counted

@@ -28,6 +28,12 @@ def rss_bytes(pid):
     raise RuntimeError("no VmRSS for pid %d" % pid)
 
 
+def sanitized(pid):
+    """True if the process runs with AddressSanitizer (its quarantine and shadow memory make RSS meaningless)."""
+    with open("/proc/%d/maps" % pid) as f:
+        return "libasan" in f.read()
+
+
 def mapper_status(msg, node="rfid_tag_mapper"):
     """The key/value pairs of the tag mapper's status in a DiagnosticArray, or None if not in it."""
     for s in msg.status:

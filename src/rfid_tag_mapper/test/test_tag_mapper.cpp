@@ -104,30 +104,44 @@ TEST(TagMapper, MinUpdateDistanceSkipsReadsFromNearlyTheSamePlace) {
   // Round 1 at x = 0: A1 detected by bottom (applied) + top's miss (applied).
   mapper.processRound(round(1.0, {read("A1", "bottom")}), stereoPoses(0.0));
   const auto w1 = mapper.filter("A1")->weights();
-  // Round 2 at x = 0.2 (moved 0.2 <= 0.3 m): both the detection and the miss are skipped, weights unchanged.
+  // Round 2 at x = 0.2 (moved 0.2 <= 0.3 m): the detection is skipped, and with it the round's miss
+  // (non-detections only come with an applied detection of the round, Sect. VI): weights unchanged.
   mapper.processRound(round(2.0, {read("A1", "bottom")}), stereoPoses(0.2));
   EXPECT_EQ(mapper.stats().detections_applied, 1);
   EXPECT_EQ(mapper.stats().misses_applied, 1);
   EXPECT_EQ(mapper.stats().detections_too_close, 1);
-  EXPECT_EQ(mapper.stats().misses_too_close, 1);
+  EXPECT_EQ(mapper.stats().misses_too_close, 0);
   const auto w2 = mapper.filter("A1")->weights();
   for (std::size_t i = 0; i < w1.size(); ++i) ASSERT_EQ(w2[i], w1[i]);
   // Round 3 at x = 0.35: 0.35 m from the last applied update (x = 0, not x = 0.2): both applied again.
   mapper.processRound(round(3.0, {read("A1", "bottom")}), stereoPoses(0.35));
   EXPECT_EQ(mapper.stats().detections_applied, 2);
   EXPECT_EQ(mapper.stats().misses_applied, 2);
-  // At x = 0.5 both antennas detect A1; each is 0.15 m from its own last update of A1 (bottom's detection,
-  // top's miss, both at x = 0.35): both skipped, and no miss since both saw it.
-  mapper.processRound(round(4.0, {read("A1", "bottom"), read("A1", "top")}), stereoPoses(0.5));
-  EXPECT_EQ(mapper.stats().detections_applied, 2);
-  EXPECT_EQ(mapper.stats().detections_too_close, 3);
-  // Another tag keeps its own distances: B1 at x = 0.5 is new, so its detection is applied.
-  mapper.processRound(round(5.0, {read("B1", "top")}), stereoPoses(0.5));
+  // Round 4 at x = 0.7: bottom's detection is 0.35 m from its last update (applied); top's miss was applied
+  // last at x = 0.35 as well, so it is applied too. Round 5 at x = 0.9: bottom detects (0.2 m: skipped).
+  mapper.processRound(round(4.0, {read("A1", "bottom")}), stereoPoses(0.7));
   EXPECT_EQ(mapper.stats().detections_applied, 3);
+  EXPECT_EQ(mapper.stats().misses_applied, 3);
+  mapper.processRound(round(5.0, {read("A1", "bottom")}), stereoPoses(0.9));
+  EXPECT_EQ(mapper.stats().detections_applied, 3);
+  EXPECT_EQ(mapper.stats().detections_too_close, 2);
+  // Per antenna: at x = 0.95 top's first detection of A1 is 0.25 m from top's last update of A1 (its miss at
+  // x = 0.7): skipped, and so is the round. At x = 1.1 top (0.4 m) and bottom's miss (0.4 m) are applied.
+  mapper.processRound(round(6.0, {read("A1", "top")}), stereoPoses(0.95));
+  EXPECT_EQ(mapper.stats().detections_applied, 3);
+  EXPECT_EQ(mapper.stats().detections_too_close, 3);
+  mapper.processRound(round(7.0, {read("A1", "top")}), stereoPoses(1.1));
+  EXPECT_EQ(mapper.stats().detections_applied, 4);
+  EXPECT_EQ(mapper.stats().misses_applied, 4);
+  // Another tag keeps its own distances: B1 at x = 1.1 is new, so its detection and miss are applied.
+  mapper.processRound(round(8.0, {read("B1", "top")}), stereoPoses(1.1));
+  EXPECT_EQ(mapper.stats().detections_applied, 5);
+  EXPECT_EQ(mapper.stats().misses_applied, 5);
   // Resetting a tag forgets its last update positions.
   EXPECT_TRUE(mapper.resetTag("A1"));
-  mapper.processRound(round(6.0, {read("A1", "bottom")}), stereoPoses(0.5));
-  EXPECT_EQ(mapper.stats().detections_applied, 4);
+  mapper.processRound(round(9.0, {read("A1", "bottom")}), stereoPoses(1.1));
+  EXPECT_EQ(mapper.stats().detections_applied, 6);
+  EXPECT_EQ(mapper.stats().misses_applied, 6);
 }
 
 TEST(TagMapper, StereoPairLocalisesHeightAndXY) {

@@ -23,6 +23,9 @@ void TagMapperParams::validate() const {
   if (!(likelihood_exponent > 0.0 && likelihood_exponent <= 1.0)) {
     fail("likelihood_exponent must be in (0, 1], got " + std::to_string(likelihood_exponent));
   }
+  if (!(min_update_distance >= 0.0 && min_update_distance <= 100.0)) {
+    fail("min_update_distance must be in [0, 100] m, got " + std::to_string(min_update_distance));
+  }
   if (batch_rounds < 1) fail("batch_rounds must be >= 1, got " + std::to_string(batch_rounds));
   if (!(std::isfinite(rss_min) && std::isfinite(rss_max) && rss_min < rss_max)) {
     fail("rss_min/rss_max must be finite with rss_min < rss_max");
@@ -83,7 +86,11 @@ RoundStatus TagMapper::processRound(const rfid_sensor_model::InventoryRound& rou
   };
 
   // Valid detections grouped by tag (ordered by EPC: deterministic), and every antenna that saw the tag.
-  std::map<std::string, std::pair<std::vector<DetectionInput>, std::set<std::string>>> by_tag;
+  struct TagReads {
+    std::vector<DetectionInput> detections;
+    std::set<std::string> seen_by;
+  };
+  std::map<std::string, TagReads> by_tag;
   for (const auto& read : round.reads) {
     ++stats_.reads;
     if (!ownsTag(read.epc)) {
@@ -95,7 +102,7 @@ RoundStatus TagMapper::processRound(const rfid_sensor_model::InventoryRound& rou
       continue;
     }
     auto& entry = by_tag[read.epc];
-    entry.second.insert(read.antenna);
+    entry.seen_by.insert(read.antenna);
     const CellLikelihoodTable* table = tableFor(read.antenna);
     if (table == nullptr) {
       ++stats_.reads_unknown_antenna;
@@ -117,7 +124,11 @@ RoundStatus TagMapper::processRound(const rfid_sensor_model::InventoryRound& rou
       ++status.no_pose;
       continue;
     }
-    entry.first.push_back(DetectionInput{table, *pose, read.rssi});
+    if (params_.min_update_distance > 0.0 && !farEnough(read.epc, read.antenna, pose->translation())) {
+      ++stats_.detections_too_close;
+      continue;
+    }
+    entry.detections.push_back(DetectionInput{table, *pose, read.rssi});
   }
 
   // Queried antennas usable for non-detections (pose at the end of the round).
@@ -135,18 +146,35 @@ RoundStatus TagMapper::processRound(const rfid_sensor_model::InventoryRound& rou
   }
 
   for (auto& [epc, entry] : by_tag) {
-    if (entry.first.empty()) continue;
+    if (entry.detections.empty()) continue;
     Work work;
     work.epc = epc;
-    work.detections = std::move(entry.first);
+    work.detections = std::move(entry.detections);
     // Sect. VI: only a tag detected in this round gets the non-detections of the other antennas.
     for (const auto& [frame, miss] : queried) {
-      if (entry.second.count(frame) == 0) work.misses.push_back(miss);
+      if (entry.seen_by.count(frame) != 0) continue;
+      if (params_.min_update_distance > 0.0 && !farEnough(epc, frame, miss.antenna_in_map.translation())) {
+        ++stats_.misses_too_close;
+        continue;
+      }
+      work.misses.push_back(miss);
     }
     partitions_[partitionOf(epc)].queue.push_back(std::move(work));
   }
   if (++queued_rounds_ >= params_.batch_rounds) flush();
   return status;
+}
+
+bool TagMapper::farEnough(const std::string& epc, const std::string& frame, const Eigen::Vector3d& position) {
+  auto& last = last_update_[epc];
+  for (auto& [f, p] : last) {
+    if (f != frame) continue;
+    if ((position - p).norm() <= params_.min_update_distance) return false;
+    p = position;
+    return true;
+  }
+  last.emplace_back(frame, position);
+  return true;
 }
 
 TagFilter& TagMapper::filterFor(Partition& p, const std::string& epc) {
@@ -244,7 +272,7 @@ std::vector<std::string> TagMapper::epcs() {
 }
 
 int TagMapper::load(const std::vector<TagEstimate>& tags) {
-  resetAll();
+  resetAll();  // also forgets the positions of the last updates
   int kept = 0;
   for (const auto& t : tags) {
     if (!ownsTag(t.epc)) continue;
@@ -261,11 +289,13 @@ int TagMapper::load(const std::vector<TagEstimate>& tags) {
 
 bool TagMapper::resetTag(const std::string& epc) {
   flush();
+  last_update_.erase(epc);
   return partitions_[partitionOf(epc)].tags.erase(epc) > 0;
 }
 
 void TagMapper::resetAll() {
   flush();
+  last_update_.clear();
   for (auto& p : partitions_) p.tags.clear();
 }
 

@@ -28,6 +28,10 @@ struct TagMapperParams {
   KldParams kld;
   bool negative_information = true;  // Sect. VI
   double likelihood_exponent = 1.0;  // (0, 1]: log-likelihoods are scaled by it (1 = the paper)
+  // m, >= 0: a tag is updated with a read (detection or non-detection) of an antenna only when that antenna
+  // moved more than this since it last updated the tag; 0 = every read (the paper). Reads from (nearly) the
+  // same pose share their errors (shadowing, tag orientation), so Eq. 3's independence does not hold for them.
+  double min_update_distance = 0.0;
   int shard_count = 1;
   int shard_index = 0;
   int threads = 1;                   // worker threads (partitions of the tags)
@@ -59,6 +63,8 @@ struct TagMapperStats {
   long long reads_no_pose = 0;
   long long reads_bad_rss = 0;           // outside [rss_min, rss_max] or infinite
   long long reads_nan_rss = 0;           // used as a detection without RSS
+  long long detections_too_close = 0;    // skipped by min_update_distance
+  long long misses_too_close = 0;        // skipped by min_update_distance
   long long time_jumps_back = 0;
   long long tags_created = 0;
   long long reinitializations = 0;       // collapsed clouds re-initialised
@@ -128,6 +134,9 @@ class TagMapper {
   std::map<std::string, std::shared_ptr<CellLikelihoodTable>> antenna_tables_;
   std::vector<Partition> partitions_;
   int queued_rounds_ = 0;
+  // Only with min_update_distance > 0: per tag, the antenna frames and positions of their last update.
+  bool farEnough(const std::string& epc, const std::string& frame, const Eigen::Vector3d& position);
+  std::unordered_map<std::string, std::vector<std::pair<std::string, Eigen::Vector3d>>> last_update_;
   TagMapperStats stats_;
   std::vector<std::string> events_;
   double last_stamp_ = -1.0;

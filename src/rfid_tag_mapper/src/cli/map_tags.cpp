@@ -18,6 +18,7 @@
 #include <rfid_sensor_model/AntennaModelFile.h>
 #include <rfid_sensor_model/CommandLine.h>
 #include <rfid_sensor_model/ProgressBar.h>
+#include <rfid_sensor_model/TumTrajectory.h>
 #include <rfid_sensor_model/ros/BagTfBuffer.h>
 #include <rfid_sensor_model/ros/InventoryConversion.h>
 
@@ -65,6 +66,11 @@ int main(int argc, char** argv) {
   cl.option("fixed-height", "height of the 2D filter (m)", "1.0");
   cl.option("init-range", "x/y radius of a new tag (m); 0: the model's maximum range", "0");
   cl.option("exponent", "likelihood exponent in (0, 1]; 1: the paper's update", "1");
+  cl.option("min-update-distance", "m: update a tag from an antenna only after it moved this far since its last "
+            "update of that tag; 0: every read (the paper)", "0");
+  cl.option("truth", "TUM file with the true map -> base pose (<bag>.truth.tum): antenna poses from it and the "
+            "bag's static base -> antenna tf instead of the bag's localisation (an oracle for experiments)", "");
+  cl.option("base-frame", "robot frame of --truth", "base_link");
   cl.option("compact", "keep converged tags as compact Gaussians on|off", "off");
   cl.option("map-frame", "map frame", "map");
   cl.option("topic", "inventory topic", "/rfid/inventory");
@@ -95,6 +101,7 @@ int main(int argc, char** argv) {
     p.filter.init_range = cl.getDouble("init-range", 0.0, 1000.0);
     p.likelihood_exponent = cl.getDouble("exponent", 1e-6, 1.0);
     p.filter.compact_enabled = onOff(cl, "compact");
+    p.min_update_distance = cl.getDouble("min-update-distance", 0.0, 100.0);
     const bool stats_line = cl.given("stats");
     const auto get = [&](const std::string& k) { return cl.get(k); };
     const std::string map_frame = get("map-frame");
@@ -103,6 +110,10 @@ int main(int argc, char** argv) {
     auto model = std::make_shared<rfid_sensor_model::AntennaModel>(rfid_sensor_model::loadAntennaModel(get("model")));
     TagMapper mapper(p);
     mapper.setModel(model);
+
+    std::vector<rfid_sensor_model::StampedPose> truth;
+    if (!get("truth").empty()) truth = rfid_sensor_model::readTum(get("truth"));
+    const std::string base_frame = get("base-frame");
 
     const auto wall_start = std::chrono::steady_clock::now();
     rfid_sensor_model::BagTfBuffer tf(get("bag"));
@@ -118,7 +129,18 @@ int main(int argc, char** argv) {
       if (it != cache.end()) return it->second;
       Eigen::Isometry3d t;
       std::optional<Eigen::Isometry3d> out;
-      if (tf.lookup(map_frame, frame, ros::Time(stamp), t)) out = t;
+      if (truth.empty()) {
+        if (tf.lookup(map_frame, frame, ros::Time(stamp), t)) out = t;
+      } else {
+        rfid_sensor_model::StampedPose base;
+        if (rfid_sensor_model::interpolatePose(truth, stamp, base) &&
+            tf.lookup(base_frame, frame, ros::Time(stamp), t)) {
+          Eigen::Isometry3d map_base = Eigen::Isometry3d::Identity();
+          map_base.linear() = base.orientation.normalized().toRotationMatrix();
+          map_base.translation() = base.position;
+          out = map_base * t;
+        }
+      }
       cache.emplace(key, out);
       return out;
     };
@@ -162,10 +184,11 @@ int main(int argc, char** argv) {
                  get("out").c_str());
     if (stats_line) {
       std::printf("tags=%zu rounds=%lld detections=%lld misses=%lld wall_s=%.4f mapping_s=%.4f "
-                  "mapping_cpu_s=%.4f detections_per_cpu_s=%.1f particle_bytes=%zu peak_rss_kb=%ld no_pose=%lld malformed=%lld\n",
+                  "mapping_cpu_s=%.4f detections_per_cpu_s=%.1f particle_bytes=%zu peak_rss_kb=%ld no_pose=%lld malformed=%lld "
+                  "detections_too_close=%lld misses_too_close=%lld\n",
                   estimates.size(), s.rounds, s.detections_applied, s.misses_applied, wall, mapping_seconds,
                   mapping_cpu, s.detections_applied / std::max(mapping_cpu, 1e-9), mapper.particleMemoryBytes(),
-                  usage.ru_maxrss, s.reads_no_pose, malformed);
+                  usage.ru_maxrss, s.reads_no_pose, malformed, s.detections_too_close, s.misses_too_close);
     }
   } catch (const rfid_sensor_model::CommandLineError& e) {
     std::cerr << e.what() << "\n" << cl.help();

@@ -34,10 +34,11 @@ BURST_SECONDS = 10.0
 #   with heap buffers, floats, stamp)                                                       =  6 MB
 #   roscpp's subscription queue, 100 serialized messages x 14.8 kB                           =  1.5 MB
 #   the tags: 20 filters x 13,000 particles x 10 B, once more while KLD resamples             =  2.6 MB
-#   allocator slack (glibc arenas of the worker, subscriber and timer threads), log buffers   = 15 MB
-# A queue that keeps every unprocessed round would instead grow by most of the 200,000 reads x 150 B of the
-# burst (1000 rounds x 200 reads x 150 B = 30 MB when the filters cannot keep up at all).
-RSS_BOUND = 25e6
+#   allocator slack (glibc arenas of the worker, subscriber and timer threads), log buffers   = 10 MB
+# Measured: +6.9 MB. A queue that keeps every unprocessed round instead grows with the burst: with
+# queue_size 100000 the RSS went from 28.1 to 58.0 MB by the end of the burst (+30 MB, ~700 rounds x 200
+# reads x ~200 B), and this test fails.
+RSS_BOUND = 20e6
 
 
 def static_tf():
@@ -122,7 +123,10 @@ class LoadTest(unittest.TestCase):
 
         def sample():
             while sampling[0]:
-                peak[0] = max(peak[0], node_probe.rss_bytes(pid))
+                try:
+                    peak[0] = max(peak[0], node_probe.rss_bytes(pid))
+                except (OSError, RuntimeError):  # the node is gone (the test failed and rostest ends it)
+                    return
                 time.sleep(0.1)
         sampler = threading.Thread(target=sample)
         sampler.start()
@@ -132,6 +136,8 @@ class LoadTest(unittest.TestCase):
         t1 = time.monotonic()
         sent += burst
         rss_end_of_burst = node_probe.rss_bytes(pid)
+        print("RSS before the burst %.1f MB, at its end %.1f MB" % (rss_before / 1e6, rss_end_of_burst / 1e6))
+        sys.stdout.flush()
         self.wait_for("every round to be processed or counted", lambda: self.accounted(sent), 40)
         sampling[0] = False
         sampler.join()

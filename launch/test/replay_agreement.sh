@@ -3,9 +3,8 @@
 # (map_tags, estimate_trajectory, localize_floor) and replay.launch with the same seed and parameters, and
 # checks that both give the same result (agreement/compare_replay.py; tolerance 1 mm).
 # Usage: launch/test/replay_agreement.sh <results-dir> [tag_mapping|trajectory|floor ...]
-#   default: tag_mapping trajectory. floor does not agree yet: the node handles /odom and /odom_coupling_error
-#   (and floor reads) in arrival order, localize_floor sorts them by stamp (coupling before odometry at equal
-#   stamps); the bag has odometry first. Run it by name to check a fix.
+#   default: all three. The floor node and localize_floor share one processing order (FloorPipeline: inputs
+#   wait reorder_delay = 0.1 s of stamp time, then run in stamp order), so arrival order does not matter.
 # Needs a devel space with every package (RFID_DEVEL_DIR, default devel/). Bags go to results/launch_tests/.
 set -eo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -13,7 +12,7 @@ root="$(cd "$here/../.." && pwd)"
 results="${1:?usage: $0 <results-dir> [pipeline ...]}"
 shift
 pipelines=("$@")
-[ ${#pipelines[@]} -eq 0 ] && pipelines=(tag_mapping trajectory)
+[ ${#pipelines[@]} -eq 0 ] && pipelines=(tag_mapping trajectory floor)
 source "$root/scripts/env.sh"
 rfid_source_devel
 mkdir -p "$results"

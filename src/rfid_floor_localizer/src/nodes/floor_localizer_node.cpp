@@ -137,7 +137,8 @@ class FloorLocalizerNode {
       rfid_sensor_model::failParam(pnh, "floor_map", e.what());
     }
     for (const std::string& e : config_.localizer.estimators) {
-      pose_pubs_[e] = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("rfid_floor/" + e + "/pose", 10);
+      // 1 s of poses at 100 Hz odometry: a slow subscriber (rospy) loses none while it catches up.
+      pose_pubs_[e] = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("rfid_floor/" + e + "/pose", 100);
     }
     if (config_.publish_particles) particles_pub_ = nh.advertise<geometry_msgs::PoseArray>("rfid_floor/mcpf/particles", 1);
     markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("rfid_floor/floor_tags", 1, true);

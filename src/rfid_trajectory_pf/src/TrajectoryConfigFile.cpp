@@ -121,6 +121,7 @@ TrajectoryConfig loadTrajectoryConfig(const std::string& path, const TrajectoryE
       {"s_max", integer(f.s_max, 1, 10000)},
       {"resample_threshold", num(f.resample_threshold)},
       {"candidate_min_age", num(f.candidate_min_age)},
+      {"candidate_axis_tolerance", num(f.candidate_axis_tolerance)},
       {"oblivion_age", num(f.oblivion_age)},
       {"seed", [&f](const Reader& r, const YAML::Node& n, const std::string& k) {
          f.seed = static_cast<std::uint64_t>(r.integer(n, k, 0, 2147483647));

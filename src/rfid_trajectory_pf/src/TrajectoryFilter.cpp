@@ -25,6 +25,7 @@ void TrajectoryFilterParams::validate() const {
   requireRange("resample_threshold", resample_threshold, 0.0, 1.0);
   requireRange("candidate_min_age", candidate_min_age, 0.0, 1e9);
   requireRange("oblivion_age", oblivion_age, 0.0, 1e12);
+  requireRange("candidate_axis_tolerance", candidate_axis_tolerance, 1e-6, M_PI / 2);
   motion.validate("motion.");
 }
 
@@ -91,6 +92,7 @@ void TrajectoryFilter::correct(const rfid_sensor_model::Fingerprint& fingerprint
   index_.findCandidates(fingerprint, params_.e_min, params_.s_max, end_id, candidates_);
   index_.add(fingerprint, step_now);
 
+  if (params_.candidate_axis_tolerance < M_PI / 2) dropTurnedCandidates(report);
   report.candidates = static_cast<int>(candidates_.size());
   if (!candidates_.empty()) {
     report.best_equ = candidates_.front().equ;
@@ -118,6 +120,27 @@ void TrajectoryFilter::correct(const rfid_sensor_model::Fingerprint& fingerprint
     }
   }
   report.correction_seconds = threadCpuSeconds() - start;
+}
+
+void TrajectoryFilter::dropTurnedCandidates(StepReport& report) {
+  const int n = particleCount();
+  auto keep = candidates_.begin();
+  for (const auto& c : candidates_) {
+    tree_.ancestorsAt(leaves_, index_.step(c.fingerprint), ancestors_);
+    double sc = 0.0, ss = 0.0;  // weighted circular mean of the heading change
+    for (int i = 0; i < n; ++i) {
+      const double turn = tree_.pose(leaves_[i]).theta - tree_.pose(ancestors_[i]).theta;
+      sc += weights_[i] * std::cos(turn);
+      ss += weights_[i] * std::sin(turn);
+    }
+    const double turn = std::abs(std::atan2(ss, sc));  // [0, π]
+    if (std::min(turn, M_PI - turn) <= params_.candidate_axis_tolerance) {
+      *keep++ = c;
+    } else {
+      ++report.candidates_skipped_turn;
+    }
+  }
+  candidates_.erase(keep, candidates_.end());
 }
 
 double TrajectoryFilter::effectiveSampleSize() const {

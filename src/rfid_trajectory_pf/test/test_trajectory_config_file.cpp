@@ -35,6 +35,7 @@ TEST(TrajectoryConfigFile, ShippedConfigEqualsTheCodeDefaults) {
   EXPECT_EQ(f.resample_threshold, d.filter.resample_threshold);
   EXPECT_EQ(f.candidate_min_age, d.filter.candidate_min_age);
   EXPECT_EQ(f.oblivion_age, d.filter.oblivion_age);
+  EXPECT_NEAR(f.candidate_axis_tolerance, d.filter.candidate_axis_tolerance, 1e-9);  // written with 9 digits
   EXPECT_EQ(f.seed, d.filter.seed);
   EXPECT_EQ(f.motion.rot_per_rot, d.filter.motion.rot_per_rot);
   EXPECT_EQ(f.motion.rot_per_trans, d.filter.motion.rot_per_trans);

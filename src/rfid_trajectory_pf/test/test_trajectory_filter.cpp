@@ -117,3 +117,48 @@ TEST(TrajectoryFilter, StepsMustMoveForwardInTime) {
   EXPECT_NO_THROW(f.step(5.1, {0.1, 0, 0}, nullptr));
   EXPECT_EQ(f.stepCount(), 2u);
 }
+
+namespace {
+// The same five tags read at the start and again 20 s later after a turn in place by `turn` (no motion
+// noise, so every particle's heading change is exactly `turn`): {candidates used, candidates skipped}.
+std::pair<int, int> revisitAfterTurn(double turn, double axis_tolerance) {
+  TrajectoryFilterParams p;
+  p.particles = 10;
+  p.e_min = 3;
+  p.candidate_axis_tolerance = axis_tolerance;
+  p.motion = OdometryMotionParams{};
+  p.motion.rot_per_rot = p.motion.rot_per_trans = p.motion.trans_per_trans = 0.0;
+  TrajectoryFilter filter(test::proximityModel(0.7), p);
+  filter.reset(Pose2D{}, 0.0);
+  FingerprintBuilder builder;
+  rfid_sensor_model::InventoryRound round;
+  round.antennas = {"a"};
+  for (const char* epc : {"E1", "E2", "E3", "E4", "E5"}) {
+    rfid_sensor_model::TagReadData read;
+    read.epc = epc;
+    read.antenna = "a";
+    round.reads.push_back(read);
+  }
+  round.stamp = 1.0;
+  const auto first = builder.build(round);
+  filter.step(1.0, Pose2D{}, &first);
+  filter.step(20.0, Pose2D{0, 0, turn}, nullptr);
+  round.stamp = 21.0;
+  const auto again = builder.build(round);
+  const auto report = filter.step(21.0, Pose2D{}, &again);
+  return {report.candidates, report.candidates_skipped_turn};
+}
+}  // namespace
+
+TEST(TrajectoryFilter, AxisToleranceSkipsOnlySidewaysRevisits) {
+  using P = std::pair<int, int>;
+  EXPECT_EQ(revisitAfterTurn(M_PI / 2, M_PI / 2), P(1, 0));   // default: every candidate (the paper)
+  EXPECT_EQ(revisitAfterTurn(M_PI / 2, M_PI / 4), P(0, 1));   // 90°: sideways, skipped
+  EXPECT_EQ(revisitAfterTurn(-1.0, M_PI / 4), P(0, 1));       // -57°: 57° from the axis, skipped
+  EXPECT_EQ(revisitAfterTurn(0.6, M_PI / 4), P(1, 0));        // 34° off the earlier heading: used
+  EXPECT_EQ(revisitAfterTurn(M_PI, M_PI / 4), P(1, 0));       // driving back the other way: used
+  EXPECT_EQ(revisitAfterTurn(-2.5, M_PI / 4), P(1, 0));       // 143°, i.e. 37° from reversed: used
+  TrajectoryFilterParams bad;
+  bad.candidate_axis_tolerance = 2.0;
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
+}

@@ -5,6 +5,7 @@
 // fingerprint model, and resampling (systematic) only when N_eff = 1 / Σ w² falls below a threshold.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <random>
@@ -29,6 +30,13 @@ struct TrajectoryFilterParams {
   // away, always share the most tags and would take the s_max slots without telling anything about drift.
   double candidate_min_age = 10.0;
   double oblivion_age = 0.0;          // s; > 0 forgets fingerprints older than this (paper's suggestion)
+  // rad, (0, π/2]: a similarity candidate is used only if the particles' weighted mean heading change
+  // since it was taken lies within this of 0 or of ±π. The antenna-wise EQU depends on heading, the model
+  // p(Z = k | d) does not: it is learned in a corridor, where revisits are along or against the earlier
+  // direction, and reads the few tag/antenna pairs shared when the robot crosses a place sideways as
+  // "2–3 m apart". π/2 = every candidate (the paper). Default π/4, halfway between the two headings the
+  // training pairs cover (doc/RESULTS.md, "Accuracy investigation").
+  double candidate_axis_tolerance = M_PI / 4;
   std::uint64_t seed = 1;
   OdometryMotionParams motion;
   // Throws std::invalid_argument naming the parameter and its allowed range.
@@ -45,6 +53,7 @@ struct StepReport {
   int candidates = 0;            // similarity candidates used in the correction
   int best_equ = 0;              // EQU of the best candidate (0 if none)
   double best_candidate_stamp = 0.0;  // when the best candidate's fingerprint was taken
+  int candidates_skipped_turn = 0;  // candidates skipped by candidate_axis_tolerance
   bool corrected = false;
   bool resampled = false;
   double effective_sample_size = 0.0;
@@ -85,6 +94,7 @@ class TrajectoryFilter {
 
  private:
   void correct(const rfid_sensor_model::Fingerprint& fingerprint, StepReport& report);
+  void dropTurnedCandidates(StepReport& report);
   void resample();
   void updateBest();
 

@@ -30,6 +30,7 @@ const char* kUsage =
     "         [--config <trajectory_pf.yaml>]  (the node's parameter file; the options below override it)\n"
     "         [--particles N=1000] [--e-min k=5] [--s-max s=1] [--seed n=1] [--rot-noise-scale λ=0]\n"
     "         [--candidate-min-age s=10] [--oblivion-age s=0] [--resample-threshold f=0.05]\n"
+    "         [--candidate-axis-tolerance rad=pi/2]\n"
     "         [--rot-per-rot a=0.05] [--rot-per-trans a=0.02] [--trans-per-trans a=0.02]\n"
     "         [--odometry-wait s=2]\n"
     "         [--odom-topic /odom] [--inventory-topic /rfid/inventory]\n"
@@ -82,7 +83,7 @@ int main(int argc, char** argv) {
     }
     args[a] = argv[++i];
   }
-  static const char* known[] = {"--bag", "--config", "--model", "--odometry-wait", "--out", "--particles", "--e-min", "--s-max", "--seed",
+  static const char* known[] = {"--bag", "--config", "--model", "--odometry-wait", "--candidate-axis-tolerance", "--out", "--particles", "--e-min", "--s-max", "--seed",
                                 "--rot-noise-scale", "--candidate-min-age", "--oblivion-age",
                                 "--resample-threshold", "--rot-per-rot", "--rot-per-trans",
                                 "--trans-per-trans", "--odom-topic", "--inventory-topic", "--odometry-out",
@@ -122,6 +123,7 @@ int main(int argc, char** argv) {
     f.seed = static_cast<std::uint64_t>(seed);
     f.candidate_min_age = number(args, "--candidate-min-age", f.candidate_min_age);
     f.oblivion_age = number(args, "--oblivion-age", f.oblivion_age);
+    f.candidate_axis_tolerance = number(args, "--candidate-axis-tolerance", f.candidate_axis_tolerance);
     f.resample_threshold = number(args, "--resample-threshold", f.resample_threshold);
     f.motion.rot_per_rot = number(args, "--rot-per-rot", f.motion.rot_per_rot);
     f.motion.rot_per_trans = number(args, "--rot-per-trans", f.motion.rot_per_trans);

@@ -67,6 +67,7 @@ class TrajectoryPfNode {
     f.s_max = readParam(pnh, "s_max", f.s_max, 1, 10000);
     f.resample_threshold = readParam(pnh, "resample_threshold", f.resample_threshold, 0.0, 1.0);
     f.candidate_min_age = readParam(pnh, "candidate_min_age", f.candidate_min_age, 0.0, 1e9);
+    f.candidate_axis_tolerance = readParam(pnh, "candidate_axis_tolerance", f.candidate_axis_tolerance, 1e-6, M_PI / 2);
     f.oblivion_age = readParam(pnh, "oblivion_age", f.oblivion_age, 0.0, 1e12);
     f.seed = static_cast<std::uint64_t>(readParam(pnh, "seed", 1, 0, 2147483647));
     auto& m = f.motion;

@@ -73,6 +73,11 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest_gtest(test_sim_nodes test/sim_uhf_nodes.test test/test_sim_nodes.cpp)
     target_link_libraries(test_sim_nodes rfid_sim_reader_ros gtest)
     add_rostest(test/sim_hf_nodes.test DEPENDENCIES test_sim_nodes)
+    add_rostest_gtest(test_sim_node_params test/sim_node_params.test test/test_sim_node_params.cpp)
+    target_link_libraries(test_sim_node_params rfid_sim_reader_ros)
+    target_compile_definitions(test_sim_node_params PRIVATE SIM_ROBOT="$<TARGET_FILE:sim_robot>"
+                               SIM_UHF_READER="$<TARGET_FILE:sim_uhf_reader>" SIM_HF_READER="$<TARGET_FILE:sim_hf_reader>")
+    add_dependencies(test_sim_node_params sim_robot sim_uhf_reader sim_hf_reader)
     catkin_add_gtest(test_generate_dataset test/test_generate_dataset.cpp)
     target_link_libraries(test_generate_dataset rfid_sim_reader_ros gtest_main)
     target_compile_definitions(test_generate_dataset PRIVATE GENERATE_DATASET="$<TARGET_FILE:generate_dataset>"
@@ -80,3 +85,8 @@ if(CATKIN_ENABLE_TESTING)
     add_dependencies(test_generate_dataset generate_dataset)
   endif()
 endif()
+
+# libFuzzer targets, one per file loader (scripts/build.sh fuzz; scripts/fuzz.sh runs them). The harness is
+# fuzz/SimFuzzInput.h (this package may not use rfid_sensor_model's).
+rfid_add_fuzzer(fuzz_sim_world fuzz/fuzz_sim_world.cpp LIBS rfid_sim_reader)
+rfid_add_fuzzer(fuzz_sim_scenario fuzz/fuzz_sim_scenario.cpp LIBS rfid_sim_reader)

@@ -9,6 +9,10 @@ namespace rfid_sim_reader {
 
 namespace {
 
+// Upper bound of the waypoints a generated path may have: a typo (laps: 1e9, spacing: 1e-9) is refused
+// instead of exhausting memory.
+constexpr int kMaxPathPoints = 1000000;
+
 AntennaMount readMount(YamlMap m) {
   AntennaMount mount;
   mount.frame = m.text("frame");
@@ -52,6 +56,7 @@ std::vector<Eigen::Vector2d> lawnmowerPath(const Eigen::Vector2d& min, const Eig
     out.emplace_back(forward ? min.x() : max.x(), y);
     out.emplace_back(forward ? max.x() : min.x(), y);
     forward = !forward;
+    if (y + spacing == y) break;  // spacing below the resolution of y: the loop would never end
   }
   return out;
 }
@@ -65,12 +70,17 @@ Scenario loadScenario(const std::string& path) {
   root.text("source", "");
   s.world = root.text("world", "");
   s.start_time = root.number("start_time", s.start_time);
-  if (s.start_time <= 0.0) root.fail(root.node()["start_time"], "start_time must be > 0 (ROS time 0 is invalid)");
+  // ros::Time holds unsigned 32-bit seconds; the whole run must fit.
+  if (!(s.start_time > 0.0 && s.start_time < 4e9))
+    root.fail(root.node()["start_time"], "start_time must be in (0, 4e9) s (ROS time 0 is invalid)");
   s.max_duration = root.number("max_duration", s.max_duration);
   if (s.max_duration <= 0.0 || s.max_duration > 1e6) root.fail(root.node()["max_duration"], "max_duration must be in (0, 1e6] s");
   s.min_inventories = root.integer("min_inventories", 0);
-  if (s.min_inventories < 0) root.fail(root.node()["min_inventories"], "min_inventories must be >= 0");
-  s.environment_seed = static_cast<std::uint64_t>(root.integer("environment_seed", 0));
+  if (s.min_inventories < 0 || s.min_inventories > 10000000)
+    root.fail(root.node()["min_inventories"], "min_inventories must be in [0, 1e7]");
+  const int environment_seed = root.integer("environment_seed", 0);
+  if (environment_seed < 0) root.fail(root.node()["environment_seed"], "environment_seed must be >= 0");
+  s.environment_seed = static_cast<std::uint64_t>(environment_seed);
 
   {
     YamlMap robot = root.map("robot");
@@ -112,7 +122,7 @@ Scenario loadScenario(const std::string& path) {
       const double angle = q.number("angle_deg", 0.0) * M_PI / 180.0;
       const bool cw = q.boolean("clockwise", true);
       const int laps = q.integer("laps", 1);
-      if (laps < 1) q.fail(q.node()["laps"], "laps must be >= 1");
+      if (laps < 1 || laps > kMaxPathPoints / 4) q.fail(q.node()["laps"], "laps must be in [1, " + std::to_string(kMaxPathPoints / 4) + "]");
       q.finish();
       s.waypoints = squarePath({o[0], o[1]}, side, angle, cw, laps);
     }
@@ -123,6 +133,9 @@ Scenario loadScenario(const std::string& path) {
       const double spacing = q.number("spacing");
       if (spacing <= 0.0) q.fail(q.node()["spacing"], "spacing must be > 0");
       if (!(hi[0] > lo[0] && hi[1] > lo[1])) q.fail(q.node(), "max must exceed min");
+      // Bounds the lanes (and so the loop, which would never end if spacing vanished next to y).
+      if (!((hi[1] - lo[1]) / spacing <= kMaxPathPoints / 2 - 1))
+        q.fail(q.node()["spacing"], "spacing gives more than " + std::to_string(kMaxPathPoints / 2) + " lanes");
       q.finish();
       s.waypoints = lawnmowerPath({lo[0], lo[1]}, {hi[0], hi[1]}, spacing);
     }

@@ -17,7 +17,9 @@ YamlMap::YamlMap(const YAML::Node& node, std::string file, std::string where)
   if (!node_.IsMap()) fail(node_, "expected a mapping (key: value)");
   std::map<std::string, int> seen;
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    // A key that is itself a list or mapping ({[a]: 1}) has no name to look up or report.
+    if (!kv.first.IsScalar()) fail(kv.first, "a key must be a plain name, not a list or mapping");
+    const std::string key = kv.first.Scalar();
     if (seen.count(key)) fail(kv.first, "duplicate key '" + key + "' (first at line " + std::to_string(seen[key]) + ")");
     seen[key] = lineOf(kv.first);
   }
@@ -131,7 +133,7 @@ YamlMap YamlMap::element(const YAML::Node& item, std::size_t index, const std::s
 
 void YamlMap::finish() const {
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = kv.first.Scalar();
     if (!used_.count(key)) fail(kv.first, "unknown key '" + key + "'");
   }
 }

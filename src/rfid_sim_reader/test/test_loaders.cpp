@@ -138,3 +138,51 @@ TEST(ShippedData, EveryShippedWorldAndScenarioLoads) {
   EXPECT_NEAR(liu.uhf_antennas[1].pose.translation().z() - liu.uhf_antennas[0].pose.translation().z(), 1.1, 1e-12);
   EXPECT_THROW(resolveWorld("no_such_world"), ConfigError);
 }
+
+TEST(WorldLoader, RefusesWrongTypesDuplicateKeysBadEpcAndTruncation) {
+  EXPECT_NE(refusal("frame: map\ntags:\n  - {epc: \"0G\", position: [0, 0, 0]}\n")
+                .find(":3: tags[0]: epc must be a non-empty hex string, got '0G'"), std::string::npos);
+  EXPECT_NE(refusal("frame: map\ntags:\n  - {epc: \"0A\", position: [0, x, 0]}\n")
+                .find(":3: tags[0]: 'position' must be a number, got 'x'"), std::string::npos);
+  EXPECT_NE(refusal("frame: map\ntags:\n  - {epc: \"0A\", position: {x: 0}}\n")
+                .find(":3: tags[0]: 'position' must be a list of numbers"), std::string::npos);
+  EXPECT_NE(refusal("frame: map\ntags: {epc: \"0A\"}\n").find(":2: 'tags' must be a list"), std::string::npos);
+  EXPECT_NE(refusal("frame: map\nframe: map\ntags: []\n").find(":2: duplicate key 'frame' (first at line 1)"),
+            std::string::npos);
+  EXPECT_NE(refusal("frame: map\ntags: []\n[a]: 1\n").find(":3: a key must be a plain name, not a list or mapping"),
+            std::string::npos);
+  EXPECT_NE(refusal("frame: map\ntags: []\nbounds: {min: [0, 0], max: [0, 5]}\n")
+                .find(":3: bounds: bounds.max must exceed bounds.min"), std::string::npos);
+  EXPECT_NE(refusal("frame: map\ntags: []\nobstacles:\n  - {min: [0, 0, 0], max: [1, 1, 1], attenuation_db: 500}\n")
+                .find(":4: obstacles[0]: attenuation_db must be in [0, 100]"), std::string::npos);
+  EXPECT_NE(refusal("frame: map\ntags:\n  - {epc: \"0A\", position: [0, 0, 0], normal: [0, 0, 0]}\n")
+                .find(":3: tags[0]: normal must not be the zero vector"), std::string::npos);
+  // Truncated mid-flow and an empty file.
+  EXPECT_NE(refusal("frame: map\ntags:\n  - {epc: \"0A\", position: [0, 0").find("world_under_test.yaml:"),
+            std::string::npos);
+  EXPECT_NE(refusal("").find("world_under_test.yaml:1: expected a mapping at the top level"), std::string::npos);
+}
+
+TEST(ScenarioLoader, RefusesOutOfRangeRunsPathsAndSeeds) {
+  std::string m = scenarioRefusal("name: t\n", "name: t\nenvironment_seed: -3\n");
+  EXPECT_NE(m.find(":2: environment_seed must be >= 0"), std::string::npos) << m;
+  m = scenarioRefusal("name: t\n", "name: t\nstart_time: 5e9\n");
+  EXPECT_NE(m.find(":2: start_time must be in (0, 4e9) s"), std::string::npos) << m;
+  m = scenarioRefusal("name: t\n", "name: t\nmin_inventories: 1.5\n");
+  EXPECT_NE(m.find(":2: 'min_inventories' must be an integer"), std::string::npos) << m;
+  m = scenarioRefusal("  waypoints: [[1, 0]]\n", "  square: {origin: [0, 0], side: 2, laps: 1000000000}\n");
+  EXPECT_NE(m.find(":8: path.square: laps must be in [1, 250000]"), std::string::npos) << m;
+  m = scenarioRefusal("  waypoints: [[1, 0]]\n", "  lawnmower: {min: [0, 0], max: [10, 10], spacing: 1e-9}\n");
+  EXPECT_NE(m.find(":8: path.lawnmower: spacing gives more than 500000 lanes"), std::string::npos) << m;
+  m = scenarioRefusal("  waypoints: [[1, 0]]\n", "  waypoints: [[1, 0]]\n  square: {origin: [0, 0], side: 2}\n");
+  EXPECT_NE(m.find("path needs exactly one of 'waypoints', 'square', 'lawnmower'"), std::string::npos) << m;
+  m = scenarioRefusal("  waypoints: [[1, 0]]\n", "  waypoints: [[1, 0]]\n  repeat: often\n");
+  EXPECT_NE(m.find(":9: path: 'repeat' must be true or false"), std::string::npos) << m;
+  m = scenarioRefusal("drive: differential", "drive: [differential]");
+  EXPECT_NE(m.find(":4: robot: 'drive' must be a string"), std::string::npos) << m;
+  m = scenarioRefusal("drive: differential", "drive: tracked");
+  EXPECT_NE(m.find("drive must be 'differential' or 'mecanum', got 'tracked'"), std::string::npos) << m;
+  // A float path far from the origin with a spacing below its resolution ends (one lane) instead of hanging.
+  const auto lanes = lawnmowerPath({0.0, 1e17}, {1.0, 1e17 + 1000.0}, 1.0);
+  EXPECT_EQ(lanes.size(), 2u);
+}

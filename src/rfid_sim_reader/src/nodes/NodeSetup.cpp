@@ -1,41 +1,30 @@
 #include "NodeSetup.h"
 
+#include "NodeParams.h"
+#include "rfid_sim_reader/ConfigError.h"
 #include "rfid_sim_reader/DataPaths.h"
 
 #include <cmath>
-#include <cstdlib>
 
 namespace rfid_sim_reader {
 
 Scenario loadScenarioParam(ros::NodeHandle& pnh, std::uint64_t& seed) {
-  std::string name;
-  if (!pnh.getParam("scenario", name)) {
-    ROS_FATAL("parameter ~scenario (a scenario name or file) is required");
-    std::exit(2);
-  }
-  int s = 0;
-  pnh.param("seed", s, 0);
-  if (s < 0) {
-    ROS_FATAL("parameter ~seed must be >= 0, got %d", s);
-    std::exit(2);
-  }
-  seed = static_cast<std::uint64_t>(s);
+  const std::string name = nodeParamName(pnh, "scenario", true, "", "a scenario name or file");
+  seed = static_cast<std::uint64_t>(nodeParam<int>(pnh, "seed", 0, 0, 2147483647));
   try {
     return loadScenario(resolveScenario(name));
-  } catch (const std::exception& e) {
-    ROS_FATAL("%s", e.what());
-    std::exit(2);
+  } catch (const ConfigError& e) {
+    failNodeParam(pnh, "scenario", e.what());
   }
 }
 
 World loadWorldParam(ros::NodeHandle& pnh, const Scenario& scenario) {
-  std::string name = scenario.world;
-  pnh.getParam("world", name);
+  const std::string name = nodeParamName(pnh, "world", false, scenario.world, "a world name or file");
+  if (name.empty()) failNodeParam(pnh, "world", "is required: scenario '" + scenario.name + "' names no world");
   try {
     return loadWorld(resolveWorld(name));
-  } catch (const std::exception& e) {
-    ROS_FATAL("%s", e.what());
-    std::exit(2);
+  } catch (const ConfigError& e) {
+    failNodeParam(pnh, "world", e.what());
   }
 }
 

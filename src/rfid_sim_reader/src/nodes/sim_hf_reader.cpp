@@ -1,8 +1,10 @@
 // sim_hf_reader: the scenario's HF floor reader live. The antenna mount comes from tf (base_link ->
 // rfid_antenna_floor); the physics uses the true pose from /ground_truth/odom. Publishes one
 // rfid_msgs/Inventory per poll on /rfid/floor_reads (0 or 1 read), stamped when the host receives it.
-// Parameters: ~scenario (name|file, required), ~world (default: the scenario's), ~seed (0).
+// Parameters: ~scenario (name|file, required), ~world (name|file, default: the scenario's), ~seed (0,
+// [0, 2^31 - 1]); a wrong type, range or refused file stops the node naming the parameter (exit code 2).
 #include "MessageConversion.h"
+#include "NodeParams.h"
 #include "NodeSetup.h"
 #include "rfid_sim_reader/HfReader.h"
 #include "rfid_sim_reader/Simulation.h"
@@ -13,15 +15,12 @@
 
 using namespace rfid_sim_reader;
 
-int main(int argc, char** argv) {
-  ros::init(argc, argv, "sim_hf_reader");
-  ros::NodeHandle nh, pnh("~");
+namespace {
+
+int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   std::uint64_t seed = 0;
   const Scenario scenario = loadScenarioParam(pnh, seed);
-  if (!scenario.has_hf) {
-    ROS_FATAL("scenario '%s' has no hf_reader", scenario.name.c_str());
-    return 2;
-  }
+  if (!scenario.has_hf) failNodeParam(pnh, "scenario", "scenario '" + scenario.name + "' has no hf_reader");
   const World world = loadWorldParam(pnh, scenario);
   HfReader reader(scenario.hf, world, environmentSeed(world, scenario), seed);
   ros::Publisher pub = nh.advertise<rfid_msgs::Inventory>("/rfid/floor_reads", 50);
@@ -54,4 +53,19 @@ int main(int argc, char** argv) {
     }
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "sim_hf_reader");
+  ros::NodeHandle nh, pnh("~");
+  try {
+    return run(nh, pnh);
+  } catch (const NodeParamError&) {
+    return 2;  // already reported with ROS_FATAL
+  } catch (const std::exception& e) {
+    ROS_FATAL_STREAM("sim_hf_reader: " << e.what());
+    return 1;
+  }
 }

@@ -2,8 +2,10 @@
 // publishes /odom + tf odom->base_link, /ground_truth/odom, /amcl_pose + tf map->odom (UHF robots with
 // AMCL enabled), /odom_coupling_error (Mecanum) and, unless ~publish_antenna_tfs is false, the static
 // base_link->antenna transforms of the scenario.
-// Parameters: ~scenario (name|file, required), ~seed (0), ~use_cmd_vel (false), ~publish_antenna_tfs (true).
+// Parameters: ~scenario (name|file, required), ~seed (0, [0, 2^31 - 1]), ~use_cmd_vel (false),
+// ~publish_antenna_tfs (true); a wrong type or range stops the node naming the parameter (exit code 2).
 #include "MessageConversion.h"
+#include "NodeParams.h"
 #include "NodeSetup.h"
 #include "rfid_sim_reader/SimulatedRobot.h"
 
@@ -13,14 +15,13 @@
 
 using namespace rfid_sim_reader;
 
-int main(int argc, char** argv) {
-  ros::init(argc, argv, "sim_robot");
-  ros::NodeHandle nh, pnh("~");
+namespace {
+
+int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   std::uint64_t seed = 0;
   const Scenario scenario = loadScenarioParam(pnh, seed);
-  bool use_cmd_vel = false, publish_antenna_tfs = true;
-  pnh.param("use_cmd_vel", use_cmd_vel, false);
-  pnh.param("publish_antenna_tfs", publish_antenna_tfs, true);
+  const bool use_cmd_vel = nodeParam<bool>(pnh, "use_cmd_vel", false);
+  const bool publish_antenna_tfs = nodeParam<bool>(pnh, "publish_antenna_tfs", true);
 
   ros::Publisher odom_pub = nh.advertise<nav_msgs::Odometry>("/odom", 50);
   ros::Publisher truth_pub = nh.advertise<nav_msgs::Odometry>("/ground_truth/odom", 50);
@@ -76,4 +77,19 @@ int main(int argc, char** argv) {
     rate.sleep();
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "sim_robot");
+  ros::NodeHandle nh, pnh("~");
+  try {
+    return run(nh, pnh);
+  } catch (const NodeParamError&) {
+    return 2;  // already reported with ROS_FATAL
+  } catch (const std::exception& e) {
+    ROS_FATAL_STREAM("sim_robot: " << e.what());
+    return 1;
+  }
 }

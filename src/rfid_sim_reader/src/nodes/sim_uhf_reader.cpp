@@ -1,8 +1,10 @@
 // sim_uhf_reader: the scenario's UHF reader live. Antenna mounts come from tf (base_link -> antenna
 // frame); the physics uses the true pose from /ground_truth/odom (never AMCL's). Publishes one
 // rfid_msgs/Inventory per round on /rfid/inventory with the reader's round timing.
-// Parameters: ~scenario (name|file, required), ~world (default: the scenario's), ~seed (0).
+// Parameters: ~scenario (name|file, required), ~world (name|file, default: the scenario's), ~seed (0,
+// [0, 2^31 - 1]); a wrong type, range or refused file stops the node naming the parameter (exit code 2).
 #include "MessageConversion.h"
+#include "NodeParams.h"
 #include "NodeSetup.h"
 #include "rfid_sim_reader/Simulation.h"
 #include "rfid_sim_reader/UhfReader.h"
@@ -11,15 +13,12 @@
 
 using namespace rfid_sim_reader;
 
-int main(int argc, char** argv) {
-  ros::init(argc, argv, "sim_uhf_reader");
-  ros::NodeHandle nh, pnh("~");
+namespace {
+
+int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   std::uint64_t seed = 0;
   const Scenario scenario = loadScenarioParam(pnh, seed);
-  if (!scenario.has_uhf) {
-    ROS_FATAL("scenario '%s' has no uhf_reader", scenario.name.c_str());
-    return 2;
-  }
+  if (!scenario.has_uhf) failNodeParam(pnh, "scenario", "scenario '" + scenario.name + "' has no uhf_reader");
   const World world = loadWorldParam(pnh, scenario);
   UhfReader reader(scenario.uhf, world, environmentSeed(world, scenario), seed);
   ros::Publisher pub = nh.advertise<rfid_msgs::Inventory>("/rfid/inventory", 20);
@@ -61,4 +60,19 @@ int main(int argc, char** argv) {
     }
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "sim_uhf_reader");
+  ros::NodeHandle nh, pnh("~");
+  try {
+    return run(nh, pnh);
+  } catch (const NodeParamError&) {
+    return 2;  // already reported with ROS_FATAL
+  } catch (const std::exception& e) {
+    ROS_FATAL_STREAM("sim_uhf_reader: " << e.what());
+    return 1;
+  }
 }

@@ -7,19 +7,23 @@ are processed (their poses come from static tf; the stalled clock does not hold 
 (2) With the clock at 1000 s and running, rounds are processed; a round stamped 100 s ahead of the clock
 and one 100 s behind are dropped and counted (future_round, stale_round). (3) The clock and the stamps jump
 back to 500 s: the node warns on /rosout, counts both jumps, resets its pose buffers and keeps processing
-and publishing; every round sent is processed or counted.
+and publishing; every round sent is processed or counted. (4) The clock stops (end of a bag) while a round
+still waits for a pose that never comes: save_map includes it.
 """
 import os
 import sys
+import tempfile
 import threading
 import time
 import unittest
 
 import rospy
 import rostest
+import yaml
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import TransformStamped
 from rfid_msgs.msg import Inventory, TagMap
+from rfid_msgs.srv import SaveMap
 from rosgraph_msgs.msg import Clock, Log
 from tf2_msgs.msg import TFMessage
 
@@ -134,7 +138,29 @@ class TimeTest(unittest.TestCase):
         self.assertEqual(self.get("tags"), str(len(EPCS)))
         self.wait_for("maps after the jump", lambda: self.maps >= maps_before + 3)
         self.wait_for("a warning about the jump", lambda: any("jumped back" in w for w in self.warnings))
-        print("after the jump: %s" % self.status)
+
+        # (4) The bag ends: the clock stops at the stamp of a last round that lists an antenna without tf, so
+        # its poses are never all there and tf_wait never runs out. save_map must still include it: it is
+        # processed once the clock has stood still for stalled_clock_wait (its top/bottom reads are applied,
+        # the 5 reads of the antenna without tf are counted as no_pose), not left waiting forever.
+        processed_before = int(self.get("rounds_processed"))
+        last = rospy.Time.from_sec(503.0)
+        self.clock_pub.publish(Clock(clock=last))
+        self.inv_pub.publish(node_probe.inventory(last, EPCS, 1, antennas=("rfid_antenna_top", "rfid_antenna_bottom",
+                                                                            "rfid_antenna_side")))
+        time.sleep(0.3)  # the round and the service call travel on different connections: let the round arrive first
+        path = os.path.join(tempfile.mkdtemp(), "end_of_bag.yaml")
+        rospy.wait_for_service("/rfid_tag_mapper/save_map", 10.0)
+        res = rospy.ServiceProxy("/rfid_tag_mapper/save_map", SaveMap)(path)
+        self.assertTrue(res.success, res.message)
+        with open(path) as f:
+            saved = yaml.safe_load(f)
+        self.wait_for("the last round to be counted", lambda: self.status.get("dropped_no_pose") == "5")
+        self.assertEqual(int(self.get("rounds_processed")), processed_before + 1)
+        # Every processed round brought 5 tags x 2 antennas with tf = 10 detections; the saved map has the last
+        # round's too.
+        self.assertEqual(sum(t["detections"] for t in saved["tags"]), 10 * (processed_before + 1))
+        print("at the end: %s" % self.status)
 
 
 if __name__ == "__main__":

@@ -240,18 +240,17 @@ void TagMapperNode::inventoryCallback(const rfid_msgs::Inventory::ConstPtr& msg)
       use = copy;
     }
   }
+  // Stamps going back while the clock does not (readers with unsynchronised clocks, a delayed reader) are
+  // reported but reset nothing: tf still holds the poses of those stamps, and clearing it would cost the
+  // poses of every following round. A clock going back resets (watchClock); rounds too old are stale above.
+  if (stamp > 0.0 && stamp_jumps_.observe(stamp) == rfid_sensor_model::TimeJumpDetector::Result::kJumpBack) {
+    ++stamp_jump_count_;
+    ROS_WARN_STREAM_THROTTLE(10.0, "rfid_tag_mapper: inventory stamps jumped back to " << std::to_string(stamp)
+                                       << " (" << stamp_jump_count_ << " so far); a reset follows only if the clock jumps too");
+  }
   std::uint64_t overflow = 0;
   {
     std::lock_guard<std::mutex> lock(queue_mutex_);
-    if (stamp > 0.0 && stamp_jumps_.observe(stamp) == rfid_sensor_model::TimeJumpDetector::Result::kJumpBack) {
-      ++stamp_jump_count_;
-      Item marker;
-      marker.reset = true;
-      marker.seq = next_seq_++;
-      marker.reason = "inventory stamps jumped back to " + std::to_string(stamp);
-      queue_.push_back(std::move(marker));
-      ++markers_queued_;
-    }
     Item item;
     item.msg = use;
     item.seq = next_seq_++;
@@ -361,11 +360,13 @@ void TagMapperNode::workerLoop() {
 bool TagMapperNode::flushQueue(double timeout) {
   std::unique_lock<std::mutex> lock(queue_mutex_);
   const std::uint64_t target = next_seq_ - 1;
+  const auto done = [&] { return processed_seq_ >= target || (queue_.empty() && !worker_busy_); };
+  // First let the rounds finish as they would anyway: their poses may still arrive, and tf_wait or a stalled
+  // clock bound the wait. Only if that takes longer than `timeout` are they processed without waiting.
+  if (done_cv_.wait_for(lock, std::chrono::duration<double>(timeout), done)) return true;
   flush_seq_ = std::max(flush_seq_, target);
   queue_cv_.notify_all();
-  return done_cv_.wait_for(lock, std::chrono::duration<double>(timeout), [&] {
-    return processed_seq_ >= target || (queue_.empty() && !worker_busy_);
-  });
+  return done_cv_.wait_for(lock, std::chrono::duration<double>(timeout), done);
 }
 
 void TagMapperNode::resetPoseBuffers(const std::string& why) {
@@ -691,8 +692,8 @@ void TagMapperNode::fillDiagnostics(diagnostic_updater::DiagnosticStatusWrapper&
 }
 
 bool TagMapperNode::saveMapService(rfid_msgs::SaveMap::Request& req, rfid_msgs::SaveMap::Response& res) {
-  // Rounds still waiting for their poses belong in the map the caller asks for.
-  if (!flushQueue(10.0)) ROS_WARN("rfid_tag_mapper: save_map: the queue did not drain within 10 s; saving what is processed");
+  // Rounds queued before the call (also those still waiting for their poses) belong in the map asked for.
+  if (!flushQueue(10.0)) ROS_WARN("rfid_tag_mapper: save_map: the queue did not drain within 20 s; saving what is processed");
   res.success = saveMap(req.path.empty() ? map_file_ : req.path, res.message);
   return true;
 }

@@ -48,7 +48,7 @@ class TagMapperNode {
     double stamp;
     Eigen::Isometry3d pose;
   };
-  // One queued round, or (reset) the point in the stream where the read stamps jumped back.
+  // One queued round, or (reset) the point in the stream where the clock jumped back.
   struct Item {
     rfid_msgs::Inventory::ConstPtr msg;
     std::uint64_t seq = 0;
@@ -68,8 +68,8 @@ class TagMapperNode {
   void workerLoop();
   bool poseReady(const rfid_msgs::Inventory& msg);
   void processOne(const rfid_msgs::Inventory& msg);
-  // Makes the worker process every round queued so far without waiting for their poses, and waits (at most
-  // `timeout` wall seconds) until it has.
+  // Waits (at most `timeout` wall seconds) until every round queued so far is processed, then makes the worker
+  // process the rest without waiting for their poses (again at most `timeout`). False if still not done.
   bool flushQueue(double timeout);
   void watchClock();
   void resetPoseBuffers(const std::string& why);
@@ -108,7 +108,7 @@ class TagMapperNode {
   std::size_t rounds_queued_ = 0, markers_queued_ = 0;
   bool stop_ = false;
   bool worker_busy_ = false;  // the worker holds a round taken from the queue
-  rfid_sensor_model::TimeJumpDetector stamp_jumps_;  // on the rounds' header stamps (arrival order)
+  rfid_sensor_model::TimeJumpDetector stamp_jumps_;  // on the rounds' header stamps (subscriber thread only)
 
   // Poses for pose_source amcl (callbacks on the main spinner, read by the worker).
   std::mutex pose_mutex_;

@@ -68,10 +68,11 @@ if(CATKIN_ENABLE_TESTING AND RFID_BUILD_NODES)
   add_dependencies(test_tag_mapper_node rfid_tag_mapper_node ${catkin_EXPORTED_TARGETS})
   add_rostest(test/tag_mapper_node_amcl.test DEPENDENCIES test_tag_mapper_node)
   # Reliability (Python tests; they read the node's memory, kill it, drive /clock): a 20,000 reads/s burst,
-  # kill -9 during autosaves, sim time at 0 and jumping back.
+  # kill -9 during autosaves, sim time at 0 and jumping back, rosbag play --loop.
   add_rostest(test/tag_mapper_load.test DEPENDENCIES rfid_tag_mapper_node)
   add_rostest(test/tag_mapper_crash.test DEPENDENCIES rfid_tag_mapper_node)
   add_rostest(test/tag_mapper_time.test DEPENDENCIES rfid_tag_mapper_node)
+  add_rostest(test/tag_mapper_loop.test DEPENDENCIES rfid_tag_mapper_node)
 endif()
 
 # libFuzzer target of the tag map loader (scripts/build.sh fuzz; scripts/fuzz.sh runs it).

@@ -135,6 +135,19 @@ TEST(AntennaModelFile, RefusesCorruptFiles) {
   EXPECT_NE(e.find(bad), std::string::npos) << e;  // YAML syntax error still names the file
   e = errorOf([&] { loadAntennaModel(tempPath("does_not_exist.yaml")); });
   EXPECT_NE(e.find("does_not_exist.yaml: cannot open"), std::string::npos) << e;
+  // Wrong types, duplicate keys, a missing required key, truncation.
+  e = corrupt("dims: 3", "dims: three");
+  EXPECT_NE(e.find(bad + ":"), std::string::npos) << e;
+  EXPECT_NE(e.find("dims must be an integer, got 'three'"), std::string::npos) << e;
+  e = corrupt("cells: [3, 4, 2]", "cells: {x: 3}");
+  EXPECT_NE(e.find("grid.cells must be a sequence"), std::string::npos) << e;
+  e = corrupt("dims: 3", "dims: 3\ndims: 3");
+  EXPECT_NE(e.find("duplicate key 'dims'"), std::string::npos) << e;
+  e = corrupt("p_detect:", "<drop line>");
+  EXPECT_NE(e.find("missing key 'p_detect'"), std::string::npos) << e;
+  writeText(bad, text.substr(0, text.find("p_detect:") + 20));
+  e = errorOf([&] { loadAntennaModel(bad); });
+  EXPECT_NE(e.find(bad + ":"), std::string::npos) << e;
 }
 
 TEST(AntennaModelFile, SaveLeavesNoTemporaryFile) {

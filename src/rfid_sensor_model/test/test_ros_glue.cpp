@@ -139,10 +139,12 @@ TEST(MercuryBagConversion, GroupsStringsAndCopiesOtherTopics) {
   const std::string out = rfid_sensor_model_test::tempPath("mercury_out.bag");
   {
     rosbag::Bag bag(in, rosbag::bagmode::Write);
+    // Reader clock (ms) 100 s behind the bag time; the last three are refused as the node would.
     const char* reads[] = {"0:AA01:-60:10:865700:0:1", "0:AA02:-61:20:866300:0:2", "garbage",
-                           "0:AA01:-62:30:866900:0:3"};
-    const double times[] = {100.0, 100.3, 100.4, 100.7};
-    for (int i = 0; i < 4; ++i) {
+                           "0:AA01:-62:30:866900:0:3", "0:AA01:nan:30:866900:0:4", "3:AA01:-62:30:866900:0:5",
+                           "0:AA01:-62:30:866900:0:1000000"};
+    const double times[] = {100.0, 100.3, 100.4, 100.7, 100.8, 100.85, 100.9};
+    for (int i = 0; i < 7; ++i) {
       std_msgs::String s;
       s.data = reads[i];
       bag.write("/rfid/rfid_detect", ros::Time(times[i]), s);
@@ -154,9 +156,12 @@ TEST(MercuryBagConversion, GroupsStringsAndCopiesOtherTopics) {
   MercuryBagConversionOptions o;
   o.in = in;
   o.out = out;
+  o.grouper.antennas = {"rfid_antenna_0", "rfid_antenna_1"};  // port 3 names no frame
   const MercuryBagConversionReport r = convertMercuryBag(o);
-  EXPECT_EQ(r.strings, 4);
-  EXPECT_EQ(r.bad_strings, 1);
+  EXPECT_EQ(r.strings, 7);
+  EXPECT_EQ(r.bad_strings, 4);
+  EXPECT_EQ(r.drops.summary(),
+            "malformed_string 1, bad_rssi 1, unknown_antenna_port 1, read_from_past 0, read_from_future 1");
   EXPECT_EQ(r.rounds, 2);  // [100.0, 100.5) with AA01, AA02; [100.5, 101.0) with AA01
   EXPECT_EQ(r.copied, 1);
   rosbag::Bag bag(out, rosbag::bagmode::Read);

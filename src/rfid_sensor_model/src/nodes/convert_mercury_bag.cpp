@@ -21,6 +21,11 @@ int main(int argc, char** argv) {
   cl.option("antenna-frames", "comma-separated; one: every read is its, several: indexed by the first field",
             "rfid_antenna");
   cl.flag("emit-empty-rounds", "also write rounds without reads");
+  cl.option("min-rssi", "dBm: reads below are dropped (bad_rssi)", "-150");
+  cl.option("max-rssi", "dBm: reads above are dropped (bad_rssi)", "30");
+  cl.flag("no-clock-check", "do not compare the reads' reader clock with their bag time");
+  cl.option("max-clock-skew", "s: allowed change of (bag time - reader clock) from the usual offset", "5");
+  cl.option("clock-reanchor-reads", "reads agreeing on a new clock offset that re-anchor it", "20");
   cl.flag("no-copy", "write only the inventories");
   try {
     if (!cl.parse(argc, argv)) {
@@ -38,10 +43,16 @@ int main(int argc, char** argv) {
     o.grouper.reader = cl.get("reader");
     o.grouper.antennas = cl.getList("antenna-frames");
     o.grouper.emit_empty_rounds = cl.given("emit-empty-rounds");
+    o.min_rssi = cl.getDouble("min-rssi", -300.0, 100.0);
+    o.max_rssi = cl.getDouble("max-rssi", -300.0, 100.0);
+    if (!(o.max_rssi > o.min_rssi)) throw CommandLineError("convert_mercury_bag: --max-rssi must exceed --min-rssi");
+    o.check_reader_clock = !cl.given("no-clock-check");
+    o.max_clock_skew = cl.getDouble("max-clock-skew", 0.001, 1e6);
+    o.clock_reanchor_reads = static_cast<int>(cl.getInt("clock-reanchor-reads", 1, 1000000));
     const MercuryBagConversionReport r = convertMercuryBag(o);
     std::cout << "convert_mercury_bag: " << o.out << ": " << r.strings << " reads (" << r.bad_strings
-              << " unparsable, " << r.late_reads << " late) -> " << r.rounds << " rounds; " << r.copied
-              << " other messages copied\n";
+              << " dropped: " << r.drops.summary() << "; " << r.late_reads << " late) -> " << r.rounds
+              << " rounds; " << r.copied << " other messages copied\n";
   } catch (const CommandLineError& e) {
     std::cerr << e.what() << "\n";
     return 2;

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "rfid_sensor_model/MercuryReadParser.h"
+#include "rfid_sensor_model/ReaderClockCheck.h"
 #include "rfid_sensor_model/ros/InventoryBagWriter.h"
 
 namespace rfid_sensor_model {
@@ -19,8 +20,17 @@ MercuryBagConversionReport convertMercuryBag(const MercuryBagConversionOptions& 
     throw std::runtime_error(options.in + ": cannot open bag: " + e.what());
   }
   InventoryBagWriter out(options.out, options.output_topic, options.grouper);
+  ReaderClockCheck clock(options.max_clock_skew, options.clock_reanchor_reads);
   const auto& antennas = options.grouper.antennas;
   MercuryBagConversionReport report;
+  for (const char* kind : {"malformed_string", "bad_rssi", "unknown_antenna_port", "read_from_past",
+                           "read_from_future"}) {
+    report.drops.declare(kind);
+  }
+  auto drop = [&](const char* kind) {
+    report.drops.add(kind);
+    ++report.bad_strings;
+  };
   rosbag::View view(in);
   for (const rosbag::MessageInstance& m : view) {
     if (m.getTopic() != options.input_topic) {
@@ -35,11 +45,29 @@ MercuryBagConversionReport convertMercuryBag(const MercuryBagConversionOptions& 
     const auto msg = m.instantiate<std_msgs::String>();
     if (!msg) throw std::runtime_error(options.in + ": " + options.input_topic + " is not std_msgs/String");
     ++report.strings;
+    // The node's checks in the node's order (src/nodes/inventory_adapter.cpp).
     MercuryRead r;
-    TagReadData d;
-    if (!parseMercuryRead(msg->data, r) || !toTagRead(r, antennas, m.getTime().toSec(), d)) {
-      ++report.bad_strings;
+    MercuryReadProblem problem = MercuryReadProblem::kNone;
+    if (!parseMercuryRead(msg->data, r, nullptr, &problem)) {
+      drop(problem == MercuryReadProblem::kBadRssi ? "bad_rssi" : "malformed_string");
       continue;
+    }
+    if (!(r.rssi >= options.min_rssi && r.rssi <= options.max_rssi)) {
+      drop("bad_rssi");
+      continue;
+    }
+    const double t = m.getTime().toSec();
+    TagReadData d;
+    if (!toTagRead(r, antennas, t, d)) {
+      drop("unknown_antenna_port");
+      continue;
+    }
+    if (options.check_reader_clock) {
+      const ReaderClockCheck::Result c = clock.check(t, static_cast<double>(r.reader_ms) * 1e-3);
+      if (c != ReaderClockCheck::Result::kOk) {
+        drop(c == ReaderClockCheck::Result::kFromPast ? "read_from_past" : "read_from_future");
+        continue;
+      }
     }
     out.addRead(d);
   }

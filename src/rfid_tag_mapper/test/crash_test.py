@@ -2,7 +2,8 @@
 """rostest: the autosaved map survives kill -9 at any moment.
 
 The test starts the tag mapper itself (autosave every 0.2 s), feeds it inventories of a growing set of tags,
-and kills it with SIGKILL at a random moment, KILLS times. After every kill the map file must be a complete,
+and kills it with SIGKILL at a random moment, KILLS times; every other kill waits until a save is in progress
+(its temporary file exists) and lands inside it. After every kill the map file must be a complete,
 valid map (it is the last complete save: saves go through a temporary file, fsync and rename), and the
 restarted node must resume every tag of it unchanged (its first published map, before any new input, holds
 each saved tag with the same position, covariance and detections). Before one restart a garbage
@@ -119,6 +120,7 @@ class CrashTest(unittest.TestCase):
         dead_pid = None
         epc_count = 10
         kills = 0
+        mid_save_kills = 0  # kills that left a torn temporary file (the node was killed inside a save)
         for cycle in range(KILLS + 1):
             if cycle == 2:
                 # Garbage next to the map: a torn temporary file of the killed node, and an unrelated one.
@@ -147,12 +149,18 @@ class CrashTest(unittest.TestCase):
             # Feed it (new tags each cycle), then kill it at a random moment.
             while self.pub.get_num_connections() == 0:
                 time.sleep(0.02)
-            epc_count += 10
+            epc_count += 40  # more tags, longer saves: more kills land inside one
             epcs = ["E2000017221101441890%04X" % i for i in range(epc_count)]
             kill_at = time.monotonic() + rng.uniform(0.5, 2.5)
             while time.monotonic() < kill_at:
                 self.pub.publish(node_probe.inventory(rospy.Time.now(), epcs, 1))
                 time.sleep(0.02)
+            if cycle % 2 == 1:
+                # Every other kill waits for a save in progress (its temporary file exists) and lands in it.
+                tmp = os.path.basename(self.map_file) + ".tmp.%d" % self.node.pid
+                give_up = time.monotonic() + 3.0
+                while tmp not in os.listdir(self.folder) and time.monotonic() < give_up:
+                    time.sleep(0.0005)
             dead_pid = self.node.pid
             self.node.send_signal(signal.SIGKILL)
             self.node.wait(10)
@@ -163,8 +171,10 @@ class CrashTest(unittest.TestCase):
             saved = check_map_file(self, self.map_file)
             self.assertTrue(set(before) <= set(saved), "cycle %d: a saved tag vanished from the file" % cycle)
             torn = [f for f in os.listdir(self.folder) if ".tmp." in f and not f.endswith(".torn")]
+            mid_save_kills += bool(torn)
             print("kill %d after %.2f s: %d tags in the last save, temporary files left: %s" %
                   (kills, time.monotonic() - started, len(saved), torn or "none"))
+        print("%d kills, %d of them inside a save" % (kills, mid_save_kills))
         self.assertEqual(kills, KILLS)
         self.assertGreater(len(saved), 10)
 

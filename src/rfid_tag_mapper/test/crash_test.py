@@ -8,7 +8,8 @@ valid map (it is the last complete save: saves go through a temporary file, fsyn
 restarted node must resume every tag of it unchanged (its first published map, before any new input, holds
 each saved tag with the same position, covariance and detections). Before one restart a garbage
 `<map>.tmp.torn` and a torn copy of the map named like a dead process's temporary file are put next to the
-map: the node must ignore both (and remove the dead process's one).
+map: the node must ignore both (and remove the dead process's one). Last, with the periodic autosave off, a
+clean shutdown (SIGINT) must save the tags sent just before it.
 """
 import math
 import os
@@ -177,6 +178,25 @@ class CrashTest(unittest.TestCase):
         print("%d kills, %d of them inside a save" % (kills, mid_save_kills))
         self.assertEqual(kills, KILLS)
         self.assertGreater(len(saved), 10)
+
+        # A clean shutdown saves once more, after the rounds still queued: with no periodic autosave in the
+        # run, new tags sent just before SIGINT must be in the file.
+        self.node.send_signal(signal.SIGINT)
+        self.node.wait(20)
+        rospy.set_param("/rfid_tag_mapper/autosave_period", 3600.0)
+        self.first_map_after(self.start())
+        while self.pub.get_num_connections() == 0:
+            time.sleep(0.02)
+        new = ["E2000017221101441891%04X" % i for i in range(20)]
+        for _ in range(25):
+            self.pub.publish(node_probe.inventory(rospy.Time.now(), new, 1))
+            time.sleep(0.02)
+        time.sleep(0.3)
+        self.node.send_signal(signal.SIGINT)
+        self.assertEqual(self.node.wait(30), 0, self.node_log())
+        final = check_map_file(self, self.map_file)
+        self.assertTrue(set(saved) <= set(final))
+        self.assertTrue(set(new) <= set(final), "the final save lacks the last tags: " + self.node_log())
 
 
 if __name__ == "__main__":

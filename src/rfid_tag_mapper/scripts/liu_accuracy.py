@@ -124,31 +124,39 @@ def main():
     combos = [(0.2, 0.3), (0.3, 0.3), (0.5, 0.3), (0.3, 0.1)]
     val = {}
     for d in dists:
-        val[(d, 1.0)] = R.submit("C_val_d%g" % d, "val_s200.bag", base, neg("on") + ["--min-update-distance", str(d)])
+        val[(d, 1.0, 1)] = R.submit("C_val_d%g" % d, "val_s200.bag", base, neg("on") + ["--min-update-distance", str(d)])
     for a in exps[1:]:
-        val[(0.0, a)] = R.submit("C_val_a%g" % a, "val_s200.bag", base, neg("on") + ["--exponent", str(a)])
+        val[(0.0, a, 1)] = R.submit("C_val_a%g" % a, "val_s200.bag", base, neg("on") + ["--exponent", str(a)])
     for d, a in combos:
-        val[(d, a)] = R.submit("C_val_d%g_a%g" % (d, a), "val_s200.bag", base,
-                               neg("on") + ["--min-update-distance", str(d), "--exponent", str(a)])
+        val[(d, a, 1)] = R.submit("C_val_d%g_a%g" % (d, a), "val_s200.bag", base,
+                                  neg("on") + ["--min-update-distance", str(d), "--exponent", str(a)])
+    for sd in (3, 6):
+        for a in (1.0, 0.1, 0.03):
+            val[(0.0, a, sd)] = R.submit("C_val_rssstd%d_a%g" % (sd, a), "val_s200.bag", "model_rssstd%d.yaml" % sd,
+                                         neg("on") + ["--exponent", str(a)])
     val = {k: v.result() for k, v in val.items()}
     # Selection: the smallest mean 3D error on the validation run (full estimator, negative information on).
-    best_d = min(dists, key=lambda d: val[(d, 1.0)]["3d"]["mean"])
-    best_a = min(exps, key=lambda a: val[(0.0, a)]["3d"]["mean"])
+    best_d = min(dists, key=lambda d: val[(d, 1.0, 1)]["3d"]["mean"])
+    best_a = min(exps, key=lambda a: val[(0.0, a, 1)]["3d"]["mean"])
     best_c = min(val, key=lambda k: val[k]["3d"]["mean"])
     print("chosen on validation: d = %g, exponent = %g, overall %s" % (best_d, best_a, best_c), flush=True)
 
     # ---- D: the chosen settings on the test logs -------------------------------------------------------
-    settings = [("d", "min_update_distance %g m" % best_d, ["--min-update-distance", str(best_d)]),
-                ("a", "likelihood_exponent %g" % best_a, ["--exponent", str(best_a)]),
-                ("c", "min_update_distance %g m + exponent %g" % best_c, ["--min-update-distance", str(best_c[0]),
-                                                                          "--exponent", str(best_c[1])])]
-    for key, _, ex in settings:
-        jobs["D_%s_t1" % key] = on_tests("D_%s_t1" % key, base, T1 + ex)
-        jobs["D_%s_off" % key] = on_tests("D_%s_negoff" % key, base, neg("off") + ex)
-        jobs["D_%s_on" % key] = on_tests("D_%s_negon" % key, base, neg("on") + ex)
-        # the best setting with the best oracle model and true poses: how far the estimator gets at best
-        jobs["D_%s_oracle_on" % key] = on_tests("D_%s_insample_truth_negon" % key, None, neg("on") + ex, True,
-                                                ["model_insample_s1.yaml", "model_insample_s2.yaml"])
+    final_model = base if best_c[2] == 1 else "model_rssstd%d.yaml" % best_c[2]
+    final_desc = "min_update_distance %g m, exponent %g, RSS sd >= %d dB" % best_c
+    final_tag = "d%g_a%g_s%d" % best_c
+    settings = [("d", "min_update_distance %g m" % best_d, ["--min-update-distance", str(best_d)], base),
+                ("a", "likelihood_exponent %g" % best_a, ["--exponent", str(best_a)], base),
+                ("final_" + final_tag, "best on validation: " + final_desc,
+                 ["--min-update-distance", str(best_c[0]), "--exponent", str(best_c[1])], final_model)]
+    for key, _, ex, model in settings:
+        jobs["D_%s_t1" % key] = on_tests("D_%s_t1" % key, model, T1 + ex)
+        jobs["D_%s_off" % key] = on_tests("D_%s_negoff" % key, model, neg("off") + ex)
+        jobs["D_%s_on" % key] = on_tests("D_%s_negon" % key, model, neg("on") + ex)
+        # the setting with the best oracle model and true poses: how far the estimator gets at best
+        if key != settings[2][0] or final_model == base:
+            jobs["D_%s_oracle_on" % key] = on_tests("D_%s_insample_truth_negon" % key, None, neg("on") + ex, True,
+                                                    ["model_insample_s1.yaml", "model_insample_s2.yaml"])
 
     # ---- E: diagnostic scenarios without per-tag radio effects -----------------------------------------
     for v in ("noshadow", "ideal"):
@@ -156,7 +164,7 @@ def main():
             jobs["E_%s_%s" % (v, cfg)] = [R.submit("E_%s_%s_%d" % (v, cfg, s), "b110_%s_s%d.bag" % (v, s),
                                                    "model_%s.yaml" % v, ex) for s in (1, 2)]
         jobs["E_%s_on_c" % v] = [R.submit("E_%s_negon_c_%d" % (v, s), "b110_%s_s%d.bag" % (v, s), "model_%s.yaml" % v,
-                                          neg("on") + settings[2][2]) for s in (1, 2)]
+                                          neg("on") + settings[1][2]) for s in (1, 2)]
     res = {k: [f.result() for f in v] for k, v in jobs.items()}
 
     # ---- report --------------------------------------------------------------------------------------
@@ -181,22 +189,26 @@ def main():
     md += ["## C — decorrelation on the validation run (`liu_training` s200, model from s100, neg on)", "",
            "`min_update_distance` d: a tag is updated by an antenna only after that antenna moved > d since it last "
            "updated the tag (detections and non-detections). `likelihood_exponent` a: every log-likelihood × a.", "",
-           "| d (m) | exponent | 2D | 2D median | 3D | height | detections used | CPU (s) |", "|---|---|---|---|---|---|---|---|"]
-    for (d, a), r in sorted(val.items()):
-        md.append("| %g | %g | %s | %d | %.1f |" % (d, a, fmt3([r]), r["detections"], r["cpu_s"]))
-    md += ["", "Chosen by the smallest validation 3D error: d = %g m alone, exponent = %g alone, best overall d = %g m "
-           "with exponent %g." % (best_d, best_a, best_c[0], best_c[1]), ""]
+           "RSS sd: lower bound of the learned per-cell RSS standard deviation (`learn_antenna_model --min-rss-std`, "
+           "default 1 dB), i.e. tempering of the RSS part only.", "",
+           "| d (m) | exponent | RSS sd ≥ (dB) | 2D | 2D median | 3D | height | detections used | CPU (s) |",
+           "|---|---|---|---|---|---|---|---|---|"]
+    for (d, a, sd), r in sorted(val.items(), key=lambda kv: (kv[0][2], kv[0][0], -kv[0][1])):
+        md.append("| %g | %g | %d | %s | %d | %.1f |" % (d, a, sd, fmt3([r]), r["detections"], r["cpu_s"]))
+    md += ["", "Chosen by the smallest validation 3D error: d = %g m alone, exponent = %g alone, best overall: "
+           "%s." % (best_d, best_a, final_desc), ""]
 
     md += ["## D — the chosen settings on the test logs", "",
            "| setting | config | 2D | 2D median | 3D | height |", "|---|---|---|---|---|---|"]
     md.append("| paper update (d = 0, exponent 1) | T1 | %s |" % fmt3(res["A_t1"]))
     md.append("| paper update | neg off | %s |" % fmt3(res["A_off"]))
     md.append("| paper update | neg on | %s |" % fmt3(res["A_on"]))
-    for key, desc, _ in settings:
+    for key, desc, _, _ in settings:
         for cfg in ("t1", "off", "on"):
             md.append("| %s | %s | %s |" % (desc, {"t1": "T1", "off": "neg off", "on": "neg on"}[cfg],
                                             fmt3(res["D_%s_%s" % (key, cfg)])))
-        md.append("| %s, in-sample model + true poses | neg on | %s |" % (desc, fmt3(res["D_%s_oracle_on" % key])))
+        if "D_%s_oracle_on" % key in res:
+            md.append("| %s, in-sample model + true poses | neg on | %s |" % (desc, fmt3(res["D_%s_oracle_on" % key])))
     md.append("")
 
     md += ["## E — diagnostic: the same estimator when the simulator's per-tag radio effects are switched off", "",
@@ -208,14 +220,14 @@ def main():
     for v in ("noshadow", "ideal"):
         md.append("| %s | paper update | T1 | %s |" % (v, fmt3(res["E_%s_t1" % v])))
         md.append("| %s | paper update | neg on | %s |" % (v, fmt3(res["E_%s_on" % v])))
-        md.append("| %s | %s | neg on | %s |" % (v, settings[2][1], fmt3(res["E_%s_on_c" % v])))
+        md.append("| %s | %s | neg on | %s |" % (v, settings[1][1], fmt3(res["E_%s_on_c" % v])))
     md.append("")
 
     md += ["## F — per-tag error distribution (both test logs pooled, 130 tag estimates)", "",
            "depth = horizontal error along the tag's surface normal (+ = towards the room, − = behind the surface); "
            "posterior sd = sqrt(trace of the map's covariance).", "", pte.HEADER, "|---" * 19 + "|"]
     dist_runs = [("baseline, neg on", res["A_on"]), ("baseline, T1", res["A_t1"]),
-                 ("%s, neg on" % settings[2][1], res["D_c_on"]), ("in-sample model + true poses, neg on", res["B_insample_truth_on"]),
+                 ("%s, neg on" % settings[2][1], res["D_%s_on" % settings[2][0]]), ("in-sample model + true poses, neg on", res["B_insample_truth_on"]),
                  ("diagnostic ideal, neg on", res["E_ideal_on"])]
     for label, runs in dist_runs:
         rows = runs[0]["rows"] + runs[1]["rows"]
@@ -234,9 +246,12 @@ def main():
         md.append("| %s | %.2f | %s |" % (label, float(np.corrcoef(ea, eb)[0, 1]), "%.3f" % float(np.mean(
             [np.linalg.norm(np.array(a[k]["pos"]) - np.array(b[k]["pos"])) for k in common]))))
     md.append("")
-    md += ["Total wall time of the experiments (after data generation and learning): %.0f s; CPU time of all "
-           "map_tags runs: %.0f s." % (time.time() - t0, sum(r["cpu_s"] for v in res.values() for r in v) +
-                                        sum(r["cpu_s"] for r in val.values())), ""]
+    md += ["Wall time of this invocation (after data generation and learning; maps already in results/liu_acc/maps "
+           "are reused, not recomputed): %.0f s. CPU time of the %d map_tags runs, as recorded when each map was made: "
+           "%.0f s (a full run from scratch: ~10 min to generate the 11 bags, ~4 min to learn the 9 models, ~30 min "
+           "of mapping, wall, 2 jobs on 2 loaded cores)." % (
+               time.time() - t0, len(set(id(r) for v in res.values() for r in v)) + len(val),
+               sum(r["cpu_s"] for v in res.values() for r in v) + sum(r["cpu_s"] for r in val.values())), ""]
     with open(os.path.join(args.doc, "ACCURACY.md"), "w") as f:
         f.write("\n".join(md))
     with open(os.path.join(args.work, "accuracy_results.json"), "w") as f:

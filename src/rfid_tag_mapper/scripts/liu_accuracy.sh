@@ -89,6 +89,9 @@ for s in 1 2; do
   learn_model "model_insample_s$s.yaml" "$work/b110_s$s.bag" --pose-topic /ground_truth/odom
 done
 for v in noshadow ideal; do learn_model "model_$v.yaml" "$work/train_${v}_s100.bag"; done
+# Wider RSS densities (lower bound of the per-cell RSS standard deviation; learner default 1 dB): tempers
+# only the RSS part of the combined model. Chosen, like the estimator options, on the validation run.
+for sd in 3 6; do learn_model "model_rssstd$sd.yaml" "$work/train_s100.bag" --min-rss-std "$sd"; done
 
 /usr/bin/python3 "$here/scripts/liu_accuracy.py" --work "$work" --world "$world" --doc "$here/doc" \
   --map-tags "$devel/lib/rfid_tag_mapper/map_tags" --evaluate-map "$devel/lib/rfid_tag_mapper/evaluate_map" \

@@ -2,8 +2,8 @@
 # Reproduces Table I, Fig. 4a/b/c and Fig. 5 of Liu, Koch & Zell on the simulator's Liu scenarios.
 #   RFID_DEVEL_DIR=<devel with rfid_sim_reader, rfid_sensor_model, rfid_tag_mapper> \
 #     src/rfid_tag_mapper/scripts/reproduce_liu.sh [--quick] [--logs n]
-# Bags, models and maps go to results/liu_repro/ (not committed); tables to doc/REPRODUCTION.md, plots to
-# doc/liu_*.png. Runtime: ~4 min on 2 cores (--quick: ~2 min).
+# Bags, models and maps go to results/liu_repro/ or $RFID_LIU_WORK (not committed; bags and models found
+# there are reused, so a fresh folder relearns the models); tables to doc/REPRODUCTION.md, plots to doc/liu_*.png. Runtime: ~4 min on 2 cores (--quick: ~2 min).
 set -eo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$here/../../scripts/env.sh"
@@ -18,7 +18,7 @@ while [ $# -gt 0 ]; do
   esac
   shift
 done
-work="$RFID_ROOT/results/liu_repro"
+work="${RFID_LIU_WORK:-$RFID_ROOT/results/liu_repro}"  # RFID_LIU_WORK: another folder (fresh models)
 mkdir -p "$work"
 world="$RFID_ROOT/src/rfid_sim_reader/worlds/liu_lab.yaml"
 gen="$devel/lib/rfid_sim_reader/generate_dataset"

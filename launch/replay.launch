@@ -29,7 +29,7 @@
 
   <param name="/use_sim_time" value="true"/>
   <node pkg="rosbag" type="play" name="player" output="screen" required="$(arg required)"
-        args="--clock -q -d $(arg delay) -r $(arg rate) -s $(arg start) $(eval '-l' if loop else '') $(arg bag)"/>
+        args="$(eval '--clock -q -d %s -r %s -s %s %s%s' % (delay, rate, start, '-l ' if str(loop).lower() in ('true', '1') else '', bag))"/>
 
   <include if="$(eval pipeline == 'tag_mapping')" file="$(dirname)/include/tag_mapper.xml">
     <arg name="model_file" value="$(arg model_file)"/>

@@ -83,3 +83,6 @@ if(RFID_BUILD_NODES)
     message(WARNING "rfid_trajectory_pf: Google Benchmark not found, bench_rfid_trajectory_pf not built")
   endif()
 endif()
+
+# libFuzzer target for the one file loader of this package (scripts/build.sh fuzz; scripts/fuzz.sh runs it).
+rfid_add_fuzzer(fuzz_trajectory_config_file fuzz/fuzz_trajectory_config_file.cpp LIBS rfid_trajectory_pf)

@@ -9,6 +9,7 @@ results/traj_repro/.
 """
 import argparse
 import json
+import math
 import os
 import statistics
 import subprocess
@@ -25,6 +26,9 @@ PKG = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ROOT = os.path.dirname(os.path.dirname(PKG))
 LOOPS = ["%02d" % i for i in range(1, 14)]
 DATA_SEED = 1
+TUNE_SEED = 2
+HALVES = {"A": LOOPS[:6], "B": LOOPS[6:]}
+AXIS_PAPER = "1.5707963"  # candidate_axis_tolerance = pi/2: every similarity candidate, as the paper
 
 
 def sh(cmd):
@@ -47,9 +51,20 @@ def prepare(args):
         if not os.path.exists(bag):
             sh([gen, "--scenario", "vorst_office_loop" + loop, "--seed", str(DATA_SEED), "--out", bag, "--quiet"])
         bags[loop] = bag
+    # A second corridor run (simulator seed 2, same scenario) to choose parameters on: neither the model's
+    # training data nor a test loop.
+    tune = os.path.join(args.out, "corridor_training_s%d.bag" % TUNE_SEED)
+    if not os.path.exists(tune):
+        sh([gen, "--scenario", "vorst_corridor_training", "--seed", str(TUNE_SEED), "--out", tune, "--quiet"])
+    bags["tune"] = tune
     model = os.path.join(args.out, "vorst_fingerprint_model.yaml")
     if not os.path.exists(model):
         sh([learn, "--bag", train, "--out", model])
+    # Model check: models learned on one half of the office loops, each tested on the other half.
+    for name, half in HALVES.items():
+        path = os.path.join(args.out, "office_%s_fingerprint_model.yaml" % name)
+        if not os.path.exists(path):
+            sh([learn, "--bag", ",".join(bags[l] for l in half), "--out", path])
     return bags, model
 
 
@@ -88,6 +103,7 @@ def sweep(args, pool, bags, model, name, settings, loops, runs):
     results = {}
     for key, res in zip(keys, pool.map(run_one, jobs)):
         res["loop"] = key[1]
+        res["seed_index"] = key[2]
         results.setdefault(key[0], []).append(res)
     return results
 
@@ -116,12 +132,18 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--devel", default=os.environ.get("RFID_DEVEL_DIR", os.path.join(ROOT, "devel")))
     ap.add_argument("--out", default=os.path.join(ROOT, "results/traj_repro"))
-    ap.add_argument("--runs", type=int, default=2, help="filter seeds per N and loop, Table I (paper: 10)")
-    ap.add_argument("--grid-runs", type=int, default=1, help="filter seeds per setting and loop, Fig. 5 and 7")
+    ap.add_argument("--runs", type=int, default=3, help="filter seeds per N and loop, Table I (paper: 10)")
+    ap.add_argument("--runs-1000", type=int, default=10,
+                    help="filter seeds per loop at N = 1000 (defaults and the paper's candidate rule)")
+    ap.add_argument("--grid-runs", type=int, default=2, help="filter seeds per setting and loop, Fig. 5 and 7, tuning")
+    ap.add_argument("--quick", action="store_true", help="1 seed everywhere, 2 grid loops: sizes the runtime")
     ap.add_argument("--grid-loops", type=int, default=5, help="loops used for the e_min x s_max grid and the λ sweep")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--replot", action="store_true", help="tables and plots from the last run's results.json")
     args = ap.parse_args()
+    if args.quick:
+        args.runs, args.runs_1000, args.grid_runs, args.grid_loops = 1, 1, 1, 2
+        args.out = args.out.rstrip("/") + "_quick"
     t_start = time.time()
     bags, model = prepare(args)
     sub = LOOPS[: args.grid_loops]
@@ -131,63 +153,130 @@ def main():
     saved = os.path.join(args.out, "results.json")
     if args.replot:
         d = json.load(open(saved))
-        table1, grid, rot, elapsed = d["table1"], d["grid"], d["rot"], d["elapsed"]
-        args.runs, args.grid_runs = d["runs"], d["grid_runs"]
+        res = d["res"]
+        args.runs, args.runs_1000, args.grid_runs = d["runs"], d["runs_1000"], d["grid_runs"]
     else:
-        table1, grid, rot, elapsed = run_all(args, bags, model, sub, particles, e_mins, s_maxs, lambdas, t_start)
-        json.dump({"table1": table1, "grid": grid, "rot": rot, "elapsed": elapsed, "runs": args.runs,
-                   "grid_runs": args.grid_runs}, open(saved, "w"))
-    report(args, bags, sub, particles, e_mins, s_maxs, lambdas, table1, grid, rot, elapsed, t_start)
+        res = run_all(args, bags, model, sub, particles, e_mins, s_maxs, lambdas)
+        res["elapsed"] = time.time() - t_start
+        json.dump({"res": res, "runs": args.runs, "runs_1000": args.runs_1000, "grid_runs": args.grid_runs},
+                  open(saved, "w"))
+    res["headings"] = heading_coverage(bags)
+    report(args, bags, sub, particles, e_mins, s_maxs, lambdas, res, t_start)
 
 
-def run_all(args, bags, model, sub, particles, e_mins, s_maxs, lambdas, t_start):
+def run_all(args, bags, model, sub, particles, e_mins, s_maxs, lambdas):
+    res = {}
     with Pool(args.jobs) as pool:
-        # Table I: number of particles, all 13 loops (the paper: 5 selected data sets).
-        table1 = sweep(args, pool, bags, model, "N", [(str(n), ["--particles", str(n)]) for n in particles],
-                       LOOPS, args.runs)
-        # Fig. 5: e_min x s_max at N = 1000.
-        grid = sweep(args, pool, bags, model, "grid",
-                     [("e%d_s%d" % (e, s), ["--e-min", str(e), "--s-max", str(s)]) for e in e_mins for s in s_maxs],
-                     sub, args.grid_runs)
+        # Table I: number of particles, all 13 loops (the paper: 5 selected data sets); N = 1000 with more
+        # seeds, with the default and with the paper's candidate rule (every candidate).
+        res["table1"] = sweep(args, pool, bags, model, "N", [(str(n), ["--particles", str(n)]) for n in particles
+                                                             if n != 1000], LOOPS, args.runs)
+        res["table1"].update(sweep(args, pool, bags, model, "N", [("1000", ["--particles", "1000"])], LOOPS,
+                                   args.runs_1000))
+        res["paper1000"] = sweep(args, pool, bags, model, "paperaxis", [("1000", ["--candidate-axis-tolerance",
+                                                                                  AXIS_PAPER])], LOOPS, args.runs_1000)
+        # Parameter choice on the tuning run (a corridor run the model was not learned from).
+        res["tune_grid"] = sweep(args, pool, bags, model, "tunegrid",
+                                 [("e%d_s%d" % (e, s), ["--e-min", str(e), "--s-max", str(s)])
+                                  for e in e_mins for s in s_maxs], ["tune"], 2 * args.grid_runs)
+        res["tune_axis"] = sweep(args, pool, bags, model, "tuneaxis",
+                                 [(a, ["--candidate-axis-tolerance", a]) for a in AXES], ["tune"], 2 * args.grid_runs)
+        # Fig. 5: e_min x s_max at N = 1000 on the first test loops (as the paper shows it).
+        res["grid"] = sweep(args, pool, bags, model, "grid",
+                            [("e%d_s%d" % (e, s), ["--e-min", str(e), "--s-max", str(s)]) for e in e_mins
+                             for s in s_maxs], sub, args.grid_runs)
         # Fig. 7: rotational noise λ added to the odometry (and to the filter's model), N = 1000.
-        rot = sweep(args, pool, bags, model, "rot", [("%.1f" % l, ["--rot-noise-scale", str(l)]) for l in lambdas],
-                    sub, args.grid_runs)
-    return table1, grid, rot, time.time() - t_start
+        res["rot"] = sweep(args, pool, bags, model, "rot", [("%.1f" % l, ["--rot-noise-scale", str(l)])
+                                                            for l in lambdas], sub, args.grid_runs)
+        # Model check: a model learned on one half of the office loops, tested on the other half.
+        res["office_model"] = {}
+        for name, half in HALVES.items():
+            other = [l for l in LOOPS if l not in half]
+            m = os.path.join(args.out, "office_%s_fingerprint_model.yaml" % name)
+            for label, flags in (("default", []), ("paperaxis", ["--candidate-axis-tolerance", AXIS_PAPER])):
+                r = sweep(args, pool, bags, m, "office%s_%s" % (name, label), [(label, flags)], other, args.grid_runs)
+                res["office_model"].setdefault(label, []).extend(r[label])
+    return res
 
 
-def report(args, bags, sub, particles, e_mins, s_maxs, lambdas, table1, grid, rot, elapsed, t_start):
+AXES = ["0.5235988", "0.7853982", "1.0471976", AXIS_PAPER]  # pi/6, pi/4, pi/3, pi/2
+
+
+def heading_coverage(bags):
+    """Heading change between pairs of true poses < 1 m apart and > 10 s apart, in 30° classes: which
+    revisits the training data (and so the model) covers, and which the test loops need."""
+    import math
+
+    def classes(truth):
+        poses, last = [], -1e9
+        for line in open(truth):
+            if line.startswith("#") or not line.strip():
+                continue
+            v = [float(x) for x in line.split()]
+            if v[0] - last >= 0.7:  # about one inventory
+                poses.append((v[0], v[1], v[2], 2 * math.atan2(v[6], v[7])))
+                last = v[0]
+        counts = [0] * 6
+        for i in range(len(poses)):
+            for j in range(i):
+                a, b = poses[i], poses[j]
+                if a[0] - b[0] > 10 and math.hypot(a[1] - b[1], a[2] - b[2]) < 1.0:
+                    turn = abs((a[3] - b[3] + math.pi) % (2 * math.pi) - math.pi)
+                    counts[min(5, int(turn / (math.pi / 6)))] += 1
+        return counts
+
+    out = {"training": classes(bags["tune"].replace("_s%d." % TUNE_SEED, "_s%d." % DATA_SEED) + ".truth.tum")}
+    test = [0] * 6
+    for loop in LOOPS:
+        for k, c in enumerate(classes(bags[loop] + ".truth.tum")):
+            test[k] += c
+    out["test"] = test
+    single = [0] * 6
+    for loop in ("01", "02", "03", "04", "06", "07", "09", "11", "12", "13"):
+        for k, c in enumerate(classes(bags[loop] + ".truth.tum")):
+            single[k] += c
+    out["single-lap test loops"] = single
+    return out
+
+
+def report(args, bags, sub, particles, e_mins, s_maxs, lambdas, res, t_start):
+    table1, grid, rot, elapsed = res["table1"], res["grid"], res["rot"], res["elapsed"]
     lines = []
     w = lines.append
     w("<!-- reproduce_vorst: begin (generated by scripts/reproduce_vorst.py; do not edit by hand) -->")
     w("")
     w("Data: `vorst_corridor_training` (model) and `vorst_office_loop01…13` (test), simulator seed %d; "
-      "%d filter seeds per N and loop for Table I, %d per setting and loop for the e_min × s_max grid and the "
-      "λ sweep (loops %s–%s) — the paper used 10; fewer here to keep the whole script at a few minutes on "
-      "2 cores. Defaults otherwise (e_min 5, s_max 1, N 1000, `config/trajectory_pf.yaml`). "
-      "Script wall time %.0f s." % (DATA_SEED, args.runs, args.grid_runs, sub[0], sub[-1], elapsed))
+      "parameters chosen on a second corridor run (simulator seed %d). Filter seeds: %d per loop at N = 1000 "
+      "(the paper: 10), %d per loop for the other N, %d per setting and loop for the e_min × s_max grid and the "
+      "λ sweep (loops %s–%s), %d on the tuning run. Defaults otherwise (`config/trajectory_pf.yaml`: e_min 5, "
+      "s_max 1, N 1000, candidate_axis_tolerance π/4). Script wall time %.0f s on %d processes."
+      % (DATA_SEED, TUNE_SEED, args.runs_1000, args.runs, args.grid_runs, sub[0], sub[-1], 2 * args.grid_runs,
+         elapsed, args.jobs))
     w("")
     odo = [r["odometry"] for r in table1["1000"] if "odometry" in r]
-    w("### Table I — number of particles (13 loops × %d seeds)" % args.runs)
+    w("### Table I — number of particles (13 loops × %d seeds, N = 1000: × %d seeds)" % (args.runs, args.runs_1000))
     w("")
     w("| N | residual error mean ± std (m) | maximum (m) | final deviation mean ± std (m) | correction step, mean of last 100 (ms) |")
     w("|---|---|---|---|---|")
     m, s = mean_std([o["mean_error"] for o in odo])
     fm, fs = mean_std([o["final_deviation"] for o in odo])
     w("| odometry alone | %.3f ± %.3f | %.3f | %.3f ± %.3f | – |" % (m, s, max(o["max_error"] for o in odo), fm, fs))
-    for n in particles:
-        rs = table1[str(n)]
+    rows = [(str(n), table1[str(n)]) for n in particles]
+    rows.append(("1000, every candidate (paper's rule, axis tolerance π/2)", res["paper1000"]["1000"]))
+    for label, rs in rows:
         m, s = mean_std([r["mean_error"] for r in rs])
         fm, fs = mean_std([r["final_deviation"] for r in rs])
         tm = statistics.mean([r["stats"]["mean_last100_correction_ms"] for r in rs])
-        w("| %d | %.3f ± %.3f | %.3f | %.3f ± %.3f | %.3f |" % (n, m, s, max(r["max_error"] for r in rs), fm, fs, tm))
+        w("| %s | %.3f ± %.3f | %.3f | %.3f ± %.3f | %.3f |" % (label, m, s, max(r["max_error"] for r in rs), fm,
+                                                              fs, tm))
     w("")
     w("Paper (Table I, real B21 data): N = 1000: 0.4706 ± 0.1492 m, max 0.8362 m, final 0.5455 ± 0.3599 m; "
       "odometry alone 1.23 m mean residual, final deviation 3.40 m mean (7.63 m max).")
     w("")
-    w("Per loop, N = 1000 (mean over seeds) vs. odometry:")
+    w("Per loop, N = 1000 (mean over seeds) vs. odometry; last column: the paper's candidate rule:")
     w("")
-    w("| loop | length (m) | odometry residual (m) | odometry final dev. (m) | estimate residual (m) | estimate final dev. (m) |")
-    w("|---|---|---|---|---|---|")
+    w("| loop | length (m) | odometry residual (m) | odometry final dev. (m) | estimate residual (m) | estimate final dev. (m) | every candidate: residual (m) |")
+    w("|---|---|---|---|---|---|---|")
     for loop in LOOPS:
         rs = [r for r in table1["1000"] if r["loop"] == loop]
         o = [r["odometry"] for r in rs if "odometry" in r][0]
@@ -196,10 +285,53 @@ def report(args, bags, sub, particles, e_mins, s_maxs, lambdas, table1, grid, ro
             if ":" in line and not line.startswith("#"):
                 k, v = line.split(":", 1)
                 info[k.strip()] = v.strip()
-        w("| %s | %.0f | %.3f | %.3f | %.3f | %.3f |" % (loop, float(info.get("distance_m", "nan")), o["mean_error"],
-                                                      o["final_deviation"],
-                                                      statistics.mean(r["mean_error"] for r in rs),
-                                                      statistics.mean(r["final_deviation"] for r in rs)))
+        paper = [r["mean_error"] for r in res["paper1000"]["1000"] if r["loop"] == loop]
+        w("| %s | %.0f | %.3f | %.3f | %.3f | %.3f | %.3f |" % (loop, float(info.get("distance_m", "nan")),
+                                                             o["mean_error"], o["final_deviation"],
+                                                             statistics.mean(r["mean_error"] for r in rs),
+                                                             statistics.mean(r["final_deviation"] for r in rs),
+                                                             statistics.mean(paper)))
+    w("")
+    w("### Parameter choice on the tuning run (corridor, simulator seed %d; N = 1000)" % TUNE_SEED)
+    w("")
+    w("| e_min \\ s_max | " + " | ".join(str(s) for s in s_maxs) + " |")
+    w("|---" * (len(s_maxs) + 1) + "|")
+    for e in e_mins:
+        w("| %d | " % e + " | ".join("%.3f" % statistics.mean(r["mean_error"] for r in res["tune_grid"]["e%d_s%d" % (e, s)])
+                                     for s in s_maxs) + " |")
+    w("")
+    w("| candidate_axis_tolerance | " + " | ".join("%.0f°" % math.degrees(float(a)) for a in AXES) + " |")
+    w("|---" * (len(AXES) + 1) + "|")
+    w("| tuning run, mean residual (m) | " + " | ".join(
+        "%.3f" % statistics.mean(r["mean_error"] for r in res["tune_axis"][a]) for a in AXES) + " |")
+    w("")
+    w("Odometry alone on the tuning run: %.3f m." % res["tune_grid"]["e5_s1"][0]["odometry"]["mean_error"])
+    w("")
+    w("### Which revisits the model knows: heading change of true poses < 1 m and > 10 s apart")
+    w("")
+    w("| data | pairs | 0–30° | 30–60° | 60–90° | 90–120° | 120–150° | 150–180° |")
+    w("|---|---|---|---|---|---|---|---|")
+    for name, counts in res["headings"].items():
+        n = max(1, sum(counts))
+        w("| %s | %d | " % (name, sum(counts)) + " | ".join("%.0f %%" % (100.0 * c / n) for c in counts) + " |")
+    w("")
+    w("### Model check: fingerprint model learned on office loops (cross-validated halves, N = 1000)")
+    w("")
+    w("| model | candidates | residual mean ± std (m) | final deviation (m) |")
+    w("|---|---|---|---|")
+    halves_test = {h: [l for l in LOOPS if l not in half] for h, half in HALVES.items()}
+    same = [r for r in table1["1000"] if r["seed_index"] < args.grid_runs]
+    same_paper = [r for r in res["paper1000"]["1000"] if r["seed_index"] < args.grid_runs]
+    for label, rs in (("corridor (shipped)", same), ("corridor, every candidate", same_paper),
+                      ("office, other half", res["office_model"]["default"]),
+                      ("office, other half, every candidate", res["office_model"]["paperaxis"])):
+        m, s = mean_std([r["mean_error"] for r in rs])
+        w("| %s | %s | %.3f ± %.3f | %.3f |" % (label.split(",")[0], "every" if "every" in label else "axis π/4",
+                                                m, s, statistics.mean(r["final_deviation"] for r in rs)))
+    w("")
+    w("(Halves: loops %s and %s; each half's model is tested on the other half; %d seeds.)"
+      % ("–".join([halves_test["B"][0], halves_test["B"][-1]]), "–".join([halves_test["A"][0], halves_test["A"][-1]]),
+         args.grid_runs))
     w("")
     w("### Fig. 5 — e_min × s_max (N = 1000), mean residual error (m)")
     w("")
@@ -236,6 +368,9 @@ def report(args, bags, sub, particles, e_mins, s_maxs, lambdas, table1, grid, ro
     w("<!-- reproduce_vorst: end -->")
     block = "\n".join(lines) + "\n"
     print(block)
+    if args.quick:  # sizing run: doc/ stays as it is
+        print("reproduce_vorst --quick: done in %.0f s (doc/ not written)" % (time.time() - t_start))
+        return
 
     results_md = os.path.join(PKG, "doc/RESULTS.md")
     text = open(results_md).read() if os.path.exists(results_md) else "# rfid_trajectory_pf results\n\n"

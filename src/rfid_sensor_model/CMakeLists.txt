@@ -128,6 +128,11 @@ if(CATKIN_ENABLE_TESTING AND RFID_BUILD_NODES)
   target_link_libraries(test_inventory_adapter_drops ${catkin_LIBRARIES})
   target_include_directories(test_inventory_adapter_drops SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   add_dependencies(test_inventory_adapter_drops inventory_adapter ${catkin_EXPORTED_TARGETS})
+  add_rostest_gtest(test_inventory_adapter_sim_time test/inventory_adapter_sim_time.test
+                    test/test_inventory_adapter_sim_time.cpp)
+  target_link_libraries(test_inventory_adapter_sim_time ${catkin_LIBRARIES})
+  target_include_directories(test_inventory_adapter_sim_time SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  add_dependencies(test_inventory_adapter_sim_time inventory_adapter ${catkin_EXPORTED_TARGETS})
 endif()
 
 # libFuzzer targets, one per file loader (scripts/build.sh fuzz; scripts/fuzz.sh runs them).

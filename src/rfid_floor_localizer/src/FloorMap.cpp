@@ -30,15 +30,20 @@ bool isHex(const std::string& s) {
 std::string FloorMap::gridUid(const FloorGridDefinition& grid, int row, int column) {
   const std::uint64_t index =
       grid.uid_first + static_cast<std::uint64_t>(row) * static_cast<std::uint64_t>(grid.columns) + column;
-  std::ostringstream s;
-  s << std::uppercase << std::hex;
-  s.width(grid.uid_digits);
-  s.fill('0');
-  s << index;
-  return normalizeUid(grid.uid_prefix) + s.str();
+  // By hand, not with a stream: a large floor has 10^5 tags and the stream dominated its loading time.
+  static const char* kHex = "0123456789ABCDEF";
+  char digits[16];
+  int n = 0;
+  for (std::uint64_t v = index; n < 16 && (v != 0 || n < grid.uid_digits); v >>= 4) digits[n++] = kHex[v & 15u];
+  std::string uid = normalizeUid(grid.uid_prefix);
+  uid.reserve(uid.size() + static_cast<std::size_t>(n));
+  while (n > 0) uid += digits[--n];
+  return uid;
 }
 
-FloorMap FloorMap::fromGrid(const FloorGridDefinition& grid) {
+FloorMap FloorMap::fromGrid(const FloorGridDefinition& grid) { return fromTags(gridTags(grid)); }
+
+std::vector<FloorTag> FloorMap::gridTags(const FloorGridDefinition& grid) {
   if (!grid.origin.allFinite()) throw std::invalid_argument("grid.origin must be finite");
   if (!(grid.pitch > 0.0) || !std::isfinite(grid.pitch)) {
     throw std::invalid_argument("grid.pitch must be finite and > 0 m, got " + std::to_string(grid.pitch));
@@ -72,7 +77,7 @@ FloorMap FloorMap::fromGrid(const FloorGridDefinition& grid) {
       tags.push_back({gridUid(grid, r, c), grid.origin + grid.pitch * Eigen::Vector2d(c, r)});
     }
   }
-  return fromTags(std::move(tags));
+  return tags;
 }
 
 FloorMap FloorMap::fromTags(std::vector<FloorTag> tags, const std::vector<std::string>* places) {
@@ -192,7 +197,7 @@ FloorMap FloorMap::loadYaml(const std::string& path) {
     if (g["uid_first"]) def.uid_first = yaml.unsignedInteger(g["uid_first"], "grid.uid_first");
     if (g["uid_digits"]) def.uid_digits = static_cast<int>(yaml.integer(g["uid_digits"], "grid.uid_digits", 1, 16));
     try {
-      tags = fromGrid(def).tags();
+      tags = gridTags(def);
     } catch (const std::invalid_argument& e) {
       yaml.fail("grid", g, e.what());
     }

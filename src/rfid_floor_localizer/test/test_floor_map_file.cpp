@@ -60,7 +60,7 @@ TEST(FloorMapFile, RefusesWrongTypes) {
   expectRefused("grid: {origin: [0, 0], pitch: abc, rows: 3, columns: 4, uid_prefix: E0}\n", "grid.pitch (line 1)",
                 "must be a number, got 'abc'");
   expectRefused("grid: {origin: [0, 0], pitch: 0.25, rows: 2.5, columns: 4, uid_prefix: E0}\n", "grid.rows",
-                "must be an integer in [1, 1000000], got '2.5'");
+                "must be an integer in [1, 250000], got '2.5'");
   expectRefused("grid: {origin: [0, 0], pitch: 0.25, rows: 2, columns: 4, uid_prefix: E0, uid_first: -1}\n",
                 "grid.uid_first", "must be an integer in [0, 2^64), got '-1'");
   expectRefused("tags: {epc: AB}\n", "tags (line 1)", "must be a list");
@@ -76,8 +76,8 @@ TEST(FloorMapFile, RefusesNonFiniteNumbersAndWrongSizes) {
   expectRefused("tags:\n  - {epc: A1, position: [1]}\n", "tags[0].position (line 2)", "must be a list of 2 to 3 numbers");
   expectRefused("grid: {origin: [0, 0, 0], pitch: 0.25, rows: 2, columns: 3, uid_prefix: E0}\n", "grid.origin",
                 "must be a list of 2 numbers");
-  expectRefused("grid: {origin: [0, 0], pitch: 0.25, rows: 2000, columns: 2000, uid_prefix: E0}\n", "grid",
-                "more than 1000000 tags");
+  expectRefused("grid: {origin: [0, 0], pitch: 0.25, rows: 1000, columns: 1000, uid_prefix: E0}\n", "grid",
+                "more than 250000 tags");
   expectRefused("tags:\n  - {epc: A1, position: [2.0e6, 0]}\n", "tags[0] (line 2)", "beyond +-");
   expectRefused("grid: {origin: [0, 0], pitch: -0.25, rows: 2, columns: 3, uid_prefix: E0}\n", "grid (line 1)",
                 "grid.pitch must be finite and > 0");

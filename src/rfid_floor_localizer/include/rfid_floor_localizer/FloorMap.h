@@ -52,7 +52,8 @@ class FloorMap {
   // duplicate UIDs or positions (within 1 mm), more than kMaxTags tags, YAML syntax errors (truncation).
   static FloorMap loadYaml(const std::string& path);
 
-  static constexpr long long kMaxTags = 1000000;      // a 250 m x 250 m floor at 250 mm
+  // A 125 m x 125 m floor at 250 mm; bounds the loading time (about 1 s with sanitizers) and memory.
+  static constexpr long long kMaxTags = 250000;
   static constexpr double kMaxCoordinate = 1.0e6;     // m
   static constexpr double kMinSpacing = 1.0e-3;       // m: closer tags are duplicates
 
@@ -87,6 +88,8 @@ class FloorMap {
   }
 
  private:
+  // The grid's tags (validated definition), without building a map.
+  static std::vector<FloorTag> gridTags(const FloorGridDefinition& grid);
   void buildIndex();
   // Cell containing coordinate v, saturated far outside the index so that int conversion stays defined.
   int cellFloor(double v, double lo) const {

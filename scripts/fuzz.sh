@@ -41,7 +41,7 @@ for t in "${targets[@]}"; do
   fi
   dict=()
   if [ -f "$pkg/fuzz/$t.dict" ]; then dict=("-dict=$pkg/fuzz/$t.dict"); fi
-  echo "fuzz.sh: $t: $(ls "$out/seeds" | wc -l) seeds, ${seconds} s"
+  echo "fuzz.sh: $t: $(ls -A "$out/seeds" | wc -l) seeds, ${seconds} s"
   if "$bin" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
        -artifact_prefix="$out/" "${dict[@]}" "$out/corpus" "$out/seeds" > "$out/log.txt" 2>&1; then
     echo "fuzz.sh: $t: clean ($(grep -o 'stat::number_of_executed_units: *[0-9]*' "$out/log.txt" | grep -o '[0-9]*$') runs)"

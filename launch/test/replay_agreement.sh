@@ -1,7 +1,8 @@
 #!/bin/bash
 # Replay agreement: for each pipeline, generates a short bag with the simulator, runs the offline twin on it
 # (map_tags, estimate_trajectory, localize_floor) and replay.launch with the same seed and parameters, and
-# checks that both give the same result (agreement/compare_replay.py; tolerance 1 mm).
+# checks that both give the same result (agreement/compare_replay.py; tolerance 1 mm); then plays the same bag
+# in a loop (agreement/replay_loop.test) and checks that the estimator counts the jumps back and goes on.
 # Usage: launch/test/replay_agreement.sh <results-dir> [tag_mapping|trajectory|floor ...]
 #   default: all three. The floor node and localize_floor share one processing order (FloorPipeline: inputs
 #   wait reorder_delay = 0.1 s of stamp time, then run in stamp order), so arrival order does not matter.
@@ -78,6 +79,16 @@ for p in "${pipelines[@]}"; do
     echo "replay_agreement.sh: $p: PASS ($((SECONDS - start)) s)"
   else
     echo "replay_agreement.sh: $p: FAIL ($((SECONDS - start)) s)" >&2
+    status=1
+  fi
+  # The same bag once more, played in a loop: time jumps back at every restart (replay_loop.test).
+  start=$SECONDS
+  if rostest --pkgdir="$root/launch" --package=launch --results-base-dir="$results" \
+       --results-filename="replay_loop_$p.xml" "$here/agreement/replay_loop.test" \
+       pipeline:="$p" bag:="$bag" rate:="$rate"; then
+    echo "replay_agreement.sh: $p loop: PASS ($((SECONDS - start)) s)"
+  else
+    echo "replay_agreement.sh: $p loop: FAIL ($((SECONDS - start)) s)" >&2
     status=1
   fi
 done

@@ -1,15 +1,14 @@
-// libFuzzer target: CsvPoseLog::read on arbitrary bytes (see FuzzInputFile.h and LoaderRefusal.h). A loaded
+// libFuzzer target: CsvPoseLog::read on arbitrary bytes (see FuzzInputFile.h). A loaded
 // log must have finite values and strictly increasing stamps.
 #include <cmath>
 #include <cstdlib>
 
-#include "LoaderRefusal.h"
 #include "rfid_sensor_model/CsvPoseLog.h"
 #include "rfid_sensor_model/FuzzInputFile.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace rfid_sensor_model;
-  fuzzLoader(".csv", data, size, requireFileInRefusals([](const std::string& path) {
+  fuzzLoader(".csv", data, size, [](const std::string& path) {
                const CsvPoseLog log = CsvPoseLog::read(path);
                double previous = 0.0;
                for (const CsvPose& p : log.poses()) {
@@ -18,6 +17,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                  }
                  previous = p.stamp;
                }
-             }));
+             });
   return 0;
 }

@@ -1,15 +1,14 @@
 // libFuzzer target: CsvReadLog::read on arbitrary bytes, then the rounds as import_csv cuts them (see
-// FuzzInputFile.h and LoaderRefusal.h). A loaded log must be in time order with finite stamps.
+// FuzzInputFile.h). A loaded log must be in time order with finite stamps.
 #include <cstdlib>
 
-#include "LoaderRefusal.h"
 #include "rfid_sensor_model/CsvReadLog.h"
 #include "rfid_sensor_model/FuzzInputFile.h"
 #include "rfid_sensor_model/InventoryGrouper.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace rfid_sensor_model;
-  fuzzLoader(".csv", data, size, requireFileInRefusals([](const std::string& path) {
+  fuzzLoader(".csv", data, size, [](const std::string& path) {
                const CsvReadLog log = CsvReadLog::read(path);
                InventoryGrouperParams p;
                p.antennas = log.antennas();
@@ -30,6 +29,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                grouper.flush(rounds);
                for (const auto& round : rounds) reads += round.reads.size();
                if (reads != log.reads().size()) std::abort();
-             }));
+             });
   return 0;
 }

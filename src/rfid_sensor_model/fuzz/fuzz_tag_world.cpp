@@ -1,18 +1,17 @@
-// libFuzzer target: TagWorld::read on arbitrary bytes (see FuzzInputFile.h and LoaderRefusal.h); every tag
+// libFuzzer target: TagWorld::read on arbitrary bytes (see FuzzInputFile.h); every tag
 // of a loaded world must be found by its EPC.
 #include <cstdlib>
 
-#include "LoaderRefusal.h"
 #include "rfid_sensor_model/FuzzInputFile.h"
 #include "rfid_sensor_model/TagWorld.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace rfid_sensor_model;
-  fuzzLoader(".yaml", data, size, requireFileInRefusals([](const std::string& path) {
+  fuzzLoader(".yaml", data, size, [](const std::string& path) {
                const TagWorld world = TagWorld::read(path);
                for (const auto& t : world.tags()) {
                  if (world.find(t.epc) != &t || !t.position.allFinite()) std::abort();
                }
-             }));
+             });
   return 0;
 }

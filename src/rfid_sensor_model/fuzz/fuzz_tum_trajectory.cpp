@@ -1,15 +1,14 @@
-// libFuzzer target: readTum on arbitrary bytes (see FuzzInputFile.h and LoaderRefusal.h); a loaded
+// libFuzzer target: readTum on arbitrary bytes (see FuzzInputFile.h); a loaded
 // trajectory must be in time order and interpolate to finite poses.
 #include <cmath>
 #include <cstdlib>
 
-#include "LoaderRefusal.h"
 #include "rfid_sensor_model/FuzzInputFile.h"
 #include "rfid_sensor_model/TumTrajectory.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace rfid_sensor_model;
-  fuzzLoader(".tum", data, size, requireFileInRefusals([](const std::string& path) {
+  fuzzLoader(".tum", data, size, [](const std::string& path) {
                const std::vector<StampedPose> poses = readTum(path);
                for (std::size_t i = 1; i < poses.size(); ++i) {
                  if (poses[i].stamp < poses[i - 1].stamp) std::abort();
@@ -20,6 +19,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                    (!p.position.allFinite() || !p.orientation.coeffs().allFinite())) {
                  std::abort();
                }
-             }));
+             });
   return 0;
 }

@@ -1,13 +1,16 @@
 // For the libFuzzer targets of every package (fuzz/*.cpp): the loaders read files by path, so a fuzz
 // input is written to a per-process file and the loader is run on that file, exactly as a user's file
-// would be. A loader may only refuse an input with std::runtime_error or std::invalid_argument (the
-// message names file, place and problem); any other exception, a crash or a sanitizer report is a finding.
+// would be. A loader may only refuse an input with std::runtime_error or std::invalid_argument whose
+// message starts with the file's path ("<file>[:<line>]: <problem>", as every loader promises); any other
+// exception, a refusal that does not name the file (e.g. a yaml-cpp exception escaping unwrapped), a crash
+// or a sanitizer report is a finding: it aborts, and libFuzzer keeps the input.
 #pragma once
 
 #include <unistd.h>
 
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -32,6 +35,14 @@ class FuzzInputFile {
   std::string path_;
 };
 
+// Aborts unless a refusal's message names the file first.
+inline void requireFileInMessage(const std::string& path, const char* what) {
+  if (std::string(what).rfind(path + ":", 0) != 0) {
+    std::fprintf(stderr, "refusal without the file's name: %s\n", what);
+    std::abort();
+  }
+}
+
 // Runs `load(path)` on the input; the refusals a loader is allowed are swallowed, everything else escapes.
 template <class Load>
 void fuzzLoader(const char* extension, const std::uint8_t* data, std::size_t size, Load&& load) {
@@ -39,8 +50,10 @@ void fuzzLoader(const char* extension, const std::uint8_t* data, std::size_t siz
   const std::string& path = file.write(data, size);
   try {
     load(path);
-  } catch (const std::runtime_error&) {
-  } catch (const std::invalid_argument&) {
+  } catch (const std::runtime_error& e) {
+    requireFileInMessage(path, e.what());
+  } catch (const std::invalid_argument& e) {
+    requireFileInMessage(path, e.what());
   }
 }
 

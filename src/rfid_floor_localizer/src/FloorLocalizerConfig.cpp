@@ -58,7 +58,7 @@ std::vector<std::string> splitEstimatorList(const std::string& list) {
 }
 
 FloorLocalizerConfig loadFloorLocalizerConfig(const std::string& path, FloorLocalizerConfig config) {
-  const YamlFields yaml("config", path);
+  const YamlFields yaml(path);
   const YAML::Node root = yaml.load();
   if (root.IsNull()) return config;
   FloorLocalizerParams& p = config.localizer;

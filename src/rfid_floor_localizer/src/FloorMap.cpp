@@ -174,7 +174,7 @@ const FloorTag* FloorMap::find(const std::string& uid) const {
 }
 
 FloorMap FloorMap::loadYaml(const std::string& path) {
-  const YamlFields yaml("floor map", path);
+  const YamlFields yaml(path);
   const YAML::Node root = yaml.load();
   // The world file schema (doc/CONTRACTS.md) is accepted as it is: its simulator-only keys are ignored.
   yaml.checkKeys(root, "", {"frame", "grid", "tags", "name", "bounds", "obstacles"});

@@ -15,10 +15,10 @@ void YamlFields::fail(const std::string& place, const YAML::Node& node, const st
     const std::string line = "line " + std::to_string(node.Mark().line + 1);
     where = place.empty() ? line : place + " (" + line + ")";
   }
-  throw std::runtime_error(kind_ + " " + path_ + ": " + where + ": " + problem);
+  throw std::runtime_error(path_ + ": " + where + ": " + problem);
 }
 
-void YamlFields::fail(const std::string& problem) const { throw std::runtime_error(kind_ + " " + path_ + ": " + problem); }
+void YamlFields::fail(const std::string& problem) const { throw std::runtime_error(path_ + ": " + problem); }
 
 YAML::Node YamlFields::load() const {
   try {

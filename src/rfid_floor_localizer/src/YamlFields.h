@@ -1,6 +1,7 @@
 // Internal to the rfid_floor_localizer library: strict reading of its two YAML files (floor map, localizer
-// config). Every refusal is std::runtime_error "<kind> <file>: <place> (line n): <problem>", so that a user
-// can find and fix the value. (rfid_sensor_model has the same kind of helpers, but private to its library.)
+// config). Every refusal is std::runtime_error "<file>: <place> (line n): <problem>" (the file first, as every
+// loader of the project), so that a user can find and fix the value. (rfid_sensor_model has the same kind of
+// helpers, but private to its library.)
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -14,8 +15,7 @@ namespace rfid_floor_localizer {
 
 class YamlFields {
  public:
-  // `kind` and `path` start every message ("floor map /x/y.yaml").
-  YamlFields(std::string kind, std::string path) : kind_(std::move(kind)), path_(std::move(path)) {}
+  explicit YamlFields(std::string path) : path_(std::move(path)) {}
 
   [[noreturn]] void fail(const std::string& place, const YAML::Node& node, const std::string& problem) const;
   [[noreturn]] void fail(const std::string& problem) const;
@@ -38,7 +38,7 @@ class YamlFields {
                                      std::size_t max_size) const;
 
  private:
-  std::string kind_, path_;
+  std::string path_;
 };
 
 }  // namespace rfid_floor_localizer

@@ -1,4 +1,4 @@
-// loadFloorLocalizerConfig refuses every kind of bad file with "config <file>: <key> (line n): <problem>".
+// loadFloorLocalizerConfig refuses every kind of bad file with "<file>: <key> (line n): <problem>".
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -24,7 +24,7 @@ void expectRefused(const std::string& text, const std::string& place, const std:
     ADD_FAILURE() << "loaded: " << text;
   } catch (const std::runtime_error& e) {
     const std::string m = e.what();
-    EXPECT_EQ(m.rfind("config " + path + ": ", 0), 0u) << m;
+    EXPECT_EQ(m.rfind(path + ": ", 0), 0u) << m;
     EXPECT_NE(m.find(place), std::string::npos) << "place '" << place << "' not in: " << m;
     EXPECT_NE(m.find(problem), std::string::npos) << "problem '" << problem << "' not in: " << m;
   }
@@ -82,6 +82,6 @@ TEST(FloorLocalizerConfigFile, RefusesTruncatedAndMissingFiles) {
     loadFloorLocalizerConfig(path);
     FAIL();
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), "config " + path + ": cannot open the file");
+    EXPECT_EQ(std::string(e.what()), path + ": cannot open the file");
   }
 }

@@ -1,4 +1,4 @@
-// FloorMap::loadYaml refuses every kind of bad file with "floor map <file>: <place> (line n): <problem>".
+// FloorMap::loadYaml refuses every kind of bad file with "<file>: <place> (line n): <problem>".
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -27,7 +27,7 @@ std::pair<std::string, std::string> load(const std::string& text) {
 void expectRefused(const std::string& text, const std::string& place, const std::string& problem) {
   const auto [message, path] = load(text);
   ASSERT_FALSE(message.empty()) << "loaded: " << text;
-  EXPECT_EQ(message.rfind("floor map " + path + ": ", 0), 0u) << message;
+  EXPECT_EQ(message.rfind(path + ": ", 0), 0u) << message;
   EXPECT_NE(message.find(place), std::string::npos) << "place '" << place << "' not in: " << message;
   EXPECT_NE(message.find(problem), std::string::npos) << "problem '" << problem << "' not in: " << message;
 }
@@ -103,6 +103,6 @@ TEST(FloorMapFile, RefusesTruncatedAndMissingFiles) {
     FloorMap::loadYaml(path);
     FAIL() << "loaded a missing file";
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), "floor map " + path + ": cannot open the file");
+    EXPECT_EQ(std::string(e.what()), path + ": cannot open the file");
   }
 }

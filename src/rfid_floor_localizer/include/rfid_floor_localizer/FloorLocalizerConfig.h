@@ -41,7 +41,7 @@ struct FloorLocalizerConfig {
 
 // Overrides the defaults with the keys present in `path`; an unknown or repeated key, a value of the wrong
 // type, a non-finite number, a list of the wrong size or a value out of range is an error (a typo must not
-// silently fall back to a default). Throws std::runtime_error "config <path>: <key> (line n): <problem>".
+// silently fall back to a default). Throws std::runtime_error "<path>: <key> (line n): <problem>".
 FloorLocalizerConfig loadFloorLocalizerConfig(const std::string& path, FloorLocalizerConfig config = {});
 
 // "mcpf,qekf" -> {"mcpf", "qekf"} (whitespace ignored).

@@ -47,7 +47,7 @@ class FloorMap {
   static FloorMap fromGrid(const FloorGridDefinition& grid);
   // `places` (optional, one per tag) names where each tag came from in the messages.
   static FloorMap fromTags(std::vector<FloorTag> tags, const std::vector<std::string>* places = nullptr);
-  // Throws std::runtime_error "floor map <path>: <place> (line n): <problem>" on unreadable or invalid
+  // Throws std::runtime_error "<path>: <place> (line n): <problem>" on unreadable or invalid
   // files: unknown or duplicate keys, missing fields, wrong types, non-finite numbers, wrong sizes,
   // duplicate UIDs or positions (within 1 mm), more than kMaxTags tags, YAML syntax errors (truncation).
   static FloorMap loadYaml(const std::string& path);

@@ -188,7 +188,10 @@ def main():
 
     md += ["## C — decorrelation on the validation run (`liu_training` s200, model from s100, neg on)", "",
            "`min_update_distance` d: a tag is updated by an antenna only after that antenna moved > d since it last "
-           "updated the tag (detections and non-detections). `likelihood_exponent` a: every log-likelihood × a.", "",
+           "updated the tag (detections and non-detections; a round whose detections of the tag are all skipped "
+           "applies nothing). `likelihood_exponent` a: every log-likelihood × a. The validation run drives the "
+           "training route (other seed: other odometry, AMCL error and fading), so its errors are lower than the test "
+           "logs' (the model fits its route better, cf. the in-sample bound in B); it serves only to rank settings.", "",
            "RSS sd: lower bound of the learned per-cell RSS standard deviation (`learn_antenna_model --min-rss-std`, "
            "default 1 dB), i.e. tempering of the RSS part only.", "",
            "| d (m) | exponent | RSS sd ≥ (dB) | 2D | 2D median | 3D | height | detections used | CPU (s) |",

@@ -134,7 +134,10 @@ def main():
         for a in (1.0, 0.1, 0.03):
             val[(0.0, a, sd)] = R.submit("C_val_rssstd%d_a%g" % (sd, a), "val_s200.bag", "model_rssstd%d.yaml" % sd,
                                          neg("on") + ["--exponent", str(a)])
+    # The same exponents in the Table I configuration (a check that the choice carries over; not used to choose).
+    val_t1 = {a: R.submit("C_val_t1_a%g" % a, "val_s200.bag", base, T1 + ["--exponent", str(a)]) for a in exps}
     val = {k: v.result() for k, v in val.items()}
+    val_t1 = {k: v.result() for k, v in val_t1.items()}
     # Selection: the smallest mean 3D error on the validation run (full estimator, negative information on).
     best_d = min(dists, key=lambda d: val[(d, 1.0, 1)]["3d"]["mean"])
     best_a = min(exps, key=lambda a: val[(0.0, a, 1)]["3d"]["mean"])
@@ -199,7 +202,9 @@ def main():
     for (d, a, sd), r in sorted(val.items(), key=lambda kv: (kv[0][2], kv[0][0], -kv[0][1])):
         md.append("| %g | %g | %d | %s | %d | %.1f |" % (d, a, sd, fmt3([r]), r["detections"], r["cpu_s"]))
     md += ["", "Chosen by the smallest validation 3D error: d = %g m alone, exponent = %g alone, best overall: "
-           "%s." % (best_d, best_a, final_desc), ""]
+           "%s." % (best_d, best_a, final_desc), "",
+           "Check in the Table I configuration on the same validation run (not used for the choice), 2D error: " +
+           ", ".join("exponent %g: %.3f" % (a, val_t1[a]["2d"]["mean"]) for a in exps) + ".", ""]
 
     md += ["## D — the chosen settings on the test logs", "",
            "| setting | config | 2D | 2D median | 3D | height |", "|---|---|---|---|---|---|"]
@@ -253,8 +258,8 @@ def main():
            "are reused, not recomputed): %.0f s. CPU time of the %d map_tags runs, as recorded when each map was made: "
            "%.0f s (a full run from scratch: ~10 min to generate the 11 bags, ~4 min to learn the 9 models, ~30 min "
            "of mapping, wall, 2 jobs on 2 loaded cores)." % (
-               time.time() - t0, len(set(id(r) for v in res.values() for r in v)) + len(val),
-               sum(r["cpu_s"] for v in res.values() for r in v) + sum(r["cpu_s"] for r in val.values())), ""]
+               time.time() - t0, len(set(id(r) for v in res.values() for r in v)) + len(val) + len(val_t1),
+               sum(r["cpu_s"] for v in res.values() for r in v) + sum(r["cpu_s"] for r in val.values()) + sum(r["cpu_s"] for r in val_t1.values())), ""]
     with open(os.path.join(args.doc, "ACCURACY.md"), "w") as f:
         f.write("\n".join(md))
     with open(os.path.join(args.work, "accuracy_results.json"), "w") as f:

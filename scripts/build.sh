@@ -30,7 +30,8 @@ case "$mode" in
           "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined") ;;
   *) echo "build.sh: unknown mode '$mode' (release|sanitize|fuzz)" >&2; exit 2 ;;
 esac
-if [ -n "${RFID_PACKAGES:-}" ]; then args+=("-DCATKIN_WHITELIST_PACKAGES=$RFID_PACKAGES"); fi
+# Always passed: catkin_make caches the whitelist, so a build without RFID_PACKAGES must clear it.
+args+=("-DCATKIN_WHITELIST_PACKAGES=${RFID_PACKAGES:-}")
 cd "$RFID_ROOT"
 start=$SECONDS
 catkin_make -C "$RFID_ROOT" --source src --build "$RFID_BUILD_DIR" \

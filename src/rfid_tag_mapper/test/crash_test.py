@@ -27,7 +27,6 @@ import roslib.packages
 import rospy
 import rostest
 import yaml
-from geometry_msgs.msg import TransformStamped
 from rfid_msgs.msg import Inventory, TagMap
 from tf2_msgs.msg import TFMessage
 
@@ -64,14 +63,7 @@ class CrashTest(unittest.TestCase):
         self.lock = threading.Lock()
         self.maps = []  # (arrival time, TagMap)
         rospy.Subscriber("rfid/tag_map", TagMap, self.on_map, queue_size=10)
-        tf = TFMessage()
-        for name, z in (("rfid_antenna_top", 1.5), ("rfid_antenna_bottom", 0.5)):
-            t = TransformStamped()
-            t.header.frame_id = "map"
-            t.child_frame_id = name
-            t.transform.translation.z = z
-            t.transform.rotation.w = 1.0
-            tf.transforms.append(t)
+        tf = node_probe.static_tf()
         self.tf_pub = rospy.Publisher("tf_static", TFMessage, queue_size=1, latch=True)
         self.tf_pub.publish(tf)
         self.pub = rospy.Publisher("rfid/inventory", Inventory, queue_size=100)

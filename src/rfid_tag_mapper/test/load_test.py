@@ -17,7 +17,6 @@ import unittest
 import rospy
 import rostest
 from diagnostic_msgs.msg import DiagnosticArray
-from geometry_msgs.msg import TransformStamped
 from rfid_msgs.msg import Inventory, TagMap
 from tf2_msgs.msg import TFMessage
 
@@ -41,18 +40,6 @@ BURST_SECONDS = 10.0
 RSS_BOUND = 20e6
 
 
-def static_tf():
-    msg = TFMessage()
-    for name, z in (("rfid_antenna_top", 1.5), ("rfid_antenna_bottom", 0.5)):
-        t = TransformStamped()
-        t.header.frame_id = "map"
-        t.child_frame_id = name
-        t.transform.translation.z = z
-        t.transform.rotation.w = 1.0
-        msg.transforms.append(t)
-    return msg
-
-
 class LoadTest(unittest.TestCase):
     def setUp(self):
         self.lock = threading.Lock()
@@ -61,7 +48,7 @@ class LoadTest(unittest.TestCase):
         rospy.Subscriber("rfid/tag_map", TagMap, self.on_map, queue_size=10)
         rospy.Subscriber("diagnostics", DiagnosticArray, self.on_diag, queue_size=10)
         self.tf_pub = rospy.Publisher("tf_static", TFMessage, queue_size=1, latch=True)
-        self.tf_pub.publish(static_tf())
+        self.tf_pub.publish(node_probe.static_tf())
         self.pub = rospy.Publisher("rfid/inventory", Inventory, queue_size=5000)
 
     def on_map(self, msg):

@@ -1,5 +1,6 @@
 """Helpers shared by the tag mapper's Python rostests: the node's pid (from its XML-RPC API, as rosnode
-does), its resident memory from /proc, the tag mapper's /diagnostics values, and inventory messages."""
+does), its resident memory from /proc, the tag mapper's /diagnostics values, inventory messages, and the
+static tf of the two test antennas."""
 import math
 import os
 import xmlrpc.client
@@ -7,6 +8,8 @@ import xmlrpc.client
 import rosgraph
 import rosnode
 from diagnostic_msgs.msg import DiagnosticArray
+from geometry_msgs.msg import TransformStamped
+from tf2_msgs.msg import TFMessage
 from rfid_msgs.msg import Inventory, TagRead
 
 
@@ -60,3 +63,17 @@ def inventory(stamp, epcs, reads_per_tag, antennas=("rfid_antenna_top", "rfid_an
                 r.phase = float("nan")
                 m.reads.append(r)
     return m
+
+
+def static_tf():
+    """/tf_static for the test antennas: rfid_antenna_top at 1.5 m and rfid_antenna_bottom at 0.5 m above the
+    map origin, facing +x (the stereo pair the test model describes)."""
+    msg = TFMessage()
+    for name, z in (("rfid_antenna_top", 1.5), ("rfid_antenna_bottom", 0.5)):
+        t = TransformStamped()
+        t.header.frame_id = "map"
+        t.child_frame_id = name
+        t.transform.translation.z = z
+        t.transform.rotation.w = 1.0
+        msg.transforms.append(t)
+    return msg

@@ -21,7 +21,6 @@ import rospy
 import rostest
 import yaml
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
-from geometry_msgs.msg import TransformStamped
 from rfid_msgs.msg import Inventory, TagMap
 from rfid_msgs.srv import SaveMap
 from rosgraph_msgs.msg import Clock, Log
@@ -42,14 +41,7 @@ class TimeTest(unittest.TestCase):
         rospy.Subscriber("rosout", Log, self.on_log, queue_size=100)
         self.clock_pub = rospy.Publisher("clock", Clock, queue_size=10)
         self.inv_pub = rospy.Publisher("rfid/inventory", Inventory, queue_size=100)
-        tf = TFMessage()
-        for name, z in (("rfid_antenna_top", 1.5), ("rfid_antenna_bottom", 0.5)):
-            t = TransformStamped()
-            t.header.frame_id = "map"
-            t.child_frame_id = name
-            t.transform.translation.z = z
-            t.transform.rotation.w = 1.0
-            tf.transforms.append(t)
+        tf = node_probe.static_tf()
         self.tf_pub = rospy.Publisher("tf_static", TFMessage, queue_size=1, latch=True)
         self.tf_pub.publish(tf)
 

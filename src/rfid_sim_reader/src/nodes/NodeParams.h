@@ -53,4 +53,20 @@ inline std::string nodeParamName(const ros::NodeHandle& pnh, const std::string& 
   return value;
 }
 
+// The main() of every simulator node: runs `run(nh, pnh)`; a parameter error (already reported with
+// ROS_FATAL) exits 2, any other error is reported and exits 1.
+template <class Run>
+int runSimNode(int argc, char** argv, const char* name, Run run) {
+  ros::init(argc, argv, name);
+  ros::NodeHandle nh, pnh("~");
+  try {
+    return run(nh, pnh);
+  } catch (const NodeParamError&) {
+    return 2;
+  } catch (const std::exception& e) {
+    ROS_FATAL_STREAM(name << ": " << e.what());
+    return 1;
+  }
+}
+
 }  // namespace rfid_sim_reader

@@ -58,14 +58,5 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "sim_hf_reader");
-  ros::NodeHandle nh, pnh("~");
-  try {
-    return run(nh, pnh);
-  } catch (const NodeParamError&) {
-    return 2;  // already reported with ROS_FATAL
-  } catch (const std::exception& e) {
-    ROS_FATAL_STREAM("sim_hf_reader: " << e.what());
-    return 1;
-  }
+  return rfid_sim_reader::runSimNode(argc, argv, "sim_hf_reader", run);
 }

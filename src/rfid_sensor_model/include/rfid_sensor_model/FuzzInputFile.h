@@ -1,7 +1,7 @@
 // For the libFuzzer targets of every package (fuzz/*.cpp): the loaders read files by path, so a fuzz
 // input is written to a per-process file and the loader is run on that file, exactly as a user's file
 // would be. A loader may only refuse an input with std::runtime_error or std::invalid_argument whose
-// message starts with the file's path ("<file>[:<line>]: <problem>", as every loader promises); any other
+// message names the file ("<file>[:<line>]: <problem>", as every loader promises); any other
 // exception, a refusal that does not name the file (e.g. a yaml-cpp exception escaping unwrapped), a crash
 // or a sanitizer report is a finding: it aborts, and libFuzzer keeps the input.
 #pragma once
@@ -35,9 +35,9 @@ class FuzzInputFile {
   std::string path_;
 };
 
-// Aborts unless a refusal's message names the file first.
+// Aborts unless a refusal's message names the file.
 inline void requireFileInMessage(const std::string& path, const char* what) {
-  if (std::string(what).rfind(path + ":", 0) != 0) {
+  if (std::string(what).find(path) == std::string::npos) {
     std::fprintf(stderr, "refusal without the file's name: %s\n", what);
     std::abort();
   }

@@ -22,6 +22,7 @@
   <arg name="fingerprint_model" default="$(find rfid_sensor_model)/models/vorst_corridor_fingerprint.yaml"/>
   <arg name="particles" default="1000"/>
   <arg name="floor_map" default="$(find rfid_floor_localizer)/config/navifloor_floor.yaml"/>
+  <arg name="reorder_delay" default=""/>  <!-- floor: "" = the config's 0.1 s -->
   <arg name="seed" default="$(eval 0 if pipeline == 'tag_mapping' else 1)"/>
 
   <!-- An unknown pipeline stops roslaunch with this argument's name in the error. -->
@@ -46,6 +47,7 @@
   <include if="$(eval pipeline == 'floor')" file="$(dirname)/include/floor_localizer.xml">
     <arg name="floor_map" value="$(arg floor_map)"/>
     <arg name="seed" value="$(arg seed)"/>
+    <arg name="reorder_delay" value="$(arg reorder_delay)"/>
   </include>
   <include if="$(arg paths)" file="$(dirname)/include/paths.xml"/>
   <include if="$(eval pipeline == 'floor')" file="$(dirname)/include/floor_paths.xml"/>

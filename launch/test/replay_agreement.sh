@@ -51,6 +51,7 @@ PY
 status=0
 for p in "${pipelines[@]}"; do
   start=$SECONDS
+  extra=()
   case "$p" in
     tag_mapping)
       rate=4
@@ -65,6 +66,12 @@ for p in "${pipelines[@]}"; do
       "$lib/rfid_trajectory_pf/estimate_trajectory" --bag "$bag" \
         --model "$root/src/rfid_sensor_model/models/vorst_corridor_fingerprint.yaml" --out "$expected" --seed 1 --quiet ;;
     floor)
+      # A poll that reaches the node after odometry more than reorder_delay newer is too late for stamp
+      # order (counted as from_past). Under ASan and load the reads and odometry connections drift apart
+      # by more than the default 0.1 s (seen once under ASan: MCPF 1.2 cm off, QEKF/QEFIR equal, as when a late
+      # no-tag poll is lost: only the MCPF uses those), so the
+      # live run waits 1 s; the offline twin sees every input in time either way.
+      extra=(reorder_delay:=1.0)
       rate=1
       bag="$work/agreement_navifloor.bag"; expected="$work/agreement_navifloor.offline"
       generate navifloor_square_cw5 20 "$bag"
@@ -75,7 +82,7 @@ for p in "${pipelines[@]}"; do
   esac
   if rostest --pkgdir="$root/launch" --package=launch --results-base-dir="$results" \
        --results-filename="replay_agreement_$p.xml" "$here/agreement/replay_agreement.test" \
-       pipeline:="$p" bag:="$bag" expected:="$expected" rate:="$rate"; then
+       pipeline:="$p" bag:="$bag" expected:="$expected" rate:="$rate" "${extra[@]}"; then
     echo "replay_agreement.sh: $p: PASS ($((SECONDS - start)) s)"
   else
     echo "replay_agreement.sh: $p: FAIL ($((SECONDS - start)) s)" >&2

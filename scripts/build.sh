@@ -36,4 +36,12 @@ cd "$RFID_ROOT"
 start=$SECONDS
 catkin_make -C "$RFID_ROOT" --source src --build "$RFID_BUILD_DIR" \
   -DCATKIN_DEVEL_PREFIX="$RFID_DEVEL_DIR" "${args[@]}" -j"$jobs" "${@:2}"
+# catkin writes the environment that `run_tests` uses (catkin_generated/setup_cached.sh) at configure time
+# and leaves devel/lib/python3/dist-packages out while it does not exist yet, so after a first build from
+# scratch the Python rostests cannot import rfid_msgs. Configure once more when that is the case (seconds).
+cached="$RFID_BUILD_DIR/catkin_generated/setup_cached.sh"
+python_dir="$RFID_DEVEL_DIR/lib/python3/dist-packages"
+if [ -f "$cached" ] && [ -d "$python_dir" ] && ! grep -qF "$python_dir" "$cached"; then
+  cmake "$RFID_BUILD_DIR" > /dev/null
+fi
 echo "build.sh: $mode build finished in $((SECONDS - start)) s"

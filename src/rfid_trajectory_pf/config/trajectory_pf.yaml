@@ -11,9 +11,9 @@ e_min: 5                   # minimal EQU (shared tag/antenna pairs) of a similar
 s_max: 1                   # similarity candidates used per correction, [1, 10000]; paper 1
 resample_threshold: 0.05   # resample when N_eff < threshold * N, [0, 1]; paper 5 %
 candidate_min_age: 10.0    # s, [0, 1e9]; younger fingerprints are no candidates (they are the last few metres)
-candidate_axis_tolerance: 0.785398163  # rad, (0, pi/2]; candidates only if the heading changed by less than this
-                           # from 0 or pi since (pi/4; pi/2 = every candidate, the paper): sideways revisits are
-                           # outside what the corridor-trained, heading-free model p(Z = k | d) knows
+candidate_axis_tolerance: 1.5707963267 # rad, (0, pi/2]; candidates only if the heading changed by less than this
+                           # from 0 or pi since; pi/2 = every candidate (the paper); pi/4 skips sideways revisits,
+                           # which a heading-free model learned in a corridor has hardly seen
 oblivion_age: 0.0          # s, [0, 1e12]; > 0 forgets older fingerprints (paper's oblivion), 0 = off
 seed: 1                    # random seed of the filter, [0, 2^31)
 rot_noise_scale: 0.0       # λ (paper Fig. 7): corrupts odometry rotation by N(0, (λ|Δθ|)^2), widens the model, [0, 10]

@@ -28,7 +28,8 @@ LOOPS = ["%02d" % i for i in range(1, 14)]
 DATA_SEED = 1
 TUNE_SEED = 2
 HALVES = {"A": LOOPS[:6], "B": LOOPS[6:]}
-AXIS_PAPER = "1.5707963"  # candidate_axis_tolerance = pi/2: every similarity candidate, as the paper
+AXIS_PAPER = "1.5707963"  # candidate_axis_tolerance = pi/2: every similarity candidate, as the paper (default)
+AXIS_OPTION = "0.7853982"  # pi/4: the option that skips sideways revisits
 
 
 def sh(cmd):
@@ -132,12 +133,13 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--devel", default=os.environ.get("RFID_DEVEL_DIR", os.path.join(ROOT, "devel")))
     ap.add_argument("--out", default=os.path.join(ROOT, "results/traj_repro"))
-    ap.add_argument("--runs", type=int, default=3, help="filter seeds per N and loop, Table I (paper: 10)")
+    ap.add_argument("--runs", type=int, default=10, help="filter seeds per N and loop, Table I (paper: 10)")
     ap.add_argument("--runs-1000", type=int, default=10,
-                    help="filter seeds per loop at N = 1000 (defaults and the paper's candidate rule)")
-    ap.add_argument("--grid-runs", type=int, default=2, help="filter seeds per setting and loop, Fig. 5 and 7, tuning")
+                    help="filter seeds per loop at N = 1000 (defaults and the axis-tolerance option)")
+    ap.add_argument("--grid-runs", type=int, default=10,
+                    help="filter seeds per setting and loop: Fig. 5 and 7, tuning run, model check (paper: 10)")
     ap.add_argument("--quick", action="store_true", help="1 seed everywhere, 2 grid loops: sizes the runtime")
-    ap.add_argument("--grid-loops", type=int, default=5, help="loops used for the e_min x s_max grid and the λ sweep")
+    ap.add_argument("--grid-loops", type=int, default=13, help="loops used for the e_min x s_max grid and the λ sweep")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--replot", action="store_true", help="tables and plots from the last run's results.json")
     args = ap.parse_args()
@@ -161,26 +163,27 @@ def main():
         json.dump({"res": res, "runs": args.runs, "runs_1000": args.runs_1000, "grid_runs": args.grid_runs},
                   open(saved, "w"))
     res["headings"] = heading_coverage(bags)
+    res["density"] = fingerprint_density(bags, model)
     report(args, bags, sub, particles, e_mins, s_maxs, lambdas, res, t_start)
 
 
 def run_all(args, bags, model, sub, particles, e_mins, s_maxs, lambdas):
     res = {}
     with Pool(args.jobs) as pool:
-        # Table I: number of particles, all 13 loops (the paper: 5 selected data sets); N = 1000 with more
-        # seeds, with the default and with the paper's candidate rule (every candidate).
+        # Table I: number of particles, all 13 loops (the paper: 5 selected data sets); N = 1000 also with
+        # the candidate_axis_tolerance option π/4.
         res["table1"] = sweep(args, pool, bags, model, "N", [(str(n), ["--particles", str(n)]) for n in particles
                                                              if n != 1000], LOOPS, args.runs)
         res["table1"].update(sweep(args, pool, bags, model, "N", [("1000", ["--particles", "1000"])], LOOPS,
                                    args.runs_1000))
-        res["paper1000"] = sweep(args, pool, bags, model, "paperaxis", [("1000", ["--candidate-axis-tolerance",
-                                                                                  AXIS_PAPER])], LOOPS, args.runs_1000)
+        res["axis1000"] = sweep(args, pool, bags, model, "axisoption", [("1000", ["--candidate-axis-tolerance",
+                                                                                  AXIS_OPTION])], LOOPS, args.runs_1000)
         # Parameter choice on the tuning run (a corridor run the model was not learned from).
         res["tune_grid"] = sweep(args, pool, bags, model, "tunegrid",
                                  [("e%d_s%d" % (e, s), ["--e-min", str(e), "--s-max", str(s)])
-                                  for e in e_mins for s in s_maxs], ["tune"], 2 * args.grid_runs)
+                                  for e in e_mins for s in s_maxs], ["tune"], args.grid_runs)
         res["tune_axis"] = sweep(args, pool, bags, model, "tuneaxis",
-                                 [(a, ["--candidate-axis-tolerance", a]) for a in AXES], ["tune"], 2 * args.grid_runs)
+                                 [(a, ["--candidate-axis-tolerance", a]) for a in AXES], ["tune"], args.grid_runs)
         # Fig. 5: e_min x s_max at N = 1000 on the first test loops (as the paper shows it).
         res["grid"] = sweep(args, pool, bags, model, "grid",
                             [("e%d_s%d" % (e, s), ["--e-min", str(e), "--s-max", str(s)]) for e in e_mins
@@ -193,13 +196,65 @@ def run_all(args, bags, model, sub, particles, e_mins, s_maxs, lambdas):
         for name, half in HALVES.items():
             other = [l for l in LOOPS if l not in half]
             m = os.path.join(args.out, "office_%s_fingerprint_model.yaml" % name)
-            for label, flags in (("default", []), ("paperaxis", ["--candidate-axis-tolerance", AXIS_PAPER])):
+            for label, flags in (("default", []), ("axis", ["--candidate-axis-tolerance", AXIS_OPTION])):
                 r = sweep(args, pool, bags, m, "office%s_%s" % (name, label), [(label, flags)], other, args.grid_runs)
                 res["office_model"].setdefault(label, []).extend(r[label])
     return res
 
 
-AXES = ["0.5235988", "0.7853982", "1.0471976", AXIS_PAPER]  # pi/6, pi/4, pi/3, pi/2
+AXES = ["0.5235988", AXIS_OPTION, "1.0471976", AXIS_PAPER]  # pi/6, pi/4, pi/3, pi/2
+
+
+def fingerprint_density(bags, model_path):
+    """How many tag/antenna pairs a round holds and how many a close revisit shares, per environment: the
+    paper asks for training tags "similar in density" to the test environment, because the model maps the
+    absolute EQU to a distance. Close revisit: true poses < 0.5 m and < 30° apart, > 10 s apart in time.
+    Also where the model's p(Z = k | d) peaks for the median EQU of those revisits."""
+    import bisect
+    import rosbag
+    import yaml
+
+    model = yaml.safe_load(open(model_path))
+    step, table, k_max = model["distance_step"], model["table"], model["k_max"]
+
+    def peak(k):
+        row = table[min(k, k_max)]
+        return step * max(range(len(row)), key=lambda i: row[i])
+
+    def rounds(bag):
+        truth = []
+        for line in open(bag + ".truth.tum"):
+            if line.startswith("#") or not line.strip():
+                continue
+            v = [float(x) for x in line.split()]
+            truth.append((v[0], v[1], v[2], 2 * math.atan2(v[6], v[7])))
+        stamps = [t[0] for t in truth]
+        out = []
+        for _, msg, _ in rosbag.Bag(bag).read_messages(topics=["/rfid/inventory"]):
+            t = msg.header.stamp.to_sec()
+            pose = truth[min(bisect.bisect_left(stamps, t), len(truth) - 1)]
+            out.append((t, pose, {(r.epc, r.antenna) for r in msg.reads}))
+        return out
+
+    def stats(bag_list):
+        sizes, shared = [], []
+        for bag in bag_list:
+            rs = rounds(bag)
+            sizes += [len(r[2]) for r in rs]
+            for i in range(len(rs)):
+                for j in range(i):
+                    a, b = rs[i], rs[j]
+                    if (a[0] - b[0] > 10 and math.hypot(a[1][1] - b[1][1], a[1][2] - b[1][2]) < 0.5
+                            and abs(math.remainder(a[1][3] - b[1][3], 2 * math.pi)) < math.radians(30)):
+                        shared.append(len(a[2] & b[2]))
+        shared.sort()
+        median = shared[len(shared) // 2] if shared else 0
+        return {"keys_per_round": statistics.mean(sizes), "close_pairs": len(shared), "close_equ_median": median,
+                "close_equ_mean": statistics.mean(shared) if shared else 0.0, "model_peak_m": peak(median)}
+
+    train = bags["tune"].replace("_s%d." % TUNE_SEED, "_s%d." % DATA_SEED)
+    return {"corridor, training run (model)": stats([train]), "corridor, tuning run": stats([bags["tune"]]),
+            "office, 13 test loops": stats([bags[l] for l in LOOPS])}
 
 
 def heading_coverage(bags):
@@ -248,9 +303,9 @@ def report(args, bags, sub, particles, e_mins, s_maxs, lambdas, res, t_start):
     w("Data: `vorst_corridor_training` (model) and `vorst_office_loop01…13` (test), simulator seed %d; "
       "parameters chosen on a second corridor run (simulator seed %d). Filter seeds: %d per loop at N = 1000 "
       "(the paper: 10), %d per loop for the other N, %d per setting and loop for the e_min × s_max grid and the "
-      "λ sweep (loops %s–%s), %d on the tuning run. Defaults otherwise (`config/trajectory_pf.yaml`: e_min 5, "
-      "s_max 1, N 1000, candidate_axis_tolerance π/4). Script wall time %.0f s on %d processes."
-      % (DATA_SEED, TUNE_SEED, args.runs_1000, args.runs, args.grid_runs, sub[0], sub[-1], 2 * args.grid_runs,
+      "λ sweep (loops %s–%s), %d on the tuning run and in the model check. Defaults otherwise (`config/trajectory_pf.yaml`: e_min 5, "
+      "s_max 1, N 1000, candidate_axis_tolerance π/2 = every candidate, the paper's rule). Script wall time %.0f s on %d processes."
+      % (DATA_SEED, TUNE_SEED, args.runs_1000, args.runs, args.grid_runs, sub[0], sub[-1], args.grid_runs,
          elapsed, args.jobs))
     w("")
     odo = [r["odometry"] for r in table1["1000"] if "odometry" in r]
@@ -262,7 +317,7 @@ def report(args, bags, sub, particles, e_mins, s_maxs, lambdas, res, t_start):
     fm, fs = mean_std([o["final_deviation"] for o in odo])
     w("| odometry alone | %.3f ± %.3f | %.3f | %.3f ± %.3f | – |" % (m, s, max(o["max_error"] for o in odo), fm, fs))
     rows = [(str(n), table1[str(n)]) for n in particles]
-    rows.append(("1000, every candidate (paper's rule, axis tolerance π/2)", res["paper1000"]["1000"]))
+    rows.append(("1000, option candidate_axis_tolerance π/4", res["axis1000"]["1000"]))
     for label, rs in rows:
         m, s = mean_std([r["mean_error"] for r in rs])
         fm, fs = mean_std([r["final_deviation"] for r in rs])
@@ -273,9 +328,9 @@ def report(args, bags, sub, particles, e_mins, s_maxs, lambdas, res, t_start):
     w("Paper (Table I, real B21 data): N = 1000: 0.4706 ± 0.1492 m, max 0.8362 m, final 0.5455 ± 0.3599 m; "
       "odometry alone 1.23 m mean residual, final deviation 3.40 m mean (7.63 m max).")
     w("")
-    w("Per loop, N = 1000 (mean over seeds) vs. odometry; last column: the paper's candidate rule:")
+    w("Per loop, N = 1000 (mean over seeds) vs. odometry; last column: with the option candidate_axis_tolerance π/4:")
     w("")
-    w("| loop | length (m) | odometry residual (m) | odometry final dev. (m) | estimate residual (m) | estimate final dev. (m) | every candidate: residual (m) |")
+    w("| loop | length (m) | odometry residual (m) | odometry final dev. (m) | estimate residual (m) | estimate final dev. (m) | axis π/4: residual (m) |")
     w("|---|---|---|---|---|---|---|")
     for loop in LOOPS:
         rs = [r for r in table1["1000"] if r["loop"] == loop]
@@ -285,7 +340,7 @@ def report(args, bags, sub, particles, e_mins, s_maxs, lambdas, res, t_start):
             if ":" in line and not line.startswith("#"):
                 k, v = line.split(":", 1)
                 info[k.strip()] = v.strip()
-        paper = [r["mean_error"] for r in res["paper1000"]["1000"] if r["loop"] == loop]
+        paper = [r["mean_error"] for r in res["axis1000"]["1000"] if r["loop"] == loop]
         w("| %s | %.0f | %.3f | %.3f | %.3f | %.3f | %.3f |" % (loop, float(info.get("distance_m", "nan")),
                                                              o["mean_error"], o["final_deviation"],
                                                              statistics.mean(r["mean_error"] for r in rs),
@@ -315,18 +370,26 @@ def report(args, bags, sub, particles, e_mins, s_maxs, lambdas, res, t_start):
         n = max(1, sum(counts))
         w("| %s | %d | " % (name, sum(counts)) + " | ".join("%.0f %%" % (100.0 * c / n) for c in counts) + " |")
     w("")
+    w("### Tag density: what a round holds and what a close revisit shares")
+    w("")
+    w("| data | keys (tag/antenna pairs) per round | close revisits (< 0.5 m, < 30°) | EQU of a close revisit, median / mean | corridor model's most likely distance for that median EQU (m) |")
+    w("|---|---|---|---|---|")
+    for name, d in res["density"].items():
+        w("| %s | %.1f | %d | %d / %.1f | %.2f |" % (name, d["keys_per_round"], d["close_pairs"], d["close_equ_median"],
+                                                d["close_equ_mean"], d["model_peak_m"]))
+    w("")
     w("### Model check: fingerprint model learned on office loops (cross-validated halves, N = 1000)")
     w("")
     w("| model | candidates | residual mean ± std (m) | final deviation (m) |")
     w("|---|---|---|---|")
     halves_test = {h: [l for l in LOOPS if l not in half] for h, half in HALVES.items()}
     same = [r for r in table1["1000"] if r["seed_index"] < args.grid_runs]
-    same_paper = [r for r in res["paper1000"]["1000"] if r["seed_index"] < args.grid_runs]
-    for label, rs in (("corridor (shipped)", same), ("corridor, every candidate", same_paper),
+    same_axis = [r for r in res["axis1000"]["1000"] if r["seed_index"] < args.grid_runs]
+    for label, rs in (("corridor (shipped)", same), ("corridor, axis", same_axis),
                       ("office, other half", res["office_model"]["default"]),
-                      ("office, other half, every candidate", res["office_model"]["paperaxis"])):
+                      ("office, other half, axis", res["office_model"]["axis"])):
         m, s = mean_std([r["mean_error"] for r in rs])
-        w("| %s | %s | %.3f ± %.3f | %.3f |" % (label.split(",")[0], "every" if "every" in label else "axis π/4",
+        w("| %s | %s | %.3f ± %.3f | %.3f |" % (label.split(",")[0], "axis π/4" if "axis" in label else "every",
                                                 m, s, statistics.mean(r["final_deviation"] for r in rs)))
     w("")
     w("(Halves: loops %s and %s; each half's model is tested on the other half; %d seeds.)"

@@ -92,7 +92,8 @@ void TrajectoryFilter::correct(const rfid_sensor_model::Fingerprint& fingerprint
   index_.findCandidates(fingerprint, params_.e_min, params_.s_max, end_id, candidates_);
   index_.add(fingerprint, step_now);
 
-  if (params_.candidate_axis_tolerance < M_PI / 2) dropTurnedCandidates(report);
+  // π/2 (to the 10 digits a parameter file holds) keeps every candidate: no need to walk the tree for it.
+  if (params_.candidate_axis_tolerance < M_PI / 2 - 1e-9) dropTurnedCandidates(report);
   report.candidates = static_cast<int>(candidates_.size());
   if (!candidates_.empty()) {
     report.best_equ = candidates_.front().equ;

@@ -152,7 +152,9 @@ std::pair<int, int> revisitAfterTurn(double turn, double axis_tolerance) {
 
 TEST(TrajectoryFilter, AxisToleranceSkipsOnlySidewaysRevisits) {
   using P = std::pair<int, int>;
-  EXPECT_EQ(revisitAfterTurn(M_PI / 2, M_PI / 2), P(1, 0));   // default: every candidate (the paper)
+  EXPECT_EQ(revisitAfterTurn(M_PI / 2, M_PI / 2), P(1, 0));   // π/2: every candidate (the paper)
+  EXPECT_EQ(revisitAfterTurn(M_PI / 2, TrajectoryFilterParams{}.candidate_axis_tolerance), P(1, 0));  // default
+  EXPECT_EQ(revisitAfterTurn(M_PI / 2, 1.5707963267), P(1, 0));  // π/2 as config/trajectory_pf.yaml writes it
   EXPECT_EQ(revisitAfterTurn(M_PI / 2, M_PI / 4), P(0, 1));   // 90°: sideways, skipped
   EXPECT_EQ(revisitAfterTurn(-1.0, M_PI / 4), P(0, 1));       // -57°: 57° from the axis, skipped
   EXPECT_EQ(revisitAfterTurn(0.6, M_PI / 4), P(1, 0));        // 34° off the earlier heading: used

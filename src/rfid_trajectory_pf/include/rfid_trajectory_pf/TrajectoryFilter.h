@@ -32,11 +32,11 @@ struct TrajectoryFilterParams {
   double oblivion_age = 0.0;          // s; > 0 forgets fingerprints older than this (paper's suggestion)
   // rad, (0, π/2]: a similarity candidate is used only if the particles' weighted mean heading change
   // since it was taken lies within this of 0 or of ±π. The antenna-wise EQU depends on heading, the model
-  // p(Z = k | d) does not: it is learned in a corridor, where revisits are along or against the earlier
-  // direction, and reads the few tag/antenna pairs shared when the robot crosses a place sideways as
-  // "2–3 m apart". π/2 = every candidate (the paper). Default π/4, halfway between the two headings the
-  // training pairs cover (doc/RESULTS.md, "Accuracy investigation").
-  double candidate_axis_tolerance = M_PI / 4;
+  // p(Z = k | d) does not: a model learned where revisits are along or against the earlier direction (a
+  // corridor) reads the few tag/antenna pairs shared when the robot crosses a place sideways as "2–3 m
+  // apart". Default π/2 = every candidate (the paper): on the tuning run π/4 is no better (doc/RESULTS.md,
+  // "Accuracy investigation"), and it skips good candidates when the filter's heading is poor.
+  double candidate_axis_tolerance = M_PI / 2;
   std::uint64_t seed = 1;
   OdometryMotionParams motion;
   // Throws std::invalid_argument naming the parameter and its allowed range.

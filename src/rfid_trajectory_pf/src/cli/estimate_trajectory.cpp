@@ -30,7 +30,7 @@ const char* kUsage =
     "         [--config <trajectory_pf.yaml>]  (the node's parameter file; the options below override it)\n"
     "         [--particles N=1000] [--e-min k=5] [--s-max s=1] [--seed n=1] [--rot-noise-scale λ=0]\n"
     "         [--candidate-min-age s=10] [--oblivion-age s=0] [--resample-threshold f=0.05]\n"
-    "         [--candidate-axis-tolerance rad=pi/2]\n"
+    "         [--candidate-axis-tolerance rad=pi/2 (every candidate)]\n"
     "         [--rot-per-rot a=0.05] [--rot-per-trans a=0.02] [--trans-per-trans a=0.02]\n"
     "         [--odometry-wait s=2]\n"
     "         [--odom-topic /odom] [--inventory-topic /rfid/inventory]\n"

@@ -53,6 +53,14 @@ run_suite() {
 }
 
 status=0
+# The README's parameter tables are generated from config/*.yaml: a default changed in one place only fails.
+if /usr/bin/python3 "$here/param_tables.py" --check; then
+  total_passed=$((total_passed + 1))
+else
+  echo "test.sh: README parameter tables differ from config/*.yaml: run scripts/param_tables.py" >&2
+  total_failed=$((total_failed + 1))
+  status=1
+fi
 if [ "$sanitize" != "only" ]; then
   run_suite release "$RFID_BUILD_DIR" "$RFID_DEVEL_DIR" || status=1
 fi

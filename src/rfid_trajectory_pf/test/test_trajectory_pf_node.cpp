@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "SyntheticRun.h"
+#include "TestOdometry.h"
 #include "rfid_sensor_model/ros/InventoryConversion.h"
 #include "rfid_trajectory_pf/TrajectoryAlignment.h"
 
@@ -19,18 +20,6 @@ using namespace rfid_trajectory_pf;
 namespace {
 nav_msgs::Path::ConstPtr latest;
 void onPath(const nav_msgs::Path::ConstPtr& msg) { latest = msg; }
-
-nav_msgs::Odometry odometry(double stamp, const Pose2D& p) {
-  nav_msgs::Odometry o;
-  o.header.stamp = ros::Time(stamp);
-  o.header.frame_id = "odom";
-  o.child_frame_id = "base_link";
-  o.pose.pose.position.x = p.x;
-  o.pose.pose.position.y = p.y;
-  o.pose.pose.orientation.z = std::sin(0.5 * p.theta);
-  o.pose.pose.orientation.w = std::cos(0.5 * p.theta);
-  return o;
-}
 
 double residual(const std::vector<Eigen::Vector2d>& est, const std::vector<Pose2D>& truth) {
   std::vector<Eigen::Vector2d> ref;
@@ -54,12 +43,12 @@ TEST(TrajectoryPfNode, PublishesCorrectedPathDespiteBadInput) {
 
   const auto run = test::makeRectangleRun(2, 0.01);
   const std::size_t n = run.stamps.size();
-  odom_pub.publish(odometry(run.stamps[0] - 0.5, run.odometry[0]));
+  odom_pub.publish(test::odometryMessage(run.stamps[0] - 0.5, run.odometry[0]));
   std::size_t valid_rounds = 0;
   for (std::size_t s = 0; s < n; ++s) {
     Pose2D odo = run.odometry[s];
     if (s >= n / 2 + 10) odo.x += 20.0;  // odometry jump mid-edge: bridged, must add no motion
-    odom_pub.publish(odometry(run.stamps[s], odo));
+    odom_pub.publish(test::odometryMessage(run.stamps[s], odo));
     auto round = run.rounds[s];
     if (s == 100) round.reads.clear();  // empty round: a prediction-only step
     if (s == 150 && !round.reads.empty()) {
@@ -78,7 +67,7 @@ TEST(TrajectoryPfNode, PublishesCorrectedPathDespiteBadInput) {
   // Odometry past the last round, so that it is covered and processed.
   Pose2D last = run.odometry.back();
   last.x += 20.0;
-  odom_pub.publish(odometry(run.stamps.back() + 0.5, last));
+  odom_pub.publish(test::odometryMessage(run.stamps.back() + 0.5, last));
 
   const std::size_t expected = valid_rounds + 1;  // + the start pose at the first odometry message
   while ((!latest || latest->poses.size() < expected) && ros::WallTime::now() < deadline + ros::WallDuration(20)) {

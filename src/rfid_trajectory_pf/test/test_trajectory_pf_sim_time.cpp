@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "SyntheticRun.h"
+#include "TestOdometry.h"
 #include "rfid_sensor_model/ros/InventoryConversion.h"
 
 using namespace rfid_trajectory_pf;
@@ -36,18 +37,6 @@ void onDiagnostics(const diagnostic_msgs::DiagnosticArray::ConstPtr& msg) {
     status.clear();
     for (const auto& kv : s.values) status[kv.key] = kv.value;
   }
-}
-
-nav_msgs::Odometry odometry(double stamp, const Pose2D& p) {
-  nav_msgs::Odometry o;
-  o.header.stamp = ros::Time(stamp);
-  o.header.frame_id = "odom";
-  o.child_frame_id = "base_link";
-  o.pose.pose.position.x = p.x;
-  o.pose.pose.position.y = p.y;
-  o.pose.pose.orientation.z = std::sin(0.5 * p.theta);
-  o.pose.pose.orientation.w = std::cos(0.5 * p.theta);
-  return o;
 }
 
 // Spins until `done` or `seconds` of wall time have passed.
@@ -84,7 +73,7 @@ TEST(TrajectoryPfSimTime, StartsAtClockZeroAndRestartsAfterAJumpBack) {
 
   // Clock at 0 (sim time before any bag): the node is alive and reports, and a message stamped 0 is refused.
   setClock(0.0);
-  odom_pub.publish(odometry(0.0, Pose2D{}));
+  odom_pub.publish(test::odometryMessage(0.0, Pose2D{}));
   ASSERT_TRUE(waitFor([] { return statusValue("dropped_stamp_not_set") == 1; }, 10.0))
       << "no /diagnostics with the refused stamp-0 message while the clock is 0";
   EXPECT_EQ(statusValue("steps"), 0);
@@ -94,10 +83,10 @@ TEST(TrajectoryPfSimTime, StartsAtClockZeroAndRestartsAfterAJumpBack) {
   // The run with every stamp shifted by `offset` s.
   const auto play = [&](double offset, bool with_future_round) {
     setClock(run.stamps[0] - 0.5 + offset);
-    odom_pub.publish(odometry(run.stamps[0] - 0.5 + offset, run.odometry[0]));
+    odom_pub.publish(test::odometryMessage(run.stamps[0] - 0.5 + offset, run.odometry[0]));
     for (std::size_t s = 0; s < n; ++s) {
       setClock(run.stamps[s] + offset);
-      odom_pub.publish(odometry(run.stamps[s] + offset, run.odometry[s]));
+      odom_pub.publish(test::odometryMessage(run.stamps[s] + offset, run.odometry[s]));
       auto round = run.rounds[s];
       round.stamp += offset;
       for (auto& read : round.reads) read.stamp = round.stamp;
@@ -110,7 +99,7 @@ TEST(TrajectoryPfSimTime, StartsAtClockZeroAndRestartsAfterAJumpBack) {
       ros::WallDuration(0.002).sleep();
     }
     setClock(run.stamps.back() + 0.5 + offset);
-    odom_pub.publish(odometry(run.stamps.back() + 0.5 + offset, run.odometry.back()));
+    odom_pub.publish(test::odometryMessage(run.stamps.back() + 0.5 + offset, run.odometry.back()));
   };
   // One pose per round plus the start pose; paths[i] the latest.
   const auto fullPath = [n] { return !paths.empty() && paths.back()->poses.size() == n + 1; };

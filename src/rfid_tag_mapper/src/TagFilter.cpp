@@ -280,6 +280,8 @@ void TagFilter::updateEstimate() const {
   mean_ = origin_ + scale_ * s;
   covariance_ = scale_ * scale_ * (ss - s * s.transpose());
   covariance_ = 0.5 * (covariance_ + covariance_.transpose());
+  // E[q²] − E[q]² of a cloud collapsed onto one point rounds to ±1e-15: a variance is never negative.
+  for (int d = 0; d < 3; ++d) covariance_(d, d) = std::max(covariance_(d, d), 0.0);
   estimate_valid_ = true;
 }
 

@@ -94,6 +94,26 @@ TEST(TagFilter, WeightedMeanAndCovariance) {
   EXPECT_NEAR(f.covariance()(1, 1), 0.0, 1e-9);
 }
 
+TEST(TagFilter, VarianceOfACollapsedCloudIsNeverNegative) {
+  // All weight on one point A, far from the cloud's origin (a second point B with negligible weight keeps
+  // the box wide): the variance E[q²] − E[q]² at A is 0 up to rounding, which is negative for some weight
+  // sets (−1.9e-15 seen in a node run) unless the diagonal is clamped. It must come out >= 0 for all.
+  for (int trial = 0; trial < 300; ++trial) {
+    const int n = 20 + trial;
+    std::vector<Eigen::Vector3d> positions(n, Eigen::Vector3d(3.3 + 0.013 * trial, -7.1, 1.9));
+    std::vector<double> weights(n);
+    for (int i = 0; i < n; ++i) weights[i] = 1.0 + 0.9 * std::sin(0.37 * i + trial);
+    positions.emplace_back(-2.0, 4.0, 0.0);
+    weights.push_back(1e-200);
+    TagFilter f(params3D(), 1);
+    f.setParticles(positions, weights);
+    for (int d = 0; d < 3; ++d) {
+      EXPECT_GE(f.covariance()(d, d), 0.0) << "trial " << trial << ", axis " << d;
+      EXPECT_LT(f.covariance()(d, d), 1e-9);
+    }
+  }
+}
+
 TEST(TagFilter, ThousandsOfUpdatesNeitherUnderflowNorLoseTheTag) {
   CellLikelihoodTable table(test::nearFarModel(0.8f, 0.2f));
   TagFilter f(params3D(), 1);

@@ -65,10 +65,11 @@ TEST(TagMapperNode, MapsThePlayedBagAndServesTheMap) {
     sum += std::hypot(t.position.x - truth->position.x(), t.position.y - truth->position.y());
     ++matched;
     EXPECT_GT(t.detections, 0u);
-    // A cloud collapsed onto one particle has variance 0, computed as E[x^2] - E[x]^2: rounding may leave
-    // -1e-15 (seen); anything clearly negative is a bug.
-    EXPECT_GE(t.covariance[0], -1e-9);
-    EXPECT_GE(t.covariance[8], -1e-9);
+    // A cloud collapsed onto one particle has variance 0, computed as E[x^2] - E[x]^2, whose rounding left
+    // -1.9e-15 here before TagFilter clamped the diagonal.
+    EXPECT_GE(t.covariance[0], 0.0);
+    EXPECT_GE(t.covariance[4], 0.0);
+    EXPECT_GE(t.covariance[8], 0.0);
   }
   const double mean_2d = sum / matched;
   RecordProperty("mean_error_2d", std::to_string(mean_2d));

@@ -28,6 +28,7 @@ init_range: 0.0           # m: x/y radius of a new tag around the antenna; 0 = t
 collapse_detections: 3    # detections in a row that contradict every particle -> re-initialise the tag
 negative_information: true  # Sect. VI: non-detections of the round's other antennas, only if one detected
 likelihood_exponent: 1.0  # (0, 1]: scales every log-likelihood; 1 = the paper's Bayes update, < 1 tempers it
+min_update_distance: 0.0  # m, [0, 100]: an antenna updates a tag again only after moving more than this; 0 = every round
 
 # --- KLD-sampling (Sect. V; paper values) ---------------------------------------------------------------
 kld:

@@ -87,6 +87,7 @@ TagMapperNode::TagMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   p.kld.n_max = readParam(pnh_, "kld/n_max", 300000, 1, 100000000);
   p.negative_information = readParam(pnh_, "negative_information", true);
   p.likelihood_exponent = readParam(pnh_, "likelihood_exponent", 1.0, 1e-3, 1.0);
+  p.min_update_distance = readParam(pnh_, "min_update_distance", 0.0, 0.0, 100.0);
   p.shard_count = readParam(pnh_, "shard_count", 1, 1, 100000);
   p.shard_index = readParam(pnh_, "shard_index", 0, 0, p.shard_count - 1);
   p.threads = readParam(pnh_, "threads", 1, 1, 64);

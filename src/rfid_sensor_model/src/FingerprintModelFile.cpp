@@ -34,6 +34,7 @@ void saveFingerprintModel(const std::string& path, const FingerprintModel& model
   out << YAML::Key << "created" << YAML::Value << YAML::DoubleQuoted << info.created;
   out << YAML::Key << "pairs" << YAML::Value << info.pairs;
   out << YAML::Key << "bandwidth" << YAML::Value << info.bandwidth;
+  if (info.keys_per_round > 0.0) out << YAML::Key << "keys_per_round" << YAML::Value << info.keys_per_round;
   out << YAML::EndMap;
   out << YAML::Key << "table" << YAML::Value << YAML::BeginSeq;
   const auto& table = model.table();
@@ -71,11 +72,17 @@ FingerprintModel loadFingerprintModel(const std::string& path, std::vector<doubl
   FingerprintModelInfo info;
   if (root["info"]) {
     const YAML::Node i = root["info"];
-    checkKeys(path, i, "info", {"source", "created", "pairs", "bandwidth"}, {});
+    checkKeys(path, i, "info", {"source", "created", "pairs", "bandwidth", "keys_per_round"}, {});
     if (i["source"]) info.source = readString(path, i["source"], "info.source");
     if (i["created"]) info.created = readString(path, i["created"], "info.created");
     if (i["pairs"]) info.pairs = readInteger(path, i["pairs"], "info.pairs");
     if (i["bandwidth"]) info.bandwidth = readFinite(path, i["bandwidth"], "info.bandwidth");
+    if (i["keys_per_round"]) {
+      info.keys_per_round = readFinite(path, i["keys_per_round"], "info.keys_per_round");
+      if (!(info.keys_per_round >= 0.0 && info.keys_per_round <= 1e6)) {
+        fail(path, i["keys_per_round"], "info.keys_per_round must be in [0, 1e6]");
+      }
+    }
   }
 
   const YAML::Node table_node = root["table"];

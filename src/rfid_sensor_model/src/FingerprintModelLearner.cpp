@@ -130,6 +130,9 @@ FingerprintModelLearning FingerprintModelLearner::learn(FingerprintModelInfo inf
     }
   }
   info.pairs = static_cast<long long>(total_pairs);
+  double keys = 0.0;
+  for (const auto& f : fingerprints_) keys += static_cast<double>(f.keys.size());
+  info.keys_per_round = keys / static_cast<double>(n);
   info.bandwidth = bandwidth_sum / total_pairs;
   out.model = FingerprintModel(k_max, params_.distance_step, columns, std::move(table), std::move(info));
   return out;

@@ -182,6 +182,7 @@ TEST(FingerprintModelLearner, CountsPairsByEquAndNormalizesBayes) {
   EXPECT_NEAR(r.prior[1], 1.0 / 3.0, 1e-12);
   EXPECT_NEAR(r.prior[2], 1.0 / 6.0, 1e-12);
   EXPECT_EQ(r.model.info().pairs, 6);
+  EXPECT_DOUBLE_EQ(r.model.info().keys_per_round, (4 + 4 + 2 + 0) / 4.0);  // what a round held in training
   EXPECT_EQ(r.model.kMax(), 2);
   EXPECT_NEAR(r.model.maxDistance(), 10.1, 0.1);
   for (int c = 0; c < r.model.distanceBins(); ++c) {

@@ -163,7 +163,7 @@ FingerprintModel fingerprintModel() {
   for (int k = 0; k <= 3; ++k) {
     for (int b = 0; b < 5; ++b) t.push_back(1.0 / 3.0 + 0.01 * k + 1e-17 * b + (k == 3 && b == 4 ? -1.0 / 3.0 - 0.03 : 0.0));
   }
-  FingerprintModelInfo info{"corridor.bag", "2026-12-13", 3000000, 0.123456789};
+  FingerprintModelInfo info{"corridor.bag", "2026-12-13", 3000000, 0.123456789, 45.125};
   return FingerprintModel(3, 0.25, 5, t, info);
 }
 }  // namespace
@@ -182,7 +182,13 @@ TEST(FingerprintModelFile, RoundTripIsExact) {
   EXPECT_EQ(l.info().pairs, 3000000);
   EXPECT_EQ(l.info().bandwidth, 0.123456789);
   EXPECT_EQ(l.info().source, "corridor.bag");
+  EXPECT_EQ(l.info().keys_per_round, 45.125);
   EXPECT_EQ(loaded_prior, prior);
+  // Files from before keys_per_round was written still load; the value is then unknown (0).
+  const std::string with = readText(path), without = dropLine(with, "  keys_per_round:");
+  ASSERT_NE(without, with);
+  writeText(path, without);
+  EXPECT_EQ(loadFingerprintModel(path).info().keys_per_round, 0.0);
 }
 
 TEST(FingerprintModelFile, RefusesCorruptFiles) {
@@ -231,6 +237,8 @@ TEST(FingerprintModelFile, RefusesCorruptFiles) {
   EXPECT_NE(e.find("unknown key 'kmax'"), std::string::npos) << e;
   e = corrupt("distance_step:", "<drop line>");
   EXPECT_NE(e.find("missing key 'distance_step'"), std::string::npos) << e;
+  e = corrupt("keys_per_round: 45.125", "keys_per_round: -3");
+  EXPECT_NE(e.find("info.keys_per_round must be in [0, 1e6]"), std::string::npos) << e;
 }
 
 TEST(ShippedModels, LoadAndAnswerPlausibly) {

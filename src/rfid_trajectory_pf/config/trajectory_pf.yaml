@@ -19,6 +19,8 @@ seed: 1                    # random seed of the filter, [0, 2^31)
 rot_noise_scale: 0.0       # λ (paper Fig. 7): corrupts odometry rotation by N(0, (λ|Δθ|)^2), widens the model, [0, 10]
 odometry_wait: 2.0         # s, [0, 1e6]; a round newer odometry never covers is processed this late with the newest pose
 max_pending: 1000          # rounds waiting for odometry at most, [1, 1e6]; beyond, the oldest is dropped (queue_overflow)
+density_tolerance: 1.5     # factor, 0 (off) or [1, 100]; WARN on /diagnostics (and from estimate_trajectory) once 50 rounds
+                           # hold on average more or fewer tag/antenna pairs than the model's training rounds by more than this
 
 motion:                    # odometry motion model, standard deviations per step
   rot_per_rot: 0.05        # rad per rad turned, [0, 10]; paper 0.05

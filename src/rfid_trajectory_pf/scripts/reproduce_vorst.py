@@ -209,7 +209,7 @@ def fingerprint_density(bags, model_path):
     """How many tag/antenna pairs a round holds and how many a close revisit shares, per environment: the
     paper asks for training tags "similar in density" to the test environment, because the model maps the
     absolute EQU to a distance. Close revisit: true poses < 0.5 m and < 30° apart, > 10 s apart in time.
-    Also where the model's p(Z = k | d) peaks for the median EQU of those revisits."""
+    Also the distance the model reads for those revisits (where its p(Z = k | d) peaks, mean over them)."""
     import bisect
     import rosbag
     import yaml
@@ -249,8 +249,11 @@ def fingerprint_density(bags, model_path):
                         shared.append(len(a[2] & b[2]))
         shared.sort()
         median = shared[len(shared) // 2] if shared else 0
+        peaks = [peak(k) for k in shared]
         return {"keys_per_round": statistics.mean(sizes), "close_pairs": len(shared), "close_equ_median": median,
-                "close_equ_mean": statistics.mean(shared) if shared else 0.0, "model_peak_m": peak(median)}
+                "close_equ_mean": statistics.mean(shared) if shared else 0.0,
+                "below_k_max": sum(k < k_max for k in shared) / max(1, len(shared)),
+                "model_reads_m": statistics.mean(peaks) if peaks else 0.0, "k_max": k_max}
 
     train = bags["tune"].replace("_s%d." % TUNE_SEED, "_s%d." % DATA_SEED)
     return {"corridor, training run (model)": stats([train]), "corridor, tuning run": stats([bags["tune"]]),
@@ -372,11 +375,15 @@ def report(args, bags, sub, particles, e_mins, s_maxs, lambdas, res, t_start):
     w("")
     w("### Tag density: what a round holds and what a close revisit shares")
     w("")
-    w("| data | keys (tag/antenna pairs) per round | close revisits (< 0.5 m, < 30°) | EQU of a close revisit, median / mean | corridor model's most likely distance for that median EQU (m) |")
-    w("|---|---|---|---|---|")
+    k_max = next(iter(res["density"].values()))["k_max"]
+    w("| data | keys (tag/antenna pairs) per round | close revisits (< 0.5 m, < 30°) | EQU of a close revisit, median / mean | share with EQU < k_max = %d | distance the corridor model reads for them, mean (m) |" % k_max)
+    w("|---|---|---|---|---|---|")
     for name, d in res["density"].items():
-        w("| %s | %.1f | %d | %d / %.1f | %.2f |" % (name, d["keys_per_round"], d["close_pairs"], d["close_equ_median"],
-                                                d["close_equ_mean"], d["model_peak_m"]))
+        w("| %s | %.1f | %d | %d / %.1f | %.0f %% | %.2f |" % (name, d["keys_per_round"], d["close_pairs"],
+                                                         d["close_equ_median"], d["close_equ_mean"],
+                                                         100.0 * d["below_k_max"], d["model_reads_m"]))
+    w("")
+    w("(The distance read is where p(Z = k | d) peaks for each revisit's k; row k_max pools every k >= k_max.)")
     w("")
     w("### Model check: fingerprint model learned on office loops (cross-validated halves, N = 1000)")
     w("")

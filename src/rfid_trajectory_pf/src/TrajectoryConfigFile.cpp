@@ -129,6 +129,7 @@ TrajectoryConfig loadTrajectoryConfig(const std::string& path, const TrajectoryE
       {"rot_noise_scale", num(p.rot_noise_scale)},
       {"odometry_wait", num(p.odometry_wait)},
       {"max_pending", integer(p.max_pending, 1, 1000000)},
+      {"density_tolerance", num(p.density_tolerance)},
       {"motion", [&motion](const Reader& r, const YAML::Node& n, const std::string&) {
          readMapping(r, n, "motion/", motion);
        }},

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace rfid_trajectory_pf {
@@ -26,11 +27,16 @@ void TrajectoryEstimatorParams::validate() const {
   if (!(max_pending >= 1 && max_pending <= 1000000))
     throw std::invalid_argument("parameter max_pending = " + std::to_string(max_pending) +
                                 " out of range [1, 1000000]");
+  if (!(std::isfinite(density_tolerance) && (density_tolerance == 0.0 ||
+                                             (density_tolerance >= 1.0 && density_tolerance <= 100.0))))
+    throw std::invalid_argument("parameter density_tolerance = " + std::to_string(density_tolerance) +
+                                " out of range: 0 (off) or [1, 100]");
 }
 
 TrajectoryEstimator::TrajectoryEstimator(std::shared_ptr<const rfid_sensor_model::FingerprintModel> model,
                                          const TrajectoryEstimatorParams& params)
     : params_((params.validate(), params)),
+      model_(model),
       filter_(std::move(model), widenedFilterParams(params)),
       odometry_(params.odometry),
       builder_(params.antennas),
@@ -129,13 +135,46 @@ void TrajectoryEstimator::stepWith(const rfid_sensor_model::InventoryRound& roun
     increment.theta += params_.rot_noise_scale * std::abs(increment.theta) * unit(corruption_rng_);
   }
   const auto fingerprint = builder_.build(round);
-  if (fingerprint.keys.empty()) ++counters_.inventories_empty;
+  if (fingerprint.keys.empty()) {
+    ++counters_.inventories_empty;
+  } else {
+    ++counters_.fingerprints;
+    counters_.fingerprint_keys += fingerprint.keys.size();
+  }
   reports.push_back(filter_.step(round.stamp, increment, &fingerprint));
   // The baseline integrates the same (possibly corrupted) increments the filter sees.
   odometry_trajectory_.push_back({round.stamp, compose(odometry_trajectory_.back().pose, increment)});
   last_odom_pose_ = odom_pose;
   last_step_stamp_ = round.stamp;
   ++counters_.steps;
+}
+
+FingerprintDensity TrajectoryEstimator::fingerprintDensity() const {
+  FingerprintDensity d;
+  d.fingerprints = counters_.fingerprints;
+  if (d.fingerprints > 0) {
+    d.keys_per_round = static_cast<double>(counters_.fingerprint_keys) / static_cast<double>(d.fingerprints);
+  }
+  d.model_keys_per_round = model_->info().keys_per_round;
+  if (d.keys_per_round > 0.0 && d.model_keys_per_round > 0.0) {
+    const double ratio = d.keys_per_round / d.model_keys_per_round;
+    d.factor = std::max(ratio, 1.0 / ratio);
+  }
+  d.mismatch = params_.density_tolerance > 0.0 && d.factor > params_.density_tolerance &&
+               d.fingerprints >= FingerprintDensity::kMinFingerprints;
+  return d;
+}
+
+std::string FingerprintDensity::describe() const {
+  char text[200];
+  if (model_keys_per_round > 0.0) {
+    std::snprintf(text, sizeof text, "%.1f tag/antenna pairs per round over %zu rounds, the model was learned on %.1f",
+                  keys_per_round, fingerprints, model_keys_per_round);
+  } else {
+    std::snprintf(text, sizeof text, "%.1f tag/antenna pairs per round over %zu rounds (the model file does not say "
+                  "how many it was learned on)", keys_per_round, fingerprints);
+  }
+  return text;
 }
 
 EstimatorCounters TrajectoryEstimator::counters() const {

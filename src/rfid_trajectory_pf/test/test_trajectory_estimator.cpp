@@ -68,6 +68,56 @@ TEST(TrajectoryEstimator, BadInputIsCountedNotFatal) {
   EXPECT_NEAR(odo[4].pose.x, 1.10, 1e-9);
 }
 
+namespace {
+// A model whose file says its training rounds held `keys_per_round` tag/antenna pairs (0 = unknown).
+std::shared_ptr<const rfid_sensor_model::FingerprintModel> modelLearnedOn(double keys_per_round) {
+  const auto base = test::proximityModel(0.7);
+  rfid_sensor_model::FingerprintModelInfo info;
+  info.keys_per_round = keys_per_round;
+  return std::make_shared<rfid_sensor_model::FingerprintModel>(base->kMax(), base->distanceStep(),
+                                                              base->distanceBins(), base->table(), info);
+}
+// `rounds` rounds of `keys` reads each (EPCs E0…, one antenna), 1 s apart, with odometry covering them.
+FingerprintDensity densityAfter(double model_keys, int rounds, int keys, double tolerance = 1.5) {
+  TrajectoryEstimatorParams p = params();
+  p.density_tolerance = tolerance;
+  TrajectoryEstimator est(modelLearnedOn(model_keys), p);
+  for (int i = 0; i <= rounds + 1; ++i) est.addOdometry(i, {0.1 * i, 0, 0});
+  for (int i = 1; i <= rounds; ++i) {
+    std::vector<std::pair<std::string, std::string>> reads;
+    for (int k = 0; k < keys; ++k) reads.emplace_back("E" + std::to_string(k), "a");
+    est.addInventory(round(i, {"a"}, reads));
+  }
+  est.addInventory(round(rounds + 0.5, {"a"}, {}));  // empty rounds do not count
+  est.process(true);
+  return est.fingerprintDensity();
+}
+}  // namespace
+
+TEST(TrajectoryEstimator, ReportsRoundsUnlikeTheModelsTrainingData) {
+  // 5 pairs per round against a model learned on 10: factor 2 > 1.5, after 50 rounds.
+  FingerprintDensity d = densityAfter(10.0, 60, 5);
+  EXPECT_EQ(d.fingerprints, 60u);
+  EXPECT_DOUBLE_EQ(d.keys_per_round, 5.0);
+  EXPECT_DOUBLE_EQ(d.model_keys_per_round, 10.0);
+  EXPECT_DOUBLE_EQ(d.factor, 2.0);
+  EXPECT_TRUE(d.mismatch);
+  EXPECT_NE(d.describe().find("5.0 tag/antenna pairs per round over 60 rounds, the model was learned on 10.0"),
+            std::string::npos) << d.describe();
+  EXPECT_DOUBLE_EQ(densityAfter(10.0, 60, 20).factor, 2.0);  // more pairs than in training: the same
+  EXPECT_TRUE(densityAfter(10.0, 60, 20).mismatch);
+  EXPECT_FALSE(densityAfter(10.0, 60, 7).mismatch);      // factor 1.43 is within 1.5
+  EXPECT_FALSE(densityAfter(10.0, 49, 5).mismatch);      // too few rounds for a verdict
+  EXPECT_FALSE(densityAfter(10.0, 60, 5, 0.0).mismatch);  // check off
+  EXPECT_FALSE(densityAfter(10.0, 60, 5, 2.5).mismatch);  // wider tolerance
+  d = densityAfter(0.0, 60, 5);                           // the model file does not say
+  EXPECT_EQ(d.factor, 0.0);
+  EXPECT_FALSE(d.mismatch);
+  TrajectoryEstimatorParams bad = params();
+  bad.density_tolerance = 0.5;
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
+}
+
 TEST(TrajectoryEstimator, InventoryWaitsForOdometryThatCoversIt) {
   TrajectoryEstimator est(test::proximityModel(0.7), params());
   est.addOdometry(0.0, {0, 0, 0});

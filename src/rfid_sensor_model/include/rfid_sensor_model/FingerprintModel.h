@@ -13,6 +13,10 @@ struct FingerprintModelInfo {
   std::string created;
   long long pairs = 0;      // training pairs counted
   double bandwidth = 0.0;   // KDE bandwidth used (m), or the mean over k
+  // Mean number of tag/antenna pairs per training fingerprint; 0 = not known (older files). The model maps
+  // absolute EQU to distances, so it only fits where rounds hold about as many pairs (the paper: training
+  // tags "similar in density"); users of the model compare their rounds with this.
+  double keys_per_round = 0.0;
 };
 
 class FingerprintModel {

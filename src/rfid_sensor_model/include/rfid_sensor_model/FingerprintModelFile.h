@@ -5,7 +5,7 @@
 //   k_max: 20                  # row k_max pools every k >= k_max
 //   distance_step: 0.1         # m
 //   distance_bins: 301         # table columns: d = 0, step, ..., step * (bins - 1)
-//   info: {source: ..., created: ..., pairs: n, bandwidth: h}
+//   info: {source: ..., created: ..., pairs: n, bandwidth: h, keys_per_round: m}   # keys_per_round optional
 //   table: [[p(Z=0|d) ...], [p(Z=1|d) ...], ...]   # k_max + 1 rows
 //   prior: [p(Z=0), ..., p(Z=k_max)]                # optional, by counting
 #pragma once

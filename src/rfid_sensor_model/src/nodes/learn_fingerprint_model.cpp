@@ -70,7 +70,8 @@ int main(int argc, char** argv) {
               << report.empty << " empty, " << report.without_pose << " inventories without pose), " << report.tags
               << " tags, " << report.antennas << " antennas, " << result.model.info().pairs << " pairs in "
               << seconds << " s; p(Z=0) = " << result.prior[0] << ", mean bandwidth "
-              << result.model.info().bandwidth << " m, table " << result.model.kMax() + 1 << " x "
+              << result.model.info().bandwidth << " m, " << result.model.info().keys_per_round
+              << " tag/antenna pairs per round, table " << result.model.kMax() + 1 << " x "
               << result.model.distanceBins() << " to " << result.model.maxDistance() << " m\n";
   } catch (const CommandLineError& e) {
     std::cerr << e.what() << "\n";

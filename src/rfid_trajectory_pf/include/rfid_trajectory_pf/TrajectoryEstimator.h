@@ -33,8 +33,27 @@ struct TrajectoryEstimatorParams {
   // Rounds waiting for odometry at most; beyond that the oldest is dropped (counted as queue overflow), so
   // a node whose odometry stopped cannot grow without bound.
   int max_pending = 1000;
+  // Factor (>= 1; 0 = off) by which the mean number of tag/antenna pairs per round may differ from the
+  // model's training rounds (FingerprintModelInfo::keys_per_round) before fingerprintDensity() reports a
+  // mismatch. The model maps absolute EQU to distance: with rounds 1.6× smaller than in training, close
+  // revisits read as ~0.8 m instead of ~0.25 m apart (doc/RESULTS.md, "Tag density").
+  double density_tolerance = 1.5;
   // Throws std::invalid_argument naming the parameter, its value and the allowed range.
   void validate() const;
+};
+
+// Rounds seen against the rounds the fingerprint model was learned from.
+struct FingerprintDensity {
+  static constexpr std::size_t kMinFingerprints = 50;  // no verdict on fewer rounds
+  double keys_per_round = 0.0;        // mean over the non-empty rounds so far (0 before the first)
+  double model_keys_per_round = 0.0;  // 0 = the model file does not say
+  std::size_t fingerprints = 0;
+  // max(ratio, 1 / ratio) of the two means; 0 when either is unknown
+  double factor = 0.0;
+  // factor > density_tolerance after kMinFingerprints rounds (never when the tolerance is 0 or unknown)
+  bool mismatch = false;
+  // One line for logs and diagnostics, e.g. "27.4 tag/antenna pairs per round, the model was learned on 45.1".
+  std::string describe() const;
 };
 
 struct EstimatorCounters {
@@ -47,6 +66,8 @@ struct EstimatorCounters {
   std::size_t inventories_discarded_at_restart = 0;  // waiting rounds thrown away by restart()
   std::size_t reads_unknown_antenna = 0;     // dropped reads
   std::size_t restarts = 0;
+  std::size_t fingerprints = 0;      // non-empty rounds the filter was given
+  std::size_t fingerprint_keys = 0;  // tag/antenna pairs in them
   std::size_t steps = 0;
   std::size_t corrections = 0;
   std::size_t resamplings = 0;
@@ -79,12 +100,14 @@ class TrajectoryEstimator {
   // Odometry poses at every step (the dead-reckoning baseline at the same stamps as the estimate).
   const std::vector<StampedPose2D>& odometryTrajectory() const { return odometry_trajectory_; }
   EstimatorCounters counters() const;
+  FingerprintDensity fingerprintDensity() const;
 
  private:
   void stepWith(const rfid_sensor_model::InventoryRound& round, const Pose2D& odom_pose,
                 std::vector<StepReport>& reports);
 
   TrajectoryEstimatorParams params_;
+  std::shared_ptr<const rfid_sensor_model::FingerprintModel> model_;
   TrajectoryFilter filter_;
   OdometryTracker odometry_;
   FingerprintBuilder builder_;

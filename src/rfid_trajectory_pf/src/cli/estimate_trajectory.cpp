@@ -32,7 +32,7 @@ const char* kUsage =
     "         [--candidate-min-age s=10] [--oblivion-age s=0] [--resample-threshold f=0.05]\n"
     "         [--candidate-axis-tolerance rad=pi/2 (every candidate)]\n"
     "         [--rot-per-rot a=0.05] [--rot-per-trans a=0.02] [--trans-per-trans a=0.02]\n"
-    "         [--odometry-wait s=2]\n"
+    "         [--odometry-wait s=2] [--density-tolerance factor=1.5 (0 = off)]\n"
     "         [--odom-topic /odom] [--inventory-topic /rfid/inventory]\n"
     "         [--odometry-out <odom.tum>] [--stats-out <stats.json>] [--trace-out <steps.csv>] [--quiet]\n";
 
@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
     }
     args[a] = argv[++i];
   }
-  static const char* known[] = {"--bag", "--config", "--model", "--odometry-wait", "--candidate-axis-tolerance", "--out", "--particles", "--e-min", "--s-max", "--seed",
+  static const char* known[] = {"--bag", "--config", "--model", "--odometry-wait", "--density-tolerance", "--candidate-axis-tolerance", "--out", "--particles", "--e-min", "--s-max", "--seed",
                                 "--rot-noise-scale", "--candidate-min-age", "--oblivion-age",
                                 "--resample-threshold", "--rot-per-rot", "--rot-per-trans",
                                 "--trans-per-trans", "--odom-topic", "--inventory-topic", "--odometry-out",
@@ -130,6 +130,7 @@ int main(int argc, char** argv) {
     f.motion.trans_per_trans = number(args, "--trans-per-trans", f.motion.trans_per_trans);
     p.rot_noise_scale = number(args, "--rot-noise-scale", p.rot_noise_scale);
     p.odometry_wait = number(args, "--odometry-wait", p.odometry_wait);
+    p.density_tolerance = number(args, "--density-tolerance", p.density_tolerance);
     const std::string odom_topic = args.count("--odom-topic") ? args["--odom-topic"] : "/odom";
     const std::string inv_topic = args.count("--inventory-topic") ? args["--inventory-topic"] : "/rfid/inventory";
 
@@ -193,6 +194,13 @@ int main(int argc, char** argv) {
     const std::size_t tail = std::min<std::size_t>(100, correction_ms.size());
     for (std::size_t i = correction_ms.size() - tail; i < correction_ms.size(); ++i) last100 += correction_ms[i];
     if (tail > 0) last100 /= tail;
+    const auto density = estimator.fingerprintDensity();
+    // Not silenced by --quiet: the estimate is likely biased, whoever reads the output should know.
+    if (density.mismatch) {
+      std::cerr << "estimate_trajectory: warning: tag density unlike the model's training data: " << density.describe()
+                << " (factor " << density.factor << " > --density-tolerance " << p.density_tolerance
+                << "); the model maps absolute tag counts to distances, so loop closures will be biased\n";
+    }
     std::ostringstream json;
     json << "{\"particles\": " << f.particles << ", \"e_min\": " << f.e_min << ", \"s_max\": " << f.s_max
          << ", \"seed\": " << f.seed << ", \"rot_noise_scale\": " << p.rot_noise_scale
@@ -208,7 +216,10 @@ int main(int argc, char** argv) {
          << ", \"reads_unknown_antenna\": " << c.reads_unknown_antenna + intake.dropped_reads << ", \"odometry_messages\": " << odom_messages
          << ", \"odometry_out_of_order\": " << oc.out_of_order << ", \"odometry_jumps\": " << oc.jumps
          << ", \"odometry_gaps\": " << oc.gaps << ", \"odometry_non_finite\": " << oc.non_finite
-         << ", \"inventories_queue_overflow\": " << c.inventories_queue_overflow << "}";
+         << ", \"inventories_queue_overflow\": " << c.inventories_queue_overflow
+         << ", \"keys_per_round\": " << density.keys_per_round
+         << ", \"model_keys_per_round\": " << density.model_keys_per_round
+         << ", \"density_mismatch\": " << (density.mismatch ? "true" : "false") << "}";
     if (args.count("--stats-out")) {
       std::ofstream s(args["--stats-out"]);
       s << json.str() << "\n";

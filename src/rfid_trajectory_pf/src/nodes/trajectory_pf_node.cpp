@@ -85,6 +85,7 @@ class TrajectoryPfNode {
     p.odometry_wait = readParam(pnh, "odometry_wait", p.odometry_wait, 0.0, 1e6);
     p.rot_noise_scale = readParam(pnh, "rot_noise_scale", p.rot_noise_scale, 0.0, 10.0);
     p.max_pending = readParam(pnh, "max_pending", p.max_pending, 1, 1000000);
+    p.density_tolerance = readParam(pnh, "density_tolerance", p.density_tolerance, 0.0, 100.0);
     p.antennas = readParam(pnh, "antennas", std::vector<std::string>{});
     for (const auto& a : p.antennas)
       if (a.empty()) rfid_sensor_model::failParam(pnh, "antennas", "contains an empty frame name");
@@ -259,6 +260,13 @@ class TrajectoryPfNode {
     } else if (!estimator_->started()) {
       stat.mergeSummary(diagnostic_msgs::DiagnosticStatus::OK, "waiting for odometry");
     }
+    const auto density = estimator_->fingerprintDensity();
+    if (density.mismatch) {
+      stat.mergeSummary(diagnostic_msgs::DiagnosticStatus::WARN,
+                        "tag density unlike the model's training data: " + density.describe());
+    }
+    stat.add("keys_per_round", density.keys_per_round);
+    stat.add("model_keys_per_round", density.model_keys_per_round);
     stat.add("time_jumps", time_jumps_);
     stat.add("last_time_jump", last_jump_.empty() ? "none" : last_jump_);
     stat.add("steps", c.steps);
@@ -276,6 +284,15 @@ class TrajectoryPfNode {
     const auto reports = estimator_->process();
     syncCounters();
     if (reports.empty()) return;
+    if (!density_warned_) {
+      const auto density = estimator_->fingerprintDensity();
+      if (density.mismatch) {
+        density_warned_ = true;
+        ROS_WARN("rfid_trajectory_pf: %s (factor %.2f > density_tolerance): the fingerprint model maps absolute "
+                 "tag counts to distances, so loop closures here will be biased; learn the model where tags "
+                 "are similar in density", density.describe().c_str(), density.factor);
+      }
+    }
     steps_ += reports.size();
     const auto& filter = estimator_->filter();
     const ros::Time stamp(filter.lastStamp());
@@ -331,6 +348,7 @@ class TrajectoryPfNode {
 
   std::unique_ptr<rfid_trajectory_pf::TrajectoryEstimator> estimator_;
   std::unique_ptr<rfid_sensor_model::NodeDiagnostics> diagnostics_;
+  bool density_warned_ = false;
   ros::Publisher path_pub_, particles_pub_, pose_pub_;
   ros::Subscriber odom_sub_, inventory_sub_;
   ros::WallTimer clock_timer_;

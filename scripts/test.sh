@@ -13,6 +13,7 @@ sanitize="${RFID_SANITIZE:-1}"
 
 total_passed=0
 total_failed=0
+total_skipped=0
 
 # Runs one configuration's tests and adds its counts; returns non-zero on failure or zero tests.
 run_suite() {
@@ -34,12 +35,24 @@ run_suite() {
   local summary rc=0
   summary=$(catkin_test_results "$build_dir/test_results" --all 2>&1) || rc=$?
   echo "$summary" | grep -v -E '^(Skipping|Ignoring)' | tail -n 40
-  local tests bad skipped
-  read -r tests bad skipped < <("$here/count_test_results.py" "$build_dir/test_results")
+  local tests bad skipped counts
+  # The counter failing (or printing anything but three counts) fails the suite: never a pass by default.
+  if ! counts=$("$here/count_test_results.py" "$build_dir/test_results"); then
+    echo "test.sh: $mode: counting the test results failed" >&2
+    total_failed=$((total_failed + 1))
+    return 1
+  fi
+  read -r tests bad skipped <<< "$counts"
+  if ! [[ "$tests" =~ ^[0-9]+$ && "$bad" =~ ^[0-9]+$ && "$skipped" =~ ^[0-9]+$ ]]; then
+    echo "test.sh: $mode: the result counter printed '$counts', not three counts" >&2
+    total_failed=$((total_failed + 1))
+    return 1
+  fi
   # A launch test runner that failed without writing a failing result still fails the suite.
   if [ "$launch_rc" -ne 0 ] && [ "$bad" -eq 0 ]; then bad=1; fi
   total_passed=$((total_passed + tests - bad - skipped))
   total_failed=$((total_failed + bad))
+  total_skipped=$((total_skipped + skipped))
   if [ "$tests" -eq 0 ]; then
     echo "test.sh: $mode: no test results at all (did the build fail?)" >&2
     total_failed=$((total_failed + 1))
@@ -49,16 +62,18 @@ run_suite() {
     echo "test.sh: $mode: $bad of $tests tests failed" >&2
     return 1
   fi
-  echo "test.sh: $mode: all $tests tests passed"
+  local skip_note=""
+  [ "$skipped" -gt 0 ] && skip_note=", $skipped skipped (named above)"
+  echo "test.sh: $mode: all $((tests - skipped)) tests passed$skip_note"
 }
 
 status=0
+checks_failed=0
 # The README's parameter tables are generated from config/*.yaml: a default changed in one place only fails.
-if /usr/bin/python3 "$here/param_tables.py" --check; then
-  total_passed=$((total_passed + 1))
-else
+# A check of the tree, not a test case: it fails the suite but is not counted among the tests.
+if ! /usr/bin/python3 "$here/param_tables.py" --check; then
   echo "test.sh: README parameter tables differ from config/*.yaml: run scripts/param_tables.py" >&2
-  total_failed=$((total_failed + 1))
+  checks_failed=$((checks_failed + 1))
   status=1
 fi
 if [ "$sanitize" != "only" ]; then
@@ -71,5 +86,5 @@ if [ "$sanitize" != "0" ]; then
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$here/sanitizers/ubsan.supp"
   run_suite sanitize "$RFID_ROOT/build_asan" "$RFID_ROOT/devel_asan" || status=1
 fi
-echo "${total_passed} passed, ${total_failed} failed"
+echo "${total_passed} passed, ${total_failed} failed, ${total_skipped} skipped; ${checks_failed} tree checks failed"
 exit $status

@@ -14,9 +14,35 @@ results="$(cd "$results" && pwd)"
 
 passed=0
 failed=()
+# A test that plays a real recording from shared/ beside the checkout (as in CI) is reported as skipped,
+# with the path it looked for, where that folder is absent (a clone of the repository alone).
+missing_real_data() {
+  local ref path
+  for ref in $(grep -o '\$(dirname)/[^" ]*shared/data/real/[^" ]*' "$1" | sort -u); do
+    path="${ref/\$(dirname)/$here}"
+    [ -e "$path" ] || { realpath -m "$path"; return 0; }
+  done
+  return 1
+}
+write_skipped() {  # <name> <reason>: one skipped JUnit case, counted by scripts/count_test_results.py
+  local reason="${2//&/&amp;}"
+  reason="${reason//</&lt;}"
+  cat > "$results/launch/$1.xml" <<XML
+<?xml version="1.0" encoding="utf-8"?>
+<testsuite name="$1" tests="1" errors="0" failures="0" skipped="1"><testcase classname="launch.$1" name="$1"><skipped message="$reason"/></testcase></testsuite>
+XML
+}
+skipped=()
+mkdir -p "$results/launch"
 for test_file in "$here"/*.test; do
   name="$(basename "$test_file" .test)"
   start=$SECONDS
+  if missing="$(missing_real_data "$test_file")"; then
+    echo "run_launch_tests.sh: $name: SKIPPED (real recording not found: $missing)"
+    write_skipped "$name" "real recording not found: $missing"
+    skipped+=("$name")
+    continue
+  fi
   # launch/ is no ROS package: --pkgdir/--package name it for rostest's result files.
   if rostest --pkgdir="$root/launch" --package=launch --results-base-dir="$results" \
        --results-filename="$name.xml" "$test_file"; then
@@ -35,5 +61,5 @@ else
   echo "run_launch_tests.sh: replay_agreement: FAIL ($((SECONDS - start)) s)" >&2
   failed+=(replay_agreement)
 fi
-echo "run_launch_tests.sh: ${passed} passed, ${#failed[@]} failed${failed:+: ${failed[*]}}"
+echo "run_launch_tests.sh: ${passed} passed, ${#failed[@]} failed${failed:+: ${failed[*]}}, ${#skipped[@]} skipped${skipped:+: ${skipped[*]}}"
 [ ${#failed[@]} -eq 0 ]

@@ -15,4 +15,5 @@ check_reader_clock: true         # compare each read's reader clock with its arr
 max_clock_skew: 5.0              # s, in [0.001, 1e6]: allowed change of (arrival - reader clock) from the usual
 clock_reanchor_reads: 20         # in [1, 1e6]: this many reads agreeing on a new clock offset re-anchor it (reader reboot)
 time_jump_tolerance: 1.0         # s, in [0, 3600]: ROS time going back by more restarts the rounds (bag loop)
+max_reads_before_clock: 1000     # in [0, 1e6]: reads arriving before the first /clock are held (then stamped with the first valid time); beyond this many, no_clock drops
 diagnostics_period: 1.0          # s, in [0.1, 60]: /diagnostics publication period (wall clock)

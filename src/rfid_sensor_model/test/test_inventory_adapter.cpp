@@ -4,12 +4,17 @@
 #include <ros/ros.h>
 
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <set>
+#include <string>
 
 // The real recording at 4x: 1932 reads of 10 tags over 40.7 s, RSSI -79..-41 dBm, four EU channels.
 TEST(InventoryAdapter, RealMercuryBagBecomesInventoryRounds) {
-  ros::NodeHandle nh;
+  ros::NodeHandle nh, pnh("~");
+  // The real recordings live in shared/ beside the checkout (as in CI), not in the repository.
+  const std::string bag = pnh.param<std::string>("bag", "");
+  if (!std::ifstream(bag).good()) GTEST_SKIP() << "real recording not found: " << bag;
   std::vector<rfid_msgs::Inventory> rounds;
   ros::Subscriber sub = nh.subscribe<rfid_msgs::Inventory>(
       "/rfid/inventory", 1000, [&](const rfid_msgs::Inventory::ConstPtr& m) { rounds.push_back(*m); });

@@ -1,5 +1,6 @@
-// inventory_adapter under sim time from this test's /clock: no_clock before the first /clock, and a jump
-// back of ROS time publishes the open round and restarts the windows (rounds stamped in the new time).
+// inventory_adapter under sim time from this test's /clock: a read before the first /clock is held and
+// taken at the first valid time (rosbag play cannot keep /clock ahead of the data topics), and a jump back
+// of ROS time publishes the open round and restarts the windows (rounds stamped in the new time).
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
 #include <rfid_msgs/Inventory.h>
@@ -20,7 +21,7 @@ std::string mercury(const std::string& epc, double reader_s) {
 
 }  // namespace
 
-TEST(InventoryAdapter, DropsReadsWithoutClockAndRestartsAfterATimeJump) {
+TEST(InventoryAdapter, HoldsReadsBeforeTheClockAndRestartsAfterATimeJump) {
   ros::NodeHandle nh;
   std::vector<rfid_msgs::Inventory> rounds;
   std::map<std::string, std::string> values;
@@ -59,7 +60,7 @@ TEST(InventoryAdapter, DropsReadsWithoutClockAndRestartsAfterATimeJump) {
     reads.publish(m);
     settle();
   };
-  read(mercury("AA01", 999.0));  // no /clock yet: ROS time 0
+  read(mercury("AA00", 999.9));  // no /clock yet: ROS time 0, held
   setClock(1000.0);
   read(mercury("AA01", 1000.0));
   setClock(1000.1);
@@ -73,14 +74,19 @@ TEST(InventoryAdapter, DropsReadsWithoutClockAndRestartsAfterATimeJump) {
   }
   ASSERT_EQ(rounds.size(), 2u);
   EXPECT_EQ(rounds[0].header.stamp, ros::Time(1000.5));  // published when time jumped back
-  ASSERT_EQ(rounds[0].reads.size(), 2u);
-  EXPECT_EQ(rounds[0].reads[1].epc, "AA02");
+  // The held read is first, stamped with the first valid time (1000 s), in the window opened by it.
+  ASSERT_EQ(rounds[0].reads.size(), 3u);
+  EXPECT_EQ(rounds[0].reads[0].epc, "AA00");
+  EXPECT_EQ(rounds[0].reads[0].stamp, ros::Time(1000.0));
+  EXPECT_EQ(rounds[0].reads[1].epc, "AA01");
+  EXPECT_EQ(rounds[0].reads[2].epc, "AA02");
   EXPECT_EQ(rounds[1].header.stamp, ros::Time(900.5));  // windows restarted at the first read after the jump
   ASSERT_EQ(rounds[1].reads.size(), 1u);
   EXPECT_EQ(rounds[1].reads[0].epc, "AA03");
-  EXPECT_EQ(values["dropped_no_clock"], "1");
+  EXPECT_EQ(values["dropped_no_clock"], "0");
+  EXPECT_EQ(values["reads_held_before_clock"], "1");
   EXPECT_EQ(values["time_jumps"], "1");
-  EXPECT_EQ(values["reads_accepted"], "3");
+  EXPECT_EQ(values["reads_accepted"], "4");
   // The reader clock was anchored anew after the jump: AA03 is not "from the past".
   EXPECT_EQ(values["dropped_read_from_past"], "0");
   EXPECT_EQ(values["late_reads"], "0");

@@ -5,8 +5,11 @@
 //
 // Every refused read is counted per kind on /diagnostics (NodeDiagnostics): malformed_string, bad_rssi
 // (NaN or outside [min_rssi, max_rssi]), unknown_antenna_port, read_from_past / read_from_future (the
-// read's reader clock disagrees with its arrival time, ReaderClockCheck), no_clock (ROS time 0: sim time
-// before the first /clock). ROS time jumping back (a bag replayed or looped) closes the open round and
+// read's reader clock disagrees with its arrival time, ReaderClockCheck), no_clock (ROS time 0 and the
+// buffer of max_reads_before_clock full). Under `rosbag play --clock` a read can reach the adapter before
+// the first /clock does (the two topics travel on different connections, so their order is not kept):
+// such reads are held and taken, stamped with the first valid ROS time, as soon as the clock runs, rather
+// than lost. ROS time jumping back (a bag replayed or looped) closes the open round and
 // starts the windows anew instead of sorting new reads into an old round.
 //
 // Parameters (private, defaults and ranges in config/inventory_adapter.yaml and the package README).
@@ -61,6 +64,8 @@ class InventoryAdapter {
     const double skew = readParam<double>(pnh, "max_clock_skew", 5.0, 0.001, 1e6);
     const int reanchor = readParam<int>(pnh, "clock_reanchor_reads", 20, 1, 1000000);
     const double jump = readParam<double>(pnh, "time_jump_tolerance", 1.0, 0.0, 3600.0);
+    max_reads_before_clock_ = static_cast<std::size_t>(
+        readParam<int>(pnh, "max_reads_before_clock", 1000, 0, 1000000));
     const double diagnostics_period = readParam<double>(pnh, "diagnostics_period", 1.0, 0.1, 60.0);
     const std::string input = nonEmpty(pnh, "input_topic", "/rfid/rfid_detect");
     const std::string output = nonEmpty(pnh, "output_topic", "/rfid/inventory");
@@ -98,9 +103,28 @@ class InventoryAdapter {
     }
     const double now = ros::Time::now().toSec();
     if (!followClock(now)) {
-      diagnostics_->drop("no_clock", "ROS time is 0 (use_sim_time without /clock?)");
+      if (before_clock_.size() < max_reads_before_clock_) {
+        before_clock_.push_back(r);
+      } else {
+        diagnostics_->drop("no_clock", "ROS time is 0 (use_sim_time without /clock?) and " +
+                                           std::to_string(max_reads_before_clock_) + " reads wait already");
+      }
       return;
     }
+    takeHeldReads(now);
+    take(r, now);
+  }
+
+  // Reads that came before the first /clock, in their order of arrival, stamped with the first valid time.
+  void takeHeldReads(double now) {
+    if (before_clock_.empty()) return;
+    std::vector<MercuryRead> held;
+    held.swap(before_clock_);
+    held_before_clock_ += static_cast<long long>(held.size());
+    for (const MercuryRead& r : held) take(r, now);
+  }
+
+  void take(const MercuryRead& r, double now) {
     TagReadData d;
     if (!toTagRead(r, params_.antennas, now, d)) {
       diagnostics_->drop("unknown_antenna_port", "port " + std::to_string(r.field) + " but only " +
@@ -126,6 +150,7 @@ class InventoryAdapter {
   void onTimer(const ros::TimerEvent&) {
     const double now = ros::Time::now().toSec();
     if (!followClock(now)) return;
+    takeHeldReads(now);
     std::vector<InventoryRound> rounds;
     grouper_->advanceTo(now, rounds);
     publish(rounds);
@@ -155,6 +180,7 @@ class InventoryAdapter {
 
   void status(diagnostic_updater::DiagnosticStatusWrapper& s) {
     s.add("reads_accepted", accepted_);
+    s.add("reads_held_before_clock", held_before_clock_);
     s.add("rounds_published", published_);
     s.add("late_reads", late_before_ + grouper_->lateReads());
     s.add("time_jumps", jumps_->jumps());
@@ -165,6 +191,9 @@ class InventoryAdapter {
   InventoryGrouperParams params_;
   double min_rssi_ = -150.0, max_rssi_ = 30.0;
   bool check_reader_clock_ = true;
+  std::size_t max_reads_before_clock_ = 1000;
+  std::vector<MercuryRead> before_clock_;
+  long long held_before_clock_ = 0;
   std::unique_ptr<ReaderClockCheck> clock_;
   std::unique_ptr<TimeJumpDetector> jumps_;
   std::unique_ptr<InventoryGrouper> grouper_;

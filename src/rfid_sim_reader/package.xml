@@ -7,6 +7,7 @@
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
   <depend>rfid_msgs</depend>
+  <depend>rfid_llrp</depend>
   <depend>roscpp</depend>
   <depend>rosbag</depend>
   <depend>tf2</depend>

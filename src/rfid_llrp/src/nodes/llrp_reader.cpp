@@ -1,0 +1,250 @@
+// llrp_reader: an LLRP reader (Impinj Speedway / R420 / R700, Zebra FX, ...) as rfid_msgs/Inventory rounds.
+// The protocol, the session and the reconnection are the ROS-free rfid_llrp::LlrpClient, run on its own
+// thread; this node reads the parameters, maps reader time to ROS time (rfid_sensor_model's
+// ReaderClockCheck: the usual arrival - reader time offset, re-anchored after a reboot), names the antennas
+// and publishes. Every refusal of the reader and every dropped round or read is counted on /diagnostics.
+#include "InventoryFromRound.h"
+#include "rfid_llrp/LlrpClient.h"
+#include "rfid_llrp/LlrpTypes.h"
+#include "rfid_sensor_model/ReaderClockCheck.h"
+#include "rfid_sensor_model/ros/NodeDiagnostics.h"
+#include "rfid_sensor_model/ros/ParamCheck.h"
+
+#include <ros/ros.h>
+#include <rfid_msgs/Inventory.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+using namespace rfid_llrp;
+using rfid_sensor_model::failParam;
+using rfid_sensor_model::NodeDiagnostics;
+using rfid_sensor_model::ParamError;
+using rfid_sensor_model::ReaderClockCheck;
+using rfid_sensor_model::readParam;
+using rfid_sensor_model::readParamChoice;
+
+namespace {
+
+std::string nonEmpty(const ros::NodeHandle& pnh, const std::string& name, const std::string& default_value) {
+  const std::string value = readParam<std::string>(pnh, name, default_value);
+  if (value.empty()) failParam(pnh, name, "must not be empty");
+  return value;
+}
+
+class LlrpReaderNode {
+ public:
+  LlrpReaderNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
+    LlrpClientConfig c;
+    c.host = readParam<std::string>(pnh, "host", "");
+    if (c.host.empty()) failParam(pnh, "host", "is required: the reader's host name or IP address");
+    c.port = static_cast<std::uint16_t>(readParam<int>(pnh, "port", kDefaultPort, 1, 65535));
+    const auto ports = readParam<std::vector<int>>(pnh, "antenna_ports", {1});
+    const auto frames = readParam<std::vector<std::string>>(pnh, "antenna_frames", {"rfid_antenna"});
+    if (ports.empty()) failParam(pnh, "antenna_ports", "must name at least one port");
+    if (ports.size() != frames.size()) {
+      failParam(pnh, "antenna_frames", "has " + std::to_string(frames.size()) + " entries, antenna_ports " +
+                                           std::to_string(ports.size()) + ": one frame per port");
+    }
+    c.antennas.clear();
+    for (std::size_t i = 0; i < ports.size(); ++i) {
+      if (ports[i] < 1 || ports[i] > 65535) {
+        failParam(pnh, "antenna_ports", "value " + std::to_string(ports[i]) + " is outside the allowed range [1, 65535]");
+      }
+      if (frames[i].empty()) failParam(pnh, "antenna_frames", "must not contain an empty frame name");
+      for (std::size_t j = 0; j < i; ++j) {
+        if (ports[j] == ports[i]) failParam(pnh, "antenna_ports", "names port " + std::to_string(ports[i]) + " twice");
+        if (frames[j] == frames[i]) failParam(pnh, "antenna_frames", "names '" + frames[i] + "' twice");
+      }
+      c.antennas.push_back(static_cast<std::uint16_t>(ports[i]));
+      antennas_.push_back({static_cast<std::uint16_t>(ports[i]), frames[i]});
+    }
+    const double tx = readParam<double>(pnh, "tx_power", 0.0, 0.0, 40.0);
+    c.tx_power_dbm = tx == 0.0 ? std::nan("") : tx;
+    c.round_duration_s = readParam<double>(pnh, "round_duration", 0.5, 0.01, 60.0);
+    c.session = readParam<int>(pnh, "session", 1, -1, 3);
+    c.tag_population = readParam<int>(pnh, "tag_population", 32, 1, 65535);
+    c.impinj_extensions = readParamChoice(pnh, "impinj_extensions", "auto", {"auto", "on", "off"});
+    c.impinj_search_mode = readParam<int>(pnh, "impinj_search_mode", 2, 0, 3);
+    c.reset_to_factory_default = readParam<bool>(pnh, "reset_to_factory_default", true);
+    c.keepalive_s = readParam<double>(pnh, "keepalive", 5.0, 0.0, 3600.0);
+    c.connect_timeout_s = readParam<double>(pnh, "connect_timeout", 5.0, 0.1, 600.0);
+    c.response_timeout_s = readParam<double>(pnh, "response_timeout", 5.0, 0.1, 600.0);
+    c.reconnect_min_s = readParam<double>(pnh, "reconnect_min", 0.5, 0.01, 600.0);
+    c.reconnect_max_s = readParam<double>(pnh, "reconnect_max", 8.0, c.reconnect_min_s, 3600.0);
+    c.round_grace_s = readParam<double>(pnh, "round_grace", 0.3, 0.0, 60.0);
+    c.rospec_id = static_cast<std::uint32_t>(readParam<int>(pnh, "rospec_id", 1, 1, 2147483647));
+    reader_clock_ = readParamChoice(pnh, "clock", "offset", {"offset", "reader"}) == "reader";
+    const double skew = readParam<double>(pnh, "max_clock_skew", 5.0, 0.001, 1e6);
+    const int reanchor = readParam<int>(pnh, "clock_reanchor_rounds", 20, 1, 1000000);
+    base_frame_ = nonEmpty(pnh, "base_frame", "base_link");
+    reader_ = nonEmpty(pnh, "reader", "llrp_reader");
+    const std::string output = nonEmpty(pnh, "output_topic", "/rfid/inventory");
+    const double diagnostics_period = readParam<double>(pnh, "diagnostics_period", 1.0, 0.1, 60.0);
+    config_ = c;
+
+    clock_check_ = std::make_unique<ReaderClockCheck>(skew, reanchor);
+    diagnostics_ = std::make_unique<NodeDiagnostics>(
+        nh, pnh, reader_, "llrp reader", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { status(s); },
+        diagnostics_period);
+    for (const char* kind : {"round_from_past", "round_from_future", "no_clock", "unknown_antenna_port",
+                             "reads_of_unfinished_round", "rounds_while_disconnected", "malformed_message"}) {
+      diagnostics_->declare(kind);
+    }
+    pub_ = nh.advertise<rfid_msgs::Inventory>(output, 100);
+
+    LlrpClientCallbacks cb;
+    cb.round = [this](Round&& r, double arrival) { onRound(std::move(r), arrival); };
+    cb.connected = [this](const ReaderCapabilities& caps, double tx_dbm, bool impinj) {
+      tx_power_ = static_cast<float>(tx_dbm);
+      impinj_ = impinj;
+      ROS_INFO_STREAM("llrp_reader: session with " << config_.host << ":" << config_.port << " (manufacturer "
+                      << caps.manufacturer << ", model " << caps.model << ", firmware '" << caps.firmware << "', "
+                      << caps.max_antennas << " antennas, tx power " << tx_dbm << " dBm, Impinj extensions "
+                      << (impinj ? "on" : "off") << ")");
+    };
+    cb.disconnected = [this](const std::string& reason, std::size_t lost) {
+      ROS_WARN_STREAM("llrp_reader: connection lost (" << reason << "); reconnecting");
+      if (lost > 0) diagnostics_->drop("reads_of_unfinished_round", reason, lost);
+      std::lock_guard<std::mutex> lock(mutex_);
+      after_reconnect_ = true;
+    };
+    cb.refusal = [this](const std::string& request, const LlrpStatus& s) {
+      ROS_ERROR_STREAM("llrp_reader: the reader refused " << request << ": " << s.text());
+      std::lock_guard<std::mutex> lock(mutex_);
+      last_refusal_ = request + ": " + s.text();
+    };
+    cb.problem = [this](const std::string& what) {
+      if (what.rfind("undecodable", 0) == 0) {
+        diagnostics_->drop("malformed_message", what);
+      } else {
+        ROS_WARN_STREAM_THROTTLE(10.0, "llrp_reader: " << what);
+      }
+    };
+    cb.info = [](const std::string& what) { ROS_INFO_STREAM("llrp_reader: " << what); };
+    client_ = std::make_unique<LlrpClient>(config_, cb, [] { return ros::Time::now().toSec(); });
+    thread_ = std::thread([this] { client_->run(stop_); });
+    ROS_INFO_STREAM("llrp_reader: " << config_.host << ":" << config_.port << ", " << antennas_.size()
+                    << " antennas, rounds of " << config_.round_duration_s << " s -> " << output
+                    << ", clock " << (reader_clock_ ? "reader" : "offset"));
+  }
+
+  ~LlrpReaderNode() {
+    stop_ = true;
+    if (thread_.joinable()) thread_.join();  // STOP_ROSPEC, DELETE_ROSPEC, CLOSE_CONNECTION
+  }
+
+ private:
+  void onRound(Round&& r, double arrival) {
+    if (arrival <= 0.0) {
+      diagnostics_->drop("no_clock", "ROS time is 0 (use_sim_time without /clock?)");
+      return;
+    }
+    const double reader_time = 1e-6 * static_cast<double>(r.end_us);
+    double offset = 0.0;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      const ReaderClockCheck::Result c = clock_check_->check(arrival, reader_time);
+      if (c != ReaderClockCheck::Result::kOk) {
+        const bool past = c == ReaderClockCheck::Result::kFromPast;
+        diagnostics_->drop(past ? "round_from_past" : "round_from_future",
+                           "round end " + std::to_string(reader_time) + " s (reader clock) arrived at " +
+                               std::to_string(arrival) + " s, off the usual offset by more than max_clock_skew");
+        return;
+      }
+      offset = reader_clock_ ? 0.0 : clock_check_->offset();
+      // Rounds lost while the connection was down: the gap to the last round in round periods.
+      if (after_reconnect_ && have_last_ && period_ > 0.0) {
+        const double gap = reader_time - last_end_;
+        const long missed = std::lround(gap / period_) - 1;
+        if (missed > 0) {
+          lost_rounds_ += static_cast<std::uint64_t>(missed);
+          diagnostics_->drop("rounds_while_disconnected",
+                             std::to_string(missed) + " rounds (" + std::to_string(gap) + " s without rounds)",
+                             static_cast<std::uint64_t>(missed));
+        }
+      } else if (have_last_) {
+        const double p = reader_time - last_end_;
+        if (p > 0.0) period_ = period_ == 0.0 ? p : 0.9 * period_ + 0.1 * p;
+      }
+      after_reconnect_ = false;
+      have_last_ = true;
+      last_end_ = reader_time;
+    }
+    rfid_msgs::Inventory inv;
+    std::size_t unknown = 0;
+    toInventory(r, antennas_, base_frame_, reader_, tx_power_, offset, inv, unknown);
+    if (unknown > 0) diagnostics_->drop("unknown_antenna_port", "reads from a port not in antenna_ports", unknown);
+    ++published_;
+    reads_ += inv.reads.size();
+    pub_.publish(inv);
+  }
+
+  void status(diagnostic_updater::DiagnosticStatusWrapper& s) {
+    const LlrpClientCounters& c = client_->counters();
+    const bool up = client_->connected();
+    if (!up) s.summary(diagnostic_msgs::DiagnosticStatus::WARN, "not connected to " + config_.host);
+    if (c.refusals > 0 && up) {
+      s.summary(diagnostic_msgs::DiagnosticStatus::WARN, "connected; the reader refused " +
+                                                            std::to_string(c.refusals.load()) + " requests");
+    }
+    s.add("connected", up);
+    s.add("host", config_.host + ":" + std::to_string(config_.port));
+    s.add("impinj_extensions", impinj_.load());
+    s.add("sessions", c.connections.load());
+    s.add("reconnects", c.disconnects.load());
+    s.add("connection_failures", c.connection_failures.load());
+    s.add("refusals", c.refusals.load());
+    s.add("reader_exceptions", c.reader_exceptions.load());
+    s.add("keepalives", c.keepalives.load());
+    s.add("reports", c.reports.load());
+    s.add("rounds_published", published_.load());
+    s.add("reads_published", reads_.load());
+    std::lock_guard<std::mutex> lock(mutex_);
+    s.add("rounds_lost_while_disconnected", lost_rounds_);
+    s.add("round_period_s", period_);
+    s.add("reader_clock_offset_s", clock_check_->offset());
+    s.add("reader_clock_reanchors", clock_check_->reanchors());
+    s.add("last_refusal", last_refusal_);
+  }
+
+  LlrpClientConfig config_;
+  std::vector<AntennaFrame> antennas_;
+  std::string base_frame_, reader_;
+  bool reader_clock_ = false;
+  std::atomic<float> tx_power_{std::nanf("")};
+  std::atomic<bool> impinj_{false};
+  std::unique_ptr<ReaderClockCheck> clock_check_;
+  std::unique_ptr<NodeDiagnostics> diagnostics_;
+  ros::Publisher pub_;
+  std::unique_ptr<LlrpClient> client_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+  std::mutex mutex_;
+  bool after_reconnect_ = false, have_last_ = false;
+  double last_end_ = 0.0, period_ = 0.0;
+  std::uint64_t lost_rounds_ = 0;
+  std::string last_refusal_;
+  std::atomic<std::uint64_t> published_{0}, reads_{0};
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "llrp_reader");
+  ros::NodeHandle nh, pnh("~");
+  try {
+    LlrpReaderNode node(nh, pnh);
+    ros::spin();
+  } catch (const ParamError&) {
+    return 2;
+  } catch (const std::exception& e) {
+    ROS_FATAL_STREAM("llrp_reader: " << e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -18,6 +18,7 @@ NODES = [
     ("rfid_floor_localizer_node", "src/rfid_floor_localizer/config/floor_localizer.yaml"),
     ("inventory_adapter", "src/rfid_sensor_model/config/inventory_adapter.yaml"),
     ("antenna_model_view", "src/rfid_sensor_model/config/antenna_model_view.yaml"),
+    ("llrp_reader", "src/rfid_llrp/config/llrp_reader.yaml"),
 ]
 KEY = re.compile(r"^(\s*)(#\s*)?([A-Za-z_][A-Za-z0-9_]*):(.*)$")
 

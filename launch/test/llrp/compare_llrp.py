@@ -26,12 +26,8 @@ import yaml
 from rfid_msgs.msg import Inventory
 from tf2_msgs.msg import TFMessage
 
-
-def strip_placeholder(argv):
-    for i, a in enumerate(argv[1:], start=1):
-        if not a.startswith("-") and ":=" not in a and os.path.isabs(a) and os.access(a, os.X_OK):
-            del argv[i]
-            break
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from check_outputs import strip_placeholder  # noqa: E402  (launch/ is no package)
 
 
 def key(stamp):

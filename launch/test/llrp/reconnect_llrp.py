@@ -23,12 +23,8 @@ import rostest
 from diagnostic_msgs.msg import DiagnosticArray
 from rfid_msgs.msg import Inventory
 
-
-def strip_placeholder(argv):
-    for i, a in enumerate(argv[1:], start=1):
-        if not a.startswith("-") and ":=" not in a and os.path.isabs(a) and os.access(a, os.X_OK):
-            del argv[i]
-            break
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from check_outputs import strip_placeholder  # noqa: E402  (launch/ is no package)
 
 
 def key(stamp):
@@ -105,13 +101,16 @@ class LlrpReconnect(unittest.TestCase):
         after = [k for k, t in llrp if t > restarted]
         self.assertTrue(before and after)
         llrp_keys = set(k for k, _ in llrp)
-        # Rounds lost: the direct ones not delivered, outside the time the reader was away.
-        lost_before = [k for k, t in direct.items() if before[0] <= k <= before[-1] and k not in llrp_keys]
-        lost_after = [k for k, t in direct.items() if after[0] <= k and t < time.time() - 1.0 and k not in llrp_keys]
-        self.assertFalse(lost_before, "rounds lost while connected (before the kill): %s" % lost_before)
-        self.assertFalse(lost_after, "rounds lost while connected (after the reconnect): %s" % lost_after)
-        in_flight = [k for k, t in direct.items() if before[-1] < k and t < killed + 0.5 and k not in llrp_keys]
-        self.assertLessEqual(len(in_flight), 1, "more than the round in flight lost at the kill: %s" % in_flight)
+        first_after = min(t for k, t in llrp if t > restarted)
+        # Rounds lost: the direct ones not delivered. Allowed only from 1 s before the kill (the round in
+        # flight, or an ended round whose report might still have come: dropped with the connection) to the
+        # first round of the new session (the restarted reader simulates before the client is back).
+        end = time.time() - 1.0
+        lost = sorted((k, t) for k, t in direct.items() if k >= before[0] and t < end and k not in llrp_keys)
+        outside = [(k, round(t - killed, 3)) for k, t in lost if not (killed - 1.0 <= t <= first_after)]
+        rospy.loginfo("reconnect_llrp: %d direct rounds not delivered, arrival - kill time: %s", len(lost),
+                      [round(t - killed, 3) for _, t in lost])
+        self.assertFalse(outside, "rounds lost while connected (key, arrival - kill time): %s" % outside)
         # The count on /diagnostics.
         self.assertEqual(status.get("connected"), "True", "not connected again: %s" % status)
         self.assertGreaterEqual(int(status.get("reconnects", "0")), 1)

@@ -46,10 +46,9 @@ std::uint16_t LlrpClient::choosePowerIndex(const std::vector<TransmitPowerEntry>
 ReaderConfig LlrpClient::readerConfig(bool impinj) const {
   ReaderConfig c;
   c.reset_to_factory_default = config_.reset_to_factory_default;
+  // Only the events the driver uses (a reader may refuse states for events it does not support).
   c.events = {{event::kRoSpec, true}, {event::kAiSpec, true}, {event::kReaderException, true},
-              {event::kAntenna, true}, {event::kHopping, false}, {event::kGpi, false},
-              {event::kReportBufferFillWarning, true}, {event::kRfSurvey, false},
-              {event::kAiSpecWithSingulation, false}};
+              {event::kAntenna, true}};
   c.has_report = true;
   c.report.trigger = 1;  // upon N TagReportData or end of AISpec: one report per round
   c.report.n = 0;

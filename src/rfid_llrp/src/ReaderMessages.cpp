@@ -20,6 +20,8 @@ void expectType(const Message& m, std::uint16_t type, const char* name) {
 
 std::uint64_t u64Of(const Parameter& p, const char* what) { return p.reader(what).u64(); }
 
+void decodeErrorDetails(ParameterReader sub, std::string& where, int depth);
+
 void decodeParameterError(const Parameter& p, std::string& where, int depth) {
   if (depth > 8) throw DecodeError("ParameterError: nested too deeply");
   ByteReader r = p.reader("ParameterError");
@@ -27,17 +29,22 @@ void decodeParameterError(const Parameter& p, std::string& where, int depth) {
   const std::uint16_t code = r.u16();
   where += (where.empty() ? "" : " / ") + std::string("parameter ") + num(type) + " error " + num(code) + " (" +
            status::name(code) + ")";
-  ParameterReader sub(p, 4, "ParameterError");
+  decodeErrorDetails(ParameterReader(p, 4, "ParameterError"), where, depth + 1);
+}
+
+// The FieldError / ParameterError parameters of an LLRPStatus or ParameterError, appended to `where`.
+void decodeErrorDetails(ParameterReader sub, std::string& where, int depth) {
   Parameter q;
   while (sub.next(q)) {
     if (q.tv) continue;
     if (q.type == param::kFieldError) {
       ByteReader f = q.reader("FieldError");
       const std::uint16_t field = f.u16();
-      const std::uint16_t fcode = f.u16();
-      where += " field " + num(field) + " error " + num(fcode) + " (" + status::name(fcode) + ")";
+      const std::uint16_t code = f.u16();
+      where += (where.empty() ? "" : " / ") + std::string("field ") + num(field) + " error " + num(code) + " (" +
+               status::name(code) + ")";
     } else if (q.type == param::kParameterError) {
-      decodeParameterError(q, where, depth + 1);
+      decodeParameterError(q, where, depth);
     }
   }
 }
@@ -57,20 +64,7 @@ LlrpStatus decodeLlrpStatus(const Parameter& p) {
   LlrpStatus s;
   s.code = r.u16();
   s.description = r.utf8();
-  ParameterReader sub(p, r.position(), "LLRPStatus");
-  Parameter q;
-  while (sub.next(q)) {
-    if (q.tv) continue;
-    if (q.type == param::kFieldError) {
-      ByteReader f = q.reader("FieldError");
-      const std::uint16_t field = f.u16();
-      const std::uint16_t code = f.u16();
-      s.where += (s.where.empty() ? "" : " / ") + std::string("field ") + num(field) + " error " + num(code) + " (" +
-                 status::name(code) + ")";
-    } else if (q.type == param::kParameterError) {
-      decodeParameterError(q, s.where, 0);
-    }
-  }
+  decodeErrorDetails(ParameterReader(p, r.position(), "LLRPStatus"), s.where, 0);
   return s;
 }
 

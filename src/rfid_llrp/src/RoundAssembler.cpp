@@ -37,7 +37,10 @@ void RoundAssembler::onReport(const RoAccessReport& report, double host_now, std
     if (ended_ && r.has_time && r.reader_time_us > open_.end_us) close(out);
     open_.reads.push_back(std::move(r));
   }
-  if (ended_ && !report.tags.empty()) close(out);
+  if (ended_ && !report.tags.empty()) {
+    event_first_seen_ = true;
+    close(out);
+  }
 }
 
 void RoundAssembler::onAiSpecEnd(std::uint64_t end_us, bool utc, double host_now, std::vector<Round>& out) {
@@ -46,7 +49,12 @@ void RoundAssembler::onAiSpecEnd(std::uint64_t end_us, bool utc, double host_now
   open_.utc = utc;
   ended_ = true;
   ended_at_ = host_now;
-  if (!open_.reads.empty()) close(out);  // its report came first
+  if (!open_.reads.empty()) {  // its report came first
+    report_first_seen_ = true;
+    close(out);
+  } else if (report_first_seen_ && !event_first_seen_) {
+    close(out);  // this reader reports before the event: no report is coming
+  }
 }
 
 void RoundAssembler::onRoSpecStart(std::vector<Round>& out) {

@@ -89,3 +89,18 @@ TEST(RoundAssembler, ResetDropsTheOpenRound) {
   ASSERT_EQ(out.size(), 1u);
   EXPECT_TRUE(out[0].reads.empty());
 }
+
+TEST(RoundAssembler, AReaderThatReportsFirstGetsItsEmptyRoundsAtOnce) {
+  RoundAssembler a(etsi(), 1, 0.3);
+  std::vector<Round> out;
+  a.onAiSpecEnd(500, true, 0.0, out);  // order not known yet: waits
+  EXPECT_TRUE(out.empty());
+  a.onReport({{tag(1, 1, 600)}}, 0.1, out);  // seen after 500: round 1 was empty, this opens round 2
+  ASSERT_EQ(out.size(), 1u);
+  a.onAiSpecEnd(1000, true, 0.2, out);  // round 2's reads came before its event: report first
+  ASSERT_EQ(out.size(), 2u);
+  a.onAiSpecEnd(1500, true, 0.3, out);  // round 3, no reads: closed at once
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_EQ(out[2].end_us, 1500u);
+  EXPECT_TRUE(out[2].reads.empty());
+}

@@ -5,7 +5,7 @@
 // Session: connect -> READER_EVENT_NOTIFICATION with ConnectionAttemptEvent (status 0, else the reader
 // refused us) -> GET_READER_CAPABILITIES (antennas, transmit power table, hop / fixed frequency table)
 // -> IMPINJ_ENABLE_EXTENSIONS (Impinj readers, if enabled) -> SET_READER_CONFIG (reset to factory
-// defaults, events: ROSpec, AISpec, reader exception, antenna; keepalive; ROReportSpec) -> DELETE_ROSPEC
+// defaults, events ROSpec, AISpec, reader exception and antenna on; keepalive; ROReportSpec) -> DELETE_ROSPEC
 // (all) -> ADD_ROSPEC (one AISpec per round over the configured antennas, tx power, session, search mode)
 // -> ENABLE_ROSPEC -> START_ROSPEC -> ENABLE_EVENTS_AND_REPORTS -> reports and events until the connection
 // is lost (reconnect after a backoff that doubles from reconnect_min to reconnect_max) or `stop` (then

@@ -5,7 +5,9 @@
 // the event, so an ended round without reads waits: a report whose reads were first seen before the end
 // belongs to it, one seen after opens the next round, and after `grace` seconds of host time (or at the
 // next ROSpec start) the round is closed without reads (a round in which no tag answered is negative
-// information, so it is published too). ROS-free.
+// information, so it is published too). Once a round has shown that this reader sends the report first
+// (its reads were there when its end event came) and none has shown the opposite, an end event without
+// reads closes an empty round at once. ROS-free.
 #pragma once
 
 #include "rfid_llrp/ReaderMessages.h"
@@ -59,6 +61,8 @@ class RoundAssembler {
   Round open_;
   bool ended_ = false;
   double ended_at_ = 0.0;
+  bool report_first_seen_ = false;  // a round's report came before its end event
+  bool event_first_seen_ = false;   // a round's report came after its end event
 };
 
 }  // namespace rfid_llrp

@@ -1,17 +1,28 @@
 cmake_minimum_required(VERSION 3.10)
 project(rfid_sim_reader)
 
-# The simulator depends on rfid_msgs and rfid_llrp's protocol library only: its physics never uses the
+# The simulator depends on rfid_msgs (and rfid_llrp's protocol library) only: its physics never uses the
 # estimators' models (DESIGN.md).
-find_package(catkin REQUIRED COMPONENTS rfid_msgs rfid_llrp roscpp rosbag tf2 tf2_ros tf2_msgs geometry_msgs nav_msgs std_msgs)
+find_package(catkin REQUIRED COMPONENTS rfid_msgs roscpp rosbag tf2 tf2_ros tf2_msgs geometry_msgs nav_msgs std_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rfid_sim_reader
-  CATKIN_DEPENDS rfid_msgs rfid_llrp roscpp rosbag tf2 tf2_ros tf2_msgs geometry_msgs nav_msgs std_msgs
+  CATKIN_DEPENDS rfid_msgs roscpp rosbag tf2 tf2_ros tf2_msgs geometry_msgs nav_msgs std_msgs
   DEPENDS YAML_CPP)
+
+# The simulated LLRP reader (SimLlrpReader, sim_llrp_reader) needs rfid_llrp's protocol library, which
+# catkin builds first (package.xml); a build without rfid_llrp (RFID_PACKAGES without it) leaves it out.
+if(TARGET rfid_llrp)
+  set(RFID_SIM_LLRP ON)
+  set(RFID_SIM_LLRP_SOURCES src/SimLlrpReader.cpp)
+else()
+  set(RFID_SIM_LLRP OFF)
+  set(RFID_SIM_LLRP_SOURCES)
+  message(STATUS "rfid_sim_reader: rfid_llrp is not in this build: no simulated LLRP reader")
+endif()
 
 configure_file(src/rfid_sim_reader_paths.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/rfid_sim_reader_paths.h @ONLY)
 
@@ -28,7 +39,7 @@ add_library(rfid_sim_reader
   src/PoseHistory.cpp
   src/Scenario.cpp
   src/ShadowingField.cpp
-  src/SimLlrpReader.cpp
+  ${RFID_SIM_LLRP_SOURCES}
   src/SimulatedRobot.cpp
   src/Simulation.cpp
   src/TagGrid.cpp
@@ -39,7 +50,10 @@ add_library(rfid_sim_reader
 )
 target_include_directories(rfid_sim_reader PUBLIC include PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_include_directories(rfid_sim_reader SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR})
-target_link_libraries(rfid_sim_reader PUBLIC yaml-cpp rfid_llrp)
+target_link_libraries(rfid_sim_reader PUBLIC yaml-cpp)
+if(RFID_SIM_LLRP)
+  target_link_libraries(rfid_sim_reader PUBLIC rfid_llrp)
+endif()
 
 if(RFID_BUILD_NODES)
   # ROS glue shared by the CLI and the nodes: core samples -> messages.
@@ -51,10 +65,14 @@ if(RFID_BUILD_NODES)
   add_executable(generate_dataset src/cli/generate_dataset.cpp)
   target_link_libraries(generate_dataset rfid_sim_reader_ros)
 
-  foreach(node sim_robot sim_uhf_reader sim_hf_reader sim_llrp_reader)
+  foreach(node sim_robot sim_uhf_reader sim_hf_reader)
     add_executable(${node} src/nodes/${node}.cpp)
     target_link_libraries(${node} rfid_sim_reader_ros)
   endforeach()
+  if(RFID_SIM_LLRP)
+    add_executable(sim_llrp_reader src/nodes/sim_llrp_reader.cpp)
+    target_link_libraries(sim_llrp_reader rfid_sim_reader_ros)
+  endif()
 
   find_package(benchmark REQUIRED)
   add_executable(bench_rfid_sim_reader bench/bench_rfid_sim_reader.cpp)
@@ -70,8 +88,10 @@ if(CATKIN_ENABLE_TESTING)
     test/test_uhf_reader.cpp
   )
   target_link_libraries(test_rfid_sim_reader_core rfid_sim_reader gtest_main)
-  catkin_add_gtest(test_sim_llrp_reader test/test_sim_llrp_reader.cpp)
-  target_link_libraries(test_sim_llrp_reader rfid_sim_reader gtest_main)
+  if(RFID_SIM_LLRP)
+    catkin_add_gtest(test_sim_llrp_reader test/test_sim_llrp_reader.cpp)
+    target_link_libraries(test_sim_llrp_reader rfid_sim_reader gtest_main)
+  endif()
   if(RFID_BUILD_NODES)
     find_package(rostest REQUIRED)
     add_rostest_gtest(test_sim_nodes test/sim_uhf_nodes.test test/test_sim_nodes.cpp)

@@ -133,6 +133,12 @@ void LlrpClient::handle(const Message& m) {
           connection_status_ = e.connection_attempt;
         }
         if (e.rospec_event == 0) assembler_.onRoSpecStart(ready_);
+        if (e.rospec_event == 1 && connected_ && !stopping_ && e.rospec_id == config_.rospec_id) {
+          // Our ROSpec ended by itself (a reader that does not repeat the AISpecs of a ROSpec without a
+          // stop trigger): start it again; the response is not waited for.
+          ++counters_.rospec_restarts;
+          send(encodeRoSpecCommand(msg::kStartRoSpec, nextId(), config_.rospec_id));
+        }
         if (e.aispec_event == 0) assembler_.onAiSpecEnd(e.timestamp_us, e.utc, steadyNow(), ready_);
         if (!e.reader_exception.empty()) {
           ++counters_.reader_exceptions;
@@ -190,6 +196,7 @@ void LlrpClient::request(const std::vector<std::uint8_t>& message, std::uint16_t
 }
 
 void LlrpClient::session(const std::atomic<bool>& stop) {
+  stopping_ = false;
   connection_event_ = false;
   connection_status_ = -1;
   // 1. The reader's ConnectionAttemptEvent.
@@ -274,6 +281,7 @@ void LlrpClient::session(const std::atomic<bool>& stop) {
 
 void LlrpClient::shutdownSession() {
   // Stop and delete our ROSpec, then close; a reader that does not answer is closed anyway.
+  stopping_ = true;
   try {
     std::uint32_t id = nextId();
     request(encodeRoSpecCommand(msg::kStopRoSpec, id, config_.rospec_id), msg::kStopRoSpecResponse, id, "STOP_ROSPEC",

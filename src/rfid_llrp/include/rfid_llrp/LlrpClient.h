@@ -10,7 +10,8 @@
 // -> ENABLE_ROSPEC -> START_ROSPEC -> ENABLE_EVENTS_AND_REPORTS -> reports and events until the connection
 // is lost (reconnect after a backoff that doubles from reconnect_min to reconnect_max) or `stop` (then
 // STOP_ROSPEC, DELETE_ROSPEC, CLOSE_CONNECTION). KEEPALIVEs are acknowledged; no message from the reader
-// within 3 keepalive periods counts as a lost connection. Every LLRPStatus != 0 goes to `refusal`.
+// within 3 keepalive periods counts as a lost connection. Every LLRPStatus != 0 goes to `refusal`. If the
+// reader ends our ROSpec by itself (ROSpecEvent end), it is started again.
 #pragma once
 
 #include "rfid_llrp/ClientMessages.h"
@@ -63,7 +64,8 @@ struct LlrpClientCallbacks {
 
 struct LlrpClientCounters {
   std::atomic<std::uint64_t> connections{0}, connection_failures{0}, disconnects{0}, refusals{0},
-      keepalives{0}, reports{0}, reads{0}, rounds{0}, malformed{0}, reader_exceptions{0}, reads_lost{0};
+      keepalives{0}, reports{0}, reads{0}, rounds{0}, malformed{0}, reader_exceptions{0}, reads_lost{0},
+      rospec_restarts{0};
 };
 
 class LlrpClient {
@@ -110,6 +112,7 @@ class LlrpClient {
   double last_rx_ = 0.0;
   std::atomic<bool> connected_{false};
   bool connection_event_ = false;
+  bool stopping_ = false;  // shutdownSession: our STOP_ROSPEC ends the ROSpec, do not restart it
   int connection_status_ = -1;
 };
 

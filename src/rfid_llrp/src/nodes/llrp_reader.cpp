@@ -148,6 +148,9 @@ class LlrpReaderNode {
     double offset = 0.0;
     {
       std::lock_guard<std::mutex> lock(mutex_);
+      // A new session may be a rebooted reader with a new clock (uptime from 0): learn the offset anew
+      // from its first round instead of dropping clock_reanchor_rounds rounds.
+      if (after_reconnect_) clock_check_->reset();
       const ReaderClockCheck::Result c = clock_check_->check(arrival, reader_time);
       if (c != ReaderClockCheck::Result::kOk) {
         const bool past = c == ReaderClockCheck::Result::kFromPast;
@@ -202,6 +205,7 @@ class LlrpReaderNode {
     s.add("reader_exceptions", c.reader_exceptions.load());
     s.add("keepalives", c.keepalives.load());
     s.add("reports", c.reports.load());
+    s.add("rospec_restarts", c.rospec_restarts.load());
     s.add("rounds_published", published_.load());
     s.add("reads_published", reads_.load());
     std::lock_guard<std::mutex> lock(mutex_);

@@ -10,6 +10,7 @@ LLRP messages into ~llrp_topic. Once ~rounds rounds have come both ways:
     the map on a bag of the direct rounds (same rounds, same tf) within ~tolerance (m).
 Started by launch-prefix (launch/ is no ROS package): the placeholder executable path in argv is dropped.
 """
+import bisect
 import math
 import os
 import subprocess
@@ -31,7 +32,21 @@ from check_outputs import strip_placeholder  # noqa: E402  (launch/ is no packag
 
 
 def key(stamp):
-    return int(round(stamp.to_sec() * 1e6))
+    """Microseconds, from the integer seconds and nanoseconds (to_sec() of a wall-clock stamp is only good
+    to ~0.2 us)."""
+    return stamp.secs * 1000000 + int(round(stamp.nsecs / 1000.0))
+
+
+def match(direct, llrp):
+    """{direct key: llrp key} for the rounds that came both ways: stamps within 2 us (the reader clock's
+    resolution is 1 us)."""
+    keys = sorted(llrp)
+    out = {}
+    for k in direct:
+        i = bisect.bisect_left(keys, k - 2)
+        if i < len(keys) and keys[i] <= k + 2:
+            out[k] = keys[i]
+    return out
 
 
 def same_float(a, b, tolerance=0.0):
@@ -106,30 +121,31 @@ class LlrpAgreement(unittest.TestCase):
         start = time.time()
         while not rospy.is_shutdown() and time.time() - start < self.timeout:
             with self.lock:
-                both = len(set(self.direct) & set(self.llrp))
+                both = len(match(self.direct, self.llrp))
             if both >= self.rounds:
                 break
             time.sleep(0.2)
         with self.lock:
             direct, llrp = dict(self.direct), dict(self.llrp)
-        common = sorted(set(direct) & set(llrp))
+        pairs = match(direct, llrp)
+        common = sorted(pairs)
         rospy.loginfo("compare_llrp: %d direct rounds, %d LLRP rounds, %d both ways", len(direct), len(llrp),
                       len(common))
         self.assertGreaterEqual(len(common), self.rounds, "too few rounds came both ways")
-        self.assertFalse(sorted(set(llrp) - set(direct)), "LLRP rounds that the simulator never published")
-        missing = [k for k in sorted(direct) if common[0] <= k and k not in llrp]
+        self.assertEqual(len(set(pairs.values())), len(llrp), "LLRP rounds that the simulator never published")
+        missing = [k for k in sorted(direct) if common[0] <= k and k not in pairs]
         self.assertLessEqual(len(missing), self.max_in_flight, "direct rounds not delivered by LLRP: %s" % missing)
         if missing:  # only the newest may still be on their way
             self.assertGreater(missing[0], common[-1], "a direct round between LLRP rounds is missing: %s" % missing)
         for k in common:
-            self.compare_round(direct[k], llrp[k])
+            self.compare_round(direct[k], llrp[pairs[k]])
         reads = sum(len(direct[k].reads) for k in common)
         rospy.loginfo("compare_llrp: %d rounds with %d reads identical", len(common), reads)
         self.assertGreater(reads, 100, "too few reads to compare")
 
         work = tempfile.mkdtemp(prefix="llrp_agreement_")
         self.write_bag(os.path.join(work, "direct.bag"), [direct[k] for k in common])
-        self.write_bag(os.path.join(work, "llrp.bag"), [llrp[k] for k in common])
+        self.write_bag(os.path.join(work, "llrp.bag"), [llrp[pairs[k]] for k in common])
         a = self.map_tags(os.path.join(work, "direct.bag"), os.path.join(work, "direct.yaml"))
         b = self.map_tags(os.path.join(work, "llrp.bag"), os.path.join(work, "llrp.yaml"))
         self.assertGreater(len(a), 5, "the direct map has too few tags to compare")

@@ -10,6 +10,7 @@ seconds, and checks that rfid_llrp's llrp_reader
    the gap between the last round before and the first after, in round periods, minus one (+-1).
 Started by launch-prefix (launch/ is no ROS package): the placeholder executable path in argv is dropped.
 """
+import bisect
 import os
 import signal
 import subprocess
@@ -28,7 +29,14 @@ from check_outputs import strip_placeholder  # noqa: E402  (launch/ is no packag
 
 
 def key(stamp):
-    return int(round(stamp.to_sec() * 1e6))
+    """Microseconds, from the integer seconds and nanoseconds (to_sec() of a wall-clock stamp is only good
+    to ~0.2 us); rounds are matched within 2 us (the reader clock's resolution is 1 us)."""
+    return stamp.secs * 1000000 + int(round(stamp.nsecs / 1000.0))
+
+
+def delivered(k, keys):
+    i = bisect.bisect_left(keys, k - 2)
+    return i < len(keys) and keys[i] <= k + 2
 
 
 class LlrpReconnect(unittest.TestCase):
@@ -100,13 +108,13 @@ class LlrpReconnect(unittest.TestCase):
         before = [k for k, t in llrp if t < killed]
         after = [k for k, t in llrp if t > restarted]
         self.assertTrue(before and after)
-        llrp_keys = set(k for k, _ in llrp)
+        llrp_keys = sorted(k for k, _ in llrp)
         first_after = min(t for k, t in llrp if t > restarted)
         # Rounds lost: the direct ones not delivered. Allowed only from 1 s before the kill (the round in
         # flight, or an ended round whose report might still have come: dropped with the connection) to the
         # first round of the new session (the restarted reader simulates before the client is back).
         end = time.time() - 1.0
-        lost = sorted((k, t) for k, t in direct.items() if k >= before[0] and t < end and k not in llrp_keys)
+        lost = sorted((k, t) for k, t in direct.items() if k >= before[0] and t < end and not delivered(k, llrp_keys))
         outside = [(k, round(t - killed, 3)) for k, t in lost if not (killed - 1.0 <= t <= first_after)]
         rospy.loginfo("reconnect_llrp: %d direct rounds not delivered, arrival - kill time: %s", len(lost),
                       [round(t - killed, 3) for _, t in lost])

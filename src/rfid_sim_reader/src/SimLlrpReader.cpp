@@ -319,10 +319,11 @@ void SimLlrpReader::handle(const Message& m) {
           rospec_.state = 0;
         }
         respond(response, m.id, status::kSuccess, "");
-        if (rospec_.state == 2 && m.type != msg::kDisableRoSpec && eventOn(event::kRoSpec)) {
-          ReaderEvent e;
+        const bool started = rospec_.state == 2 && m.type != msg::kDisableRoSpec;
+        if ((started || m.type == msg::kStopRoSpec) && eventOn(event::kRoSpec)) {
+          ReaderEvent e;  // ROSpecEvent: start of ROSpec (0) or end (1)
           e.timestamp_us = nowUs();
-          e.rospec_event = 0;
+          e.rospec_event = started ? 0 : 1;
           e.rospec_id = rospec_.def.id;
           send(encodeReaderEvent(next_id_++, e));
         }

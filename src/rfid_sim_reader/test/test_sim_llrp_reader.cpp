@@ -192,5 +192,8 @@ TEST(SimLlrpReader, ShutdownStopsAndDeletesTheRoSpec) {
     return !h.reader->clientConnected();
   }));
   EXPECT_FALSE(h.running());
+  std::lock_guard<std::mutex> lock(h.mutex);
   EXPECT_EQ(h.reader->refusals(), 0u);  // STOP, DELETE and CLOSE_CONNECTION were all accepted
+  // The ROSpecEvent "end" that answers our STOP_ROSPEC is not taken for a reader ending it by itself.
+  EXPECT_EQ(h.client->counters().rospec_restarts.load(), 0u);
 }

@@ -47,8 +47,8 @@ static void BM_DecodeReportToInventory(benchmark::State& state) {
     rounds.clear();
     assembler.onReport(decoded, 0.0, rounds);
     assembler.onAiSpecEnd(end++, true, 0.0, rounds);
-    std::size_t unknown = 0;
-    toInventory(rounds.at(0), antennas, "base_link", "llrp_reader", 30.0f, 0.0, inv, unknown);
+    std::size_t unknown = 0, empty = 0;
+    toInventory(rounds.at(0), antennas, "base_link", "llrp_reader", 30.0f, 0.0, inv, unknown, empty);
     benchmark::DoNotOptimize(inv.reads.data());
   }
   state.SetItemsProcessed(state.iterations() * n);

@@ -91,7 +91,7 @@ class LlrpReaderNode {
     diagnostics_ = std::make_unique<NodeDiagnostics>(
         nh, pnh, reader_, "llrp reader", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { status(s); },
         diagnostics_period);
-    for (const char* kind : {"round_from_past", "round_from_future", "no_clock", "unknown_antenna_port",
+    for (const char* kind : {"round_from_past", "round_from_future", "no_clock", "unknown_antenna_port", "empty_epc",
                              "reads_of_unfinished_round", "rounds_while_disconnected", "malformed_message"}) {
       diagnostics_->declare(kind);
     }
@@ -179,9 +179,10 @@ class LlrpReaderNode {
       last_end_ = reader_time;
     }
     rfid_msgs::Inventory inv;
-    std::size_t unknown = 0;
-    toInventory(r, antennas_, base_frame_, reader_, tx_power_, offset, inv, unknown);
+    std::size_t unknown = 0, empty = 0;
+    toInventory(r, antennas_, base_frame_, reader_, tx_power_, offset, inv, unknown, empty);
     if (unknown > 0) diagnostics_->drop("unknown_antenna_port", "reads from a port not in antenna_ports", unknown);
+    if (empty > 0) diagnostics_->drop("empty_epc", "EPCData of 0 bits", empty);
     ++published_;
     reads_ += inv.reads.size();
     pub_.publish(inv);

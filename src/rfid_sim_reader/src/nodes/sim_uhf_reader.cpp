@@ -6,6 +6,7 @@
 #include "MessageConversion.h"
 #include "NodeParams.h"
 #include "NodeSetup.h"
+#include "UhfRoundLoop.h"
 #include "rfid_sim_reader/Simulation.h"
 #include "rfid_sim_reader/UhfReader.h"
 
@@ -26,38 +27,20 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   tf2_ros::TransformListener listener(tf);
   GroundTruthListener truth(nh);
 
-  std::vector<AntennaMount> mounts = scenario.uhf_antennas;  // frames from the scenario, poses from tf
-  std::vector<bool> have(mounts.size(), false);
-  std::vector<int> order;
-  for (std::size_t i = 0; i < mounts.size(); ++i) order.push_back(static_cast<int>(i));
-  const double max_round = mounts.size() * (scenario.uhf.dwell_time_s + scenario.uhf.timing_jitter_s +
-                                             scenario.uhf.antenna_switch_s) + scenario.uhf.round_overhead_s;
-  double next_start = -1.0;
-  ROS_INFO("sim_uhf_reader: %s, %zu antennas, %zu tags, seed %lu", scenario.uhf.model.c_str(), mounts.size(),
-           world.tags.size(), static_cast<unsigned long>(seed));
+  UhfRoundLoop rounds(scenario, reader);  // frames from the scenario, poses from tf
+  ROS_INFO("sim_uhf_reader: %s, %zu antennas, %zu tags, seed %lu", scenario.uhf.model.c_str(),
+           rounds.mounts().size(), world.tags.size(), static_cast<unsigned long>(seed));
   ros::Rate rate(200.0);
   while (ros::ok()) {
     ros::spinOnce();
     rate.sleep();
-    bool all = true;
-    for (std::size_t i = 0; i < mounts.size(); ++i) {
-      if (!have[i]) have[i] = lookupMount(tf, "base_link", mounts[i].frame, mounts[i].pose);
-      all = all && have[i];
-    }
-    if (!all) {
-      ROS_WARN_THROTTLE(5.0, "sim_uhf_reader: waiting for tf base_link -> antenna frames");
+    if (!rounds.ready(tf, truth)) {
+      ROS_WARN_THROTTLE(5.0, "sim_uhf_reader: waiting for tf base_link -> antenna frames and the true pose");
       continue;
     }
-    if (!truth.ready()) continue;
-    if (next_start < 0.0) next_start = truth.history().newest();
-    // A round is simulated once the true poses of its whole duration are known, and published then.
-    while (truth.history().newest() >= next_start + max_round) {
-      const SimInventory inv = reader.inventoryRound(next_start, order, [&](int a, double t) {
-        return truth.history().at(t).isometry() * mounts[static_cast<std::size_t>(a)].pose;
-      });
-      pub.publish(toInventory(inv, scenario.uhf.model, mounts, "base_link"));
-      next_start = inv.stamp;
-    }
+    rounds.run(truth, [&](const SimInventory& inv) {
+      pub.publish(toInventory(inv, scenario.uhf.model, rounds.mounts(), "base_link"));
+    });
   }
   return 0;
 }

@@ -16,6 +16,7 @@ catkin_package(
 add_library(rfid_tag_mapper
   src/CellLikelihoodTable.cpp
   src/ChiSquareQuantile.cpp
+  src/MapCalibration.cpp
   src/KldSampler.cpp
   src/TagFilter.cpp
   src/TagMapFile.cpp
@@ -53,6 +54,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_rfid_tag_mapper_core
     test/test_chi_square.cpp
     test/test_kld_sampler.cpp
+    test/test_map_calibration.cpp
+    test/test_read_rate.cpp
     test/test_tag_filter.cpp
     test/test_tag_map_file.cpp
     test/test_tag_mapper.cpp

@@ -17,3 +17,6 @@ uint32 particles
 
 # True once the covariance has fallen below the mapper's convergence threshold.
 bool converged
+
+# True once the tag's reads stopped fitting its estimate (it was moved) and it was re-mapped from scratch.
+bool moved

@@ -3,6 +3,14 @@
 //   BM_Update2D/1000    one 2D measurement update, paper: ~1 ms
 //   BM_Kld3D/13000      first KLD-sampling of a fresh 13000-particle tag after one update
 //   BM_Memory2D         2000 tags x 1000 particles (2D): particle memory, paper: 45.7 MB
+//   BM_Round3D/48000    one whole inventory round through TagMapper::processRound + flush: 2 reads of the
+//                       tag by antenna "a" (RSS lookups: a table per RSS value), grouping by tag and antenna,
+//                       the decorrelation weights, the moved and collapse checks, antenna "b"'s non-detection
+//                       (negative information); the counter detections_per_s and the time / 2 give the cost
+//                       per detection (the miss included)
+//   BM_Round2D/1000     the same for a 2D tag with 1000 particles
+//   BM_PlainPass3D/N, BM_PlainPass2D/N  one plain pass over the same particle arrays (read every particle,
+//                       sum the weights): the memory-bound floor the update costs are compared with
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
@@ -10,6 +18,7 @@
 #include <random>
 
 #include "rfid_tag_mapper/TagFilter.h"
+#include "rfid_tag_mapper/TagMapper.h"
 
 using namespace rfid_tag_mapper;
 
@@ -113,8 +122,71 @@ void BM_Memory2D(benchmark::State& state) {
   }
 }
 
+// A mapper with one tag of N particles (KLD and compact Gaussians off, so that the cloud keeps N) fed
+// rounds along the same 97-pose path; each round: 2 detections by "a" with RSS from 46 values, a miss by "b".
+void runRound(benchmark::State& state, bool three_d) {
+  TagMapperParams p;
+  p.filter.dims = three_d ? FilterDims::k3D : FilterDims::k2D;
+  p.filter.particles = static_cast<int>(state.range(0));
+  p.filter.init_range = 4.0;
+  p.kld.enabled = false;
+  p.batch_rounds = 1;
+  TagMapper mapper(p);
+  mapper.setModel(syntheticModel(three_d));
+  std::vector<Eigen::Isometry3d> path(97);
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    path[i] = antennaPose();
+    path[i].translation().x() += -3.0 + 0.0625 * i;
+    path[i].linear() = Eigen::AngleAxisd(0.4 + 0.02 * i, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  }
+  std::size_t k = 0;
+  const TagMapper::PoseLookup poses = [&](const std::string& frame, double) -> std::optional<Eigen::Isometry3d> {
+    Eigen::Isometry3d t = path[k % path.size()];
+    if (frame == "b") t.linear() = t.linear() * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    return t;
+  };
+  rfid_sensor_model::InventoryRound round;
+  round.antennas = {"a", "b"};
+  round.reads.resize(2);
+  for (auto& r : round.reads) {
+    r.epc = "E200000000000001";
+    r.antenna = "a";
+  }
+  for (auto _ : state) {
+    round.stamp = 1.0 + 0.1 * k;
+    round.reads[0].rssi = -80.0 + static_cast<double>((7 * k) % 46);
+    round.reads[1].rssi = -80.0 + static_cast<double>((7 * k + 3) % 46);
+    mapper.processRound(round, poses);
+    ++k;
+  }
+  state.SetItemsProcessed(state.iterations() * 2);  // detections
+  state.counters["detections_per_s"] = benchmark::Counter(2.0 * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["particles"] = mapper.filter("E200000000000001")->size();
+  state.counters["reinitialisations"] = static_cast<double>(mapper.stats().reinitializations);
+}
+
+void BM_Round3D(benchmark::State& state) { runRound(state, true); }
+void BM_Round2D(benchmark::State& state) { runRound(state, false); }
+
+void runPlainPass(benchmark::State& state, bool three_d) {
+  TagFilterParams p;
+  p.dims = three_d ? FilterDims::k3D : FilterDims::k2D;
+  p.particles = static_cast<int>(state.range(0));
+  TagFilter f(p, 1);
+  f.initializeUniform(Eigen::Vector3d(0.0, 0.0, 0.9), 4.0);
+  for (auto _ : state) benchmark::DoNotOptimize(f.plainPass());
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+void BM_PlainPass3D(benchmark::State& state) { runPlainPass(state, true); }
+void BM_PlainPass2D(benchmark::State& state) { runPlainPass(state, false); }
+
 }  // namespace
 
+BENCHMARK(BM_Round3D)->Arg(48000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Round2D)->Arg(1000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PlainPass3D)->Arg(13000)->Arg(48000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PlainPass2D)->Arg(1000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Update3D)->Arg(13000)->Arg(48000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Update2D)->Arg(1000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Kld3D)->Arg(13000)->Arg(48000)->Unit(benchmark::kMicrosecond);

@@ -30,6 +30,20 @@ negative_information: true  # Sect. VI: non-detections of the round's other ante
 likelihood_exponent: 1.0  # (0, 1]: scales every log-likelihood; 1 = the paper's Bayes update, < 1 tempers it
 min_update_distance: 0.0  # m, [0, 100]: an antenna updates a tag again only after moving more than this; 0 = every round
 
+# --- the observation model: correlated reads (doc/CALIBRATION.md) ----------------------------------------
+update: decorrelated      # decorrelated: a (tag, antenna) pair's reads over one stretch of travel count as one
+                          # observation, shared by the round's reads; paper: every read independent (Eq. 3)
+decorrelation_length: 0.5 # m, (0, 100]: antenna travel per independent observation (decorrelated update)
+decorrelation_angle: 0.5  # rad, (0, 10]: antenna turn per independent observation (decorrelated update)
+spread_floor: 1.0         # [0, 10]: published sd floor per axis, times the model's cell edge / sqrt(12) (decorrelated)
+
+# --- moved tags ---------------------------------------------------------------------------------------
+moved:
+  after: 3.0              # observations in a row (stretches; paper: reads) with p(d | estimate) < p_detect -> moved; 0 = off
+  p_detect: 0.01          # [0, 0.99)
+  min_detections: 30      # only tags with at least this many detections (mapped ones)
+  max_std: 1.0            # m: only tags whose largest sd is at most this
+
 # --- KLD-sampling (Sect. V; paper values) ---------------------------------------------------------------
 kld:
   enabled: true

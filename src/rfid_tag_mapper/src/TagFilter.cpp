@@ -14,6 +14,7 @@ namespace {
 constexpr double kMinScale = 1e-3;  // m per step
 constexpr double kSteps = 32000.0;  // usable int16 half range
 constexpr float kRenormaliseAt = 16.0f;
+constexpr long long kMovedRefreshDetections = 10;
 }  // namespace
 
 void TagFilterParams::validate() const {
@@ -33,6 +34,13 @@ void TagFilterParams::validate() const {
   if (expand_after < 1) fail("expand_after must be >= 1");
   if (expand_particles < 1) fail("expand_particles must be >= 1");
   if (!(expand_inflation >= 1.0 && expand_inflation <= 100.0)) fail("expand_inflation must be in [1, 100]");
+  if (!(spread_floor.allFinite() && spread_floor.minCoeff() >= 0.0 && spread_floor.maxCoeff() <= 100.0)) {
+    fail("spread_floor must be in [0, 100] m per axis");
+  }
+  if (!(moved_after >= 0.0 && moved_after <= 1e6)) fail("moved_after must be in [0, 1e6] (0 = off), got " + std::to_string(moved_after));
+  if (!(moved_p_detect >= 0.0 && moved_p_detect < 1.0)) fail("moved_p_detect must be in [0, 1)");
+  if (moved_min_detections < 1) fail("moved_min_detections must be >= 1");
+  if (!(moved_max_std > 0.0)) fail("moved_max_std must be > 0");
 }
 
 TagFilter::TagFilter(const TagFilterParams& params, std::uint64_t seed) : params_(params), rng_(seed) {
@@ -185,7 +193,7 @@ namespace {
 template <bool kParticles3D, bool kModel3D>
 void updateLoop(int n, const std::int16_t* qx, const std::int16_t* qy, const std::int16_t* qz, float* log_w,
                 const Eigen::Matrix3f& a, const Eigen::Vector3f& b, const Eigen::Vector3i& cells,
-                const float* log_lik, float& max_ll_out, float& max_w_out) {
+                const float* log_lik, float weight, float& max_ll_out, float& max_w_out) {
   const float nx = static_cast<float>(cells.x()), ny = static_cast<float>(cells.y()), nz = static_cast<float>(cells.z());
   const int sx = cells.x(), sxy = cells.x() * cells.y();
   float max_ll = -std::numeric_limits<float>::infinity();
@@ -205,7 +213,7 @@ void updateLoop(int n, const std::int16_t* qx, const std::int16_t* qy, const std
     }
     const float ll = log_lik[inside ? cell + 1 : 0];
     max_ll = std::max(max_ll, ll);
-    const float w = log_w[i] + ll;
+    const float w = log_w[i] + weight * ll;
     log_w[i] = w;
     max_w = std::max(max_w, w);
   }
@@ -216,7 +224,7 @@ void updateLoop(int n, const std::int16_t* qx, const std::int16_t* qy, const std
 }  // namespace
 
 float TagFilter::applyLogLikelihood(const rfid_sensor_model::AntennaModel& model,
-                                    const Eigen::Isometry3d& antenna_in_map, const float* log_lik) {
+                                    const Eigen::Isometry3d& antenna_in_map, const float* log_lik, float weight) {
   // delta = R^T (origin + scale q - t); cell coordinates u = (delta - min_corner) / cell_size.
   const auto& grid = model.grid();
   const Eigen::Matrix3d rt = antenna_in_map.linear().transpose();
@@ -230,16 +238,16 @@ float TagFilter::applyLogLikelihood(const rfid_sensor_model::AntennaModel& model
   float max_ll = -std::numeric_limits<float>::infinity(), max_w = max_ll;
   if (n > 0 && model.cellCount() > 0) {
     if (particles_3d && model_3d) {
-      updateLoop<true, true>(n, qx_.data(), qy_.data(), qz_.data(), log_weights_.data(), a, b, grid.cells, log_lik, max_ll, max_w);
+      updateLoop<true, true>(n, qx_.data(), qy_.data(), qz_.data(), log_weights_.data(), a, b, grid.cells, log_lik, weight, max_ll, max_w);
     } else if (particles_3d) {
-      updateLoop<true, false>(n, qx_.data(), qy_.data(), qz_.data(), log_weights_.data(), a, b, grid.cells, log_lik, max_ll, max_w);
+      updateLoop<true, false>(n, qx_.data(), qy_.data(), qz_.data(), log_weights_.data(), a, b, grid.cells, log_lik, weight, max_ll, max_w);
     } else if (model_3d) {
-      updateLoop<false, true>(n, qx_.data(), qy_.data(), nullptr, log_weights_.data(), a, b, grid.cells, log_lik, max_ll, max_w);
+      updateLoop<false, true>(n, qx_.data(), qy_.data(), nullptr, log_weights_.data(), a, b, grid.cells, log_lik, weight, max_ll, max_w);
     } else {
-      updateLoop<false, false>(n, qx_.data(), qy_.data(), nullptr, log_weights_.data(), a, b, grid.cells, log_lik, max_ll, max_w);
+      updateLoop<false, false>(n, qx_.data(), qy_.data(), nullptr, log_weights_.data(), a, b, grid.cells, log_lik, weight, max_ll, max_w);
     }
   } else if (n > 0) {
-    for (float& w : log_weights_) w += log_lik[0];
+    for (float& w : log_weights_) w += weight * log_lik[0];
     max_ll = log_lik[0];
     max_w = *std::max_element(log_weights_.begin(), log_weights_.end());
   }
@@ -282,6 +290,8 @@ void TagFilter::updateEstimate() const {
   covariance_ = 0.5 * (covariance_ + covariance_.transpose());
   // E[q²] − E[q]² of a cloud collapsed onto one point rounds to ±1e-15: a variance is never negative.
   for (int d = 0; d < 3; ++d) covariance_(d, d) = std::max(covariance_(d, d), 0.0);
+  const int floor_axes = three_d ? 3 : 2;
+  for (int d = 0; d < floor_axes; ++d) covariance_(d, d) += params_.spread_floor[d] * params_.spread_floor[d];
   estimate_valid_ = true;
 }
 
@@ -346,6 +356,11 @@ TagRoundReport TagFilter::processRound(const std::vector<DetectionInput>& detect
   if (!initialized_) {
     initializeUniform(detections.front().antenna_in_map.translation(), initRange(detections.front()));
     report.initialized = true;
+  } else if (checkMoved(detections)) {
+    initializeUniform(detections.front().antenna_in_map.translation(), initRange(detections.front()));
+    ++moves_;
+    detections_ = 0;
+    report.moved = true;
   }
 
   if (compact_) {
@@ -373,13 +388,22 @@ TagRoundReport TagFilter::processRound(const std::vector<DetectionInput>& detect
 
   for (const auto& d : detections) {
     const auto table = d.table->detection(d.rssi);
-    float max_ll = applyLogLikelihood(d.table->model(), d.antenna_in_map, table->data());
+    float max_ll = applyLogLikelihood(d.table->model(), d.antenna_in_map, table->data(), d.weight);
     // Slot 0 (outside the grid) is the floor: no particle lies where the model expects detections.
     if (max_ll <= (*table)[0] + 1e-4f) {
       if (++contradiction_streak_ >= params_.collapse_detections) {
         initializeUniform(d.antenna_in_map.translation(), initRange(d));
         report.reinitialized = true;
-        applyLogLikelihood(d.table->model(), d.antenna_in_map, table->data());
+        if (params_.moved_after > 0.0 && detections_ >= params_.moved_min_detections) {
+          // A mapped tag that every particle contradicts has moved (the collapse test catches it first
+          // when the old cloud is compact).
+          ++moves_;
+          detections_ = 0;
+          moved_reference_valid_ = false;
+          moved_streak_ = 0.0;
+          report.moved = true;
+        }
+        applyLogLikelihood(d.table->model(), d.antenna_in_map, table->data(), d.weight);
       }
     } else {
       contradiction_streak_ = 0;
@@ -388,7 +412,7 @@ TagRoundReport TagFilter::processRound(const std::vector<DetectionInput>& detect
     ++report.detections;
   }
   for (const auto& m : misses) {
-    applyLogLikelihood(m.table->model(), m.antenna_in_map, m.table->miss().data());
+    applyLogLikelihood(m.table->model(), m.antenna_in_map, m.table->miss().data(), m.weight);
     ++report.misses;
   }
   if (kld != nullptr && kld->params().enabled && size() > kld->params().k_min) reduce(*kld);
@@ -401,6 +425,60 @@ TagRoundReport TagFilter::processRound(const std::vector<DetectionInput>& detect
     }
   }
   return report;
+}
+
+bool TagFilter::checkMoved(const std::vector<DetectionInput>& detections) {
+  if (params_.moved_after <= 0.0 || detections_ < params_.moved_min_detections) {
+    moved_streak_ = 0.0;
+    moved_reference_valid_ = false;
+    return false;
+  }
+  if (!moved_reference_valid_ || compact_ || detections_ - moved_reference_at_ >= kMovedRefreshDetections) {
+    moved_reference_ = mean();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(covariance());
+    moved_reference_sd_ = std::sqrt(std::max(eig.eigenvalues().maxCoeff(), 0.0));
+    moved_reference_at_ = detections_;
+    moved_reference_valid_ = true;
+  }
+  if (moved_reference_sd_ > params_.moved_max_std) {
+    moved_streak_ = 0.0;
+    return false;
+  }
+  // A round disagrees when none of its detections fits the estimate; it adds its evidence (the sum of its
+  // detections' weights: 1 per read in the paper's update, 1 per stretch of travel in the decorrelated one),
+  // so that the test does not depend on the read rate either.
+  bool disagree = true;
+  double evidence = 0.0;
+  for (const auto& d : detections) {
+    const auto& model = d.table->model();
+    const int cell = model.cellIndex(d.antenna_in_map.inverse() * moved_reference_);
+    if (model.detectionProbability(cell) >= params_.moved_p_detect) disagree = false;
+    evidence += d.weight;
+  }
+  if (!disagree) {
+    moved_streak_ = 0.0;
+    return false;
+  }
+  moved_streak_ += evidence;
+  if (moved_streak_ < params_.moved_after) return false;
+  moved_streak_ = 0.0;
+  moved_reference_valid_ = false;
+  compact_ = false;
+  disagreement_streak_ = 0;
+  contradiction_streak_ = 0;
+  return true;
+}
+
+float TagFilter::plainPass() const {
+  const int n = size();
+  const bool three_d = !qz_.empty();
+  float sum = 0.0f;
+  int coords = 0;
+  for (int i = 0; i < n; ++i) {
+    coords += qx_[i] + qy_[i] + (three_d ? qz_[i] : 0);
+    sum += log_weights_[i];
+  }
+  return sum + 1e-9f * static_cast<float>(coords);
 }
 
 std::size_t TagFilter::memoryBytes() const {

@@ -125,6 +125,8 @@ std::string tagMapToYaml(const std::vector<TagEstimate>& tags, const std::string
     }
     e << YAML::EndSeq;
     e << YAML::Key << "detections" << YAML::Value << t.detections;
+    // Optional (only for tags found moved): older readers of the fixed four-key schema read every other tag.
+    if (t.moves > 0) e << YAML::Key << "moves" << YAML::Value << t.moves;
     e << YAML::EndMap;
     out += (i == 0 ? "\n  " : ",\n  ") + std::string(e.c_str());
   }
@@ -184,7 +186,13 @@ std::vector<TagEstimate> loadTagMap(const std::string& path, std::string* frame)
     const YAML::Node detections = n["detections"];
     if (!detections) r.fail(n, where + ".detections", "missing");
     t.detections = r.count(detections, where + ".detections");
-    r.checkKeys(n, where, {"epc", "position", "covariance", "detections"});
+    const YAML::Node moves = n["moves"];
+    if (moves) {
+      t.moves = static_cast<int>(std::min<long long>(r.count(moves, where + ".moves"), 1000000000LL));
+      r.checkKeys(n, where, {"epc", "position", "covariance", "detections", "moves"});
+    } else {
+      r.checkKeys(n, where, {"epc", "position", "covariance", "detections"});
+    }
     t.converged = true;
     tags.push_back(std::move(t));
   }

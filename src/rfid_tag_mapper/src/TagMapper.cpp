@@ -26,6 +26,15 @@ void TagMapperParams::validate() const {
   if (!(min_update_distance >= 0.0 && min_update_distance <= 100.0)) {
     fail("min_update_distance must be in [0, 100] m, got " + std::to_string(min_update_distance));
   }
+  if (!(decorrelation_length > 0.0 && decorrelation_length <= 100.0)) {
+    fail("decorrelation_length must be in (0, 100] m, got " + std::to_string(decorrelation_length));
+  }
+  if (!(decorrelation_angle > 0.0 && decorrelation_angle <= 10.0)) {
+    fail("decorrelation_angle must be in (0, 10] rad, got " + std::to_string(decorrelation_angle));
+  }
+  if (!(spread_floor_cells >= 0.0 && spread_floor_cells <= 10.0)) {
+    fail("spread_floor must be in [0, 10] cells, got " + std::to_string(spread_floor_cells));
+  }
   if (batch_rounds < 1) fail("batch_rounds must be >= 1, got " + std::to_string(batch_rounds));
   if (!(std::isfinite(rss_min) && std::isfinite(rss_max) && rss_min < rss_max)) {
     fail("rss_min/rss_max must be finite with rss_min < rss_max");
@@ -42,6 +51,12 @@ TagMapper::~TagMapper() = default;
 
 void TagMapper::setModel(std::shared_ptr<const rfid_sensor_model::AntennaModel> model) {
   flush();
+  if (model) {
+    // The spread floor of tags created from now on: the model's resolution (a uniform cell: edge / sqrt(12)).
+    const double k = params_.update == UpdateRule::kDecorrelated ? params_.spread_floor_cells / std::sqrt(12.0) : 0.0;
+    params_.filter.spread_floor = k * model->grid().cell_size;
+    if (model->dims() == rfid_sensor_model::ModelDims::k2D) params_.filter.spread_floor.z() = k * model->grid().cell_size.x();
+  }
   default_table_ = model ? std::make_shared<CellLikelihoodTable>(std::move(model), 512, params_.likelihood_exponent) : nullptr;
 }
 
@@ -88,6 +103,7 @@ RoundStatus TagMapper::processRound(const rfid_sensor_model::InventoryRound& rou
   // Valid detections grouped by tag (ordered by EPC: deterministic), and every antenna that saw the tag.
   struct TagReads {
     std::vector<DetectionInput> detections;
+    std::vector<const std::string*> frames;  // antenna of each detection
     std::set<std::string> seen_by;
   };
   std::map<std::string, TagReads> by_tag;
@@ -128,7 +144,27 @@ RoundStatus TagMapper::processRound(const rfid_sensor_model::InventoryRound& rou
       ++stats_.detections_too_close;
       continue;
     }
-    entry.detections.push_back(DetectionInput{table, *pose, read.rssi});
+    entry.detections.push_back(DetectionInput{table, *pose, read.rssi, 1.0f});
+    entry.frames.push_back(&read.antenna);
+  }
+  if (params_.update == UpdateRule::kDecorrelated) {
+    // The reads of one (tag, antenna) pair in this round share the pair's weight (from its first read's pose).
+    for (auto& [epc, entry] : by_tag) {
+      std::map<std::string, std::pair<double, int>> pair_weight;  // frame -> (weight, reads)
+      for (std::size_t i = 0; i < entry.detections.size(); ++i) {
+        auto it = pair_weight.find(*entry.frames[i]);
+        if (it == pair_weight.end()) {
+          pair_weight.emplace(*entry.frames[i],
+                              std::make_pair(decorrelationWeight(epc, *entry.frames[i], entry.detections[i].antenna_in_map), 1));
+        } else {
+          ++it->second.second;
+        }
+      }
+      for (std::size_t i = 0; i < entry.detections.size(); ++i) {
+        const auto& w = pair_weight.at(*entry.frames[i]);
+        entry.detections[i].weight = static_cast<float>(w.first / w.second);
+      }
+    }
   }
 
   // Queried antennas usable for non-detections (pose at the end of the round).
@@ -158,6 +194,9 @@ RoundStatus TagMapper::processRound(const rfid_sensor_model::InventoryRound& rou
         continue;
       }
       work.misses.push_back(miss);
+      if (params_.update == UpdateRule::kDecorrelated) {
+        work.misses.back().weight = static_cast<float>(decorrelationWeight(epc, frame, miss.antenna_in_map));
+      }
     }
     partitions_[partitionOf(epc)].queue.push_back(std::move(work));
   }
@@ -175,6 +214,35 @@ bool TagMapper::farEnough(const std::string& epc, const std::string& frame, cons
   }
   last.emplace_back(frame, position);
   return true;
+}
+
+double TagMapper::stretchFraction(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to) const {
+  const double moved = (to.translation() - from.translation()).norm();
+  const double turned = Eigen::AngleAxisd(from.linear().transpose() * to.linear()).angle();
+  return moved / params_.decorrelation_length + turned / params_.decorrelation_angle;
+}
+
+double TagMapper::decorrelationWeight(const std::string& epc, const std::string& frame, const Eigen::Isometry3d& pose) {
+  // The antenna's own motion since its previous round (0 for its first round).
+  AntennaTrack& track = antenna_tracks_[frame];
+  if (track.round != stats_.rounds) {
+    if (track.round >= 0) {
+      track.previous = track.current;
+      track.has_previous = true;
+    }
+    track.current = pose;
+    track.round = stats_.rounds;
+  }
+  const double per_round = track.has_previous ? stretchFraction(track.previous, track.current) : 0.0;
+  auto& last = last_pose_[epc];
+  for (auto& [f, p] : last) {
+    if (f != frame) continue;
+    const double since_last = stretchFraction(p, pose);
+    p = pose;
+    return std::min(1.0, since_last <= 1.0 ? since_last : per_round);
+  }
+  last.emplace_back(frame, pose);
+  return std::min(1.0, per_round);
 }
 
 TagFilter& TagMapper::filterFor(Partition& p, const std::string& epc) {
@@ -203,6 +271,12 @@ void TagMapper::runPartition(Partition& p) {
       p.events.push_back("tag " + work.epc + ": detections disagree with its compact Gaussian; re-expanded");
     }
     if (r.compacted) ++p.stats.compactions;
+    if (r.moved) {
+      ++p.stats.moves;
+      p.moved.push_back(work.epc);
+      p.events.push_back("tag " + work.epc + ": read repeatedly where its estimate could hardly be read; flagged "
+                         "moved and re-mapped");
+    }
   }
   p.queue.clear();
 }
@@ -228,9 +302,12 @@ void TagMapper::flush() {
     stats_.reinitializations += p.stats.reinitializations;
     stats_.expansions += p.stats.expansions;
     stats_.compactions += p.stats.compactions;
+    stats_.moves += p.stats.moves;
     p.stats = TagMapperStats{};
     events_.insert(events_.end(), p.events.begin(), p.events.end());
     p.events.clear();
+    moved_tags_.insert(p.moved.begin(), p.moved.end());
+    p.moved.clear();
   }
 }
 
@@ -247,6 +324,7 @@ std::vector<TagEstimate> TagMapper::estimates() {
       e.detections = filter->detections();
       e.particles = filter->size();
       e.converged = filter->compact();
+      e.moves = filter->moves();
       out.push_back(std::move(e));
     }
   }
@@ -281,6 +359,8 @@ int TagMapper::load(const std::vector<TagEstimate>& tags) {
     TagFilter& filter = filterFor(p, t.epc);
     filter.makeCompact(t.position, t.covariance);
     filter.setDetections(t.detections);
+    filter.setMoves(t.moves);
+    if (t.moves > 0) moved_tags_.insert(t.epc);
     ++kept;
   }
   for (auto& p : partitions_) p.stats.tags_created = 0;  // restored, not created by detections
@@ -290,12 +370,17 @@ int TagMapper::load(const std::vector<TagEstimate>& tags) {
 bool TagMapper::resetTag(const std::string& epc) {
   flush();
   last_update_.erase(epc);
+  last_pose_.erase(epc);
+  moved_tags_.erase(epc);
   return partitions_[partitionOf(epc)].tags.erase(epc) > 0;
 }
 
 void TagMapper::resetAll() {
   flush();
   last_update_.clear();
+  last_pose_.clear();
+  antenna_tracks_.clear();
+  moved_tags_.clear();
   for (auto& p : partitions_) p.tags.clear();
 }
 

@@ -38,18 +38,36 @@ struct TagFilterParams {
   int expand_after = 2;             // consecutive disagreeing detections that re-expand the tag
   int expand_particles = 3000;
   double expand_inflation = 3.0;    // standard deviations of the re-expanded cloud, times the Gaussian's
+  // m, per axis (x, y, z; z unused in 2D), >= 0: standard deviation added in quadrature to the cloud's
+  // spread in the published covariance, i.e. the covariance of the cloud's kernel density estimate with
+  // a kernel at the antenna model's resolution (a cell of edge c is uniform: c / sqrt(12)). Below it the
+  // model cannot tell positions apart, however many reads agree. 0: the cloud's own covariance (the paper).
+  Eigen::Vector3d spread_floor = Eigen::Vector3d::Zero();
+  // Moved tags: a tag with at least moved_min_detections detections and a spread (largest sd) of at most
+  // moved_max_std is flagged moved and re-mapped from scratch around the detecting antenna when rounds in
+  // which none of its detections fits (p(d | estimate) < moved_p_detect) add up to moved_after observations
+  // in a row (the detections' weights: reads in the paper's update, stretches of travel in the decorrelated
+  // one). A mapped tag whose every particle contradicts collapse_detections detections is flagged too. 0: off.
+  double moved_after = 3.0;
+  double moved_p_detect = 0.01;
+  int moved_min_detections = 30;
+  double moved_max_std = 1.0;
   void validate() const;            // throws std::invalid_argument naming the parameter and its range
 };
 
+// weight: the log-likelihood is multiplied by it (1: one independent observation, the paper; the
+// decorrelated update gives the reads of one stretch of travel a total weight of 1).
 struct DetectionInput {
   const CellLikelihoodTable* table = nullptr;
   Eigen::Isometry3d antenna_in_map = Eigen::Isometry3d::Identity();
   double rssi = 0.0;  // dBm, NaN: detection rate only
+  float weight = 1.0f;
 };
 
 struct MissInput {
   const CellLikelihoodTable* table = nullptr;
   Eigen::Isometry3d antenna_in_map = Eigen::Isometry3d::Identity();
+  float weight = 1.0f;
 };
 
 struct TagRoundReport {
@@ -57,6 +75,7 @@ struct TagRoundReport {
   bool reinitialized = false;  // the cloud collapsed (every particle contradicted) and was re-initialised
   bool expanded = false;       // a compact Gaussian was re-expanded into particles
   bool compacted = false;      // the filter converged and was replaced by a Gaussian
+  bool moved = false;          // the reads stopped fitting the estimate: flagged moved and re-initialised
   int detections = 0;
   int misses = 0;
 };
@@ -80,10 +99,10 @@ class TagFilter {
   void makeCompact(const Eigen::Vector3d& mean, const Eigen::Matrix3d& cov);
   void setDetections(long long n) { detections_ = n; }
 
-  // Multiplies each weight by exp(log_lik[cell + 1]) of the particle's cell in the antenna frame; returns the
-  // largest log-likelihood over the particles.
+  // Multiplies each weight by exp(weight * log_lik[cell + 1]) of the particle's cell in the antenna frame;
+  // returns the largest log-likelihood (unweighted) over the particles.
   float applyLogLikelihood(const rfid_sensor_model::AntennaModel& model,
-                           const Eigen::Isometry3d& antenna_in_map, const float* log_lik);
+                           const Eigen::Isometry3d& antenna_in_map, const float* log_lik, float weight = 1.0f);
   // KLD-sampling: keeps the selected particles with their weights.
   KldSelection reduce(KldSampler& kld);
   void keep(const std::vector<int>& indices);
@@ -92,10 +111,16 @@ class TagFilter {
   bool compact() const { return compact_; }
   int size() const { return static_cast<int>(log_weights_.size()); }
   long long detections() const { return detections_; }
+  bool moved() const { return moves_ > 0; }  // flagged moved at least once (stays set; moves() counts)
+  int moves() const { return moves_; }
+  void setMoves(int moves) { moves_ = moves; }
   Eigen::Vector3d position(int i) const;
   std::vector<double> weights() const;  // normalised to sum 1
   const Eigen::Vector3d& mean() const;
   const Eigen::Matrix3d& covariance() const;
+  // One plain pass over the particle arrays (every coordinate and log-weight read, the weights summed): the
+  // memory-bound floor of any update, the reference the benchmarks compare an update's cost with.
+  float plainPass() const;
   // Heap and object bytes this filter holds.
   std::size_t memoryBytes() const;
   const TagFilterParams& params() const { return params_; }
@@ -118,6 +143,15 @@ class TagFilter {
   long long detections_ = 0;
   int contradiction_streak_ = 0;
   int disagreement_streak_ = 0;
+  double moved_streak_ = 0.0;
+  int moves_ = 0;
+  // The estimate the moved check compares detections with, refreshed every kMovedRefreshDetections
+  // detections (a fresh mean costs an exp per particle; a few rounds old is as good for this test).
+  bool moved_reference_valid_ = false;
+  long long moved_reference_at_ = 0;
+  Eigen::Vector3d moved_reference_ = Eigen::Vector3d::Zero();
+  double moved_reference_sd_ = 0.0;
+  bool checkMoved(const std::vector<DetectionInput>& detections);
   mutable bool estimate_valid_ = false;
   mutable Eigen::Vector3d mean_ = Eigen::Vector3d::Zero();
   mutable Eigen::Matrix3d covariance_ = Eigen::Matrix3d::Zero();

@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -23,8 +24,25 @@
 
 namespace rfid_tag_mapper {
 
+// paper: every read is one independent observation (Liu et al. Eq. 3). decorrelated: reads of a tag by one
+// antenna from nearby poses share their errors (multipath, tag gain, mounting), so the pair's reads over
+// one stretch of travel count as one observation: a round's reads (or non-detection) of the pair get the
+// weight min(1, s), shared among the reads, with s = moved / decorrelation_length + turned /
+// decorrelation_angle for the antenna's motion since the pair's last update. When there is no last update
+// or it is more than a stretch back (the pair's first update, or the first after a gap), s is the antenna's
+// motion since its previous round instead: the stretch's reads then add up to 1, wherever it begins (a
+// first read worth a whole stretch would pull the map towards where a tag was first read). The map then no
+// longer depends on how often the reader reports a tag, only on the path.
+enum class UpdateRule { kPaper, kDecorrelated };
+
 struct TagMapperParams {
   TagFilterParams filter;
+  UpdateRule update = UpdateRule::kDecorrelated;
+  double decorrelation_length = 0.5;  // m, (0, 100]
+  double decorrelation_angle = 0.5;   // rad, (0, 10]
+  // Times the antenna model's cell edge / sqrt(12), per axis: filter.spread_floor (decorrelated update
+  // only; the paper's update publishes the cloud's own covariance). [0, 10].
+  double spread_floor_cells = 1.0;
   KldParams kld;
   bool negative_information = true;  // Sect. VI
   double likelihood_exponent = 1.0;  // (0, 1]: log-likelihoods are scaled by it (1 = the paper)
@@ -50,6 +68,7 @@ struct TagEstimate {
   long long detections = 0;
   int particles = 0;       // 0 for a compact Gaussian
   bool converged = false;  // kept as a compact Gaussian
+  int moves = 0;           // times the tag was found moved and re-mapped (moved = moves > 0)
 };
 
 struct TagMapperStats {
@@ -70,6 +89,7 @@ struct TagMapperStats {
   long long reinitializations = 0;       // collapsed clouds re-initialised
   long long expansions = 0;
   long long compactions = 0;
+  long long moves = 0;                   // tags found moved and re-mapped
 };
 
 // Problems found in one round (for rate-limited logging by the caller).
@@ -110,6 +130,8 @@ class TagMapper {
   double lastStamp() const { return last_stamp_; }
   // Messages about collapsed and re-expanded tags since the last call.
   std::vector<std::string> takeEvents();
+  // EPCs of the tags found moved (and re-mapped) since they were created or loaded, sorted.
+  const std::set<std::string>& movedTags() const { return moved_tags_; }
 
  private:
   struct Work {
@@ -123,6 +145,7 @@ class TagMapper {
     std::unique_ptr<KldSampler> kld;
     TagMapperStats stats;  // this partition's share, merged at flush
     std::vector<std::string> events;
+    std::vector<std::string> moved;
   };
   const CellLikelihoodTable* tableFor(const std::string& frame) const;
   int partitionOf(const std::string& epc) const;
@@ -137,8 +160,20 @@ class TagMapper {
   // Only with min_update_distance > 0: per tag, the antenna frames and positions of their last update.
   bool farEnough(const std::string& epc, const std::string& frame, const Eigen::Vector3d& position);
   std::unordered_map<std::string, std::vector<std::pair<std::string, Eigen::Vector3d>>> last_update_;
+  // Decorrelated update: the weight of this round's reads of (epc, frame) at `pose`; remembers the pose.
+  double decorrelationWeight(const std::string& epc, const std::string& frame, const Eigen::Isometry3d& pose);
+  std::unordered_map<std::string, std::vector<std::pair<std::string, Eigen::Isometry3d>>> last_pose_;
+  // Per antenna frame: its pose in the current and in the previous round it was used in.
+  struct AntennaTrack {
+    long long round = -1;
+    bool has_previous = false;
+    Eigen::Isometry3d current = Eigen::Isometry3d::Identity(), previous = Eigen::Isometry3d::Identity();
+  };
+  std::map<std::string, AntennaTrack> antenna_tracks_;
+  double stretchFraction(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to) const;
   TagMapperStats stats_;
   std::vector<std::string> events_;
+  std::set<std::string> moved_tags_;
   double last_stamp_ = -1.0;
 };
 

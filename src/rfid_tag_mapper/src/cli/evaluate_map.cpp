@@ -1,5 +1,7 @@
 // Errors of a tag map against the world's true tag positions: 2D (x/y), 3D and height, as mean +- std and
-// median over the tags of the map that are in the world.
+// median over the tags of the map that are in the world; and how well the map's covariances describe them:
+// the share of tags whose true position lies inside the 68 % / 95 % ellipse (2D) and ellipsoid (3D, only
+// when every tag has a height variance, i.e. not for a 2D map) and the mean normalised (Mahalanobis) error.
 //   evaluate_map --map map.yaml --world world.yaml [--json]
 #include <cmath>
 #include <cstdio>
@@ -10,6 +12,7 @@
 #include <rfid_sensor_model/ErrorStatistics.h>
 #include <rfid_sensor_model/TagWorld.h>
 
+#include "rfid_tag_mapper/MapCalibration.h"
 #include "rfid_tag_mapper/TagMapFile.h"
 
 int main(int argc, char** argv) {
@@ -35,6 +38,8 @@ int main(int argc, char** argv) {
     const auto tags = rfid_tag_mapper::loadTagMap(map_path);
     const auto world = rfid_sensor_model::TagWorld::read(world_path);
     rfid_sensor_model::ErrorStatistics e2, e3, eh;
+    rfid_tag_mapper::MapCalibration c2(2), c3(3);
+    bool has_height_variance = true;
     int unknown = 0;
     for (const auto& t : tags) {
       const auto* truth = world.find(t.epc);
@@ -46,7 +51,11 @@ int main(int argc, char** argv) {
       e2.add(d.head<2>().norm());
       e3.add(d.norm());
       eh.add(std::abs(d.z()));
+      c2.add(d, t.covariance);
+      c3.add(d, t.covariance);
+      if (!(t.covariance(2, 2) > 0.0)) has_height_variance = false;
     }
+    const bool report_3d = has_height_variance && c3.count() > 0;
     const int missing = static_cast<int>(world.tags().size()) - static_cast<int>(e2.count());
     const auto num = [](double v) { return std::isfinite(v) ? std::to_string(v) : std::string("null"); };
     if (json) {
@@ -56,12 +65,27 @@ int main(int argc, char** argv) {
         std::cout << ", \"" << name << "\": {\"mean\": " << num(s->mean()) << ", \"std\": " << num(s->stddev())
                   << ", \"median\": " << num(s->median()) << ", \"max\": " << num(s->max()) << "}";
       }
-      std::cout << "}\n";
+      const auto cal = [&](const rfid_tag_mapper::MapCalibration& c) {
+        return "{\"coverage68\": " + num(c.coverage68()) + ", \"coverage95\": " + num(c.coverage95()) +
+               ", \"mean_normalised_error\": " + num(c.meanNormalisedError()) +
+               ", \"median_normalised_error\": " + num(c.medianNormalisedError()) +
+               ", \"calibrated_mean_normalised_error\": " + num(c.calibratedMeanNormalisedError()) + "}";
+      };
+      std::cout << ", \"calibration_2d\": " << cal(c2)
+                << ", \"calibration_3d\": " << (report_3d ? cal(c3) : std::string("null")) << "}\n";
     } else {
       std::printf("%zu tags evaluated (%d not in the world, %d world tags not mapped)\n", e2.count(), unknown, missing);
-      std::printf("| error  | mean ± std (m)  | median (m) | max (m) |\n|---|---|---|---|\n");
+      std::printf("| error  | mean ± std (m)  | median (m) | max (m) | inside 68 %% | inside 95 %% | mean normalised error (calibrated) |\n"
+                  "|---|---|---|---|---|---|---|\n");
       for (const auto& [name, s] : {std::make_pair("2D", &e2), std::make_pair("3D", &e3), std::make_pair("height", &eh)}) {
-        std::printf("| %-6s | %.3f ± %.3f   | %.3f      | %.3f   |\n", name, s->mean(), s->stddev(), s->median(), s->max());
+        std::printf("| %-6s | %.3f ± %.3f   | %.3f      | %.3f   |", name, s->mean(), s->stddev(), s->median(), s->max());
+        const rfid_tag_mapper::MapCalibration* c = s == &e2 ? &c2 : (s == &e3 && report_3d ? &c3 : nullptr);
+        if (c != nullptr) {
+          std::printf(" %.1f %% | %.1f %% | %.2f (%.2f) |\n", 100.0 * c->coverage68(), 100.0 * c->coverage95(),
+                      c->meanNormalisedError(), c->calibratedMeanNormalisedError());
+        } else {
+          std::printf(" | | |\n");
+        }
       }
     }
   } catch (const std::exception& e) {

@@ -66,6 +66,15 @@ int main(int argc, char** argv) {
   cl.option("fixed-height", "height of the 2D filter (m)", "1.0");
   cl.option("init-range", "x/y radius of a new tag (m); 0: the model's maximum range", "0");
   cl.option("exponent", "likelihood exponent in (0, 1]; 1: the paper's update", "1");
+  cl.option("update", "decorrelated: a (tag, antenna) pair's reads over decorrelation-length of travel count as "
+            "one observation (config/tag_mapper.yaml's default); paper: every read is independent (Liu et al.)",
+            "decorrelated");
+  cl.option("decorrelation-length", "m of antenna travel per independent observation (decorrelated update)", "0.5");
+  cl.option("decorrelation-angle", "rad of antenna turn per independent observation (decorrelated update)", "0.5");
+  cl.option("spread-floor", "cells: sd floor of the published covariance, times the model's cell edge / sqrt(12) "
+            "(decorrelated update)", "1");
+  cl.option("moved-after", "observations in a row (stretches of travel; paper: reads) that do not fit a mapped tag's estimate before it is flagged "
+            "moved and re-mapped (0: off)", "3");
   cl.option("min-update-distance", "m: update a tag from an antenna only after it moved this far since its last "
             "update of that tag; 0: every read (the paper)", "0");
   cl.option("truth", "TUM file with the true map -> base pose (<bag>.truth.tum): antenna poses from it and the "
@@ -102,6 +111,15 @@ int main(int argc, char** argv) {
     p.likelihood_exponent = cl.getDouble("exponent", 1e-6, 1.0);
     p.filter.compact_enabled = onOff(cl, "compact");
     p.min_update_distance = cl.getDouble("min-update-distance", 0.0, 100.0);
+    const std::string update = cl.get("update");
+    if (update != "paper" && update != "decorrelated") {
+      throw rfid_sensor_model::CommandLineError("--update must be paper or decorrelated, got '" + update + "'");
+    }
+    p.update = update == "paper" ? UpdateRule::kPaper : UpdateRule::kDecorrelated;
+    p.decorrelation_length = cl.getDouble("decorrelation-length", 1e-3, 100.0);
+    p.decorrelation_angle = cl.getDouble("decorrelation-angle", 1e-3, 10.0);
+    p.spread_floor_cells = cl.getDouble("spread-floor", 0.0, 10.0);
+    p.filter.moved_after = cl.getDouble("moved-after", 0.0, 1e6);
     const bool stats_line = cl.given("stats");
     const auto get = [&](const std::string& k) { return cl.get(k); };
     const std::string map_frame = get("map-frame");
@@ -177,18 +195,18 @@ int main(int argc, char** argv) {
     std::fprintf(stderr,
                  "map_tags: %zu tags from %lld rounds, %lld detections (+%lld non-detections) in %.2f s "
                  "(mapping %.2f s wall, %.2f s CPU: %.0f detections per CPU second); skipped reads: %lld unknown antenna, %lld no pose, "
-                 "%lld bad RSS; %lld NaN RSS; %lld re-initialised; %lld time jumps back; wrote %s\n",
+                 "%lld bad RSS; %lld NaN RSS; %lld re-initialised; %lld found moved; %lld time jumps back; wrote %s\n",
                  estimates.size(), s.rounds, s.detections_applied, s.misses_applied, wall, mapping_seconds,
                  mapping_cpu, s.detections_applied / std::max(mapping_cpu, 1e-9), s.reads_unknown_antenna,
-                 s.reads_no_pose, s.reads_bad_rss, s.reads_nan_rss, s.reinitializations, s.time_jumps_back,
+                 s.reads_no_pose, s.reads_bad_rss, s.reads_nan_rss, s.reinitializations, s.moves, s.time_jumps_back,
                  get("out").c_str());
     if (stats_line) {
       std::printf("tags=%zu rounds=%lld detections=%lld misses=%lld wall_s=%.4f mapping_s=%.4f "
                   "mapping_cpu_s=%.4f detections_per_cpu_s=%.1f particle_bytes=%zu peak_rss_kb=%ld no_pose=%lld malformed=%lld "
-                  "detections_too_close=%lld misses_too_close=%lld\n",
+                  "detections_too_close=%lld misses_too_close=%lld moves=%lld\n",
                   estimates.size(), s.rounds, s.detections_applied, s.misses_applied, wall, mapping_seconds,
                   mapping_cpu, s.detections_applied / std::max(mapping_cpu, 1e-9), mapper.particleMemoryBytes(),
-                  usage.ru_maxrss, s.reads_no_pose, malformed, s.detections_too_close, s.misses_too_close);
+                  usage.ru_maxrss, s.reads_no_pose, malformed, s.detections_too_close, s.misses_too_close, s.moves);
     }
   } catch (const rfid_sensor_model::CommandLineError& e) {
     std::cerr << e.what() << "\n" << cl.help();

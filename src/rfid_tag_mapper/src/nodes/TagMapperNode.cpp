@@ -88,6 +88,15 @@ TagMapperNode::TagMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   p.negative_information = readParam(pnh_, "negative_information", true);
   p.likelihood_exponent = readParam(pnh_, "likelihood_exponent", 1.0, 1e-3, 1.0);
   p.min_update_distance = readParam(pnh_, "min_update_distance", 0.0, 0.0, 100.0);
+  const std::string update = readParamChoice(pnh_, "update", "decorrelated", {"decorrelated", "paper"});
+  p.update = update == "paper" ? UpdateRule::kPaper : UpdateRule::kDecorrelated;
+  p.decorrelation_length = readParam(pnh_, "decorrelation_length", 0.5, 1e-3, 100.0);
+  p.decorrelation_angle = readParam(pnh_, "decorrelation_angle", 0.5, 1e-3, 10.0);
+  p.spread_floor_cells = readParam(pnh_, "spread_floor", 1.0, 0.0, 10.0);
+  p.filter.moved_after = readParam(pnh_, "moved/after", 3.0, 0.0, 1e6);
+  p.filter.moved_p_detect = readParam(pnh_, "moved/p_detect", 0.01, 0.0, 0.99);
+  p.filter.moved_min_detections = readParam(pnh_, "moved/min_detections", 30, 1, 1000000);
+  p.filter.moved_max_std = readParam(pnh_, "moved/max_std", 1.0, 1e-3, 100.0);
   p.shard_count = readParam(pnh_, "shard_count", 1, 1, 100000);
   p.shard_index = readParam(pnh_, "shard_index", 0, 0, p.shard_count - 1);
   p.threads = readParam(pnh_, "threads", 1, 1, 64);
@@ -401,6 +410,9 @@ void TagMapperNode::processOne(const rfid_msgs::Inventory& msg) {
     std::lock_guard<std::mutex> snap(snapshot_mutex_);
     snapshot_.stats = mapper_->stats();
     snapshot_.tags = mapper_->tagCount();
+    if (snapshot_.moved_tags.size() != mapper_->movedTags().size()) {
+      snapshot_.moved_tags.assign(mapper_->movedTags().begin(), mapper_->movedTags().end());
+    }
   }
   if (s.unknown_antenna) diagnostics_->drop("unknown_antenna", "reads from antennas without a model", s.unknown_antenna);
   if (s.no_pose) diagnostics_->drop("no_pose", "reads without an antenna pose near their stamp", s.no_pose);
@@ -485,6 +497,7 @@ void TagMapperNode::publish() {
     e.detections = static_cast<std::uint32_t>(t.detections);
     e.particles = static_cast<std::uint32_t>(t.particles);
     e.converged = t.converged;
+    e.moved = t.moves > 0;
     map.tags.push_back(std::move(e));
   }
   map_pub_.publish(map);
@@ -666,6 +679,16 @@ void TagMapperNode::fillDiagnostics(diagnostic_updater::DiagnosticStatusWrapper&
   stat.add("reads_other_shard", snap.stats.reads_other_shard);
   stat.add("reads_filtered_antenna", snap.stats.reads_filtered_antenna);
   stat.add("reinitializations", snap.stats.reinitializations);
+  stat.add("tags_moved", snap.moved_tags.size());
+  stat.add("moves_detected", snap.stats.moves);
+  if (!snap.moved_tags.empty()) {
+    std::string list;
+    for (std::size_t i = 0; i < snap.moved_tags.size() && i < 20; ++i) list += (i == 0 ? "" : ", ") + snap.moved_tags[i];
+    if (snap.moved_tags.size() > 20) list += ", ...";
+    stat.add("moved_tags", list);
+    stat.mergeSummary(diagnostic_msgs::DiagnosticStatus::WARN,
+                      std::to_string(snap.moved_tags.size()) + " tag(s) found moved and re-mapped: " + list);
+  }
   stat.add("queue_length", queued);
   stat.add("queue_size", queue_size_);
   stat.add("clock_valid", clock_valid_ ? "true" : "false");

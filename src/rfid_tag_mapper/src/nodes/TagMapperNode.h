@@ -60,6 +60,7 @@ class TagMapperNode {
   struct Snapshot {
     TagMapperStats stats;
     std::size_t tags = 0;
+    std::vector<std::string> moved_tags;
   };
 
   void inventoryCallback(const rfid_msgs::Inventory::ConstPtr& msg);

@@ -1,0 +1,172 @@
+#!/usr/bin/python3
+"""Calibration of the tag mapper's covariance on the simulator (issue 15), writes doc/CALIBRATION.md.
+
+Bags: liu_training seed 100 (the antenna model: 3D combined), liu_b110 seeds 11 and 12 (TUNING: the settings
+are chosen on these only) and liu_b110 seeds 1 and 2 (REPORTED, never used for a choice; the seeds of
+reproduce_liu.sh). Every map: map_tags with the node's defaults (3D, 13000 particles, KLD on, negative
+information on) and --seed 1, 1 thread. Configurations: the paper's update, and the decorrelated update
+over decorrelation lengths and spread floors. Choice: the setting whose mean 2D 95 % coverage over the
+tuning bags is in [0.85, 0.99] with the smallest mean 3D error; otherwise the one closest to 0.95.
+  calibration.py --work DIR --devel DEVEL --world WORLD --doc DOC [--jobs 2]
+"""
+import argparse
+import concurrent.futures as cf
+import json
+import os
+import subprocess
+import time
+
+TUNE = [11, 12]
+REPORT = [1, 2]
+LENGTHS = [0.25, 0.5, 1.0, 2.0]
+FLOORS = [0.0, 1.0]
+
+
+def run(cmd):
+    res = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if res.returncode != 0:
+        raise RuntimeError("%s failed:\n%s" % (" ".join(cmd), res.stderr[-2000:]))
+    return res.stdout
+
+
+class Lab:
+    def __init__(self, a):
+        self.a = a
+        self.pool = cf.ThreadPoolExecutor(max_workers=a.jobs)
+        os.makedirs(os.path.join(a.work, "maps"), exist_ok=True)
+        self.bin = lambda pkg, exe: os.path.join(a.devel, "lib", pkg, exe)
+
+    def bag(self, scenario, seed):
+        out = os.path.join(self.a.work, "%s_s%d.bag" % (scenario, seed))
+        if not os.path.exists(out):
+            run([self.bin("rfid_sim_reader", "generate_dataset"), "--scenario", scenario, "--seed", str(seed),
+                 "--out", out, "--quiet"])
+        return out
+
+    def model(self):
+        out = os.path.join(self.a.work, "model_3d_combined.yaml")
+        if not os.path.exists(out):
+            run([self.bin("rfid_sensor_model", "learn_antenna_model"), "--bag", self.bag("liu_training", 100),
+                 "--world", self.a.world, "--out", out, "--dims", "3", "--type", "combined"])
+        return out
+
+    def map(self, name, seed, extra):
+        out = os.path.join(self.a.work, "maps", "%s_s%d.yaml" % (name, seed))
+        stats_file = out + ".stats.json"
+        if not (os.path.exists(out) and os.path.exists(stats_file)):
+            stdout = run([self.bin("rfid_tag_mapper", "map_tags"), "--bag", self.bag("liu_b110", seed),
+                          "--model", self.model(), "--out", out, "--threads", "1", "--seed", "1", "--stats"] + extra)
+            with open(stats_file, "w") as f:
+                json.dump(dict(kv.split("=") for kv in stdout.split()), f)
+        with open(stats_file) as f:
+            stats = json.load(f)
+        e = json.loads(run([self.bin("rfid_tag_mapper", "evaluate_map"), "--map", out, "--world", self.a.world,
+                            "--json"]))
+        e["cpu_s"] = float(stats["mapping_cpu_s"])
+        e["moves"] = int(stats.get("moves", 0))
+        print("  %-28s s%-3d 2D %.3f 3D %.3f h %.3f cov95 2D %.2f 3D %s" % (
+            name, seed, e["2d"]["mean"], e["3d"]["mean"], e["height"]["mean"], e["calibration_2d"]["coverage95"],
+            "%.2f" % e["calibration_3d"]["coverage95"] if e["calibration_3d"] else "-"), flush=True)
+        return e
+
+    def maps(self, configs, seeds):
+        futures = {(n, s): self.pool.submit(self.map, n, s, x) for n, x in configs for s in seeds}
+        return {k: f.result() for k, f in futures.items()}
+
+
+def mean(runs, f):
+    vals = [f(r) for r in runs]
+    vals = [v for v in vals if v is not None]
+    return sum(vals) / len(vals) if vals else float("nan")
+
+
+def row(name, runs):
+    c3 = [r["calibration_3d"] for r in runs]
+    has3 = all(c is not None for c in c3)
+    return "| %s | %.3f | %.3f | %.3f | %.3f | %.0f %% | %.0f %% | %.2f | %s | %s | %s | %d | %.1f |" % (
+        name, mean(runs, lambda r: r["2d"]["mean"]), mean(runs, lambda r: r["2d"]["median"]),
+        mean(runs, lambda r: r["3d"]["mean"]), mean(runs, lambda r: r["height"]["mean"]),
+        100 * mean(runs, lambda r: r["calibration_2d"]["coverage68"]),
+        100 * mean(runs, lambda r: r["calibration_2d"]["coverage95"]),
+        mean(runs, lambda r: r["calibration_2d"]["mean_normalised_error"]),
+        "%.0f %%" % (100 * mean(c3, lambda c: c["coverage68"])) if has3 else "–",
+        "%.0f %%" % (100 * mean(c3, lambda c: c["coverage95"])) if has3 else "–",
+        "%.2f" % mean(c3, lambda c: c["mean_normalised_error"]) if has3 else "–",
+        sum(r["moves"] for r in runs), mean(runs, lambda r: r["cpu_s"]))
+
+
+HEADER = ("| setting | 2D | 2D median | 3D | height | 2D in 68 % | 2D in 95 % | 2D mean norm. error | 3D in 68 % | "
+          "3D in 95 % | 3D mean norm. error | tags flagged moved | CPU s per map |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--work", required=True)
+    ap.add_argument("--devel", required=True)
+    ap.add_argument("--world", required=True)
+    ap.add_argument("--doc", required=True)
+    ap.add_argument("--jobs", type=int, default=2)
+    a = ap.parse_args()
+    t0 = time.time()
+    lab = Lab(a)
+    print("calibration: bags and model", flush=True)
+    for s in TUNE + REPORT:
+        lab.pool.submit(lab.bag, "liu_b110", s)
+    lab.model()
+    lab.pool.shutdown(wait=True)
+    lab.pool = cf.ThreadPoolExecutor(max_workers=a.jobs)
+
+    configs = [("paper", ["--update", "paper"])]
+    for length in LENGTHS:
+        for floor in FLOORS:
+            configs.append(("decor_L%g_f%g" % (length, floor),
+                            ["--update", "decorrelated", "--decorrelation-length", str(length), "--spread-floor", str(floor)]))
+    print("calibration: tuning bags", TUNE, flush=True)
+    tune = lab.maps(configs, TUNE)
+
+    def cov95(name):
+        return mean([tune[(name, s)] for s in TUNE], lambda r: r["calibration_2d"]["coverage95"])
+
+    def err3(name):
+        return mean([tune[(name, s)] for s in TUNE], lambda r: r["3d"]["mean"])
+
+    names = [n for n, _ in configs if n != "paper"]
+    inside = [n for n in names if 0.85 <= cov95(n) <= 0.99]
+    chosen = min(inside, key=err3) if inside else min(names, key=lambda n: abs(cov95(n) - 0.95))
+    chosen_extra = dict(configs)[chosen]
+    print("calibration: chosen", chosen, flush=True)
+
+    report_configs = [("paper", configs[0][1]), (chosen, chosen_extra),
+                      (chosen + "_compact", chosen_extra + ["--compact", "on"])]
+    rep = lab.maps(report_configs, REPORT)
+
+    lines = ["# Calibrated covariance of the tag mapper on the simulator (issue 15)", "",
+             "Generated by `scripts/calibration.sh` (do not edit by hand). World `liu_lab` (65 tags). Antenna model: 3D "
+             "combined, learned on `liu_training` seed 100. Maps: `map_tags` with the node's defaults (3D, 13000 "
+             "particles, z uniform 0…3 m, KLD on, negative information on, compact Gaussians off unless stated), "
+             "seed 1. Errors in m, mean over the tags and over the bags. Coverage: share of the tags whose true "
+             "position lies inside the map's 68 % / 95 % ellipse (x/y) or ellipsoid (x/y/z); mean normalised error: "
+             "mean Mahalanobis distance, 1.25 (2D) / 1.60 (3D) for a calibrated map.", "",
+             "**Tuning** (the choice is made here only): `liu_b110` seeds %s. **Reported**: `liu_b110` seeds %s, "
+             "never used for a choice." % (", ".join(map(str, TUNE)), ", ".join(map(str, REPORT))), "",
+             "Decorrelated update `decor_L<l>_f<f>`: decorrelation_length l m, spread_floor f cells (the model's "
+             "0.25 m cells: f = 1 adds 0.072 m in quadrature per axis); decorrelation_angle 0.5 rad.", "",
+             "## Tuning bags", "", HEADER]
+    for n, _ in configs:
+        lines.append(row(n, [tune[(n, s)] for s in TUNE]))
+    lines += ["", "Rule: among the decorrelated settings whose mean 2D 95 %% coverage on the tuning bags is in "
+              "[85 %%, 99 %%], the smallest mean 3D error; none inside: the closest to 95 %%. Chosen: **%s**%s." % (
+                  chosen, "" if inside else " (no setting inside the band)"),
+              "", "## Reported bags (held out)", "", HEADER]
+    labels = {"paper": "paper update (`update: paper`)", chosen: "chosen: %s" % chosen,
+              chosen + "_compact": "chosen, compact Gaussians on (the node's default)"}
+    for n, _ in report_configs:
+        lines.append(row(labels[n], [rep[(n, s)] for s in REPORT]))
+    lines += ["", "Wall time of this invocation: %.0f s." % (time.time() - t0), ""]
+    with open(os.path.join(a.doc, "CALIBRATION.md"), "w") as f:
+        f.write("\n".join(lines))
+    print("calibration: wrote", os.path.join(a.doc, "CALIBRATION.md"), flush=True)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,232 @@
+// The decorrelated update does not depend on how often the reader reports a tag: a recording with every
+// read, the same recording thinned to one read per tag and antenna per round, and with every read
+// duplicated give the same map (within 5 cm) and covariance (within 20 %). And moved tags are flagged.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "rfid_tag_mapper/SplitMix64.h"
+#include "rfid_tag_mapper/TagMapFile.h"
+#include "rfid_tag_mapper/TagMapper.h"
+
+using namespace rfid_tag_mapper;
+using rfid_sensor_model::InventoryRound;
+using rfid_sensor_model::TagReadData;
+
+namespace {
+
+// 2D combined model with 0.25 m cells over x in [-1, 5), y in [-3, 3) (antenna frame): a forward lobe,
+// p(d) = 0.9 exp(-(x - 1.5)^2 / 2 - y^2 / (2 0.7^2)), RSS mean -45 dBm - 8 dB/m * range, sd 3 dB.
+std::shared_ptr<rfid_sensor_model::AntennaModel> lobeModel() {
+  rfid_sensor_model::AntennaGrid grid;
+  grid.min_corner = Eigen::Vector3d(-1.0, -3.0, -1.0);
+  grid.cell_size = Eigen::Vector3d(0.25, 0.25, 2.0);
+  grid.cells = Eigen::Vector3i(24, 24, 1);
+  std::vector<float> p(24 * 24), mean(24 * 24), sd(24 * 24, 3.0f);
+  for (int iy = 0; iy < 24; ++iy) {
+    for (int ix = 0; ix < 24; ++ix) {
+      const double x = -1.0 + 0.25 * (ix + 0.5), y = -3.0 + 0.25 * (iy + 0.5);
+      p[ix + 24 * iy] = static_cast<float>(0.9 * std::exp(-0.5 * (x - 1.5) * (x - 1.5) - 0.5 * y * y / 0.49));
+      mean[ix + 24 * iy] = static_cast<float>(-45.0 - 8.0 * std::hypot(x, y));
+    }
+  }
+  return std::make_shared<rfid_sensor_model::AntennaModel>(rfid_sensor_model::ModelDims::k2D,
+                                                           rfid_sensor_model::ModelType::kCombined, grid, p, mean, sd);
+}
+
+// Antenna "side" at (x, 0, 1) looking along +y (yaw 90 deg); antenna "back" at the same place looking -y.
+Eigen::Isometry3d antennaPose(const std::string& frame, double x) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(x, 0.0, 1.0);
+  t.linear() = Eigen::AngleAxisd(frame == "side" ? M_PI / 2 : -M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return t;
+}
+
+double xAt(double stamp) { return -2.0 + 0.5 * stamp; }  // 0.5 m/s along x
+
+TagMapper::PoseLookup poses() {
+  return [](const std::string& frame, double stamp) -> std::optional<Eigen::Isometry3d> {
+    if (frame != "side" && frame != "back") return std::nullopt;
+    return antennaPose(frame, xAt(stamp));
+  };
+}
+
+struct Tag {
+  std::string epc;
+  Eigen::Vector3d position;
+};
+
+// A reader reporting every read: 20 rounds/s; a tag the antenna detects in a round is read 1 + Poisson(2)
+// times; RSS (integer dBm, as readers report) = the model's mean + the round's fading (sd 3 dB, shared by
+// the round's reads) + 0.6 dB of read-to-read noise.
+std::vector<InventoryRound> everyRead(double t0, double t1, const std::vector<Tag>& tags, std::uint64_t seed) {
+  const auto model = lobeModel();
+  SplitMix64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::normal_distribution<double> noise(0.0, 3.0);
+  std::poisson_distribution<int> extra(2.0);
+  std::vector<InventoryRound> rounds;
+  for (double t = t0; t < t1; t += 0.05) {
+    InventoryRound r;
+    r.stamp = t;
+    r.antennas = {"side", "back"};
+    for (const auto& tag : tags) {
+      for (const char* a : {"side", "back"}) {
+        const int cell = model->cellIndex(antennaPose(a, xAt(t)).inverse() * tag.position);
+        if (u(rng) >= model->detectionProbability(cell)) continue;
+        const int reads = 1 + extra(rng);
+        const double fading = noise(rng);  // the round's reads are milliseconds apart: they share the fading
+        for (int k = 0; k < reads; ++k) {
+          TagReadData d;
+          d.epc = tag.epc;
+          d.antenna = a;
+          d.rssi = std::round(model->rssMean()[cell] + fading + 0.2 * noise(rng));
+          r.reads.push_back(d);
+        }
+      }
+    }
+    rounds.push_back(std::move(r));
+  }
+  return rounds;
+}
+
+// One read per tag and antenna per round (the first).
+std::vector<InventoryRound> thinned(std::vector<InventoryRound> rounds) {
+  for (auto& r : rounds) {
+    std::vector<TagReadData> kept;
+    for (const auto& d : r.reads) {
+      bool seen = false;
+      for (const auto& k : kept) seen = seen || (k.epc == d.epc && k.antenna == d.antenna);
+      if (!seen) kept.push_back(d);
+    }
+    r.reads = kept;
+  }
+  return rounds;
+}
+
+std::vector<InventoryRound> duplicated(std::vector<InventoryRound> rounds) {
+  for (auto& r : rounds) {
+    std::vector<TagReadData> twice;
+    for (const auto& d : r.reads) {
+      twice.push_back(d);
+      twice.push_back(d);
+    }
+    r.reads = twice;
+  }
+  return rounds;
+}
+
+TagMapperParams params(UpdateRule update, double spread_floor_cells) {
+  TagMapperParams p;
+  p.update = update;
+  p.spread_floor_cells = spread_floor_cells;
+  p.filter.dims = FilterDims::k2D;
+  p.filter.particles = 4000;
+  p.filter.fixed_height = 1.0;
+  p.filter.init_range = 4.0;
+  p.batch_rounds = 16;
+  return p;
+}
+
+TagEstimate mapOne(const std::vector<InventoryRound>& rounds, const TagMapperParams& p, long long* reads = nullptr) {
+  TagMapper mapper(p);
+  mapper.setModel(lobeModel());
+  for (const auto& r : rounds) mapper.processRound(r, poses());
+  const auto est = mapper.estimates();
+  EXPECT_EQ(est.size(), 1u);
+  if (reads != nullptr) *reads = mapper.stats().detections_applied;
+  return est.empty() ? TagEstimate{} : est[0];
+}
+
+void expectSameMap(const TagEstimate& a, const TagEstimate& b, const char* what) {
+  EXPECT_LT((a.position - b.position).head<2>().norm(), 0.05) << what;
+  for (int d = 0; d < 2; ++d) {
+    EXPECT_GT(a.covariance(d, d), 0.0) << what;
+    EXPECT_NEAR(b.covariance(d, d) / a.covariance(d, d), 1.0, 0.2) << what << " axis " << d;
+  }
+}
+
+}  // namespace
+
+TEST(ReadRate, DecorrelatedMapDoesNotDependOnHowOftenATagIsReported) {
+  const std::vector<Tag> tag{{"E2001", Eigen::Vector3d(2.0, 1.5, 1.0)}};
+  const auto all = everyRead(0.0, 16.0, tag, 7);
+  for (double floor : {0.0, 1.0}) {  // the cloud's own covariance, and with the default spread floor
+    const auto p = params(UpdateRule::kDecorrelated, floor);
+    long long n_all = 0, n_thin = 0, n_dup = 0;
+    const TagEstimate e_all = mapOne(all, p, &n_all);
+    const TagEstimate e_thin = mapOne(thinned(all), p, &n_thin);
+    const TagEstimate e_dup = mapOne(duplicated(all), p, &n_dup);
+    EXPECT_GT(n_all, 2 * n_thin);  // about 3 reads per detection: the read rates do differ
+    EXPECT_EQ(n_dup, 2 * n_all);
+    expectSameMap(e_all, e_thin, "thinned");
+    expectSameMap(e_all, e_dup, "duplicated");
+    // And the map is right: the truth inside the 95 % ellipse (d^2 <= 5.99).
+    const Eigen::Vector2d err = (e_all.position - tag[0].position).head<2>();
+    EXPECT_LT(err.dot(e_all.covariance.topLeftCorner<2, 2>().inverse() * err), 5.99);
+  }
+}
+
+TEST(ReadRate, PaperUpdateCountsEveryReadAsNewEvidence) {
+  // The same recordings with the paper's update: duplicating every read squares the likelihood; the cloud
+  // collapses onto a few particles, later reads contradict all of them and the tag is re-initialised, so the
+  // duplicated recording's covariance is nowhere near the thinned one's (measured: 0.36 vs 0.005 m^2).
+  const std::vector<Tag> tag{{"E2001", Eigen::Vector3d(2.0, 1.5, 1.0)}};
+  const auto all = everyRead(0.0, 16.0, tag, 7);
+  const auto p = params(UpdateRule::kPaper, 0.0);
+  const TagEstimate e_thin = mapOne(thinned(all), p);
+  const TagEstimate e_dup = mapOne(duplicated(all), p);
+  const double tr_thin = e_thin.covariance.topLeftCorner<2, 2>().trace();
+  const double tr_dup = e_dup.covariance.topLeftCorner<2, 2>().trace();
+  const double ratio = tr_dup / tr_thin;
+  EXPECT_TRUE(ratio < 0.8 || ratio > 1.25) << ratio;
+}
+
+TEST(MovedTag, FlaggedAndRemappedWhereItIsReadNow) {
+  // T1 stays at x = 2; T2 is at x = 2 for the first pass (robot x -2 .. 6) and at x = 11 afterwards (robot
+  // x 6 .. 14): the second pass reads it where its estimate says it cannot be read.
+  const Tag t1{"E2001", Eigen::Vector3d(2.0, 1.5, 1.0)};
+  auto rounds = everyRead(0.0, 16.0, {t1, {"E2002", Eigen::Vector3d(2.5, 1.5, 1.0)}}, 3);
+  const auto later = everyRead(16.0, 32.0, {t1, {"E2002", Eigen::Vector3d(11.0, 1.5, 1.0)}}, 4);
+  rounds.insert(rounds.end(), later.begin(), later.end());
+  auto p = params(UpdateRule::kDecorrelated, 1.0);
+  TagMapper mapper(p);
+  mapper.setModel(lobeModel());
+  for (std::size_t i = 0; i < rounds.size(); ++i) {
+    mapper.processRound(rounds[i], poses());
+    if (rounds[i].stamp < 16.0) EXPECT_TRUE(mapper.movedTags().empty()) << rounds[i].stamp;
+  }
+  const auto est = mapper.estimates();
+  ASSERT_EQ(est.size(), 2u);
+  EXPECT_EQ(est[0].moves, 0);  // T1
+  EXPECT_EQ(est[1].moves, 1);  // T2
+  EXPECT_EQ(mapper.stats().moves, 1);
+  ASSERT_EQ(mapper.movedTags().size(), 1u);
+  EXPECT_EQ(*mapper.movedTags().begin(), "E2002");
+  EXPECT_LT((est[0].position - t1.position).head<2>().norm(), 0.3);
+  EXPECT_LT((est[1].position - Eigen::Vector3d(11.0, 1.5, 1.0)).head<2>().norm(), 0.3);
+  // The flag survives a save and a load.
+  const std::string file = ::testing::TempDir() + "/moved_map.yaml";
+  saveTagMap(file, est);
+  const auto loaded = loadTagMap(file);
+  ASSERT_EQ(loaded.size(), 2u);
+  EXPECT_EQ(loaded[0].moves, 0);
+  EXPECT_EQ(loaded[1].moves, 1);
+  TagMapper restored(p);
+  restored.load(loaded);
+  EXPECT_EQ(restored.movedTags().size(), 1u);
+}
+
+TEST(MovedTag, OffKeepsTheOldTagUnflagged) {
+  const auto rounds = everyRead(0.0, 16.0, {{"E2002", Eigen::Vector3d(2.5, 1.5, 1.0)}}, 3);
+  auto p = params(UpdateRule::kDecorrelated, 1.0);
+  p.filter.moved_after = 0;
+  TagMapper mapper(p);
+  mapper.setModel(lobeModel());
+  for (const auto& r : rounds) mapper.processRound(r, poses());
+  const auto later = everyRead(16.0, 32.0, {{"E2002", Eigen::Vector3d(11.0, 1.5, 1.0)}}, 4);
+  for (const auto& r : later) mapper.processRound(r, poses());
+  EXPECT_EQ(mapper.stats().moves, 0);
+  EXPECT_TRUE(mapper.movedTags().empty());
+}

@@ -18,8 +18,9 @@ import time
 
 TUNE = [11, 12]
 REPORT = [1, 2]
-LENGTHS = [0.25, 0.5, 1.0, 2.0]
-FLOORS = [0.0, 1.0]
+LENGTHS = [0.5, 2.0, 8.0]
+ANGLES = [0.5, 10.0]
+FLOORS = [1.0, 2.0, 4.0, 6.0, 8.0]
 
 
 def run(cmd):
@@ -116,11 +117,14 @@ def main():
     lab.pool.shutdown(wait=True)
     lab.pool = cf.ThreadPoolExecutor(max_workers=a.jobs)
 
-    configs = [("paper", ["--update", "paper"])]
+    # The paper's update as published: no moved-tag test either (its collapse re-initialisations stay as they were).
+    configs = [("paper", ["--update", "paper", "--moved-after", "0"])]
     for length in LENGTHS:
-        for floor in FLOORS:
-            configs.append(("decor_L%g_f%g" % (length, floor),
-                            ["--update", "decorrelated", "--decorrelation-length", str(length), "--spread-floor", str(floor)]))
+        for angle in ANGLES:
+            for floor in FLOORS:
+                configs.append(("decor_L%g_a%g_f%g" % (length, angle, floor),
+                                ["--update", "decorrelated", "--decorrelation-length", str(length),
+                                 "--decorrelation-angle", str(angle), "--spread-floor", str(floor)]))
     print("calibration: tuning bags", TUNE, flush=True)
     tune = lab.maps(configs, TUNE)
 
@@ -149,8 +153,9 @@ def main():
              "mean Mahalanobis distance, 1.25 (2D) / 1.60 (3D) for a calibrated map.", "",
              "**Tuning** (the choice is made here only): `liu_b110` seeds %s. **Reported**: `liu_b110` seeds %s, "
              "never used for a choice." % (", ".join(map(str, TUNE)), ", ".join(map(str, REPORT))), "",
-             "Decorrelated update `decor_L<l>_f<f>`: decorrelation_length l m, spread_floor f cells (the model's "
-             "0.25 m cells: f = 1 adds 0.072 m in quadrature per axis); decorrelation_angle 0.5 rad.", "",
+             "Decorrelated update `decor_L<l>_a<a>_f<f>`: decorrelation_length l m, decorrelation_angle a rad, "
+             "spread_floor f cells (the model's 0.25 m cells: f = 1 adds 0.072 m in quadrature per axis, f = 4 "
+             "0.29 m). The paper's update runs with the moved-tag test off (`--moved-after 0`), as published.", "",
              "## Tuning bags", "", HEADER]
     for n, _ in configs:
         lines.append(row(n, [tune[(n, s)] for s in TUNE]))

@@ -175,6 +175,7 @@ void TagFilter::makeCompact(const Eigen::Vector3d& mean, const Eigen::Matrix3d& 
   log_weights_.shrink_to_fit();
   mean_ = mean;
   covariance_ = cov;
+  updatePublished();
   estimate_valid_ = true;
   initialized_ = true;
   compact_ = true;
@@ -290,8 +291,7 @@ void TagFilter::updateEstimate() const {
   covariance_ = 0.5 * (covariance_ + covariance_.transpose());
   // E[q²] − E[q]² of a cloud collapsed onto one point rounds to ±1e-15: a variance is never negative.
   for (int d = 0; d < 3; ++d) covariance_(d, d) = std::max(covariance_(d, d), 0.0);
-  const int floor_axes = three_d ? 3 : 2;
-  for (int d = 0; d < floor_axes; ++d) covariance_(d, d) += params_.spread_floor[d] * params_.spread_floor[d];
+  updatePublished();
   estimate_valid_ = true;
 }
 
@@ -302,7 +302,27 @@ const Eigen::Vector3d& TagFilter::mean() const {
 
 const Eigen::Matrix3d& TagFilter::covariance() const {
   updateEstimate();
+  return published_;
+}
+
+const Eigen::Matrix3d& TagFilter::cloudCovariance() const {
+  updateEstimate();
   return covariance_;
+}
+
+void TagFilter::updatePublished() const {
+  published_ = covariance_;
+  const int floor_axes = params_.dims == FilterDims::k3D ? 3 : 2;
+  for (int d = 0; d < floor_axes; ++d) published_(d, d) += params_.spread_floor[d] * params_.spread_floor[d];
+}
+
+void TagFilter::restoreCompact(const Eigen::Vector3d& mean, const Eigen::Matrix3d& published) {
+  Eigen::Matrix3d own = published;
+  const int floor_axes = params_.dims == FilterDims::k3D ? 3 : 2;
+  for (int d = 0; d < floor_axes; ++d) {
+    own(d, d) = std::max(0.0, own(d, d) - params_.spread_floor[d] * params_.spread_floor[d]);
+  }
+  makeCompact(mean, own);
 }
 
 void TagFilter::keep(const std::vector<int>& indices) {
@@ -418,9 +438,10 @@ TagRoundReport TagFilter::processRound(const std::vector<DetectionInput>& detect
   if (kld != nullptr && kld->params().enabled && size() > kld->params().k_min) reduce(*kld);
 
   if (params_.compact_enabled && detections_ >= params_.converge_min_detections) {
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(covariance());
+    // The cloud's own spread: the spread floor is what the model cannot resolve, not a lack of convergence.
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cloudCovariance());
     if (eig.eigenvalues().maxCoeff() <= params_.converge_std * params_.converge_std) {
-      makeCompact(mean(), covariance());
+      makeCompact(mean(), cloudCovariance());
       report.compacted = true;
     }
   }

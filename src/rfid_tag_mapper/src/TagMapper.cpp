@@ -357,7 +357,7 @@ int TagMapper::load(const std::vector<TagEstimate>& tags) {
     if (!t.position.allFinite() || !t.covariance.allFinite()) continue;
     Partition& p = partitions_[partitionOf(t.epc)];
     TagFilter& filter = filterFor(p, t.epc);
-    filter.makeCompact(t.position, t.covariance);
+    filter.restoreCompact(t.position, t.covariance);
     filter.setDetections(t.detections);
     filter.setMoves(t.moves);
     if (t.moves > 0) moved_tags_.insert(t.epc);

@@ -214,8 +214,12 @@ TEST(MovedTag, FlaggedAndRemappedWhereItIsReadNow) {
   EXPECT_EQ(loaded[0].moves, 0);
   EXPECT_EQ(loaded[1].moves, 1);
   TagMapper restored(p);
+  restored.setModel(lobeModel());  // the same spread floor: loading does not add it a second time
   restored.load(loaded);
   EXPECT_EQ(restored.movedTags().size(), 1u);
+  const auto again = restored.estimates();
+  ASSERT_EQ(again.size(), 2u);
+  for (int i = 0; i < 2; ++i) EXPECT_LT((again[i].covariance - est[i].covariance).norm(), 1e-9) << i;
 }
 
 TEST(MovedTag, OffKeepsTheOldTagUnflagged) {

@@ -95,8 +95,11 @@ class TagFilter {
   void initializeGaussian(const Eigen::Vector3d& mean, const Eigen::Matrix3d& cov, int particles);
   // Explicit particles (tests, tools); weights are relative, > 0.
   void setParticles(const std::vector<Eigen::Vector3d>& positions, const std::vector<double>& weights);
-  // Drops the particles and keeps N(mean, cov) (restored maps, converged tags).
+  // Drops the particles and keeps N(mean, cov) (converged tags); cov is the cloud's own covariance.
   void makeCompact(const Eigen::Vector3d& mean, const Eigen::Matrix3d& cov);
+  // The same from a published covariance (a map file): the spread floor is taken off before it is kept, so
+  // that saving and loading does not add it twice.
+  void restoreCompact(const Eigen::Vector3d& mean, const Eigen::Matrix3d& published);
   void setDetections(long long n) { detections_ = n; }
 
   // Multiplies each weight by exp(weight * log_lik[cell + 1]) of the particle's cell in the antenna frame;
@@ -117,7 +120,9 @@ class TagFilter {
   Eigen::Vector3d position(int i) const;
   std::vector<double> weights() const;  // normalised to sum 1
   const Eigen::Vector3d& mean() const;
+  // The published covariance: the cloud's (or the compact Gaussian's) own plus spread_floor^2 per axis.
   const Eigen::Matrix3d& covariance() const;
+  const Eigen::Matrix3d& cloudCovariance() const;  // without the spread floor
   // One plain pass over the particle arrays (every coordinate and log-weight read, the weights summed): the
   // memory-bound floor of any update, the reference the benchmarks compare an update's cost with.
   float plainPass() const;
@@ -154,7 +159,9 @@ class TagFilter {
   bool checkMoved(const std::vector<DetectionInput>& detections);
   mutable bool estimate_valid_ = false;
   mutable Eigen::Vector3d mean_ = Eigen::Vector3d::Zero();
-  mutable Eigen::Matrix3d covariance_ = Eigen::Matrix3d::Zero();
+  mutable Eigen::Matrix3d covariance_ = Eigen::Matrix3d::Zero();  // the cloud's own
+  mutable Eigen::Matrix3d published_ = Eigen::Matrix3d::Zero();   // + the spread floor
+  void updatePublished() const;
 };
 
 }  // namespace rfid_tag_mapper

@@ -75,6 +75,7 @@ int main(int argc, char** argv) {
             "(decorrelated update)", "1");
   cl.option("moved-after", "observations in a row (stretches of travel; paper: reads) that do not fit a mapped tag's estimate before it is flagged "
             "moved and re-mapped (0: off)", "3");
+  cl.option("moved-p-detect", "p(d | estimate) below which a detection does not fit a mapped tag", "0.01");
   cl.option("min-update-distance", "m: update a tag from an antenna only after it moved this far since its last "
             "update of that tag; 0: every read (the paper)", "0");
   cl.option("truth", "TUM file with the true map -> base pose (<bag>.truth.tum): antenna poses from it and the "
@@ -120,6 +121,7 @@ int main(int argc, char** argv) {
     p.decorrelation_angle = cl.getDouble("decorrelation-angle", 1e-3, 10.0);
     p.spread_floor_cells = cl.getDouble("spread-floor", 0.0, 10.0);
     p.filter.moved_after = cl.getDouble("moved-after", 0.0, 1e6);
+    p.filter.moved_p_detect = cl.getDouble("moved-p-detect", 0.0, 0.99);
     const bool stats_line = cl.given("stats");
     const auto get = [&](const std::string& k) { return cl.get(k); };
     const std::string map_frame = get("map-frame");

@@ -33,9 +33,10 @@ min_update_distance: 0.0  # m, [0, 100]: an antenna updates a tag again only aft
 # --- the observation model: correlated reads (doc/CALIBRATION.md) ----------------------------------------
 update: decorrelated      # decorrelated: a (tag, antenna) pair's reads over one stretch of travel count as one
                           # observation, shared by the round's reads; paper: every read independent (Eq. 3)
-decorrelation_length: 0.5 # m, (0, 100]: antenna travel per independent observation (decorrelated update)
+decorrelation_length: 2.0 # m, (0, 100]: antenna travel per independent observation (decorrelated update)
 decorrelation_angle: 0.5  # rad, (0, 10]: antenna turn per independent observation (decorrelated update)
-spread_floor: 1.0         # [0, 10]: published sd floor per axis, times the model's cell edge / sqrt(12) (decorrelated)
+spread_floor: 6.0         # [0, 10]: published sd floor per axis, times the model's cell edge / sqrt(12) (decorrelated;
+                          # 6 x 0.25 m cells = 0.43 m); decorrelation_length and spread_floor: doc/CALIBRATION.md
 
 # --- moved tags ---------------------------------------------------------------------------------------
 moved:

@@ -38,11 +38,11 @@ enum class UpdateRule { kPaper, kDecorrelated };
 struct TagMapperParams {
   TagFilterParams filter;
   UpdateRule update = UpdateRule::kDecorrelated;
-  double decorrelation_length = 0.5;  // m, (0, 100]
+  double decorrelation_length = 2.0;  // m, (0, 100]; 2.0 and spread_floor_cells 6 chosen in doc/CALIBRATION.md
   double decorrelation_angle = 0.5;   // rad, (0, 10]
   // Times the antenna model's cell edge / sqrt(12), per axis: filter.spread_floor (decorrelated update
   // only; the paper's update publishes the cloud's own covariance). [0, 10].
-  double spread_floor_cells = 1.0;
+  double spread_floor_cells = 6.0;
   KldParams kld;
   bool negative_information = true;  // Sect. VI
   double likelihood_exponent = 1.0;  // (0, 1]: log-likelihoods are scaled by it (1 = the paper)

@@ -69,10 +69,10 @@ int main(int argc, char** argv) {
   cl.option("update", "decorrelated: a (tag, antenna) pair's reads over decorrelation-length of travel count as "
             "one observation (config/tag_mapper.yaml's default); paper: every read is independent (Liu et al.)",
             "decorrelated");
-  cl.option("decorrelation-length", "m of antenna travel per independent observation (decorrelated update)", "0.5");
+  cl.option("decorrelation-length", "m of antenna travel per independent observation (decorrelated update)", "2");
   cl.option("decorrelation-angle", "rad of antenna turn per independent observation (decorrelated update)", "0.5");
   cl.option("spread-floor", "cells: sd floor of the published covariance, times the model's cell edge / sqrt(12) "
-            "(decorrelated update)", "1");
+            "(decorrelated update)", "6");
   cl.option("moved-after", "observations in a row (stretches of travel; paper: reads) that do not fit a mapped tag's estimate before it is flagged "
             "moved and re-mapped (0: off)", "3");
   cl.option("moved-p-detect", "p(d | estimate) below which a detection does not fit a mapped tag", "0.01");

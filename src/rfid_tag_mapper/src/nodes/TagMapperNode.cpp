@@ -90,9 +90,9 @@ TagMapperNode::TagMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   p.min_update_distance = readParam(pnh_, "min_update_distance", 0.0, 0.0, 100.0);
   const std::string update = readParamChoice(pnh_, "update", "decorrelated", {"decorrelated", "paper"});
   p.update = update == "paper" ? UpdateRule::kPaper : UpdateRule::kDecorrelated;
-  p.decorrelation_length = readParam(pnh_, "decorrelation_length", 0.5, 1e-3, 100.0);
+  p.decorrelation_length = readParam(pnh_, "decorrelation_length", 2.0, 1e-3, 100.0);
   p.decorrelation_angle = readParam(pnh_, "decorrelation_angle", 0.5, 1e-3, 10.0);
-  p.spread_floor_cells = readParam(pnh_, "spread_floor", 1.0, 0.0, 10.0);
+  p.spread_floor_cells = readParam(pnh_, "spread_floor", 6.0, 0.0, 10.0);
   p.filter.moved_after = readParam(pnh_, "moved/after", 3.0, 0.0, 1e6);
   p.filter.moved_p_detect = readParam(pnh_, "moved/p_detect", 0.01, 0.0, 0.99);
   p.filter.moved_min_detections = readParam(pnh_, "moved/min_detections", 30, 1, 1000000);

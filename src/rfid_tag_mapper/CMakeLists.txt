@@ -76,6 +76,8 @@ if(CATKIN_ENABLE_TESTING AND RFID_BUILD_NODES)
   add_rostest(test/tag_mapper_crash.test DEPENDENCIES rfid_tag_mapper_node)
   add_rostest(test/tag_mapper_time.test DEPENDENCIES rfid_tag_mapper_node)
   add_rostest(test/tag_mapper_loop.test DEPENDENCIES rfid_tag_mapper_node)
+  # A moved tag: flagged on /rfid/tag_map and /diagnostics and re-mapped where it is read now.
+  add_rostest(test/tag_mapper_moved.test DEPENDENCIES rfid_tag_mapper_node)
 endif()
 
 # libFuzzer target of the tag map loader (scripts/build.sh fuzz; scripts/fuzz.sh runs it).

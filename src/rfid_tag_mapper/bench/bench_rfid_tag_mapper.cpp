@@ -108,9 +108,10 @@ void BM_Memory2D(benchmark::State& state) {
     TagFilterParams p;
     p.dims = FilterDims::k2D;
     p.particles = particles;
+    const auto shared = std::make_shared<const TagFilterParams>(p);  // as TagMapper shares them
     std::size_t bytes = 0;
     for (int i = 0; i < tags; ++i) {
-      filters.push_back(std::make_unique<TagFilter>(p, i));
+      filters.push_back(std::make_unique<TagFilter>(shared, i));
       filters.back()->initializeUniform(Eigen::Vector3d(i * 0.1, 0.0, 1.0), 6.0);
       bytes += filters.back()->memoryBytes();
     }

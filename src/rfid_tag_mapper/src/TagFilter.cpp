@@ -3,6 +3,10 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 #include <limits>
 #include <random>
 #include <stdexcept>
@@ -43,8 +47,13 @@ void TagFilterParams::validate() const {
   if (!(moved_max_std > 0.0)) fail("moved_max_std must be > 0");
 }
 
-TagFilter::TagFilter(const TagFilterParams& params, std::uint64_t seed) : params_(params), rng_(seed) {
-  params_.validate();
+TagFilter::TagFilter(const TagFilterParams& params, std::uint64_t seed)
+    : TagFilter(std::make_shared<const TagFilterParams>(params), seed) {}
+
+TagFilter::TagFilter(std::shared_ptr<const TagFilterParams> params, std::uint64_t seed)
+    : params_(std::move(params)), rng_(seed) {
+  if (!params_) throw std::invalid_argument("TagFilter: no parameters");
+  params_->validate();
 }
 
 void TagFilter::clearParticles() {
@@ -58,7 +67,7 @@ void TagFilter::clearParticles() {
 
 void TagFilter::setOrigin(const Eigen::Vector3d& origin, double extent) {
   origin_ = origin;
-  if (params_.dims == FilterDims::k2D) origin_.z() = params_.fixed_height;
+  if (params_->dims == FilterDims::k2D) origin_.z() = params_->fixed_height;
   scale_ = std::max(kMinScale, extent / kSteps);
 }
 
@@ -70,11 +79,11 @@ std::int16_t TagFilter::quantize(double offset) const {
 void TagFilter::initializeUniform(const Eigen::Vector3d& antenna_position, double range) {
   if (!(range > 0.0) || !std::isfinite(range)) throw std::invalid_argument("TagFilter: init range must be > 0");
   clearParticles();
-  const bool three_d = params_.dims == FilterDims::k3D;
-  const double z_mid = 0.5 * (params_.z_min + params_.z_max);
-  const double z_half = 0.5 * (params_.z_max - params_.z_min);
+  const bool three_d = params_->dims == FilterDims::k3D;
+  const double z_mid = 0.5 * (params_->z_min + params_->z_max);
+  const double z_half = 0.5 * (params_->z_max - params_->z_min);
   setOrigin(Eigen::Vector3d(antenna_position.x(), antenna_position.y(), z_mid), std::max(range, z_half));
-  const int n = params_.particles;
+  const int n = params_->particles;
   qx_.resize(n);
   qy_.resize(n);
   if (three_d) qz_.resize(n);
@@ -88,11 +97,11 @@ void TagFilter::initializeUniform(const Eigen::Vector3d& antenna_position, doubl
     qy_[i] = quantize(r * std::sin(phi));
     if (three_d) {
       double z;
-      if (params_.z_levels >= 2) {
-        const int level = i % params_.z_levels;
-        z = params_.z_min + (params_.z_max - params_.z_min) * level / (params_.z_levels - 1);
+      if (params_->z_levels >= 2) {
+        const int level = i % params_->z_levels;
+        z = params_->z_min + (params_->z_max - params_->z_min) * level / (params_->z_levels - 1);
       } else {
-        z = params_.z_min + (params_.z_max - params_.z_min) * unit(rng_);
+        z = params_->z_min + (params_->z_max - params_->z_min) * unit(rng_);
       }
       qz_[i] = quantize(z - z_mid);
     }
@@ -104,7 +113,7 @@ void TagFilter::initializeUniform(const Eigen::Vector3d& antenna_position, doubl
 
 void TagFilter::initializeGaussian(const Eigen::Vector3d& mean, const Eigen::Matrix3d& cov, int particles) {
   if (particles < 1) throw std::invalid_argument("TagFilter: particles must be >= 1");
-  const bool three_d = params_.dims == FilterDims::k3D;
+  const bool three_d = params_->dims == FilterDims::k3D;
   Eigen::Matrix3d c = 0.5 * (cov + cov.transpose());
   if (!three_d) {
     c.row(2).setZero();
@@ -123,7 +132,7 @@ void TagFilter::initializeGaussian(const Eigen::Vector3d& mean, const Eigen::Mat
   for (int i = 0; i < particles; ++i) {
     const Eigen::Vector3d u(normal(rng_), normal(rng_), normal(rng_));
     Eigen::Vector3d p = mean + transform * u;
-    if (three_d) p.z() = std::clamp(p.z(), params_.z_min, params_.z_max);
+    if (three_d) p.z() = std::clamp(p.z(), params_->z_min, params_->z_max);
     qx_[i] = quantize(p.x() - origin_.x());
     qy_[i] = quantize(p.y() - origin_.y());
     if (three_d) qz_[i] = quantize(p.z() - origin_.z());
@@ -151,7 +160,7 @@ void TagFilter::setParticles(const std::vector<Eigen::Vector3d>& positions, cons
   }
   clearParticles();
   setOrigin(0.5 * (lo + hi), 0.5 * (hi - lo).maxCoeff() + 1e-3);
-  const bool three_d = params_.dims == FilterDims::k3D;
+  const bool three_d = params_->dims == FilterDims::k3D;
   const int n = static_cast<int>(positions.size());
   qx_.resize(n);
   qy_.resize(n);
@@ -175,7 +184,6 @@ void TagFilter::makeCompact(const Eigen::Vector3d& mean, const Eigen::Matrix3d& 
   log_weights_.shrink_to_fit();
   mean_ = mean;
   covariance_ = cov;
-  updatePublished();
   estimate_valid_ = true;
   initialized_ = true;
   compact_ = true;
@@ -190,36 +198,144 @@ namespace {
 
 // The update's inner loop. The particle -> antenna frame -> grid cell chain is one affine map of the int16
 // offsets, u = A q + b in units of cells, so a particle costs 9 multiply-adds, 3 range checks and a lookup.
-// It indexes the grid exactly as AntennaModel::cellIndex does (tested against it), in float.
+// It indexes the grid exactly as AntennaModel::cellIndex does (tested against it), in float. Without
+// branches (bitwise range test, clamped conversion, masked index); on CPUs with AVX2 an intrinsics version
+// of it below does 8 particles at a time (GCC does not vectorise the gather by itself).
+// A float's bits as an int32 that orders like the float (negative floats: the magnitude bits flipped).
+__attribute__((always_inline)) inline std::int32_t orderedKey(float f) {
+  std::int32_t i;
+  std::memcpy(&i, &f, sizeof i);
+  return i ^ ((i >> 31) & 0x7FFFFFFF);
+}
+
+inline float fromOrderedKey(std::int32_t k) {
+  const std::int32_t i = k ^ ((k >> 31) & 0x7FFFFFFF);
+  float f;
+  std::memcpy(&f, &i, sizeof f);
+  return f;
+}
+
 template <bool kParticles3D, bool kModel3D>
-void updateLoop(int n, const std::int16_t* qx, const std::int16_t* qy, const std::int16_t* qz, float* log_w,
-                const Eigen::Matrix3f& a, const Eigen::Vector3f& b, const Eigen::Vector3i& cells,
-                const float* log_lik, float weight, float& max_ll_out, float& max_w_out) {
+__attribute__((always_inline)) inline void updateLoop(
+    int n, const std::int16_t* qx, const std::int16_t* qy, const std::int16_t* qz, float* log_w,
+    const Eigen::Matrix3f& a, const Eigen::Vector3f& b, const Eigen::Vector3i& cells, const float* log_lik,
+    float weight, float& max_ll_out, float& max_w_out) {
   const float nx = static_cast<float>(cells.x()), ny = static_cast<float>(cells.y()), nz = static_cast<float>(cells.z());
+  const float hx = nx - 1.0f, hy = ny - 1.0f, hz = nz - 1.0f;
   const int sx = cells.x(), sxy = cells.x() * cells.y();
-  float max_ll = -std::numeric_limits<float>::infinity();
-  float max_w = -std::numeric_limits<float>::infinity();
+  const float a00 = a(0, 0), a01 = a(0, 1), a02 = a(0, 2), a10 = a(1, 0), a11 = a(1, 1), a12 = a(1, 2);
+  const float a20 = a(2, 0), a21 = a(2, 1), a22 = a(2, 2), b0 = b.x(), b1 = b.y(), b2 = b.z();
+  // The maxima are kept as order-preserving integer keys of the floats: a float max reduction is not
+  // vectorised without -ffinite-math-only, an integer one is (log-likelihoods and weights are finite).
+  std::int32_t max_ll = std::numeric_limits<std::int32_t>::min();
+  std::int32_t max_w = std::numeric_limits<std::int32_t>::min();
   for (int i = 0; i < n; ++i) {
     const float x = qx[i], y = qy[i];
     const float z = kParticles3D ? static_cast<float>(qz[i]) : 0.0f;
-    const float ux = a(0, 0) * x + a(0, 1) * y + a(0, 2) * z + b.x();
-    const float uy = a(1, 0) * x + a(1, 1) * y + a(1, 2) * z + b.y();
-    bool inside = ux >= 0.0f && ux < nx && uy >= 0.0f && uy < ny;
-    // Converted only inside the grid (float -> int of an out-of-range value is undefined).
-    int cell = inside ? static_cast<int>(ux) + sx * static_cast<int>(uy) : 0;
+    const float ux = a00 * x + a01 * y + a02 * z + b0;
+    const float uy = a10 * x + a11 * y + a12 * z + b1;
+    int inside = (ux >= 0.0f) & (ux < nx) & (uy >= 0.0f) & (uy < ny);
+    // Clamped before the conversion (float -> int of an out-of-range value is undefined); inside the grid
+    // the clamp changes nothing.
+    int cell = static_cast<int>(std::min(std::max(ux, 0.0f), hx)) + sx * static_cast<int>(std::min(std::max(uy, 0.0f), hy));
     if (kModel3D) {
-      const float uz = a(2, 0) * x + a(2, 1) * y + a(2, 2) * z + b.z();
-      inside = inside && uz >= 0.0f && uz < nz;
-      cell = inside ? cell + sxy * static_cast<int>(uz) : 0;
+      const float uz = a20 * x + a21 * y + a22 * z + b2;
+      inside &= (uz >= 0.0f) & (uz < nz);
+      cell += sxy * static_cast<int>(std::min(std::max(uz, 0.0f), hz));
     }
-    const float ll = log_lik[inside ? cell + 1 : 0];
-    max_ll = std::max(max_ll, ll);
+    const float ll = log_lik[(cell + 1) * inside];  // slot 0 outside the grid (a product, not a select: gathers)
+    const std::int32_t kll = orderedKey(ll);
+    max_ll = max_ll > kll ? max_ll : kll;
     const float w = log_w[i] + weight * ll;
     log_w[i] = w;
-    max_w = std::max(max_w, w);
+    const std::int32_t kw = orderedKey(w);
+    max_w = max_w > kw ? max_w : kw;
   }
-  max_ll_out = max_ll;
-  max_w_out = max_w;
+  max_ll_out = n > 0 ? fromOrderedKey(max_ll) : -std::numeric_limits<float>::infinity();
+  max_w_out = n > 0 ? fromOrderedKey(max_w) : -std::numeric_limits<float>::infinity();
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+// The same loop, 8 particles at a time with AVX2 (the grid lookup is a gather). Same operations in the same
+// order as the scalar loop (multiplies and adds, no FMA), so the results are bitwise the same; the tail of
+// fewer than 8 particles goes through the scalar loop.
+__attribute__((target("avx2"), always_inline)) inline __m256i orderedKeyAvx2(__m256 f, __m256i magnitude) {
+  const __m256i i = _mm256_castps_si256(f);
+  return _mm256_xor_si256(i, _mm256_and_si256(_mm256_srai_epi32(i, 31), magnitude));
+}
+
+template <bool kParticles3D, bool kModel3D>
+__attribute__((target("avx2"))) void updateLoopAvx2(
+    int n, const std::int16_t* qx, const std::int16_t* qy, const std::int16_t* qz, float* log_w,
+    const Eigen::Matrix3f& a, const Eigen::Vector3f& b, const Eigen::Vector3i& cells, const float* log_lik,
+    float weight, float& max_ll_out, float& max_w_out) {
+  const int blocks = n / 8 * 8;
+  const __m256 zero = _mm256_setzero_ps();
+  const __m256 nx = _mm256_set1_ps(static_cast<float>(cells.x())), ny = _mm256_set1_ps(static_cast<float>(cells.y()));
+  const __m256 nz = _mm256_set1_ps(static_cast<float>(cells.z()));
+  const __m256 hx = _mm256_set1_ps(cells.x() - 1.0f), hy = _mm256_set1_ps(cells.y() - 1.0f), hz = _mm256_set1_ps(cells.z() - 1.0f);
+  const __m256i sx = _mm256_set1_epi32(cells.x()), sxy = _mm256_set1_epi32(cells.x() * cells.y());
+  const __m256i one = _mm256_set1_epi32(1), magnitude = _mm256_set1_epi32(0x7FFFFFFF);
+  const __m256 vw = _mm256_set1_ps(weight);
+  const __m256 a00 = _mm256_set1_ps(a(0, 0)), a01 = _mm256_set1_ps(a(0, 1)), a02 = _mm256_set1_ps(a(0, 2));
+  const __m256 a10 = _mm256_set1_ps(a(1, 0)), a11 = _mm256_set1_ps(a(1, 1)), a12 = _mm256_set1_ps(a(1, 2));
+  const __m256 a20 = _mm256_set1_ps(a(2, 0)), a21 = _mm256_set1_ps(a(2, 1)), a22 = _mm256_set1_ps(a(2, 2));
+  const __m256 b0 = _mm256_set1_ps(b.x()), b1 = _mm256_set1_ps(b.y()), b2 = _mm256_set1_ps(b.z());
+  __m256i max_ll = _mm256_set1_epi32(std::numeric_limits<std::int32_t>::min()), max_w = max_ll;
+  for (int i = 0; i < blocks; i += 8) {
+    const __m256 x = _mm256_cvtepi32_ps(_mm256_cvtepi16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(qx + i))));
+    const __m256 y = _mm256_cvtepi32_ps(_mm256_cvtepi16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(qy + i))));
+    const __m256 z = kParticles3D
+        ? _mm256_cvtepi32_ps(_mm256_cvtepi16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(qz + i))))
+        : zero;
+    const __m256 ux = _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(a00, x), _mm256_mul_ps(a01, y)), _mm256_mul_ps(a02, z)), b0);
+    const __m256 uy = _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(a10, x), _mm256_mul_ps(a11, y)), _mm256_mul_ps(a12, z)), b1);
+    __m256 inside = _mm256_and_ps(_mm256_and_ps(_mm256_cmp_ps(ux, zero, _CMP_GE_OQ), _mm256_cmp_ps(ux, nx, _CMP_LT_OQ)),
+                                  _mm256_and_ps(_mm256_cmp_ps(uy, zero, _CMP_GE_OQ), _mm256_cmp_ps(uy, ny, _CMP_LT_OQ)));
+    __m256i cell = _mm256_add_epi32(
+        _mm256_cvttps_epi32(_mm256_min_ps(_mm256_max_ps(ux, zero), hx)),
+        _mm256_mullo_epi32(sx, _mm256_cvttps_epi32(_mm256_min_ps(_mm256_max_ps(uy, zero), hy))));
+    if (kModel3D) {
+      const __m256 uz = _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(a20, x), _mm256_mul_ps(a21, y)), _mm256_mul_ps(a22, z)), b2);
+      inside = _mm256_and_ps(inside, _mm256_and_ps(_mm256_cmp_ps(uz, zero, _CMP_GE_OQ), _mm256_cmp_ps(uz, nz, _CMP_LT_OQ)));
+      cell = _mm256_add_epi32(cell, _mm256_mullo_epi32(sxy, _mm256_cvttps_epi32(_mm256_min_ps(_mm256_max_ps(uz, zero), hz))));
+    }
+    const __m256i index = _mm256_and_si256(_mm256_add_epi32(cell, one), _mm256_castps_si256(inside));
+    const __m256 ll = _mm256_i32gather_ps(log_lik, index, 4);
+    max_ll = _mm256_max_epi32(max_ll, orderedKeyAvx2(ll, magnitude));
+    const __m256 w = _mm256_add_ps(_mm256_loadu_ps(log_w + i), _mm256_mul_ps(vw, ll));
+    _mm256_storeu_ps(log_w + i, w);
+    max_w = _mm256_max_epi32(max_w, orderedKeyAvx2(w, magnitude));
+  }
+  alignas(32) std::int32_t lanes_ll[8], lanes_w[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(lanes_ll), max_ll);
+  _mm256_store_si256(reinterpret_cast<__m256i*>(lanes_w), max_w);
+  float tail_ll = -std::numeric_limits<float>::infinity(), tail_w = tail_ll;
+  updateLoop<kParticles3D, kModel3D>(n - blocks, qx + blocks, qy + blocks, kParticles3D ? qz + blocks : nullptr,
+                                     log_w + blocks, a, b, cells, log_lik, weight, tail_ll, tail_w);
+  std::int32_t k_ll = orderedKey(tail_ll), k_w = orderedKey(tail_w);
+  for (int l = 0; l < 8; ++l) {
+    k_ll = std::max(k_ll, lanes_ll[l]);
+    k_w = std::max(k_w, lanes_w[l]);
+  }
+  max_ll_out = blocks > 0 || n > blocks ? fromOrderedKey(k_ll) : -std::numeric_limits<float>::infinity();
+  max_w_out = blocks > 0 || n > blocks ? fromOrderedKey(k_w) : -std::numeric_limits<float>::infinity();
+}
+
+const bool kHaveAvx2 = __builtin_cpu_supports("avx2");
+#endif
+
+template <bool kParticles3D, bool kModel3D>
+void runUpdateLoop(int n, const std::int16_t* qx, const std::int16_t* qy, const std::int16_t* qz, float* log_w,
+                   const Eigen::Matrix3f& a, const Eigen::Vector3f& b, const Eigen::Vector3i& cells,
+                   const float* log_lik, float weight, float& max_ll, float& max_w) {
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (kHaveAvx2) {
+    updateLoopAvx2<kParticles3D, kModel3D>(n, qx, qy, qz, log_w, a, b, cells, log_lik, weight, max_ll, max_w);
+    return;
+  }
+#endif
+  updateLoop<kParticles3D, kModel3D>(n, qx, qy, qz, log_w, a, b, cells, log_lik, weight, max_ll, max_w);
 }
 
 }  // namespace
@@ -239,13 +355,13 @@ float TagFilter::applyLogLikelihood(const rfid_sensor_model::AntennaModel& model
   float max_ll = -std::numeric_limits<float>::infinity(), max_w = max_ll;
   if (n > 0 && model.cellCount() > 0) {
     if (particles_3d && model_3d) {
-      updateLoop<true, true>(n, qx_.data(), qy_.data(), qz_.data(), log_weights_.data(), a, b, grid.cells, log_lik, weight, max_ll, max_w);
+      runUpdateLoop<true, true>(n, qx_.data(), qy_.data(), qz_.data(), log_weights_.data(), a, b, grid.cells, log_lik, weight, max_ll, max_w);
     } else if (particles_3d) {
-      updateLoop<true, false>(n, qx_.data(), qy_.data(), qz_.data(), log_weights_.data(), a, b, grid.cells, log_lik, weight, max_ll, max_w);
+      runUpdateLoop<true, false>(n, qx_.data(), qy_.data(), qz_.data(), log_weights_.data(), a, b, grid.cells, log_lik, weight, max_ll, max_w);
     } else if (model_3d) {
-      updateLoop<false, true>(n, qx_.data(), qy_.data(), nullptr, log_weights_.data(), a, b, grid.cells, log_lik, weight, max_ll, max_w);
+      runUpdateLoop<false, true>(n, qx_.data(), qy_.data(), nullptr, log_weights_.data(), a, b, grid.cells, log_lik, weight, max_ll, max_w);
     } else {
-      updateLoop<false, false>(n, qx_.data(), qy_.data(), nullptr, log_weights_.data(), a, b, grid.cells, log_lik, weight, max_ll, max_w);
+      runUpdateLoop<false, false>(n, qx_.data(), qy_.data(), nullptr, log_weights_.data(), a, b, grid.cells, log_lik, weight, max_ll, max_w);
     }
   } else if (n > 0) {
     for (float& w : log_weights_) w += weight * log_lik[0];
@@ -291,7 +407,6 @@ void TagFilter::updateEstimate() const {
   covariance_ = 0.5 * (covariance_ + covariance_.transpose());
   // E[q²] − E[q]² of a cloud collapsed onto one point rounds to ±1e-15: a variance is never negative.
   for (int d = 0; d < 3; ++d) covariance_(d, d) = std::max(covariance_(d, d), 0.0);
-  updatePublished();
   estimate_valid_ = true;
 }
 
@@ -300,9 +415,12 @@ const Eigen::Vector3d& TagFilter::mean() const {
   return mean_;
 }
 
-const Eigen::Matrix3d& TagFilter::covariance() const {
+Eigen::Matrix3d TagFilter::covariance() const {
   updateEstimate();
-  return published_;
+  Eigen::Matrix3d published = covariance_;
+  const int floor_axes = params_->dims == FilterDims::k3D ? 3 : 2;
+  for (int d = 0; d < floor_axes; ++d) published(d, d) += params_->spread_floor[d] * params_->spread_floor[d];
+  return published;
 }
 
 const Eigen::Matrix3d& TagFilter::cloudCovariance() const {
@@ -310,17 +428,11 @@ const Eigen::Matrix3d& TagFilter::cloudCovariance() const {
   return covariance_;
 }
 
-void TagFilter::updatePublished() const {
-  published_ = covariance_;
-  const int floor_axes = params_.dims == FilterDims::k3D ? 3 : 2;
-  for (int d = 0; d < floor_axes; ++d) published_(d, d) += params_.spread_floor[d] * params_.spread_floor[d];
-}
-
 void TagFilter::restoreCompact(const Eigen::Vector3d& mean, const Eigen::Matrix3d& published) {
   Eigen::Matrix3d own = published;
-  const int floor_axes = params_.dims == FilterDims::k3D ? 3 : 2;
+  const int floor_axes = params_->dims == FilterDims::k3D ? 3 : 2;
   for (int d = 0; d < floor_axes; ++d) {
-    own(d, d) = std::max(0.0, own(d, d) - params_.spread_floor[d] * params_.spread_floor[d]);
+    own(d, d) = std::max(0.0, own(d, d) - params_->spread_floor[d] * params_->spread_floor[d]);
   }
   makeCompact(mean, own);
 }
@@ -371,7 +483,7 @@ TagRoundReport TagFilter::processRound(const std::vector<DetectionInput>& detect
   TagRoundReport report;
   if (detections.empty()) return report;
   const auto initRange = [&](const DetectionInput& d) {
-    return params_.init_range > 0.0 ? params_.init_range : std::max(d.table->model().maxRange(), 0.5);
+    return params_->init_range > 0.0 ? params_->init_range : std::max(d.table->model().maxRange(), 0.5);
   };
   if (!initialized_) {
     initializeUniform(detections.front().antenna_in_map.translation(), initRange(detections.front()));
@@ -387,22 +499,22 @@ TagRoundReport TagFilter::processRound(const std::vector<DetectionInput>& detect
     for (const auto& d : detections) {
       const auto& model = d.table->model();
       const int cell = model.cellIndex(d.antenna_in_map.inverse() * mean_);
-      if (model.detectionProbability(cell) < params_.disagree_p_detect) {
+      if (model.detectionProbability(cell) < params_->disagree_p_detect) {
         ++disagreement_streak_;
       } else {
         disagreement_streak_ = 0;
       }
     }
-    if (disagreement_streak_ < params_.expand_after) {
+    if (disagreement_streak_ < params_->expand_after) {
       // Agreeing evidence is counted; the Gaussian stands for everything integrated before.
       detections_ += static_cast<long long>(detections.size());
       report.detections = static_cast<int>(detections.size());
       return report;
     }
     const Eigen::Vector3d mean = mean_;
-    const double inflate = params_.expand_inflation * params_.expand_inflation;
+    const double inflate = params_->expand_inflation * params_->expand_inflation;
     const Eigen::Matrix3d cov = inflate * covariance_ + 0.01 * Eigen::Matrix3d::Identity();
-    initializeGaussian(mean, cov, params_.expand_particles);
+    initializeGaussian(mean, cov, params_->expand_particles);
     report.expanded = true;
   }
 
@@ -411,10 +523,10 @@ TagRoundReport TagFilter::processRound(const std::vector<DetectionInput>& detect
     float max_ll = applyLogLikelihood(d.table->model(), d.antenna_in_map, table->data(), d.weight);
     // Slot 0 (outside the grid) is the floor: no particle lies where the model expects detections.
     if (max_ll <= (*table)[0] + 1e-4f) {
-      if (++contradiction_streak_ >= params_.collapse_detections) {
+      if (++contradiction_streak_ >= params_->collapse_detections) {
         initializeUniform(d.antenna_in_map.translation(), initRange(d));
         report.reinitialized = true;
-        if (params_.moved_after > 0.0 && detections_ >= params_.moved_min_detections) {
+        if (params_->moved_after > 0.0 && detections_ >= params_->moved_min_detections) {
           // A mapped tag that every particle contradicts has moved (the collapse test catches it first
           // when the old cloud is compact).
           ++moves_;
@@ -437,10 +549,10 @@ TagRoundReport TagFilter::processRound(const std::vector<DetectionInput>& detect
   }
   if (kld != nullptr && kld->params().enabled && size() > kld->params().k_min) reduce(*kld);
 
-  if (params_.compact_enabled && detections_ >= params_.converge_min_detections) {
+  if (params_->compact_enabled && detections_ >= params_->converge_min_detections) {
     // The cloud's own spread: the spread floor is what the model cannot resolve, not a lack of convergence.
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cloudCovariance());
-    if (eig.eigenvalues().maxCoeff() <= params_.converge_std * params_.converge_std) {
+    if (eig.eigenvalues().maxCoeff() <= params_->converge_std * params_->converge_std) {
       makeCompact(mean(), cloudCovariance());
       report.compacted = true;
     }
@@ -449,7 +561,7 @@ TagRoundReport TagFilter::processRound(const std::vector<DetectionInput>& detect
 }
 
 bool TagFilter::checkMoved(const std::vector<DetectionInput>& detections) {
-  if (params_.moved_after <= 0.0 || detections_ < params_.moved_min_detections) {
+  if (params_->moved_after <= 0.0 || detections_ < params_->moved_min_detections) {
     moved_streak_ = 0.0;
     moved_reference_valid_ = false;
     return false;
@@ -461,7 +573,7 @@ bool TagFilter::checkMoved(const std::vector<DetectionInput>& detections) {
     moved_reference_at_ = detections_;
     moved_reference_valid_ = true;
   }
-  if (moved_reference_sd_ > params_.moved_max_std) {
+  if (moved_reference_sd_ > params_->moved_max_std) {
     moved_streak_ = 0.0;
     return false;
   }
@@ -473,7 +585,7 @@ bool TagFilter::checkMoved(const std::vector<DetectionInput>& detections) {
   for (const auto& d : detections) {
     const auto& model = d.table->model();
     const int cell = model.cellIndex(d.antenna_in_map.inverse() * moved_reference_);
-    if (model.detectionProbability(cell) >= params_.moved_p_detect) disagree = false;
+    if (model.detectionProbability(cell) >= params_->moved_p_detect) disagree = false;
     evidence += d.weight;
   }
   if (!disagree) {
@@ -481,7 +593,7 @@ bool TagFilter::checkMoved(const std::vector<DetectionInput>& detections) {
     return false;
   }
   moved_streak_ += evidence;
-  if (moved_streak_ < params_.moved_after) return false;
+  if (moved_streak_ < params_->moved_after) return false;
   moved_streak_ = 0.0;
   moved_reference_valid_ = false;
   compact_ = false;

@@ -43,6 +43,7 @@ void TagMapperParams::validate() const {
 
 TagMapper::TagMapper(const TagMapperParams& params) : params_(params) {
   params_.validate();
+  filter_params_ = std::make_shared<const TagFilterParams>(params_.filter);
   partitions_.resize(params_.threads);
   for (auto& p : partitions_) p.kld = std::make_unique<KldSampler>(params_.kld);
 }
@@ -56,6 +57,7 @@ void TagMapper::setModel(std::shared_ptr<const rfid_sensor_model::AntennaModel> 
     const double k = params_.update == UpdateRule::kDecorrelated ? params_.spread_floor_cells / std::sqrt(12.0) : 0.0;
     params_.filter.spread_floor = k * model->grid().cell_size;
     if (model->dims() == rfid_sensor_model::ModelDims::k2D) params_.filter.spread_floor.z() = k * model->grid().cell_size.x();
+    filter_params_ = std::make_shared<const TagFilterParams>(params_.filter);
   }
   default_table_ = model ? std::make_shared<CellLikelihoodTable>(std::move(model), 512, params_.likelihood_exponent) : nullptr;
 }
@@ -248,7 +250,7 @@ double TagMapper::decorrelationWeight(const std::string& epc, const std::string&
 TagFilter& TagMapper::filterFor(Partition& p, const std::string& epc) {
   auto& slot = p.tags[epc];
   if (!slot) {
-    slot = std::make_unique<TagFilter>(params_.filter, params_.seed * 0x9E3779B97F4A7C15ULL ^ epcHash(epc));
+    slot = std::make_unique<TagFilter>(filter_params_, params_.seed * 0x9E3779B97F4A7C15ULL ^ epcHash(epc));
     ++p.stats.tags_created;
   }
   return *slot;

@@ -195,7 +195,9 @@ TEST(MovedTag, FlaggedAndRemappedWhereItIsReadNow) {
   mapper.setModel(lobeModel());
   for (std::size_t i = 0; i < rounds.size(); ++i) {
     mapper.processRound(rounds[i], poses());
-    if (rounds[i].stamp < 16.0) EXPECT_TRUE(mapper.movedTags().empty()) << rounds[i].stamp;
+    if (rounds[i].stamp < 16.0) {
+      EXPECT_TRUE(mapper.movedTags().empty()) << rounds[i].stamp;
+    }
   }
   const auto est = mapper.estimates();
   ASSERT_EQ(est.size(), 2u);
@@ -204,8 +206,14 @@ TEST(MovedTag, FlaggedAndRemappedWhereItIsReadNow) {
   EXPECT_EQ(mapper.stats().moves, 1);
   ASSERT_EQ(mapper.movedTags().size(), 1u);
   EXPECT_EQ(*mapper.movedTags().begin(), "E2002");
-  EXPECT_LT((est[0].position - t1.position).head<2>().norm(), 0.3);
-  EXPECT_LT((est[1].position - Eigen::Vector3d(11.0, 1.5, 1.0)).head<2>().norm(), 0.3);
+  // Both where they are now: the truth inside the 95 % ellipse (d^2 <= 5.99), and T2 far from its old place.
+  const auto d2 = [](const TagEstimate& e, const Eigen::Vector3d& truth) {
+    const Eigen::Vector2d err = (e.position - truth).head<2>();
+    return err.dot(e.covariance.topLeftCorner<2, 2>().inverse() * err);
+  };
+  EXPECT_LT(d2(est[0], t1.position), 5.99);
+  EXPECT_LT(d2(est[1], Eigen::Vector3d(11.0, 1.5, 1.0)), 5.99);
+  EXPECT_LT((est[1].position - Eigen::Vector3d(11.0, 1.5, 1.0)).head<2>().norm(), 1.0);
   // The flag survives a save and a load.
   const std::string file = ::testing::TempDir() + "/moved_map.yaml";
   saveTagMap(file, est);

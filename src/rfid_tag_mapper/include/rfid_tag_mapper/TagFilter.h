@@ -9,6 +9,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <rfid_sensor_model/AntennaModel.h>
@@ -83,6 +84,7 @@ struct TagRoundReport {
 class TagFilter {
  public:
   TagFilter(const TagFilterParams& params, std::uint64_t seed);
+  TagFilter(std::shared_ptr<const TagFilterParams> params, std::uint64_t seed);
 
   // One inventory round for this tag: its detections (at least one), then the non-detections of the
   // round's other antennas, then KLD-sampling when `kld` is given and enabled.
@@ -121,14 +123,14 @@ class TagFilter {
   std::vector<double> weights() const;  // normalised to sum 1
   const Eigen::Vector3d& mean() const;
   // The published covariance: the cloud's (or the compact Gaussian's) own plus spread_floor^2 per axis.
-  const Eigen::Matrix3d& covariance() const;
+  Eigen::Matrix3d covariance() const;  // computed (not stored: 72 bytes per tag)
   const Eigen::Matrix3d& cloudCovariance() const;  // without the spread floor
   // One plain pass over the particle arrays (every coordinate and log-weight read, the weights summed): the
   // memory-bound floor of any update, the reference the benchmarks compare an update's cost with.
   float plainPass() const;
   // Heap and object bytes this filter holds.
   std::size_t memoryBytes() const;
-  const TagFilterParams& params() const { return params_; }
+  const TagFilterParams& params() const { return *params_; }
 
  private:
   void setOrigin(const Eigen::Vector3d& origin, double extent);
@@ -136,7 +138,9 @@ class TagFilter {
   void updateEstimate() const;
   void clearParticles();
 
-  TagFilterParams params_;
+  // Shared by the filters of a mapper (a copy per tag would cost ~180 bytes per tag: 2000 tags x 1000
+  // particles have to fit 16 MB).
+  std::shared_ptr<const TagFilterParams> params_;
   SplitMix64 rng_;
   bool initialized_ = false;
   bool compact_ = false;
@@ -160,8 +164,6 @@ class TagFilter {
   mutable bool estimate_valid_ = false;
   mutable Eigen::Vector3d mean_ = Eigen::Vector3d::Zero();
   mutable Eigen::Matrix3d covariance_ = Eigen::Matrix3d::Zero();  // the cloud's own
-  mutable Eigen::Matrix3d published_ = Eigen::Matrix3d::Zero();   // + the spread floor
-  void updatePublished() const;
 };
 
 }  // namespace rfid_tag_mapper

@@ -153,6 +153,7 @@ class TagMapper {
   TagFilter& filterFor(Partition& p, const std::string& epc);
 
   TagMapperParams params_;
+  std::shared_ptr<const TagFilterParams> filter_params_;  // of the filters created from now on
   std::shared_ptr<CellLikelihoodTable> default_table_;
   std::map<std::string, std::shared_ptr<CellLikelihoodTable>> antenna_tables_;
   std::vector<Partition> partitions_;

@@ -1,7 +1,7 @@
 // Errors of a tag map against the world's true tag positions: 2D (x/y), 3D and height, as mean +- std and
 // median over the tags of the map that are in the world; and how well the map's covariances describe them:
 // the share of tags whose true position lies inside the 68 % / 95 % ellipse (2D) and ellipsoid (3D, only
-// when every tag has a height variance, i.e. not for a 2D map) and the mean normalised (Mahalanobis) error.
+// when some tag has a height variance, i.e. not for a 2D map) and the mean normalised (Mahalanobis) error.
 //   evaluate_map --map map.yaml --world world.yaml [--json]
 #include <cmath>
 #include <cstdio>
@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
     const auto world = rfid_sensor_model::TagWorld::read(world_path);
     rfid_sensor_model::ErrorStatistics e2, e3, eh;
     rfid_tag_mapper::MapCalibration c2(2), c3(3);
-    bool has_height_variance = true;
+    bool has_height_variance = false;  // a 3D map: some tag has a height variance (a 2D map has none)
     int unknown = 0;
     for (const auto& t : tags) {
       const auto* truth = world.find(t.epc);
@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
       eh.add(std::abs(d.z()));
       c2.add(d, t.covariance);
       c3.add(d, t.covariance);
-      if (!(t.covariance(2, 2) > 0.0)) has_height_variance = false;
+      if (t.covariance(2, 2) > 0.0) has_height_variance = true;
     }
     const bool report_3d = has_height_variance && c3.count() > 0;
     const int missing = static_cast<int>(world.tags().size()) - static_cast<int>(e2.count());

@@ -49,11 +49,10 @@ class MovedTest(unittest.TestCase):
         self.static_pub.publish(static)
 
     def on_diag(self, msg):
-        for s in msg.status:
-            if s.name.endswith("tag mapper"):
-                with self.lock:
-                    self.status = {kv.key: kv.value for kv in s.values}
-                    self.level = s.level
+        status, level = node_probe.mapper_status_level(msg)
+        if status is not None:
+            with self.lock:
+                self.status, self.level = status, level
 
     def on_map(self, msg):
         with self.lock:

@@ -45,6 +45,14 @@ def mapper_status(msg, node="rfid_tag_mapper"):
     return None
 
 
+def mapper_status_level(msg, node="rfid_tag_mapper"):
+    """(key/value pairs, level) of the tag mapper's status in a DiagnosticArray, or (None, None)."""
+    for s in msg.status:
+        if s.name.endswith("tag mapper") and node in s.name:
+            return {kv.key: kv.value for kv in s.values}, s.level
+    return None, None
+
+
 def inventory(stamp, epcs, reads_per_tag, antennas=("rfid_antenna_top", "rfid_antenna_bottom"), rssi=-60.0):
     """One inventory round: every EPC read `reads_per_tag` times by every antenna."""
     m = Inventory()

@@ -43,7 +43,8 @@ class Runner:
         bagp = os.path.join(a.work, bag)
         if not (os.path.exists(out) and os.path.exists(stats_file)):
             cmd = [a.map_tags, "--bag", bagp, "--model", os.path.join(a.work, model), "--out", out, "--threads", "1",
-                   "--seed", "1", "--stats"] + extra
+                   "--seed", "1", "--stats",
+                   "--update", "paper", "--moved-after", "0"] + extra  # the paper's update
             if truth:
                 cmd += ["--truth", bagp + ".truth.tum"]
             res = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)

@@ -16,6 +16,7 @@ catkin_package(
 add_library(rfid_tag_mapper
   src/CellLikelihoodTable.cpp
   src/ChiSquareQuantile.cpp
+  src/MapCalibration.cpp
   src/KldSampler.cpp
   src/TagFilter.cpp
   src/TagMapFile.cpp
@@ -53,6 +54,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_rfid_tag_mapper_core
     test/test_chi_square.cpp
     test/test_kld_sampler.cpp
+    test/test_map_calibration.cpp
+    test/test_read_rate.cpp
     test/test_tag_filter.cpp
     test/test_tag_map_file.cpp
     test/test_tag_mapper.cpp
@@ -73,6 +76,8 @@ if(CATKIN_ENABLE_TESTING AND RFID_BUILD_NODES)
   add_rostest(test/tag_mapper_crash.test DEPENDENCIES rfid_tag_mapper_node)
   add_rostest(test/tag_mapper_time.test DEPENDENCIES rfid_tag_mapper_node)
   add_rostest(test/tag_mapper_loop.test DEPENDENCIES rfid_tag_mapper_node)
+  # A moved tag: flagged on /rfid/tag_map and /diagnostics and re-mapped where it is read now.
+  add_rostest(test/tag_mapper_moved.test DEPENDENCIES rfid_tag_mapper_node)
 endif()
 
 # libFuzzer target of the tag map loader (scripts/build.sh fuzz; scripts/fuzz.sh runs it).

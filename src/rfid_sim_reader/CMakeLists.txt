@@ -25,6 +25,8 @@ add_library(rfid_sim_reader
   src/PatchAntennaPattern.cpp
   src/PathFollower.cpp
   src/PoseHistory.cpp
+  src/PoseLog.cpp
+  src/ReadStatistics.cpp
   src/Scenario.cpp
   src/ShadowingField.cpp
   src/SimulatedRobot.cpp
@@ -49,6 +51,10 @@ if(RFID_BUILD_NODES)
   add_executable(generate_dataset src/cli/generate_dataset.cpp)
   target_link_libraries(generate_dataset rfid_sim_reader_ros)
 
+  # Raw read statistics of a real or simulated bag (README "Calibration").
+  add_executable(read_statistics src/cli/read_statistics.cpp)
+  target_link_libraries(read_statistics rfid_sim_reader_ros)
+
   foreach(node sim_robot sim_uhf_reader sim_hf_reader)
     add_executable(${node} src/nodes/${node}.cpp)
     target_link_libraries(${node} rfid_sim_reader_ros)
@@ -64,6 +70,8 @@ if(CATKIN_ENABLE_TESTING)
     test/test_hf_reader.cpp
     test/test_loaders.cpp
     test/test_odometry.cpp
+    test/test_pose_log.cpp
+    test/test_read_statistics.cpp
     test/test_simulation.cpp
     test/test_uhf_reader.cpp
   )

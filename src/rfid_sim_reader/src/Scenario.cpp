@@ -69,6 +69,7 @@ Scenario loadScenario(const std::string& path) {
   root.text("description", "");
   root.text("source", "");
   s.world = root.text("world", "");
+  const bool start_time_given = root.has("start_time");
   s.start_time = root.number("start_time", s.start_time);
   // ros::Time holds unsigned 32-bit seconds; the whole run must fit.
   if (!(s.start_time > 0.0 && s.start_time < 4e9))
@@ -82,6 +83,7 @@ Scenario loadScenario(const std::string& path) {
   if (environment_seed < 0) root.fail(root.node()["environment_seed"], "environment_seed must be >= 0");
   s.environment_seed = static_cast<std::uint64_t>(environment_seed);
 
+  bool has_start = false;
   {
     YamlMap robot = root.map("robot");
     const std::string drive = robot.text("drive");
@@ -90,8 +92,11 @@ Scenario loadScenario(const std::string& path) {
     s.mecanum = drive == "mecanum";
     s.odom_rate = robot.number("odom_rate", s.odom_rate);
     if (s.odom_rate < 1.0 || s.odom_rate > 1000.0) robot.fail(robot.node()["odom_rate"], "odom_rate must be in [1, 1000] Hz");
-    const auto start = robot.numbers("start", 3);
-    s.start = {start[0], start[1], start[2]};
+    has_start = robot.has("start");
+    if (has_start) {
+      const auto start = robot.numbers("start", 3);
+      s.start = {start[0], start[1], start[2]};
+    }
     s.follower.holonomic = s.mecanum ? 1.0 : 0.0;
     s.follower.heading = s.start.yaw;
     readTable(robot, "follower", s.follower.table());
@@ -139,9 +144,33 @@ Scenario loadScenario(const std::string& path) {
       q.finish();
       s.waypoints = lawnmowerPath({lo[0], lo[1]}, {hi[0], hi[1]}, spacing);
     }
-    if (kinds != 1) p.fail(p.node(), "path needs exactly one of 'waypoints', 'square', 'lawnmower'");
+    if (p.has("pose_log")) {
+      ++kinds;
+      std::string file = p.text("pose_log");
+      if (file.empty()) p.fail(p.node()["pose_log"], "pose_log must not be empty");
+      // Relative to the scenario file's folder.
+      const auto slash = path.find_last_of('/');
+      if (file[0] != '/' && slash != std::string::npos) file = path.substr(0, slash + 1) + file;
+      s.pose_log_file = file;
+      try {
+        s.pose_log = PoseLog::load(file);
+      } catch (const ConfigError& e) {
+        p.fail(p.node()["pose_log"], e.what());
+      }
+    }
+    if (kinds != 1) p.fail(p.node(), "path needs exactly one of 'waypoints', 'square', 'lawnmower', 'pose_log'");
     if (p.has("repeat")) s.follower.repeat = p.boolean("repeat", false) ? 1.0 : 0.0;
     p.finish();
+  }
+  if (!s.pose_log.empty()) {
+    // A recorded route starts where and when it was recorded (start_time may shift it).
+    if (has_start) root.fail(root.node()["robot"], "robot.start must be omitted with path.pose_log (the log's first pose is the start)");
+    s.start = s.pose_log.poses().front().pose;
+    s.follower.heading = s.start.yaw;
+    if (!start_time_given) s.start_time = s.pose_log.startTime();
+    s.pose_log_offset = s.pose_log.startTime() - s.start_time;
+  } else if (!has_start) {
+    root.fail(root.node()["robot"], "robot.start is required (unless path.pose_log gives the route)");
   }
   if (root.has("amcl")) {
     YamlMap a = root.map("amcl");

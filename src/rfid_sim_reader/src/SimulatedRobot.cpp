@@ -37,10 +37,23 @@ RobotStep SimulatedRobot::step(double t, double dt, const Twist2* command) {
     v.vx = std::clamp(command->vx, -f.max_speed, f.max_speed);
     v.vy = scenario_.mecanum ? std::clamp(command->vy, -f.max_speed, f.max_speed) : 0.0;
     v.wz = std::clamp(command->wz, -f.max_yaw_rate, f.max_yaw_rate);
-  } else {
+  } else if (scenario_.pose_log.empty()) {
     v = follower_.command(truth_, dt);
   }
-  const BodyIncrement inc = incrementOf(v, dt);
+  BodyIncrement inc = incrementOf(v, dt);
+  if (!command && !scenario_.pose_log.empty()) {
+    // Recorded route: the increment that takes the current true pose to the logged one (in the body
+    // frame at the middle heading, as integrate() applies it).
+    const double log_t = t + scenario_.pose_log_offset;
+    log_finished_ = log_t >= scenario_.pose_log.endTime();
+    const Pose2 next = scenario_.pose_log.at(log_t);
+    inc.dyaw = wrapAngle(next.yaw - truth_.yaw);
+    const double mid = truth_.yaw + 0.5 * inc.dyaw, c = std::cos(mid), sn = std::sin(mid);
+    const double wx = next.x - truth_.x, wy = next.y - truth_.y;
+    inc.dx = c * wx + sn * wy;
+    inc.dy = -sn * wx + c * wy;
+    v = {inc.dx / dt, inc.dy / dt, inc.dyaw / dt};
+  }
   RobotStep s;
   s.distance = std::hypot(inc.dx, inc.dy);
   truth_ = integrate(truth_, inc);

@@ -70,7 +70,7 @@ SimulationSummary Simulation::run(SimulationSink& sink) {
                  : 0.0;
   double next_round = t0;
   double next_poll = t0;
-  const double horizon = max_round + (sc.has_hf ? sc.hf.latency_s + sc.hf.latency_jitter_s : 0.0) + 2.0 * dt;
+  const double horizon = max_round + (sc.has_hf ? sc.hf.latency_s + sc.hf.latency_jitter_s + 0.002 : 0.0) + 2.0 * dt;
   double finished_since = -1.0;
 
   // Hands one robot step to the sink (through the queue) and records the true pose.
@@ -114,10 +114,16 @@ SimulationSummary Simulation::run(SimulationSink& sink) {
     }
     if (hf) {
       while (next_poll <= t) {
-        const SimFloorRead r = hf->poll(next_poll, truthAt(next_poll).isometry() * sc.hf_antenna.pose);
+        const SimFloorRead r = hf->poll(next_poll, truthAt(next_poll).isometry() * sc.hf_antenna.pose,
+                                        truthAt(next_poll - sc.hf.read_time_s).isometry() * sc.hf_antenna.pose);
         ++sum.floor_polls;
         sum.floor_detections += r.detected ? 1 : 0;
         queue.push(r.stamp, [&sink, r] { sink.floorRead(r); });
+        if (r.duplicate) {
+          SimFloorRead copy = r;
+          copy.stamp += 0.001;
+          queue.push(copy.stamp, [&sink, copy] { sink.floorRead(copy); });
+        }
         next_poll += sc.hf.poll_period_s;
       }
     }

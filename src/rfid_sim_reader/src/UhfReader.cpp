@@ -35,6 +35,12 @@ double dipoleRelativeGainDb(double cos_psi, double floor_db) {
   return std::max(10.0 * std::log10(std::max(g, 1e-12)), floor_db);
 }
 
+// Power sum of two gains in dB.
+double addPowerDb(double a_db, double b_db) {
+  const double hi = std::max(a_db, b_db), lo = std::min(a_db, b_db);
+  return hi + 10.0 * std::log10(1.0 + std::pow(10.0, (lo - hi) / 10.0));
+}
+
 Eigen::Vector3d randomUnit(Random& rng) {
   Eigen::Vector3d v(rng.normal(), rng.normal(), rng.normal());
   return v.norm() > 1e-9 ? v.normalized() : Eigen::Vector3d::UnitZ();
@@ -65,7 +71,8 @@ UhfReader::UhfReader(UhfReaderParams params, const World& world, std::uint64_t e
     : params_(std::move(params)),
       world_(world),
       pattern_(params_.azimuth_beamwidth_deg * kDeg, params_.elevation_beamwidth_deg * kDeg, params_.front_to_back_db),
-      shadowing_(params_.shadowing_sigma_db, params_.shadowing_correlation_m, 16),
+      shadowing_(params_.shadowing_sigma_db, params_.shadowing_correlation_m, 16,
+                 params_.shadowing_angle_correlation_deg * kDeg),
       rng_(Random::mix(run_seed, Random::hash("uhf_reader:" + params_.model))) {
   params_.validate();
   std::vector<Eigen::Vector3d> positions;
@@ -110,6 +117,11 @@ double UhfReader::obstacleLossDb(const Eigen::Vector3d& a, const Eigen::Vector3d
   return loss;
 }
 
+double UhfReader::diffuseGainDb(double distance) const {
+  if (params_.diffuse_gain_db <= -199.0) return -400.0;
+  return params_.diffuse_gain_db - 10.0 * params_.diffuse_exponent * std::log10(std::max(distance, 1.0));
+}
+
 LinkBudget UhfReader::freeLink(std::size_t tag, const Eigen::Isometry3d& antenna, double frequency) const {
   const Tag& t = world_.tags[tag];
   const Eigen::Vector3d r = t.position - antenna.translation();
@@ -122,14 +134,18 @@ LinkBudget UhfReader::freeLink(std::size_t tag, const Eigen::Isometry3d& antenna
   gain += params_.tag_gain_dbi + dipoleRelativeGainDb(axis_[tag].dot(dir_map), params_.tag_pattern_floor_db);
   gain -= params_.polarization_loss_db + mounting_loss_[tag];
   if (t.normal.squaredNorm() > 0.0 && t.normal.dot(-dir_map) < 0.0) gain -= params_.backside_loss_db;
-  b.path_gain_db = gain - pathLossDb(d, frequency, params_.breakpoint_m, params_.path_loss_exponent_far);
+  b.direct_gain_db = gain - pathLossDb(d, frequency, params_.breakpoint_m, params_.path_loss_exponent_far);
+  b.path_gain_db = addPowerDb(b.direct_gain_db, diffuseGainDb(b.distance_m) - mounting_loss_[tag]);
   return b;
 }
 
 void UhfReader::completeLink(std::size_t tag, const Eigen::Isometry3d& antenna, bool with_shadowing,
                              LinkBudget& b) const {
-  if (!world_.obstacles.empty()) b.path_gain_db -= obstacleLossDb(antenna.translation(), world_.tags[tag].position);
-  if (with_shadowing) b.path_gain_db += shadowing_.valueDb(tag, antenna.translation());
+  // Obstacles attenuate the direct path; the diffuse field reaches the tag around them.
+  if (!world_.obstacles.empty())
+    b.path_gain_db = addPowerDb(b.direct_gain_db - obstacleLossDb(antenna.translation(), world_.tags[tag].position),
+                                diffuseGainDb(b.distance_m) - mounting_loss_[tag]);
+  if (with_shadowing) b.path_gain_db += shadowing_.valueDb(tag, antenna.translation(), antenna.linear().col(0));
   b.tag_power_dbm = params_.tx_power_dbm - params_.cable_loss_db + b.path_gain_db;
   b.reply_power_dbm = b.tag_power_dbm + b.path_gain_db - params_.backscatter_loss_db - params_.cable_loss_db;
 }
@@ -218,8 +234,8 @@ void UhfReader::dwell(int antenna, const Eigen::Isometry3d& pose, double t0, dou
     if (p.reports_phase > 0.5) {
       double phase = 4.0 * M_PI * r.distance * frequency / kSpeedOfLight + phase_offset_[r.tag] +
                      p.phase_noise_rad * rng_.normal();
-      phase = std::fmod(phase, 2.0 * M_PI);
-      read.phase_rad = phase < 0.0 ? phase + 2.0 * M_PI : phase;
+      phase = std::fmod(phase, p.phase_range_rad);
+      read.phase_rad = phase < 0.0 ? phase + p.phase_range_rad : phase;
     } else {
       read.phase_rad = std::numeric_limits<double>::quiet_NaN();
     }

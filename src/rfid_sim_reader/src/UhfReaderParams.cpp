@@ -31,11 +31,17 @@ ParameterTable UhfReaderParams::table() {
   t.add("phase_noise_rad", phase_noise_rad, 0.0, 3.0, "rad, phase noise per read");
   t.add("shadowing_sigma_db", shadowing_sigma_db, 0.0, 20.0, "dB, indoor shadowing 3..6 dB");
   t.add("shadowing_correlation_m", shadowing_correlation_m, 0.01, 20.0, "m, correlation length of the field");
+  t.add("shadowing_angle_correlation_deg", shadowing_angle_correlation_deg, 0.0, 360.0,
+        "deg, correlation of the field over the antenna's heading (0: independent of it)");
   t.add("fading_sigma_db", fading_sigma_db, 0.0, 20.0, "dB, fast fading per read (channel hopping, people)");
   t.add("min_distance_m", min_distance_m, 0.01, 1.0, "m, Friis is clamped below (near field)");
   t.add("breakpoint_m", breakpoint_m, 0.1, 100.0, "m, two-slope model: free space (Friis) up to here");
   t.add("path_loss_exponent_far", path_loss_exponent_far, 1.5, 6.0,
         "beyond the breakpoint (indoor clutter, 2.5..3.5); 3 reproduces 'range up to 8 m' (Liu) / 7 m (Vorst)");
+  t.add("diffuse_gain_db", diffuse_gain_db, -200.0, 0.0,
+        "dB, one-way gain of the diffuse multipath at 1 m, added in power to the direct path (-200: off)");
+  t.add("diffuse_exponent", diffuse_exponent, 0.0, 6.0, "decay of the diffuse multipath, 10 n log10(d / 1 m) dB");
+  t.add("phase_range_rad", phase_range_rad, 0.1, 6.2832, "rad, reported phase is modulo this (2 pi; ThingMagic: pi)");
   t.add("dwell_time_s", dwell_time_s, 0.001, 10.0, "s, time the reader spends on one antenna per round");
   t.add("antenna_switch_s", antenna_switch_s, 0.0, 1.0, "s, antenna multiplexer switching time");
   t.add("round_overhead_s", round_overhead_s, 0.0, 2.0, "s, report generation and host transfer per round");
@@ -56,12 +62,126 @@ void UhfReaderParams::validate() {
     if (!(f >= 100e6 && f <= 6e9)) throw ConfigError("uhf reader: channels_hz entries must be in [100 MHz, 6 GHz]");
 }
 
-UhfReaderParams uhfReaderPreset(const std::string& name) {
+namespace {
+
+// Sets a preset's value and says where it comes from.
+void set(UhfReaderParams& p, const std::string& key, double value, const std::string& source) {
+  ParameterTable t = p.table();
+  ParameterEntry* e = t.find(key);
+  if (!e) throw ConfigError("uhfReaderPreset: no parameter '" + key + "'");
+  *e->value = value;
+  p.sources[key] = source;
+}
+
+const char* kLcas = "fitted to lcas_alfie_long: ";
+const char* kFromM6e = "= thingmagic_m6e (the paper does not state it; taken from the fitted real reader)";
+
+// The ThingMagic M6e as measured on the L-CAS recording (README "Calibration": how the fit was done).
+// Values the recording cannot tell are marked assumed, with the reason.
+UhfReaderParams thingmagicM6e() {
   UhfReaderParams p;
+  p.model = "thingmagic_m6e";
+  const std::string f = kLcas;
+  set(p, "ports", 4, "datasheet (M6e: 4 ports); the recording uses one");
+  set(p, "tx_power_dbm", 30, "assumed: not recorded (M6e: 5..31.5 dBm); the diffuse gain is fitted given it");
+  set(p, "cable_loss_db", 1, "assumed: typical 1 dB coax");
+  set(p, "antenna_gain_dbi", 6, "assumed: antenna not documented, a 6 dBic circular patch");
+  set(p, "azimuth_beamwidth_deg", 60, f + "RSS vs azimuth (front minus 60 deg)");
+  set(p, "elevation_beamwidth_deg", 70, "assumed = azimuth (2D recording: tags and antenna at z = 0)");
+  set(p, "front_to_back_db", 20, f + "RSS front minus back (with the diffuse floor)");
+  set(p, "polarization_loss_db", 3, "physics: circular antenna, linear tag");
+  set(p, "tag_gain_dbi", 2.15, "physics: half-wave dipole");
+  set(p, "tag_pattern_floor_db", -15, "physics/chosen: real tags fill the dipole null");
+  set(p, "tag_sensitivity_dbm", -17, "datasheet class of 2016 EPC Gen2 chips (Monza 4 / Higgs-3: -17..-18 dBm)");
+  set(p, "mounting_loss_mean_db", 3, "chosen: 2 tags cannot give a mean (their own losses, 7 and 10 dB, are fitted in the world)");
+  set(p, "mounting_loss_sigma_db", 1.5, "not measurable with 2 tags read; kept (chosen)");
+  set(p, "backside_loss_db", 10, "chosen (tags of the recording have no known surface)");
+  set(p, "backscatter_loss_db", 10, "physics: modulation efficiency ~ -10 dB");
+  set(p, "reader_sensitivity_dbm", -80, f + "lowest RSS -79 dBm");
+  set(p, "reports_rssi", 1, "recording: RSSI in dBm");
+  set(p, "rssi_min_dbm", -80, f + "lowest RSS -79 dBm");
+  set(p, "rssi_max_dbm", -20, f + "highest RSS -29 dBm without a pile-up (no clipping seen)");
+  set(p, "rssi_step_db", 1, f + "integer dBm");
+  set(p, "rssi_noise_db", 0.5, f + "RSS jitter at a standstill");
+  set(p, "reports_phase", 1, "recording: phase reported");
+  set(p, "phase_noise_rad", 0.1, f + "phase jitter at a standstill");
+  set(p, "phase_range_rad", M_PI, f + "phase in 0..3.09 rad (modulo pi)");
+  set(p, "shadowing_sigma_db", 2.8, f + "RSS residual sd x sqrt(share that stays in place) / 2 (one way)");
+  set(p, "shadowing_correlation_m", 0.21, f + "correlation length of RSS residuals over displacement (same heading)");
+  set(p, "shadowing_angle_correlation_deg", 20, f + "correlation length of RSS residuals over heading change (same place)");
+  set(p, "fading_sigma_db", 0.7, f + "RSS jitter at a standstill (RSS sees 2 x fading + receiver noise)");
+  set(p, "min_distance_m", 0.6, f + "RSS stops rising below 0.5 m (heights unknown: the true distance hardly falls below it)");
+  set(p, "breakpoint_m", 4, "chosen: two-slope indoor model (the recording has no reads beyond 5 m)");
+  set(p, "path_loss_exponent_far", 3, "chosen: indoor clutter 2.5..3.5");
+  set(p, "diffuse_gain_db", -39, f + "RSS behind the antenna (with tag 14's fitted mounting loss)");
+  set(p, "diffuse_exponent", 0.4, f + "RSS slope at 1.5-5 m");
+  set(p, "dwell_time_s", 0.03, f + "read gaps of a lone tag (median 0.04 s): continuous inventory as short rounds");
+  set(p, "antenna_switch_s", 0, "one antenna: no switching");
+  set(p, "round_overhead_s", 0.005, f + "read gaps (median 0.04 s)");
+  set(p, "timing_jitter_s", 0.005, "chosen");
+  set(p, "per_tag_time_s", 0.004, "Gen2 singulation at 40 kbps Miller-4 ~ 2.5..4 ms (chosen)");
+  set(p, "miss_probability", 0.2, f + "reads per tag per second while visible");
+  set(p, "miss_per_tag", 0.002, "chosen: not measurable with 2 tags");
+  set(p, "miss_max", 0.5, "chosen");
+  set(p, "ghost_rate", 0, f + "no read of a tag out of range in 12,044 reads");
+  p.sources["channels_hz"] = "recording: 865.7, 866.3, 866.9, 867.5 MHz (ETSI)";
+  return p;
+}
+
+}  // namespace
+
+const std::vector<std::string>& uhfReaderPresetNames() {
+  static const std::vector<std::string> names = {"impinj_speedway_r1000", "alien_alr8780", "thingmagic_m6e",
+                                                 "thingmagic_m5e"};
+  return names;
+}
+
+UhfReaderParams uhfReaderPreset(const std::string& name) {
+  if (name == "thingmagic_m6e") return thingmagicM6e();
+  if (name == "thingmagic_m5e") {
+    // The Duke hospirfidbot M5e: what the recording's timing and ranges tell; its RSSI is in raw units
+    // without a documented dBm conversion, so the preset reports none (README "Calibration").
+    UhfReaderParams p = thingmagicM6e();
+    p.model = name;
+    const std::string f = "fitted to duke_hallway_test1: ";
+    for (auto& kv : p.sources) kv.second = "= thingmagic_m6e (" + kv.second + ")";
+    set(p, "ports", 4, "datasheet (M5e: 4 ports); the recording uses one");
+    set(p, "tx_power_dbm", 30, "recording README: 30 dBm");
+    set(p, "reports_rssi", 0, "refused: raw units (76..106) without a documented dBm conversion");
+    set(p, "reports_phase", 0, "recording: no phase");
+    set(p, "dwell_time_s", 0.05, "recording README: 50 ms rounds");
+    set(p, "round_overhead_s", 0.06, f + "round time (about 9 rounds/s)");
+    set(p, "miss_probability", 0.2, f + "reads per tag per second while visible");
+    set(p, "diffuse_gain_db", -39, "= thingmagic_m6e (fitted to lcas_alfie_long)");
+    set(p, "diffuse_exponent", 2, f + "read range (p99 2.9 m): the diffuse field of a hallway fades with distance");
+    p.sources["channels_hz"] = "assumed ETSI like the M6e (the US M5e hops 902..928 MHz; the link budget hardly changes)";
+    return p;
+  }
+  UhfReaderParams p = thingmagicM6e();
+  for (auto& kv : p.sources) kv.second = kFromM6e;
   if (name == "impinj_speedway_r1000") {
     // Liu et al. 2013: Impinj Speedway R1000, RSS -35..-80 dBm, range up to 8 m, Alien Squiggle tags,
     // Tübingen (ETSI EN 302 208: 4 channels 865.7..867.5 MHz, 2 W ERP = 30 dBm + 6 dBi - 1 dB).
     p.model = name;
+    set(p, "tx_power_dbm", 30, "Liu: 2 W ERP = 30 dBm + 6 dBi - 1 dB (datasheet max 30 dBm)");
+    set(p, "cable_loss_db", 1, "Liu: 2 W ERP (with 6 dBi); typical 1 dB");
+    set(p, "antenna_gain_dbi", 6, "Liu: 2 W ERP; 6 dBic patch (datasheet class)");
+    set(p, "tag_sensitivity_dbm", -17, "datasheet: Alien Squiggle (Higgs-3) -17..-18 dBm");
+    set(p, "reader_sensitivity_dbm", -80, "Liu: RSS down to -80 dBm");
+    set(p, "rssi_min_dbm", -80, "Liu: RSS -35..-80 dBm");
+    set(p, "rssi_max_dbm", -35, "Liu: RSS -35..-80 dBm");
+    set(p, "rssi_step_db", 1, "datasheet: Speedway reports integer dBm");
+    set(p, "phase_range_rad", 2 * M_PI, "datasheet: Speedway reports 0..2 pi");
+    set(p, "breakpoint_m", 4, "Liu: range up to 8 m (with exponent 3 beyond)");
+    set(p, "path_loss_exponent_far", 3, "Liu: range up to 8 m");
+    set(p, "dwell_time_s", 0.25, "Liu: >= 2000 rounds per ~20-minute log (0.54 s per round, 2 antennas)");
+    set(p, "antenna_switch_s", 0.01, "Liu: round time (chosen split)");
+    set(p, "round_overhead_s", 0.02, "Liu: round time (chosen split)");
+    set(p, "ghost_rate", 0.01, "Liu mentions ghost reads (reflections); rate chosen");
+    set(p, "min_distance_m", 0.15, "physics: near field below ~ lambda / 2 (the M6e's 0.6 m stands for unknown heights)");
+    set(p, "diffuse_exponent", 0.8, "Liu: range up to 8 m (with the M6e's 0.4 the diffuse field alone would read a 3 dB-loss tag at 12 m)");
+    set(p, "miss_probability", 0.02, "chosen: a 0.25 s dwell spans ~7 of the M6e's cycles, whose loss (0.2 each) does not carry over");
+    p.sources["channels_hz"] = "Liu: Tübingen, ETSI EN 302 208";
     return p;
   }
   if (name == "alien_alr8780") {
@@ -69,17 +189,25 @@ UhfReaderParams uhfReaderPreset(const std::string& name) {
     // range up to 7 m; inquiries every ~0.7 s over 4 antennas; the reader reports no RSS in dBm
     // (the paper uses detections only); tags of that generation (Higgs-2 class): -15 dBm.
     p.model = name;
-    p.tx_power_dbm = 28.0;
-    p.tag_sensitivity_dbm = -15.0;
-    p.reports_rssi = 0.0;
-    p.reports_phase = 0.0;
-    p.dwell_time_s = 0.15;
-    p.antenna_switch_s = 0.02;
-    p.round_overhead_s = 0.02;
-    p.per_tag_time_s = 0.005;
+    set(p, "tx_power_dbm", 28, "Vorst: 2 W EIRP = 28 dBm - 1 dB + 6 dBic");
+    set(p, "tag_sensitivity_dbm", -15, "datasheet class of Vorst's tags (Higgs-2 generation): -15 dBm");
+    set(p, "reports_rssi", 0, "Vorst: detections only");
+    set(p, "reports_phase", 0, "Vorst: detections only");
+    set(p, "breakpoint_m", 4, "Vorst Fig. 2: EQU range ~6-7 m (with exponent 3 beyond)");
+    set(p, "path_loss_exponent_far", 3, "Vorst Fig. 2: EQU range ~6-7 m");
+    set(p, "dwell_time_s", 0.15, "Vorst: an inquiry every ~0.7 s over 4 antennas (8123 fingerprints in 68 min)");
+    set(p, "antenna_switch_s", 0.02, "Vorst: round time ~0.7 s (chosen split)");
+    set(p, "round_overhead_s", 0.02, "Vorst: round time ~0.7 s (chosen split)");
+    set(p, "per_tag_time_s", 0.005, "chosen: older Gen2 reader");
+    set(p, "ghost_rate", 0.01, "chosen (reflections)");
+    set(p, "min_distance_m", 0.15, "physics: near field below ~ lambda / 2 (the M6e's 0.6 m stands for unknown heights)");
+    set(p, "diffuse_exponent", 0.5, "Vorst Fig. 2: EQU range ~6-7 m (the diffuse field alone must not reach further)");
+    set(p, "miss_probability", 0.02, "chosen: a 0.15 s dwell spans several Gen2 cycles, the M6e's per-cycle loss does not carry over");
+    p.sources["channels_hz"] = "Vorst: Tübingen, ETSI EN 302 208";
     return p;
   }
-  throw ConfigError("unknown uhf reader preset '" + name + "' (known: impinj_speedway_r1000, alien_alr8780)");
+  throw ConfigError("unknown uhf reader preset '" + name +
+                    "' (known: impinj_speedway_r1000, alien_alr8780, thingmagic_m6e, thingmagic_m5e)");
 }
 
 }  // namespace rfid_sim_reader

@@ -28,11 +28,21 @@ Eigen::Isometry3d antennaAt(double x, double y) {
 }
 }  // namespace
 
-TEST(HfReader, DetectsExactlyInsideTheCircle) {
-  const World w = floorGrid();
+// The geometry alone: no spread, offset, tilt or transaction time (each is tested below).
+HfReaderParams exactDisc() {
   HfReaderParams p = hfReaderPreset("kts_srr1356");
   p.placement_sigma_m = 0.0;
   p.detection_probability = 1.0;
+  p.radius_sigma_m = 0.0;
+  p.mount_offset_sigma_m = 0.0;
+  p.tilt_deg = 0.0;
+  p.duplicate_probability = 0.0;
+  return p;
+}
+
+TEST(HfReader, DetectsExactlyInsideTheCircle) {
+  const World w = floorGrid();
+  const HfReaderParams p = exactDisc();
   HfReader reader(p, w, 1, 2);
   // Just inside and just outside R = 100 mm of tag (0.75, 0.75), in 16 directions.
   for (int k = 0; k < 16; ++k) {
@@ -83,4 +93,63 @@ TEST(HfReader, PlacementNoiseIsFixedPerEnvironment) {
   }
   EXPECT_NE(a.truePosition(0), c.truePosition(0));
   EXPECT_NEAR(std::sqrt(sum2 / (2.0 * w.tags.size())), p.placement_sigma_m, 0.0006);
+}
+
+TEST(HfReader, RadiusSpreadOffsetAndTiltMakeTheAreaNotTheNominalDisc) {
+  const World w = floorGrid();
+  HfReaderParams p = exactDisc();
+  p.radius_sigma_m = 0.005;
+  HfReader spread(p, w, 3, 1);
+  // Per-tag radii: mean 100 mm, sd 5 mm over the 64 tags (fixed per environment).
+  double sum = 0.0, sum2 = 0.0;
+  for (std::size_t i = 0; i < w.tags.size(); ++i) {
+    sum += spread.radius(i);
+    sum2 += (spread.radius(i) - 0.1) * (spread.radius(i) - 0.1);
+  }
+  EXPECT_NEAR(sum / w.tags.size(), 0.1, 0.0015);
+  EXPECT_NEAR(std::sqrt(sum2 / w.tags.size()), 0.005, 0.0015);
+  // Tilt 10 deg at 15 mm: the centre moves 15 tan(10 deg) = 2.64 mm along the heading (+x here), the
+  // footprint stretches to 100 / cos(10 deg) = 101.5 mm along x.
+  p = exactDisc();
+  p.tilt_deg = 10.0;
+  HfReader tilted(p, w, 3, 1);
+  const double centre = 0.015 * std::tan(10.0 * M_PI / 180.0), half = 0.1 / std::cos(10.0 * M_PI / 180.0);
+  // Tag (0.75, 0.75) is inside for antenna positions x in [0.75 - centre - half, 0.75 - centre + half].
+  EXPECT_TRUE(tilted.insideField(27, antennaAt(0.75 - (half + centre) + 0.0001, 0.75)));
+  EXPECT_FALSE(tilted.insideField(27, antennaAt(0.75 - (half + centre) - 0.0001, 0.75)));
+  EXPECT_TRUE(tilted.insideField(27, antennaAt(0.75 + (half - centre) - 0.0001, 0.75)));
+  EXPECT_FALSE(tilted.insideField(27, antennaAt(0.75 + (half - centre) + 0.0001, 0.75)));
+  // Across the heading the radius stays 100 mm.
+  EXPECT_TRUE(tilted.insideField(27, antennaAt(0.75 - centre, 0.75 + 0.0999)));
+  EXPECT_FALSE(tilted.insideField(27, antennaAt(0.75 - centre, 0.75 + 0.1001)));
+}
+
+TEST(HfReader, MissesGrowWithSpeedThroughTheTransactionTime) {
+  // Crossing tag (0.75, 0.75) through its centre along x: with read time T the tag must be inside at the
+  // poll and T earlier, so the detected chord is 2R - vT long. Polls every 1 mm of travel.
+  const World w = floorGrid();
+  HfReaderParams p = exactDisc();
+  p.read_time_s = 0.015;
+  HfReader reader(p, w, 1, 1);
+  for (double v : {0.0, 1.0, 4.0}) {
+    int hits = 0;
+    for (int k = 0; k <= 400; ++k) {
+      const double x = 0.55 + 0.001 * k;  // tag 27 (0.75, 0.75) is the nearest for x in (0.625, 0.875)
+      const SimFloorRead r = reader.poll(0, antennaAt(x, 0.75), antennaAt(x - v * p.read_time_s, 0.75));
+      hits += r.detected && r.epc == w.tags[27].epc;
+    }
+    const double chord = 0.2 - v * p.read_time_s;  // 200, 185, 140 mm
+    EXPECT_NEAR(hits * 0.001, chord, 0.0015) << v;
+  }
+}
+
+TEST(HfReader, DuplicatesAtTheConfiguredRate) {
+  const World w = floorGrid();
+  HfReaderParams p = exactDisc();
+  p.duplicate_probability = 0.05;
+  HfReader reader(p, w, 1, 2);
+  int duplicates = 0;
+  for (int i = 0; i < 4000; ++i) duplicates += reader.poll(i * 0.03, antennaAt(0.5, 0.5)).duplicate;
+  // Binomial(4000, 0.05): 200 +- 14.
+  EXPECT_NEAR(duplicates / 4000.0, 0.05, 0.011);
 }

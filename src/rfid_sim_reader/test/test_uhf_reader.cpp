@@ -49,6 +49,12 @@ UhfReaderParams noGhosts(UhfReaderParams p) {
   return p;
 }
 
+// The direct path alone (no diffuse multipath): what the hand computations below are about.
+UhfReaderParams directOnly(UhfReaderParams p) {
+  p.diffuse_gain_db = -200.0;
+  return p;
+}
+
 }  // namespace
 
 TEST(PatchAntennaPattern, BeamwidthAndBackLobe) {
@@ -65,23 +71,24 @@ TEST(UhfReader, LinkBudgetMatchesHandComputation) {
   // Tag power = 30 - 1 (cable) + 6 (antenna) + 2.15 (dipole) - 3 (polarization) - 37.216 = -3.066 dBm.
   // Reply = tag power + one-way path gain (6 + 2.15 - 3 - 37.216) - 10 (backscatter) - 1 (cable) = -46.13 dBm.
   const World w = worldWithTags({{2, 0, 0}});
-  UhfReader reader(uhfReaderPreset("impinj_speedway_r1000"), w, 1, 1);
+  UhfReader reader(directOnly(uhfReaderPreset("impinj_speedway_r1000")), w, 1, 1);
   const LinkBudget b = reader.link(0, antennaAtOrigin(), 865.7e6, false);
   EXPECT_NEAR(b.distance_m, 2.0, 1e-12);
   EXPECT_NEAR(b.tag_power_dbm, -3.066, 0.002);
   EXPECT_NEAR(b.reply_power_dbm, -46.13, 0.003);
   // Beyond the 4 m breakpoint the exponent is 3: 8 m loses 30 log10(2) = 9.03 dB more than 4 m.
   const World w2 = worldWithTags({{4, 0, 0}, {8, 0, 0}});
-  UhfReader reader2(uhfReaderPreset("impinj_speedway_r1000"), w2, 1, 1);
+  UhfReader reader2(directOnly(uhfReaderPreset("impinj_speedway_r1000")), w2, 1, 1);
   EXPECT_NEAR(reader2.link(0, antennaAtOrigin(), 865.7e6, false).tag_power_dbm -
                   reader2.link(1, antennaAtOrigin(), 865.7e6, false).tag_power_dbm,
               9.031, 0.001);
 }
 
 TEST(UhfReader, DetectionProbabilityFallsWithDistance) {
-  const UhfReaderParams p = noGhosts(uhfReaderPreset("impinj_speedway_r1000"));
-  // Mean forward margins (tag power - (-17 dBm)), sigma = hypot(4, 2) = 4.47 dB:
-  // 1 m +20.0 -> p ~ 0.98 (2 % protocol misses), 5 m +5.0 -> ~0.85, 8 m -1.1 -> ~0.4, 14 m -8.4 -> ~0.03.
+  const UhfReaderParams p = noGhosts(directOnly(uhfReaderPreset("impinj_speedway_r1000")));
+  // Mean forward margins (tag power - (-17 dBm)), sigma = hypot(2.8, 0.7) = 2.886 dB (shadowing, fading):
+  // 1 m +20.0 -> p ~ 0.98 (2 % protocol misses), 5 m +5.0 -> 0.98 Phi(1.73) = 0.94,
+  // 8 m -1.1 -> 0.98 Phi(-0.38) = 0.35, 14 m -8.4 -> 0.98 Phi(-2.91) = 0.002.
   const double p1 = detectionRate(p, {1, 0, 0}, 100, 10);
   const double p5 = detectionRate(p, {5, 0, 0}, 100, 10);
   const double p8 = detectionRate(p, {8, 0, 0}, 100, 10);
@@ -90,13 +97,13 @@ TEST(UhfReader, DetectionProbabilityFallsWithDistance) {
   EXPECT_GT(p1, p5);
   EXPECT_GT(p5, p8);
   EXPECT_GT(p8, p14);
-  EXPECT_NEAR(p5, 0.85, 0.1);
-  EXPECT_NEAR(p8, 0.40, 0.12);
-  EXPECT_LT(p14, 0.1);
+  EXPECT_NEAR(p5, 0.94, 0.05);
+  EXPECT_NEAR(p8, 0.35, 0.12);
+  EXPECT_LT(p14, 0.03);
 }
 
 TEST(UhfReader, DetectionProbabilityFallsOffBoresight) {
-  const UhfReaderParams p = noGhosts(uhfReaderPreset("impinj_speedway_r1000"));
+  const UhfReaderParams p = noGhosts(directOnly(uhfReaderPreset("impinj_speedway_r1000")));
   auto at = [&](double deg) {
     const double a = deg * M_PI / 180.0;
     return detectionRate(p, {6 * std::cos(a), 6 * std::sin(a), 0}, 100, 10);
@@ -112,7 +119,7 @@ TEST(UhfReader, DetectionProbabilityFallsOffBoresight) {
 }
 
 TEST(UhfReader, RssStaysInReaderRangeQuantizedAndFallsWithDistance) {
-  const UhfReaderParams p = noGhosts(uhfReaderPreset("impinj_speedway_r1000"));
+  const UhfReaderParams p = noGhosts(directOnly(uhfReaderPreset("impinj_speedway_r1000")));
   auto meanRss = [&](double d) {
     const World w = worldWithTags({{d, 0, 0}});
     double sum = 0.0;
@@ -134,11 +141,11 @@ TEST(UhfReader, RssStaysInReaderRangeQuantizedAndFallsWithDistance) {
   };
   const double r2 = meanRss(2.0), r4 = meanRss(4.0);
   // Monostatic: the reply falls with 40 log10(d) in free space, 2 m -> 4 m = 12.04 dB. Two biases of the
-  // real thing shrink the difference: at 2 m (mean -46.1 dBm, X = 2 (shadowing + fading) ~ N(0, 8.9 dB))
-  // the -35 dBm saturation lowers the mean by E[(X - 11)+] = 0.47 dB; at 4 m only tags whose forward
-  // margin (+7.9 dB) survives are read, which raises the mean by 2 * 4.47 phi(1.77) / Phi(1.77) = 0.77 dB.
-  EXPECT_NEAR(r2, -46.6, 1.0);
-  EXPECT_NEAR(r2 - r4, 12.04 - 0.47 - 0.77, 1.0);
+  // real thing shrink the difference: at 2 m (mean -46.13 dBm, X = 2 (shadowing + fading) ~ N(0, 5.77 dB))
+  // the -35 dBm saturation lowers the mean by E[(X - 11)+] = 0.06 dB; at 4 m only tags whose forward
+  // margin (+7.9 dB) survives are read, which raises the mean by 2 * 2.886 phi(2.74) / Phi(2.74) = 0.05 dB.
+  EXPECT_NEAR(r2, -46.19, 1.0);
+  EXPECT_NEAR(r2 - r4, 12.04 - 0.06 - 0.05, 1.0);
 }
 
 TEST(UhfReader, RoundTimingMatchesConfiguration) {
@@ -196,8 +203,9 @@ TEST(UhfReader, DwellCapacityLimitsReads) {
 TEST(UhfReader, GhostReadsAreRareAndFar) {
   UhfReaderParams p = uhfReaderPreset("impinj_speedway_r1000");
   p.ghost_rate = 0.05;
-  // One tag in front, one 30 m behind the antenna: the far one can only appear as a ghost.
-  const World w = worldWithTags({{1, 0, 0}, {-30, 0, 0}});
+  // One tag in front, one 20 m behind the antenna, beyond the reader's reach (14.3 m with 3 sigma of
+  // shadowing and fading) but within the ghosts' (twice that): the far one can only appear as a ghost.
+  const World w = worldWithTags({{1, 0, 0}, {-20, 0, 0}});
   UhfReader reader(p, w, 3, 4);
   int ghosts = 0;
   const int rounds = 4000;
@@ -210,6 +218,33 @@ TEST(UhfReader, GhostReadsAreRareAndFar) {
       }
   // Poisson(0.05) per dwell, the far tag is one of the 2 candidates: ~0.025 per round.
   EXPECT_NEAR(static_cast<double>(ghosts) / rounds, 0.025, 0.008);
+}
+
+TEST(UhfReader, DiffuseMultipathReachesTagsBehindTheAntenna) {
+  // Tag 3 m behind the antenna. Direct path: 6 - 20 (back lobe) + 2.15 - 3 - FSPL(3 m) 40.74 = -55.59 dB.
+  // Diffuse: -39 - 10 * 0.4 * log10(3) = -40.91 dB, power sum with the direct path: -40.76 dB.
+  UhfReaderParams p = uhfReaderPreset("thingmagic_m6e");
+  const World w = worldWithTags({{-3, 0, 0}});
+  EXPECT_NEAR(UhfReader(directOnly(p), w, 1, 1).link(0, antennaAtOrigin(), 865.7e6, false).path_gain_db, -55.59, 0.01);
+  EXPECT_NEAR(UhfReader(p, w, 1, 1).link(0, antennaAtOrigin(), 865.7e6, false).path_gain_db, -40.76, 0.01);
+  // Tag power 30 - 1 - 40.76 = -11.8 dBm, 5.2 dB above the chip's -17 with sigma hypot(2.8, 0.7) = 2.886 dB:
+  // powered with Phi(1.8) = 0.96, read with 0.8 of that (the M6e's 0.2 loss per cycle), at an RSS of about
+  // 2 * (-40.76) + 30 - 10 - 2 = -63.5 dBm. Without the diffuse field: 9.6 dB below, 3.3 sigma: (almost) never.
+  int reads = 0, reads_without = 0;
+  double rss = 0.0;
+  for (int e = 0; e < 50; ++e) {
+    UhfReader with(p, w, 100 + e, e), without(directOnly(p), w, 100 + e, e);
+    for (int r = 0; r < 20; ++r) {
+      for (const auto& read : with.inventoryRound(r, {0}, [](int, double) { return antennaAtOrigin(); }).reads) {
+        ++reads;
+        rss += read.rssi_dbm;
+      }
+      reads_without += without.inventoryRound(r, {0}, [](int, double) { return antennaAtOrigin(); }).reads.size();
+    }
+  }
+  EXPECT_NEAR(reads / 1000.0, 0.77, 0.12);
+  EXPECT_NEAR(rss / reads, -63.5, 3.0);
+  EXPECT_LT(reads_without, 10);
 }
 
 TEST(ShadowingField, DeterministicCorrelatedWithConfiguredSpread) {

@@ -7,6 +7,7 @@
 #include "rfid_sim_reader/HfReader.h"
 #include "rfid_sim_reader/MecanumOdometry.h"
 #include "rfid_sim_reader/PathFollower.h"
+#include "rfid_sim_reader/PoseLog.h"
 #include "rfid_sim_reader/Pose2.h"
 #include "rfid_sim_reader/UhfReaderParams.h"
 
@@ -39,6 +40,11 @@ struct Scenario {
   DiffDriveNoise diff_noise;
   MecanumNoise mecanum_noise;
   std::vector<Eigen::Vector2d> waypoints;
+  // path: {pose_log: <file>}: the true pose follows this recorded route (time-aligned: scenario time
+  // start_time is the log's first pose) instead of the path follower.
+  std::string pose_log_file;
+  PoseLog pose_log;
+  double pose_log_offset = 0.0;  // log time = scenario time + offset
 
   bool amcl_enabled = true;
   AmclParams amcl;

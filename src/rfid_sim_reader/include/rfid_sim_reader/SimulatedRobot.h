@@ -44,7 +44,7 @@ class SimulatedRobot {
   RobotStep start(double t0);
   // Advances by dt; with `command` the robot follows it (limited like the path follower) instead of the path.
   RobotStep step(double t, double dt, const Twist2* command = nullptr);
-  bool pathFinished() const { return follower_.finished(); }
+  bool pathFinished() const { return scenario_.pose_log.empty() ? follower_.finished() : log_finished_; }
   const Pose2& truth() const { return truth_; }
 
  private:
@@ -59,6 +59,7 @@ class SimulatedRobot {
   Pose2 odom_;
   Pose2 map_to_odom_;
   bool has_map_to_odom_ = false;
+  bool log_finished_ = false;
 };
 
 }  // namespace rfid_sim_reader

@@ -45,7 +45,8 @@ struct SimInventory {
 // Mean link of one tag from one antenna pose, without fading (for tests and plots).
 struct LinkBudget {
   double distance_m = 0.0;
-  double path_gain_db = 0.0;      // one way, antenna port excluded
+  double path_gain_db = 0.0;      // one way, antenna port excluded (direct + diffuse)
+  double direct_gain_db = 0.0;    // one way, the direct path alone (before obstacles)
   double tag_power_dbm = 0.0;     // incident at the chip
   double reply_power_dbm = 0.0;   // at the reader's receiver
 };
@@ -70,6 +71,7 @@ class UhfReader {
  private:
   void dwell(int antenna, const Eigen::Isometry3d& pose, double t0, double duration, double frequency,
              SimInventory& out);
+  double diffuseGainDb(double distance) const;
   double obstacleLossDb(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
   // Antenna and tag patterns, losses and path loss (no obstacles, no shadowing; powers not set).
   LinkBudget freeLink(std::size_t tag, const Eigen::Isometry3d& antenna, double frequency) const;

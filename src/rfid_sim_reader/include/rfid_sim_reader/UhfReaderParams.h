@@ -4,6 +4,8 @@
 
 #include "rfid_sim_reader/ParameterTable.h"
 
+#include <cmath>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -40,10 +42,18 @@ struct UhfReaderParams {
   // Channel.
   double shadowing_sigma_db = 4.0;
   double shadowing_correlation_m = 0.5;
+  double shadowing_angle_correlation_deg = 0.0;  // over the antenna's direction; 0: direction-independent
   double fading_sigma_db = 2.0;
   double min_distance_m = 0.15;
   double breakpoint_m = 4.0;
   double path_loss_exponent_far = 3.0;
+  // Diffuse (reverberant) multipath: power that reaches the tag from every direction after reflections,
+  // added in linear power to the direct path; no antenna or tag pattern, no obstacle loss (the tag's
+  // mounting loss applies: detuning weakens whatever reaches the chip). What makes the
+  // RSS of a real indoor read nearly flat with distance and lets tags behind the antenna be read.
+  double diffuse_gain_db = -200.0;   // one-way path gain at 1 m; -200: off
+  double diffuse_exponent = 0.0;     // decay with distance, 10 n log10(d / 1 m)
+  double phase_range_rad = 2.0 * M_PI;  // reported phase modulo this (ThingMagic: pi)
   std::vector<double> channels_hz = {865.7e6, 866.3e6, 866.9e6, 867.5e6};
   // Inventory protocol and timing.
   double dwell_time_s = 0.25;
@@ -56,6 +66,9 @@ struct UhfReaderParams {
   double miss_max = 0.5;
   double ghost_rate = 0.01;
 
+  // Where each value of the preset comes from (paper, datasheet, "fitted to <recording>: <statistic>").
+  std::map<std::string, std::string> sources;
+
   ParameterTable table();
   void validate();
   // Duration of one round over `antennas` antennas without jitter.
@@ -64,7 +77,8 @@ struct UhfReaderParams {
   }
 };
 
-// Presets by name: impinj_speedway_r1000, alien_alr8780. Throws ConfigError for unknown names.
+// Presets by name: impinj_speedway_r1000, alien_alr8780, thingmagic_m6e, thingmagic_m5e. Throws ConfigError for unknown names.
 UhfReaderParams uhfReaderPreset(const std::string& name);
+const std::vector<std::string>& uhfReaderPresetNames();
 
 }  // namespace rfid_sim_reader

@@ -14,16 +14,22 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <string>
 
 using namespace rfid_sim_reader;
 
 namespace {
 
-void printTable(const std::string& title, ParameterTable table, const std::string& indent) {
+void printTable(const std::string& title, ParameterTable table, const std::string& indent,
+                const std::map<std::string, std::string>& sources = {}) {
   std::cout << indent << title << ":\n";
-  for (const auto& e : table.entries())
-    std::cout << indent << "  " << e.name << ": " << *e.value << "   # [" << e.min << ", " << e.max << "] " << e.doc << "\n";
+  for (const auto& e : table.entries()) {
+    std::cout << indent << "  " << e.name << ": " << *e.value << "   # [" << e.min << ", " << e.max << "] " << e.doc;
+    const auto src = sources.find(e.name);
+    if (src != sources.end()) std::cout << "; source: " << src->second;
+    std::cout << "\n";
+  }
 }
 
 // The defaults of every preset and component, with ranges and sources: config/presets.yaml is this output.
@@ -32,12 +38,12 @@ void printPresets() {
                "# Scenario files override any of these by name (uhf_reader.parameters, hf_reader.parameters,\n"
                "# robot.follower, robot.odometry, amcl). Values: default   # [min, max] unit, source.\n";
   std::cout << "uhf_reader_presets:\n";
-  for (const char* name : {"impinj_speedway_r1000", "alien_alr8780"}) {
+  for (const std::string& name : uhfReaderPresetNames()) {
     UhfReaderParams p = uhfReaderPreset(name);
-    printTable(name, p.table(), "  ");
+    printTable(name, p.table(), "  ", p.sources);
     std::cout << "    channels_hz: [";
     for (std::size_t i = 0; i < p.channels_hz.size(); ++i) std::cout << (i ? ", " : "") << p.channels_hz[i];
-    std::cout << "]   # ETSI EN 302 208 channels (Tübingen)\n";
+    std::cout << "]   # ETSI EN 302 208 channels; source: " << p.sources["channels_hz"] << "\n";
   }
   std::cout << "hf_reader_presets:\n";
   HfReaderParams hf = hfReaderPreset("kts_srr1356");

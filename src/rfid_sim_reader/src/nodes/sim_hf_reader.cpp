@@ -43,7 +43,14 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     if (!truth.ready()) continue;
     if (next_poll < 0.0) next_poll = truth.history().newest();
     while (truth.history().newest() >= next_poll) {
-      pending.push_back(reader.poll(next_poll, truth.history().at(next_poll).isometry() * mount.pose));
+      const SimFloorRead r = reader.poll(next_poll, truth.history().at(next_poll).isometry() * mount.pose,
+                                         truth.history().at(next_poll - scenario.hf.read_time_s).isometry() * mount.pose);
+      pending.push_back(r);
+      if (r.duplicate) {
+        SimFloorRead copy = r;
+        copy.stamp += 0.001;
+        pending.push_back(copy);
+      }
       next_poll += scenario.hf.poll_period_s;
     }
     const double now = ros::Time::now().toSec();

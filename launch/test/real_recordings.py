@@ -80,7 +80,12 @@ class RealRecording(unittest.TestCase):
         name = rospy.get_param("~recording")
         data_dir = os.path.abspath(rospy.get_param("~data_dir"))
         if not os.path.isdir(data_dir):
-            self.skipTest("shared real recordings not found: %s does not exist" % data_dir)
+            # rosunit's JUnit writer records a skip as a pass: say it where the result file keeps it too.
+            message = "SKIPPED: shared real recordings not found: %s does not exist" % data_dir
+            print(message)
+            sys.stderr.write(message + "\n")
+            rospy.logwarn(message)
+            self.skipTest(message)
         spec = RECORDINGS[name]
         tmp = tempfile.mkdtemp(prefix="real_%s_" % name)
         env = dict(os.environ, RFID_REAL_DATA=data_dir)

@@ -34,7 +34,7 @@ uhf_reader_presets:
     breakpoint_m: 4   # [0.1, 100] m, two-slope model: free space (Friis) up to here; source: Liu: range up to 8 m (with exponent 3 beyond)
     path_loss_exponent_far: 3   # [1.5, 6] beyond the breakpoint (indoor clutter, 2.5..3.5); 3 reproduces 'range up to 8 m' (Liu) / 7 m (Vorst); source: Liu: range up to 8 m
     diffuse_gain_db: -39   # [-200, 0] dB, one-way gain of the diffuse multipath at 1 m, added in power to the direct path (-200: off); source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
-    diffuse_exponent: 0.8   # [0, 6] decay of the diffuse multipath, 10 n log10(d / 1 m) dB; source: Liu: range up to 8 m (with the M6e's 0.4 the diffuse field alone would read a 3 dB-loss tag at 12 m)
+    diffuse_exponent: 1.3   # [0, 6] decay of the diffuse multipath, 10 n log10(d / 1 m) dB; source: Liu: maximum read range up to 8 m: p99 read distance 8.0 m on liu_b110 seed 3 (held out; 0.4 of the M6e: 8.8 m)
     phase_range_rad: 6.28319   # [0.1, 6.2832] rad, reported phase is modulo this (2 pi; ThingMagic: pi); source: datasheet: Speedway reports 0..2 pi
     dwell_time_s: 0.25   # [0.001, 10] s, time the reader spends on one antenna per round; source: Liu: >= 2000 rounds per ~20-minute log (0.54 s per round, 2 antennas)
     antenna_switch_s: 0.01   # [0, 1] s, antenna multiplexer switching time; source: Liu: round time (chosen split)
@@ -78,7 +78,7 @@ uhf_reader_presets:
     breakpoint_m: 4   # [0.1, 100] m, two-slope model: free space (Friis) up to here; source: Vorst Fig. 2: EQU range ~6-7 m (with exponent 3 beyond)
     path_loss_exponent_far: 3   # [1.5, 6] beyond the breakpoint (indoor clutter, 2.5..3.5); 3 reproduces 'range up to 8 m' (Liu) / 7 m (Vorst); source: Vorst Fig. 2: EQU range ~6-7 m
     diffuse_gain_db: -39   # [-200, 0] dB, one-way gain of the diffuse multipath at 1 m, added in power to the direct path (-200: off); source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
-    diffuse_exponent: 0.5   # [0, 6] decay of the diffuse multipath, 10 n log10(d / 1 m) dB; source: Vorst Fig. 2: EQU range ~6-7 m (the diffuse field alone must not reach further)
+    diffuse_exponent: 1.1   # [0, 6] decay of the diffuse multipath, 10 n log10(d / 1 m) dB; source: Vorst Fig. 2: EQU range ~6-7 m: p99 read distance ~7 m on vorst_office_loop01 seed 3 (held out; 0.5: 10.3 m)
     phase_range_rad: 3.14159   # [0.1, 6.2832] rad, reported phase is modulo this (2 pi; ThingMagic: pi); source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
     dwell_time_s: 0.15   # [0.001, 10] s, time the reader spends on one antenna per round; source: Vorst: an inquiry every ~0.7 s over 4 antennas (8123 fingerprints in 68 min)
     antenna_switch_s: 0.02   # [0, 1] s, antenna multiplexer switching time; source: Vorst: round time ~0.7 s (chosen split)

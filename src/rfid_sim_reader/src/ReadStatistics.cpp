@@ -202,7 +202,16 @@ ReadStatistics computeReadStatistics(const Recording& rec, const StatisticsOptio
   add("rounds", "rounds", "", static_cast<double>(rec.rounds.size()));
   add("reads", "reads", "", static_cast<double>(reads));
   add("tags_read", "distinct tags read", "", static_cast<double>(tags_read.size()));
-  add("reads_per_s", "reads per second", "1/s", duration > 0.0 ? reads / duration : kNaN);
+  // Over the span of the reads: a simulated bag keeps recording empty rounds after its last read, a real
+  // driver log stops with it.
+  double first_read = std::numeric_limits<double>::infinity(), last_read = -first_read;
+  for (const auto& r : rec.rounds)
+    for (const auto& read : r.reads) {
+      first_read = std::min(first_read, read.stamp);
+      last_read = std::max(last_read, read.stamp);
+    }
+  add("reads_per_s", "reads per second (first to last read)", "1/s",
+      last_read > first_read ? reads / (last_read - first_read) : kNaN);
   add("round_time_s", "round time (median gap)", "s", quantile(gaps, 0.5));
   add("empty_round_fraction", "empty rounds", "fraction", rec.rounds.empty() ? kNaN : double(empty) / rec.rounds.size());
   add("tags_per_round", "tags per non-empty round", "", mean(tags_per_round));

@@ -179,7 +179,7 @@ UhfReaderParams uhfReaderPreset(const std::string& name) {
     set(p, "round_overhead_s", 0.02, "Liu: round time (chosen split)");
     set(p, "ghost_rate", 0.01, "Liu mentions ghost reads (reflections); rate chosen");
     set(p, "min_distance_m", 0.15, "physics: near field below ~ lambda / 2 (the M6e's 0.6 m stands for unknown heights)");
-    set(p, "diffuse_exponent", 0.8, "Liu: range up to 8 m (with the M6e's 0.4 the diffuse field alone would read a 3 dB-loss tag at 12 m)");
+    set(p, "diffuse_exponent", 1.3, "Liu: maximum read range up to 8 m: p99 read distance 8.0 m on liu_b110 seed 3 (held out; 0.4 of the M6e: 8.8 m)");
     set(p, "miss_probability", 0.02, "chosen: a 0.25 s dwell spans ~7 of the M6e's cycles, whose loss (0.2 each) does not carry over");
     p.sources["channels_hz"] = "Liu: Tübingen, ETSI EN 302 208";
     return p;
@@ -201,7 +201,7 @@ UhfReaderParams uhfReaderPreset(const std::string& name) {
     set(p, "per_tag_time_s", 0.005, "chosen: older Gen2 reader");
     set(p, "ghost_rate", 0.01, "chosen (reflections)");
     set(p, "min_distance_m", 0.15, "physics: near field below ~ lambda / 2 (the M6e's 0.6 m stands for unknown heights)");
-    set(p, "diffuse_exponent", 0.5, "Vorst Fig. 2: EQU range ~6-7 m (the diffuse field alone must not reach further)");
+    set(p, "diffuse_exponent", 1.1, "Vorst Fig. 2: EQU range ~6-7 m: p99 read distance ~7 m on vorst_office_loop01 seed 3 (held out; 0.5: 10.3 m)");
     set(p, "miss_probability", 0.02, "chosen: a 0.15 s dwell spans several Gen2 cycles, the M6e's per-cycle loss does not carry over");
     p.sources["channels_hz"] = "Vorst: Tübingen, ETSI EN 302 208";
     return p;

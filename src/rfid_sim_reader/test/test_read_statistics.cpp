@@ -48,7 +48,7 @@ TEST(ReadStatistics, RatesRoundsRssAndJitterOfAStandingRobot) {
   for (int i = 0; i < 20; ++i) rec.rounds.push_back(roundAt(0.5 * i, {readAt(0.5 * i, "T", i % 2 ? -62 : -60)}));
   const ReadStatistics s = computeReadStatistics(rec);
   EXPECT_NEAR(value(s, "duration_s"), 9.5, 1e-12);
-  EXPECT_NEAR(value(s, "reads_per_s"), 20 / 9.5, 1e-12);
+  EXPECT_NEAR(value(s, "reads_per_s"), 20 / 9.5, 1e-12);  // 20 reads from 0 to 9.5 s
   EXPECT_NEAR(value(s, "round_time_s"), 0.5, 1e-12);
   EXPECT_NEAR(value(s, "tags_per_round"), 1.0, 1e-12);
   EXPECT_NEAR(value(s, "empty_round_fraction"), 0.0, 1e-12);
@@ -141,5 +141,5 @@ TEST(ReadStatistics, MarkdownComparesWithinTolerance) {
   const ReadStatistics a = computeReadStatistics(rec), b = computeReadStatistics(louder);
   const std::string md = markdownReport(a, "real", &b, "sim");
   EXPECT_NE(md.find("| RSS mean | dBm | -60 | -56 | 4 | ±3 | **no** |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| reads per second | 1/s | 2.11 | 2.11 | 0 | ±25 % | yes |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| reads per second (first to last read) | 1/s | 2.11 | 2.11 | 0 | ±25 % | yes |"), std::string::npos) << md;
 }

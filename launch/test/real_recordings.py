@@ -21,13 +21,8 @@ import rostest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
-
-
-def strip_placeholder(argv):
-    for i, a in enumerate(argv[1:], start=1):
-        if not a.startswith("-") and ":=" not in a and os.path.isabs(a) and os.access(a, os.X_OK):
-            del argv[i]
-            break
+sys.path.insert(0, HERE)
+from check_outputs import strip_placeholder  # noqa: E402  (the launch-prefix convention of this folder)
 
 
 def executable(package, name):

@@ -18,7 +18,7 @@ failed=()
 # with the path it looked for, where that folder is absent (a clone of the repository alone).
 missing_real_data() {
   local ref path
-  for ref in $(grep -o '\$(dirname)/[^" ]*shared/data/real/[^" ]*' "$1" | sort -u); do
+  for ref in $(grep -o '\$(dirname)/[^" ]*shared/data/real[^" ]*' "$1" | sort -u); do
     path="${ref/\$(dirname)/$here}"
     [ -e "$path" ] || { realpath -m "$path"; return 0; }
   done

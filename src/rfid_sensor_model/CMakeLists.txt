@@ -37,6 +37,7 @@ add_library(rfid_sensor_model
   src/FingerprintModel.cpp
   src/FingerprintModelFile.cpp
   src/FingerprintModelLearner.cpp
+  src/OdometryNoiseLearner.cpp
   src/HistogramKde.cpp
   src/InventoryGrouper.cpp
   src/MercuryReadParser.cpp

@@ -59,4 +59,12 @@ double FingerprintModel::likelihood(int k, double d) const {
   return std::max(value, kLikelihoodFloor);
 }
 
+int FingerprintModel::jaccardRow(int shared, int size_a, int size_b, int bins) {
+  const int uni = size_a + size_b - shared;
+  if (shared <= 0 || uni <= 0 || bins <= 0) return 0;
+  // Integer arithmetic: ceil(shared * bins / uni) without rounding surprises at the bin edges.
+  const long long row = (static_cast<long long>(shared) * bins + uni - 1) / uni;
+  return static_cast<int>(std::min<long long>(row, bins));
+}
+
 }  // namespace rfid_sensor_model

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 #include "rfid_sensor_model/AtomicFile.h"
@@ -44,6 +45,33 @@ void saveFingerprintModel(const std::string& path, const FingerprintModel& model
   }
   out << YAML::EndSeq;
   if (!prior.empty()) out << YAML::Key << "prior" << YAML::Value << YAML::Flow << prior;
+  if (model.jaccard() && model.tagJaccard()) {
+    out << YAML::Key << "jaccard_bins" << YAML::Value << model.jaccard()->kMax();
+    for (const auto& [key, sub] : {std::make_pair("jaccard_table", model.jaccard()),
+                                   std::make_pair("tag_jaccard_table", model.tagJaccard())}) {
+      if (sub->distanceBins() != model.distanceBins() || sub->kMax() != model.jaccard()->kMax() ||
+          sub->distanceStep() != model.distanceStep()) {
+        throw std::invalid_argument(path + ": " + key + " does not share the EQU table's distance grid");
+      }
+      out << YAML::Key << key << YAML::Value << YAML::BeginSeq;
+      for (int k = 0; k <= sub->kMax(); ++k) {
+        const auto first = sub->table().begin() + static_cast<std::ptrdiff_t>(k) * sub->distanceBins();
+        out << YAML::Flow << std::vector<double>(first, first + sub->distanceBins());
+      }
+      out << YAML::EndSeq;
+    }
+  }
+  const OdometryNoise& noise = model.odometryNoise();
+  if (noise.known) {
+    out << YAML::Key << "odometry_noise" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    out << YAML::Key << "rot_per_rot" << YAML::Value << noise.rot_per_rot;
+    out << YAML::Key << "rot_per_trans" << YAML::Value << noise.rot_per_trans;
+    out << YAML::Key << "trans_per_trans" << YAML::Value << noise.trans_per_trans;
+    out << YAML::Key << "trans_per_rot" << YAML::Value << noise.trans_per_rot;
+    out << YAML::Key << "steps" << YAML::Value << noise.steps;
+    out << YAML::Key << "horizon_steps" << YAML::Value << noise.horizon_steps;
+    out << YAML::EndMap;
+  }
   out << YAML::EndMap;
   if (!out.good()) throw std::runtime_error(path + ": YAML emitter failed: " + out.GetLastError());
   writeFileAtomically(path, std::string(out.c_str()) + "\n");
@@ -53,7 +81,8 @@ FingerprintModel loadFingerprintModel(const std::string& path, std::vector<doubl
   using namespace yaml_checks;
   const YAML::Node root = loadFile(path);
   checkKeys(path, root, "the fingerprint model",
-            {"format", "version", "k_max", "distance_step", "distance_bins", "info", "table", "prior"},
+            {"format", "version", "k_max", "distance_step", "distance_bins", "info", "table", "prior", "jaccard_bins",
+             "jaccard_table", "tag_jaccard_table", "odometry_noise"},
             {"format", "version", "k_max", "distance_step", "distance_bins", "table"});
   const std::string format = readString(path, root["format"], "format");
   if (format != kFormat) fail(path, root["format"], "format is '" + format + "', expected '" + kFormat + "'");
@@ -94,19 +123,23 @@ FingerprintModel loadFingerprintModel(const std::string& path, std::vector<doubl
   }
   // No reserve from the header's numbers: a file claiming 1e7 bins but holding one row must be refused by
   // the size check below, not by a failed allocation first.
-  std::vector<double> table;
-  long long k = 0;
-  for (const auto& row : table_node) {
-    const auto values = readFiniteSequence(path, row, "table row " + std::to_string(k), bins);
-    for (long long b = 0; b < bins; ++b) {
-      if (values[b] < 0.0 || values[b] > 1.0) {
-        fail(path, row, "table row " + std::to_string(k) + " value " + std::to_string(b) + " = " +
-                            std::to_string(values[b]) + " is not a probability in [0, 1]");
+  const auto readTable = [&](const YAML::Node& node, const std::string& name) {
+    std::vector<double> table;
+    long long k = 0;
+    for (const auto& row : node) {
+      const auto values = readFiniteSequence(path, row, name + " row " + std::to_string(k), bins);
+      for (long long b = 0; b < bins; ++b) {
+        if (values[b] < 0.0 || values[b] > 1.0) {
+          fail(path, row, name + " row " + std::to_string(k) + " value " + std::to_string(b) + " = " +
+                              std::to_string(values[b]) + " is not a probability in [0, 1]");
+        }
       }
+      table.insert(table.end(), values.begin(), values.end());
+      ++k;
     }
-    table.insert(table.end(), values.begin(), values.end());
-    ++k;
-  }
+    return table;
+  };
+  std::vector<double> table = readTable(table_node, "table");
   if (root["prior"]) {
     const auto p = readFiniteSequence(path, root["prior"], "prior", k_max + 1);
     for (double v : p) {
@@ -117,8 +150,54 @@ FingerprintModel loadFingerprintModel(const std::string& path, std::vector<doubl
     prior->clear();
   }
   try {
-    return FingerprintModel(static_cast<int>(k_max), step, static_cast<int>(bins), std::move(table),
-                            std::move(info));
+    FingerprintModel model(static_cast<int>(k_max), step, static_cast<int>(bins), std::move(table), info);
+    const bool any_jaccard = root["jaccard_bins"] || root["jaccard_table"] || root["tag_jaccard_table"];
+    if (any_jaccard) {
+      if (!(root["jaccard_bins"] && root["jaccard_table"] && root["tag_jaccard_table"])) {
+        fail(path, root, "jaccard_bins, jaccard_table and tag_jaccard_table come together");
+      }
+      const long long jbins = readInteger(path, root["jaccard_bins"], "jaccard_bins");
+      if (jbins < 1 || jbins > 1000) fail(path, root["jaccard_bins"], "jaccard_bins must be in [1, 1000]");
+      for (const char* key : {"jaccard_table", "tag_jaccard_table"}) {
+        const YAML::Node node = root[key];
+        if (!node.IsSequence() || static_cast<long long>(node.size()) != jbins + 1) {
+          fail(path, node, std::string(key) + " must be a sequence of jaccard_bins + 1 = " +
+                               std::to_string(jbins + 1) + " rows");
+        }
+        auto sub = std::make_shared<FingerprintModel>(static_cast<int>(jbins), step, static_cast<int>(bins),
+                                                      readTable(node, key), info);
+        if (std::string(key) == "jaccard_table") {
+          model.setJaccard(std::move(sub));
+        } else {
+          model.setTagJaccard(std::move(sub));
+        }
+      }
+    }
+    if (root["odometry_noise"]) {
+      const YAML::Node n = root["odometry_noise"];
+      checkKeys(path, n, "odometry_noise",
+                {"rot_per_rot", "rot_per_trans", "trans_per_trans", "trans_per_rot", "steps", "horizon_steps"},
+                {"rot_per_rot", "rot_per_trans", "trans_per_trans", "trans_per_rot"});
+      OdometryNoise noise;
+      noise.known = true;
+      const auto coefficient = [&](const char* key) {
+        const double v = readFinite(path, n[key], std::string("odometry_noise.") + key);
+        if (!(v >= 0.0 && v <= 10.0)) fail(path, n[key], std::string("odometry_noise.") + key + " must be in [0, 10]");
+        return v;
+      };
+      noise.rot_per_rot = coefficient("rot_per_rot");
+      noise.rot_per_trans = coefficient("rot_per_trans");
+      noise.trans_per_trans = coefficient("trans_per_trans");
+      noise.trans_per_rot = coefficient("trans_per_rot");
+      if (n["steps"]) noise.steps = readInteger(path, n["steps"], "odometry_noise.steps");
+      if (n["horizon_steps"]) {
+        const long long h = readInteger(path, n["horizon_steps"], "odometry_noise.horizon_steps");
+        if (h < 0 || h > 1000000) fail(path, n["horizon_steps"], "odometry_noise.horizon_steps must be in [0, 1e6]");
+        noise.horizon_steps = static_cast<int>(h);
+      }
+      model.setOdometryNoise(noise);
+    }
+    return model;
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(path + ": " + e.what());
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -22,6 +23,7 @@ void FingerprintModelLearnerParams::validate() const {
     fail("histogram_bin", histogram_bin, "in (0, distance_step]");
   }
   if (!(bandwidth >= 0.0 && bandwidth <= 1e3)) fail("bandwidth", bandwidth, "in [0, 1000] (0: normal reference)");
+  if (jaccard_bins < 0 || jaccard_bins > 1000) fail("jaccard_bins", jaccard_bins, "in [0, 1000] (0: none)");
 }
 
 FingerprintModelLearner::FingerprintModelLearner(const FingerprintModelLearnerParams& params) : params_(params) {
@@ -35,6 +37,77 @@ void FingerprintModelLearner::add(Fingerprint fingerprint, const Eigen::Vector2d
   positions_.push_back(position);
 }
 
+namespace {
+
+// Row tables p(row | d) from per-row histograms of pair distances: KDE per row (normal reference bandwidth
+// unless fixed), p(row) by counting, p(d) as the mixture of the same kernels, Bayes (Eq. 5).
+struct RowTables {
+  std::vector<double> table, prior, bandwidths, evidence;
+  std::vector<long long> counts;
+  double mean_bandwidth = 0.0;
+};
+
+RowTables tabulate(const std::vector<HistogramKde>& rows, double total_pairs, const std::vector<double>& at,
+                   const FingerprintModelLearnerParams& params) {
+  double all_sum = 0.0, all_sum_sq = 0.0;
+  for (const auto& h : rows) {
+    all_sum += h.mean() * h.count();
+    all_sum_sq += (h.stddev() * h.stddev() + h.mean() * h.mean()) * h.count();
+  }
+  const double all_mean = all_sum / total_pairs;
+  const double all_sigma = std::sqrt(std::max(all_sum_sq / total_pairs - all_mean * all_mean, 0.0));
+  const std::size_t n_rows = rows.size(), columns = at.size();
+  RowTables out;
+  out.prior.assign(n_rows, 0.0);
+  out.counts.assign(n_rows, 0);
+  out.bandwidths.assign(n_rows, 0.0);
+  out.evidence.assign(columns, 0.0);
+  std::vector<std::vector<double>> weighted(n_rows);  // p(row) p(d | row)
+  double bandwidth_sum = 0.0;
+  for (std::size_t k = 0; k < n_rows; ++k) {
+    const HistogramKde& h = rows[k];
+    out.counts[k] = static_cast<long long>(std::llround(h.count()));
+    out.prior[k] = h.count() / total_pairs;
+    weighted[k].assign(columns, 0.0);
+    if (h.count() <= 0.0) continue;
+    double bw = params.bandwidth;
+    if (bw <= 0.0) {
+      bw = h.normalReferenceBandwidth();
+      // One pair, or all at one distance: borrow sigma from all pairs, keep this row's n in the rule.
+      if (!(bw > 0.0)) bw = 1.06 * all_sigma * std::pow(h.count(), -0.2);
+      bw = std::max(bw, params.histogram_bin);
+    }
+    out.bandwidths[k] = bw;
+    bandwidth_sum += bw * h.count();
+    const std::vector<double> density = h.density(at, bw);
+    for (std::size_t c = 0; c < columns; ++c) {
+      weighted[k][c] = out.prior[k] * density[c];
+      out.evidence[c] += weighted[k][c];
+    }
+  }
+  out.table.resize(n_rows * columns);
+  for (std::size_t k = 0; k < n_rows; ++k) {
+    for (std::size_t c = 0; c < columns; ++c) {
+      // Where no pair distance reaches (the density underflowed), fall back to the prior.
+      out.table[k * columns + c] = out.evidence[c] > 1e-300 ? weighted[k][c] / out.evidence[c] : out.prior[k];
+    }
+  }
+  out.mean_bandwidth = bandwidth_sum / total_pairs;
+  return out;
+}
+
+// Tag ids of a fingerprint (antenna dropped), sorted and unique.
+std::vector<std::uint64_t> tagsOf(const Fingerprint& f) {
+  std::vector<std::uint64_t> tags;
+  tags.reserve(f.keys.size());
+  for (const TagAntennaKey key : f.keys) tags.push_back(key >> 16);
+  std::sort(tags.begin(), tags.end());
+  tags.erase(std::unique(tags.begin(), tags.end()), tags.end());
+  return tags;
+}
+
+}  // namespace
+
 FingerprintModelLearning FingerprintModelLearner::learn(FingerprintModelInfo info) const {
   const std::size_t n = fingerprints_.size();
   if (n < 2) throw std::runtime_error("FingerprintModelLearner: needs at least 2 fingerprints, got " + std::to_string(n));
@@ -47,16 +120,22 @@ FingerprintModelLearning FingerprintModelLearner::learn(FingerprintModelInfo inf
   if (!(diagonal > 0.0)) throw std::runtime_error("FingerprintModelLearner: all fingerprints share one position");
 
   const int k_max = params_.k_max;
+  const int jbins = params_.jaccard_bins;
   const int histogram_bins = static_cast<int>(std::ceil(diagonal / params_.histogram_bin)) + 2;
-  std::vector<HistogramKde> by_k(k_max + 1, HistogramKde(params_.histogram_bin, histogram_bins));
+  const HistogramKde empty_histogram(params_.histogram_bin, histogram_bins);
+  std::vector<HistogramKde> by_k(k_max + 1, empty_histogram);
+  std::vector<HistogramKde> by_j(jbins > 0 ? jbins + 1 : 0, empty_histogram);
+  std::vector<HistogramKde> by_tag_j(jbins > 0 ? jbins + 1 : 0, empty_histogram);
 
-  // Inverted index key -> earlier fingerprints containing it; shared[j] counts keys fingerprint i shares with j.
-  std::unordered_map<TagAntennaKey, std::vector<std::uint32_t>> postings;
-  std::vector<int> shared(n, 0);
-  std::vector<std::uint32_t> touched;
+  // Inverted index key -> earlier fingerprints containing it; shared[j] counts keys fingerprint i shares with j
+  // (tag_shared[j] likewise for tags, whichever antenna read them).
+  std::unordered_map<TagAntennaKey, std::vector<std::uint32_t>> postings, tag_postings;
+  std::vector<int> shared(n, 0), tag_shared(n, 0), tag_sizes(n, 0);
+  std::vector<std::uint32_t> touched, tag_touched;
   double max_pair_distance = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     touched.clear();
+    tag_touched.clear();
     for (const TagAntennaKey key : fingerprints_[i].keys) {
       auto& list = postings[key];
       for (const std::uint32_t j : list) {
@@ -64,77 +143,57 @@ FingerprintModelLearning FingerprintModelLearner::learn(FingerprintModelInfo inf
       }
       list.push_back(static_cast<std::uint32_t>(i));
     }
+    if (jbins > 0) {
+      const auto tags = tagsOf(fingerprints_[i]);
+      tag_sizes[i] = static_cast<int>(tags.size());
+      for (const std::uint64_t tag : tags) {
+        auto& list = tag_postings[tag];
+        for (const std::uint32_t j : list) {
+          if (tag_shared[j]++ == 0) tag_touched.push_back(j);
+        }
+        list.push_back(static_cast<std::uint32_t>(i));
+      }
+    }
     const Eigen::Vector2d& xi = positions_[i];
-    HistogramKde& zero = by_k[0];
+    const int size_i = static_cast<int>(fingerprints_[i].keys.size());
     for (std::size_t j = 0; j < i; ++j) {
       const double d = (xi - positions_[j]).norm();
       max_pair_distance = std::max(max_pair_distance, d);
       const int k = shared[j];
-      if (k == 0) {
-        zero.add(d);
-      } else {
-        by_k[std::min(k, k_max)].add(d);
+      by_k[std::min(k, k_max)].add(d);
+      if (jbins > 0) {
+        by_j[FingerprintModel::jaccardRow(k, size_i, static_cast<int>(fingerprints_[j].keys.size()), jbins)].add(d);
+        by_tag_j[FingerprintModel::jaccardRow(tag_shared[j], tag_sizes[i], tag_sizes[j], jbins)].add(d);
       }
     }
     for (const std::uint32_t j : touched) shared[j] = 0;
+    for (const std::uint32_t j : tag_touched) tag_shared[j] = 0;
   }
 
   const double total_pairs = static_cast<double>(n) * (n - 1) / 2.0;
-  double all_sum = 0.0, all_sum_sq = 0.0;
-  for (const auto& h : by_k) {
-    all_sum += h.mean() * h.count();
-    all_sum_sq += (h.stddev() * h.stddev() + h.mean() * h.mean()) * h.count();
-  }
-  const double all_mean = all_sum / total_pairs;
-  const double all_sigma = std::sqrt(std::max(all_sum_sq / total_pairs - all_mean * all_mean, 0.0));
-
   const double extent = params_.max_distance > 0.0 ? params_.max_distance : max_pair_distance;
   const int columns = std::max(2, static_cast<int>(std::floor(extent / params_.distance_step + 1e-9)) + 1);
   std::vector<double> at(columns);
   for (int c = 0; c < columns; ++c) at[c] = c * params_.distance_step;
 
+  RowTables equ_tables = tabulate(by_k, total_pairs, at, params_);
   FingerprintModelLearning out;
-  out.prior.assign(k_max + 1, 0.0);
-  out.pair_counts.assign(k_max + 1, 0);
-  out.bandwidths.assign(k_max + 1, 0.0);
-  std::vector<std::vector<double>> weighted(k_max + 1);  // p(Z = k) p(d | Z = k)
-  out.evidence.assign(columns, 0.0);
-  double bandwidth_sum = 0.0;
-  for (int k = 0; k <= k_max; ++k) {
-    const HistogramKde& h = by_k[k];
-    out.pair_counts[k] = static_cast<long long>(std::llround(h.count()));
-    out.prior[k] = h.count() / total_pairs;
-    weighted[k].assign(columns, 0.0);
-    if (h.count() <= 0.0) continue;
-    double bw = params_.bandwidth;
-    if (bw <= 0.0) {
-      bw = h.normalReferenceBandwidth();
-      // One pair, or all at one distance: borrow sigma from all pairs, keep this k's n in the rule.
-      if (!(bw > 0.0)) bw = 1.06 * all_sigma * std::pow(h.count(), -0.2);
-      bw = std::max(bw, params_.histogram_bin);
-    }
-    out.bandwidths[k] = bw;
-    bandwidth_sum += bw * h.count();
-    const std::vector<double> density = h.density(at, bw);
-    for (int c = 0; c < columns; ++c) {
-      weighted[k][c] = out.prior[k] * density[c];
-      out.evidence[c] += weighted[k][c];
-    }
-  }
-  std::vector<double> table(static_cast<std::size_t>(k_max + 1) * columns);
-  for (int k = 0; k <= k_max; ++k) {
-    for (int c = 0; c < columns; ++c) {
-      // Where no pair distance reaches (the density underflowed), fall back to the prior.
-      table[static_cast<std::size_t>(k) * columns + c] =
-          out.evidence[c] > 1e-300 ? weighted[k][c] / out.evidence[c] : out.prior[k];
-    }
-  }
+  out.prior = equ_tables.prior;
+  out.pair_counts = equ_tables.counts;
+  out.bandwidths = equ_tables.bandwidths;
+  out.evidence = equ_tables.evidence;
   info.pairs = static_cast<long long>(total_pairs);
   double keys = 0.0;
   for (const auto& f : fingerprints_) keys += static_cast<double>(f.keys.size());
   info.keys_per_round = keys / static_cast<double>(n);
-  info.bandwidth = bandwidth_sum / total_pairs;
-  out.model = FingerprintModel(k_max, params_.distance_step, columns, std::move(table), std::move(info));
+  info.bandwidth = equ_tables.mean_bandwidth;
+  out.model = FingerprintModel(k_max, params_.distance_step, columns, std::move(equ_tables.table), info);
+  if (jbins > 0) {
+    RowTables j = tabulate(by_j, total_pairs, at, params_), tj = tabulate(by_tag_j, total_pairs, at, params_);
+    out.model.setJaccard(std::make_shared<FingerprintModel>(jbins, params_.distance_step, columns, std::move(j.table), info));
+    out.model.setTagJaccard(
+        std::make_shared<FingerprintModel>(jbins, params_.distance_step, columns, std::move(tj.table), info));
+  }
   return out;
 }
 

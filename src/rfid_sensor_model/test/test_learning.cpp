@@ -6,6 +6,7 @@
 #include "rfid_sensor_model/AntennaModelLearner.h"
 #include "rfid_sensor_model/FingerprintModelLearner.h"
 #include "rfid_sensor_model/HistogramKde.h"
+#include "rfid_sensor_model/OdometryNoiseLearner.h"
 
 using namespace rfid_sensor_model;
 
@@ -194,6 +195,102 @@ TEST(FingerprintModelLearner, CountsPairsByEquAndNormalizesBayes) {
   EXPECT_GT(r.model.likelihood(0, 9.5), 0.9);
   EXPECT_GT(r.model.likelihood(2, 0.5), r.model.likelihood(2, 9.5));
   EXPECT_GT(r.model.likelihood(5, 1.0), r.model.likelihood(0, 1.0));  // k = 5 reads the pooled row
+}
+
+TEST(FingerprintModel, JaccardRowBinsSharedOverUnion) {
+  // J = shared / (a + b - shared); row 0 only for J = 0, else ceil(J * bins).
+  EXPECT_EQ(FingerprintModel::jaccardRow(0, 10, 10, 20), 0);
+  EXPECT_EQ(FingerprintModel::jaccardRow(10, 10, 10, 20), 20);  // identical rounds: J = 1
+  EXPECT_EQ(FingerprintModel::jaccardRow(5, 10, 10, 20), 7);    // 5 / 15 = 0.333 -> ceil(6.67) = 7
+  EXPECT_EQ(FingerprintModel::jaccardRow(5, 10, 15, 20), 5);    // 5 / 20 = 0.25 exactly -> 5, not 6
+  EXPECT_EQ(FingerprintModel::jaccardRow(1, 40, 40, 20), 1);    // 1 / 79: the smallest J > 0 is row 1
+  EXPECT_EQ(FingerprintModel::jaccardRow(3, 0, 0, 20), 0);      // no union: nothing to compare
+}
+
+TEST(FingerprintModelLearner, JaccardTablesOverPairsAndOverTags) {
+  FingerprintModelLearnerParams params;
+  params.k_max = 2;
+  params.distance_step = 0.1;
+  params.jaccard_bins = 2;
+  FingerprintModelLearner l(params);
+  Fingerprint f0, f1, f2;
+  f0.keys = {key(1, 0), key(2, 0)};
+  f1.keys = {key(1, 1), key(2, 1)};  // the same tags, by the other antenna: EQU 0, tag Jaccard 1
+  f2.keys = {key(1, 0), key(3, 0)};  // shares 1/0 with f0 (J = 1/3), tag 1 with f1 (J = 1/3)
+  l.add(f0, {0.0, 0.0});
+  l.add(f1, {0.5, 0.0});
+  l.add(f2, {3.0, 0.0});
+  const FingerprintModelLearning r = l.learn();
+  ASSERT_TRUE(r.model.jaccard() && r.model.tagJaccard());
+  EXPECT_EQ(r.model.jaccard()->kMax(), 2);
+  EXPECT_EQ(r.model.tagJaccard()->distanceBins(), r.model.distanceBins());
+  // Rows sum to 1 at every distance (Bayes over the rows' mixture).
+  for (const auto* m : {r.model.jaccard().get(), r.model.tagJaccard().get()}) {
+    for (int c = 0; c < m->distanceBins(); ++c) {
+      double sum = 0.0;
+      for (int k = 0; k <= 2; ++k) sum += m->table()[k * m->distanceBins() + c];
+      ASSERT_NEAR(sum, 1.0, 1e-9);
+    }
+  }
+  // Pairs by tag Jaccard: (0,1) d = 0.5 J = 1 -> row 2; (0,2) d = 3 J = 1/3 -> row 1; (1,2) d = 2.5 row 1.
+  // By tag/antenna Jaccard (0,1) is row 0. So at 0.5 m row 2 dominates over tags, row 0 over pairs.
+  EXPECT_GT(r.model.tagJaccard()->likelihood(2, 0.5), 0.5);
+  EXPECT_GT(r.model.jaccard()->likelihood(0, 0.5), 0.5);
+  params.jaccard_bins = 0;  // the paper's table only
+  FingerprintModelLearner paper(params);
+  paper.add(f0, {0.0, 0.0});
+  paper.add(f1, {0.5, 0.0});
+  EXPECT_FALSE(paper.learn().model.jaccard());
+}
+
+TEST(OdometryNoiseLearner, RecoversTheNoiseOfASimulatedDrive) {
+  // A drive of 0.2 m steps with a 0.3 rad turn every 10th step; the odometry's heading increment errs by
+  // N(0, (0.05 |dθ| + 0.02 d)^2) and its translation by N(0, (0.015 d)^2) per axis.
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  OdometryNoiseLearner l;
+  Eigen::Vector3d truth(0, 0, 0), odom(0, 0, 0);
+  for (int i = 0; i < 4000; ++i) {
+    l.add(truth, odom);
+    const double d = 0.2, turn = i % 10 == 0 ? 0.3 : 0.0;
+    const double heading_error = (0.05 * turn + 0.02 * d) * unit(rng);
+    const double ex = 0.015 * d * unit(rng), ey = 0.015 * d * unit(rng);
+    // Truth moves by (d, 0, turn) in its frame; odometry reports (d - ex, -ey, turn - heading_error).
+    const auto move = [](Eigen::Vector3d& p, double dx, double dy, double dth) {
+      p += Eigen::Vector3d(std::cos(p.z()) * dx - std::sin(p.z()) * dy, std::sin(p.z()) * dx + std::cos(p.z()) * dy, dth);
+    };
+    move(truth, d, 0.0, turn);
+    move(odom, d - ex, -ey, turn - heading_error);
+  }
+  const OdometryNoise n = l.learn(1);
+  EXPECT_TRUE(n.known);
+  EXPECT_EQ(n.steps, 3999);
+  EXPECT_NEAR(n.rot_per_rot, 0.05, 0.01);
+  EXPECT_NEAR(n.rot_per_trans, 0.02, 0.002);
+  EXPECT_NEAR(n.trans_per_trans, 0.015, 0.0015);
+  EXPECT_LT(n.trans_per_rot, 0.002);
+  // White noise: longer windows agree with single steps.
+  EXPECT_NEAR(l.learn(64).rot_per_trans, 0.02, 0.003);
+  OdometryNoiseLearner few;
+  few.add(truth, odom);
+  EXPECT_THROW(few.learn(8), std::runtime_error);
+}
+
+TEST(OdometryNoiseLearner, LongWindowsSeeASystematicTurn) {
+  // Heading errs by a constant 0.004 rad per 0.2 m step (a curvature bias) plus tiny white noise: single
+  // steps call it 0.02 rad/m of noise, windows of 64 steps see the drift grow linearly and ask for more.
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  OdometryNoiseLearner l;
+  Eigen::Vector3d truth(0, 0, 0), odom(0, 0, 0);
+  for (int i = 0; i < 2000; ++i) {
+    l.add(truth, odom);
+    truth += Eigen::Vector3d(0.2 * std::cos(truth.z()), 0.2 * std::sin(truth.z()), 0.0);
+    odom += Eigen::Vector3d(0.2 * std::cos(odom.z()), 0.2 * std::sin(odom.z()), -0.004 - 1e-4 * unit(rng));
+  }
+  const double single = l.learn(1).rot_per_trans, windows = l.learn(64).rot_per_trans;
+  EXPECT_NEAR(single, 0.02, 0.002);
+  EXPECT_GT(windows, 2.0 * single);
 }
 
 TEST(FingerprintModelLearner, BinnedTableMatchesDirectKde) {

@@ -191,6 +191,62 @@ TEST(FingerprintModelFile, RoundTripIsExact) {
   EXPECT_EQ(loadFingerprintModel(path).info().keys_per_round, 0.0);
 }
 
+TEST(FingerprintModelFile, JaccardTablesAndOdometryNoiseRoundTripAndAreOptional) {
+  FingerprintModel m = fingerprintModel();
+  // Jaccard tables with 2 bins (rows J = 0, (0, 1/2], (1/2, 1]) on the EQU table's 5 distances.
+  const std::vector<double> j{0.1, 0.5, 0.9, 1.0, 1.0, 0.3, 0.3, 0.1, 0.0, 0.0, 0.6, 0.2, 0.0, 0.0, 0.0};
+  const std::vector<double> tj{0.2, 0.4, 0.8, 0.9, 1.0, 0.3, 0.4, 0.1, 0.1, 0.0, 0.5, 0.2, 0.1, 0.0, 0.0};
+  m.setJaccard(std::make_shared<FingerprintModel>(2, 0.25, 5, j));
+  m.setTagJaccard(std::make_shared<FingerprintModel>(2, 0.25, 5, tj));
+  OdometryNoise noise;
+  noise.known = true;
+  noise.rot_per_rot = 0.031;
+  noise.rot_per_trans = 0.0042;
+  noise.trans_per_trans = 0.0125;
+  noise.trans_per_rot = 0.0;
+  noise.steps = 2500;
+  noise.horizon_steps = 64;
+  m.setOdometryNoise(noise);
+  const std::string path = tempPath("fp_jaccard.yaml");
+  saveFingerprintModel(path, m);
+  const FingerprintModel l = loadFingerprintModel(path);
+  ASSERT_TRUE(l.jaccard() && l.tagJaccard());
+  EXPECT_EQ(l.jaccard()->kMax(), 2);
+  EXPECT_EQ(l.jaccard()->table(), j);
+  EXPECT_EQ(l.tagJaccard()->table(), tj);
+  EXPECT_DOUBLE_EQ(l.tagJaccard()->likelihood(1, 0.125), 0.35);  // halfway between 0.3 and 0.4
+  EXPECT_TRUE(l.odometryNoise().known);
+  EXPECT_EQ(l.odometryNoise().rot_per_rot, 0.031);
+  EXPECT_EQ(l.odometryNoise().rot_per_trans, 0.0042);
+  EXPECT_EQ(l.odometryNoise().trans_per_trans, 0.0125);
+  EXPECT_EQ(l.odometryNoise().steps, 2500);
+  EXPECT_EQ(l.odometryNoise().horizon_steps, 64);
+  // A file of the paper's model alone (as written before these keys existed) loads without either.
+  saveFingerprintModel(path, fingerprintModel());
+  const FingerprintModel old = loadFingerprintModel(path);
+  EXPECT_FALSE(old.jaccard());
+  EXPECT_FALSE(old.tagJaccard());
+  EXPECT_FALSE(old.odometryNoise().known);
+  // The three Jaccard keys come together; a table of the wrong height or a negative coefficient is refused.
+  saveFingerprintModel(path, m);
+  const std::string good = readText(path);
+  std::string partial = good;
+  partial.replace(partial.find("tag_jaccard_table:"), 18, "unused_jaccard_tbl:");
+  writeText(path, partial);
+  EXPECT_THROW(loadFingerprintModel(path), std::runtime_error);  // an unknown key, and a table missing
+  writeText(path, good.substr(0, good.find("tag_jaccard_table:")));
+  EXPECT_NE(errorOf([&] { loadFingerprintModel(path); }).find("come together"), std::string::npos);
+  std::string bad = good;
+  bad.replace(bad.find("jaccard_bins: 2"), 15, "jaccard_bins: 3");
+  writeText(path, bad);
+  EXPECT_THROW(loadFingerprintModel(path), std::runtime_error);
+  bad = good;
+  const auto at = bad.find("rot_per_rot: ") + 13;
+  bad.replace(at, bad.find(',', at) - at, "-0.03");
+  writeText(path, bad);
+  EXPECT_THROW(loadFingerprintModel(path), std::runtime_error);
+}
+
 TEST(FingerprintModelFile, RefusesCorruptFiles) {
   const std::string good = tempPath("fp_good.yaml");
   saveFingerprintModel(good, fingerprintModel(), {0.7, 0.2, 0.05, 0.05});

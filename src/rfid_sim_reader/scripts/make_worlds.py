@@ -356,6 +356,77 @@ amcl: {sigma_xy: 0.05, sigma_yaw: 0.02}
        VORST_ROBOT % vec((start[0], start[1], yaw)), waypoints_yaml(pts), VORST_READER, VORST_ANTENNAS))
 
 
+def vorst_office2():
+    """A second office for the trajectory filter that no parameter was chosen on (rfid_trajectory_pf issue 18):
+    another floor plan and tag layout than vorst_office, the same robot, reader and antennas."""
+    rng = np.random.RandomState(2018)
+    w = WorldWriter("vorst_office2", "E2005300")
+    # Outer corridor inside [1,1]-[31,15] around two office blocks [3,3]-[15,13] and [17,3]-[29,13], joined by a
+    # cross corridor x 15..17: 2 m wide corridors, ~200 m^2 traversable (layout chosen, unlike vorst_office).
+    w.box("block_west", (3.0, 3.0, 0), (15.0, 13.0, 2.8), 15.0)
+    w.box("block_east", (17.0, 3.0, 0), (29.0, 13.0, 2.8), 15.0)
+    for n, lo, hi in [("wall_s", (0.8, 0.8), (31.2, 1.0)), ("wall_n", (0.8, 15.0), (31.2, 15.2)),
+                      ("wall_w", (0.8, 0.8), (1.0, 15.2)), ("wall_e", (31.0, 0.8), (31.2, 15.2))]:
+        w.box(n, (lo[0], lo[1], 0), (hi[0], hi[1], 2.8), 10.0)
+    w.box("cabinet_s", (8.0, 1.0, 0), (9.5, 1.5, 1.8), 20.0)   # steel cabinets in the corridor
+    w.box("cabinet_n", (22.0, 14.5, 0), (23.5, 15.0, 1.8), 20.0)
+
+    def wall_tags(a, b, normal, spacing, z=(0.3, 1.6)):
+        length = math.hypot(b[0] - a[0], b[1] - a[1])
+        count = max(1, int(length / spacing))
+        for i in range(count):
+            f = (i + 0.5) / count + rng.uniform(-0.4, 0.4) / count
+            w.tag((a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]), rng.uniform(*z)), normal)
+
+    # Unlike vorst_office (both corridor walls every ~0.33 m at 0.2..2.0 m): outer walls sparse (0.7 m),
+    # block walls dense on the long faces (0.3 m) and sparse on the short ones (0.9 m), the cross corridor
+    # dense (0.25 m), heights 0.3..1.6 m; clusters on the two cabinets.
+    wall_tags((1.0, 1.0), (31.0, 1.0), (0, 1, 0), 0.7)
+    wall_tags((1.0, 15.0), (31.0, 15.0), (0, -1, 0), 0.7)
+    wall_tags((1.0, 1.0), (1.0, 15.0), (1, 0, 0), 0.7)
+    wall_tags((31.0, 1.0), (31.0, 15.0), (-1, 0, 0), 0.7)
+    for x0, x1 in [(3.0, 15.0), (17.0, 29.0)]:
+        wall_tags((x0, 3.0), (x1, 3.0), (0, -1, 0), 0.3)
+        wall_tags((x0, 13.0), (x1, 13.0), (0, 1, 0), 0.3)
+    wall_tags((3.0, 3.0), (3.0, 13.0), (-1, 0, 0), 0.9)
+    wall_tags((29.0, 3.0), (29.0, 13.0), (1, 0, 0), 0.9)
+    wall_tags((15.0, 3.0), (15.0, 13.0), (1, 0, 0), 0.25)
+    wall_tags((17.0, 3.0), (17.0, 13.0), (-1, 0, 0), 0.25)
+    wall_tags((8.0, 1.5), (9.5, 1.5), (0, 1, 0), 0.15, (0.2, 1.8))
+    wall_tags((22.0, 14.5), (23.5, 14.5), (0, -1, 0), 0.15, (0.2, 1.8))
+    w.write("""Second Vorst-style office (rfid_trajectory_pf issue 18): outer corridor around two office blocks
+joined by a cross corridor, ~200 m^2 traversable; tag layout unlike vorst_office (sparse outer walls, dense
+block and cross-corridor walls, tag clusters on two cabinets). Floor plan and layout chosen.""", ((0.8, 0.8), (31.2, 15.2)))
+
+    sw, se, ne, nw = (2.0, 2.0), (30.0, 2.0), (30.0, 14.0), (2.0, 14.0)
+    cs, cn = (16.0, 2.0), (16.0, 14.0)  # cross corridor ends
+    loops = [
+        ("outer ring, counter-clockwise, 1 lap", [sw, se, ne, nw, sw]),
+        ("outer ring, clockwise, 1 lap", [ne, se, sw, nw, ne]),
+        ("figure eight through the cross corridor, 1 lap", [sw, cs, cn, ne, se, cs, cn, nw, sw]),
+        ("west ring, counter-clockwise, 1 lap", [sw, cs, cn, nw, sw]),
+        ("east ring, clockwise, 2 laps", [cn, ne, se, cs, cn, ne, se, cs, cn]),
+        ("outer ring, counter-clockwise, 2 laps", [cn, nw, sw, se, ne, nw, sw, se, ne, cn]),
+        ("east ring then west ring (cross corridor both ways)", [cs, se, ne, cn, cs, sw, nw, cn, cs]),
+        ("outer ring, clockwise, 1 lap", [se, sw, nw, ne, se]),
+    ]
+    for i, (what, pts) in enumerate(loops, start=1):
+        start, nxt = pts[0], pts[1]
+        yaw = math.atan2(nxt[1] - start[1], nxt[0] - start[0])
+        write_scenario("vorst_office2_loop%02d" % i, """
+name: vorst_office2_loop%02d
+description: "Second office, test loop %d of %d: %s; ends where it started"
+world: vorst_office2
+%s
+path:
+  waypoints:
+%s
+amcl: {sigma_xy: 0.05, sigma_yaw: 0.02}
+%s%s
+""" % (i, i, len(loops), what, VORST_ROBOT % vec((start[0], start[1], yaw)), waypoints_yaml(pts), VORST_READER,
+       VORST_ANTENNAS))
+
+
 # --------------------------------------------------------------------------------------------- NaviFloor
 def navifloor():
     w = WorldWriter("navifloor", "E0040150")
@@ -449,5 +520,6 @@ if __name__ == "__main__":
     liu_scenarios()
     vorst_corridor()
     vorst_office()
+    vorst_office2()
     navifloor()
     warehouse()

@@ -14,6 +14,12 @@ candidate_min_age: 10.0    # s, [0, 1e9]; younger fingerprints are no candidates
 candidate_axis_tolerance: 1.5707963267 # rad, (0, pi/2]; candidates only if the heading changed by less than this
                            # from 0 or pi since; pi/2 = every candidate (the paper); pi/4 skips sideways revisits,
                            # which a heading-free model learned in a corridor has hardly seen
+similarity: equ           # equ (the paper: shared tag/antenna pairs, p(Z = k | d)), jaccard (shared / union of the
+                           # two rounds' pairs) or tag_jaccard (the same over tags, any antenna: revisits at any heading)
+min_ess_ratio: 0.0         # [0, 1); > 0: a correction is tempered (L^a, a <= 1) so that N_eff keeps at least this
+                           # fraction of its value before; 0 = off (the paper's Bayes update)
+estimate: best             # best (most likely particle, the paper), mean (weighted mean after each step) or smoothed
+                           # (weighted mean of the particles' whole trajectories): the published/written trajectory
 oblivion_age: 0.0          # s, [0, 1e12]; > 0 forgets older fingerprints (paper's oblivion), 0 = off
 seed: 1                    # random seed of the filter, [0, 2^31)
 rot_noise_scale: 0.0       # λ (paper Fig. 7): corrupts odometry rotation by N(0, (λ|Δθ|)^2), widens the model, [0, 10]
@@ -23,6 +29,8 @@ density_tolerance: 1.5     # factor, 0 (off) or [1, 100]; WARN on /diagnostics (
                            # hold on average more or fewer tag/antenna pairs than the model's training rounds by more than this
 
 motion:                    # odometry motion model, standard deviations per step
+  from_model: true         # take the four coefficients below from the model file's odometry_noise (learned from
+                           # the training run's odometry against its truth) when it has one
   rot_per_rot: 0.05        # rad per rad turned, [0, 10]; paper 0.05
   rot_per_trans: 0.02      # rad per m driven, [0, 10]; 0.022 fitted on the corridor training run
   trans_per_trans: 0.02    # m per m driven (each axis), [0, 10]; 0.018 fitted on the corridor training run

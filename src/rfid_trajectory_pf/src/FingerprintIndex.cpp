@@ -9,6 +9,7 @@ std::uint32_t FingerprintIndex::add(const rfid_sensor_model::Fingerprint& finger
   const auto id = static_cast<std::uint32_t>(steps_.size());
   steps_.push_back(step);
   stamps_.push_back(fingerprint.stamp);
+  sizes_.push_back(static_cast<std::uint32_t>(fingerprint.keys.size()));
   counts_.push_back(0);
   for (const auto key : fingerprint.keys) {
     auto& list = postings_[key];
@@ -21,7 +22,8 @@ std::uint32_t FingerprintIndex::add(const rfid_sensor_model::Fingerprint& finger
 }
 
 void FingerprintIndex::findCandidates(const rfid_sensor_model::Fingerprint& query, int e_min, int s_max,
-                                      std::uint32_t end_id, std::vector<SimilarityCandidate>& out) const {
+                                      std::uint32_t end_id, std::vector<SimilarityCandidate>& out,
+                                      CandidateRanking ranking) const {
   out.clear();
   touched_.clear();
   last_visited_ = 0;
@@ -41,16 +43,28 @@ void FingerprintIndex::findCandidates(const rfid_sensor_model::Fingerprint& quer
   for (const auto id : touched_) {
     const int count = counts_[id];
     counts_[id] = 0;
-    if (count >= threshold) out.push_back({id, count});
+    if (count >= threshold) out.push_back({id, count, static_cast<int>(sizes_[id])});
   }
-  const auto better = [](const SimilarityCandidate& a, const SimilarityCandidate& b) {
-    return a.equ != b.equ ? a.equ > b.equ : a.fingerprint < b.fingerprint;
+  const long long n_query = static_cast<long long>(query.keys.size());
+  const auto rank = [&](auto better) {
+    if (out.size() > static_cast<std::size_t>(s_max)) {
+      std::partial_sort(out.begin(), out.begin() + s_max, out.end(), better);
+      out.resize(s_max);
+    } else {
+      std::sort(out.begin(), out.end(), better);
+    }
   };
-  if (out.size() > static_cast<std::size_t>(s_max)) {
-    std::partial_sort(out.begin(), out.begin() + s_max, out.end(), better);
-    out.resize(s_max);
+  if (ranking == CandidateRanking::kJaccard) {
+    // a.equ / union_a > b.equ / union_b, cross-multiplied in integers (exact ties go to the older one).
+    rank([n_query](const SimilarityCandidate& a, const SimilarityCandidate& b) {
+      const long long lhs = static_cast<long long>(a.equ) * (n_query + b.size - b.equ);
+      const long long rhs = static_cast<long long>(b.equ) * (n_query + a.size - a.equ);
+      return lhs != rhs ? lhs > rhs : a.fingerprint < b.fingerprint;
+    });
   } else {
-    std::sort(out.begin(), out.end(), better);
+    rank([](const SimilarityCandidate& a, const SimilarityCandidate& b) {
+      return a.equ != b.equ ? a.equ > b.equ : a.fingerprint < b.fingerprint;
+    });
   }
 }
 

@@ -109,7 +109,10 @@ TrajectoryConfig loadTrajectoryConfig(const std::string& path, const TrajectoryE
   std::map<std::string, Setter> motion = {
       {"motion/rot_per_rot", num(m.rot_per_rot)},     {"motion/rot_per_trans", num(m.rot_per_trans)},
       {"motion/trans_per_trans", num(m.trans_per_trans)}, {"motion/trans_per_rot", num(m.trans_per_rot)},
-      {"motion/min_rot_std", num(m.min_rot_std)},     {"motion/min_trans_std", num(m.min_trans_std)}};
+      {"motion/min_rot_std", num(m.min_rot_std)},     {"motion/min_trans_std", num(m.min_trans_std)},
+      {"motion/from_model", [&p](const Reader& r, const YAML::Node& n, const std::string& k) {
+         p.motion_from_model = r.boolean(n, k);
+       }}};
   std::map<std::string, Setter> odometry = {{"odometry/max_gap", num(o.max_gap)},
                                             {"odometry/max_speed", num(o.max_speed)},
                                             {"odometry/max_turn_rate", num(o.max_turn_rate)},
@@ -130,6 +133,21 @@ TrajectoryConfig loadTrajectoryConfig(const std::string& path, const TrajectoryE
       {"odometry_wait", num(p.odometry_wait)},
       {"max_pending", integer(p.max_pending, 1, 1000000)},
       {"density_tolerance", num(p.density_tolerance)},
+      {"min_ess_ratio", num(f.min_ess_ratio)},
+      {"similarity", [&f](const Reader& r, const YAML::Node& n, const std::string& k) {
+         try {
+           f.similarity = parseSimilarity(r.text(n, k));
+         } catch (const std::invalid_argument& e) {
+           r.fail(k, e.what());
+         }
+       }},
+      {"estimate", [&p](const Reader& r, const YAML::Node& n, const std::string& k) {
+         try {
+           p.estimate = parseTrajectoryEstimate(r.text(n, k));
+         } catch (const std::invalid_argument& e) {
+           r.fail(k, e.what());
+         }
+       }},
       {"motion", [&motion](const Reader& r, const YAML::Node& n, const std::string&) {
          readMapping(r, n, "motion/", motion);
        }},

@@ -8,12 +8,45 @@
 namespace rfid_trajectory_pf {
 
 namespace {
-TrajectoryFilterParams widenedFilterParams(const TrajectoryEstimatorParams& p) {
+TrajectoryFilterParams widenedFilterParams(const TrajectoryEstimatorParams& p,
+                                           const rfid_sensor_model::FingerprintModel* model) {
   TrajectoryFilterParams f = p.filter;
+  if (p.motion_from_model && model != nullptr && model->odometryNoise().known) {
+    const auto& noise = model->odometryNoise();
+    f.motion.rot_per_rot = noise.rot_per_rot;
+    f.motion.rot_per_trans = noise.rot_per_trans;
+    f.motion.trans_per_trans = noise.trans_per_trans;
+    f.motion.trans_per_rot = noise.trans_per_rot;
+  }
   f.motion.rot_per_rot = std::hypot(f.motion.rot_per_rot, p.rot_noise_scale);
   return f;
 }
 }  // namespace
+
+TrajectoryEstimate parseTrajectoryEstimate(const std::string& name) {
+  if (name == "best") return TrajectoryEstimate::kBest;
+  if (name == "mean") return TrajectoryEstimate::kMean;
+  if (name == "smoothed") return TrajectoryEstimate::kSmoothed;
+  throw std::invalid_argument("parameter estimate = '" + name + "' is none of best, mean, smoothed");
+}
+
+std::string trajectoryEstimateName(TrajectoryEstimate e) {
+  switch (e) {
+    case TrajectoryEstimate::kMean: return "mean";
+    case TrajectoryEstimate::kSmoothed: return "smoothed";
+    case TrajectoryEstimate::kBest: break;
+  }
+  return "best";
+}
+
+std::vector<StampedPose2D> TrajectoryEstimator::trajectory(TrajectoryEstimate kind) const {
+  switch (kind) {
+    case TrajectoryEstimate::kMean: return mean_trajectory_;
+    case TrajectoryEstimate::kSmoothed: return filter_.smoothedTrajectory();
+    case TrajectoryEstimate::kBest: break;
+  }
+  return filter_.bestTrajectory();
+}
 
 void TrajectoryEstimatorParams::validate() const {
   filter.validate();
@@ -37,7 +70,7 @@ TrajectoryEstimator::TrajectoryEstimator(std::shared_ptr<const rfid_sensor_model
                                          const TrajectoryEstimatorParams& params)
     : params_((params.validate(), params)),
       model_(model),
-      filter_(std::move(model), widenedFilterParams(params)),
+      filter_(model, widenedFilterParams(params, model.get())),
       odometry_(params.odometry),
       builder_(params.antennas),
       corruption_rng_(params.filter.seed ^ 0x9E3779B97F4A7C15ull) {}
@@ -52,6 +85,7 @@ void TrajectoryEstimator::addOdometry(double stamp, const Pose2D& pose) {
     last_step_stamp_ = odometry_.oldestStamp();
     last_odom_pose_ = first;
     odometry_trajectory_.assign(1, {last_step_stamp_, first});
+    mean_trajectory_.assign(1, {last_step_stamp_, first});
     started_ = true;
   }
 }
@@ -94,6 +128,7 @@ void TrajectoryEstimator::restart() {
   last_step_stamp_ = 0.0;
   last_odom_pose_ = Pose2D{};
   odometry_trajectory_.clear();
+  mean_trajectory_.clear();
 }
 
 OdometryCounters TrajectoryEstimator::odometryCounters() const {
@@ -144,6 +179,10 @@ void TrajectoryEstimator::stepWith(const rfid_sensor_model::InventoryRound& roun
   reports.push_back(filter_.step(round.stamp, increment, &fingerprint));
   // The baseline integrates the same (possibly corrupted) increments the filter sees.
   odometry_trajectory_.push_back({round.stamp, compose(odometry_trajectory_.back().pose, increment)});
+  Pose2D mean;
+  double covariance[9];
+  filter_.meanAndCovariance(mean, covariance);
+  mean_trajectory_.push_back({round.stamp, mean});
   last_odom_pose_ = odom_pose;
   last_step_stamp_ = round.stamp;
   ++counters_.steps;

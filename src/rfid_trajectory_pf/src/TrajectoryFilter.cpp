@@ -18,6 +18,22 @@ void requireRange(const std::string& name, double value, double lo, double hi) {
 }
 }  // namespace
 
+Similarity parseSimilarity(const std::string& name) {
+  if (name == "equ") return Similarity::kEqu;
+  if (name == "jaccard") return Similarity::kJaccard;
+  if (name == "tag_jaccard") return Similarity::kTagJaccard;
+  throw std::invalid_argument("parameter similarity = '" + name + "' is none of equ, jaccard, tag_jaccard");
+}
+
+std::string similarityName(Similarity s) {
+  switch (s) {
+    case Similarity::kJaccard: return "jaccard";
+    case Similarity::kTagJaccard: return "tag_jaccard";
+    case Similarity::kEqu: break;
+  }
+  return "equ";
+}
+
 void TrajectoryFilterParams::validate() const {
   requireRange("particles", particles, 1, 1e7);
   requireRange("e_min", e_min, 1, 10000);
@@ -26,6 +42,7 @@ void TrajectoryFilterParams::validate() const {
   requireRange("candidate_min_age", candidate_min_age, 0.0, 1e9);
   requireRange("oblivion_age", oblivion_age, 0.0, 1e12);
   requireRange("candidate_axis_tolerance", candidate_axis_tolerance, 1e-6, M_PI / 2);
+  requireRange("min_ess_ratio", min_ess_ratio, 0.0, 0.999);
   motion.validate("motion.");
 }
 
@@ -33,6 +50,15 @@ TrajectoryFilter::TrajectoryFilter(std::shared_ptr<const rfid_sensor_model::Fing
                                    const TrajectoryFilterParams& params)
     : model_(std::move(model)), params_(params), motion_((params.validate(), params.motion)) {
   if (!model_) throw std::invalid_argument("TrajectoryFilter: no fingerprint model");
+  switch (params_.similarity) {
+    case Similarity::kEqu: table_ = model_.get(); break;
+    case Similarity::kJaccard: table_ = model_->jaccard().get(); break;
+    case Similarity::kTagJaccard: table_ = model_->tagJaccard().get(); break;
+  }
+  if (table_ == nullptr)
+    throw std::invalid_argument("parameter similarity = " + similarityName(params_.similarity) +
+                                ": the fingerprint model has no Jaccard tables (learned before they existed: "
+                                "relearn it with learn_fingerprint_model, or use similarity equ)");
   reset(Pose2D{}, 0.0);
 }
 
@@ -89,8 +115,20 @@ void TrajectoryFilter::correct(const rfid_sensor_model::Fingerprint& fingerprint
   // Candidates must be older than candidate_min_age: the ids are in time order, so this is a prefix.
   std::uint32_t end_id = index_.size();
   while (end_id > 0 && index_.stamp(end_id - 1) > stamp - params_.candidate_min_age) --end_id;
-  index_.findCandidates(fingerprint, params_.e_min, params_.s_max, end_id, candidates_);
-  index_.add(fingerprint, step_now);
+  const rfid_sensor_model::Fingerprint* query = &fingerprint;
+  if (params_.similarity == Similarity::kTagJaccard) {
+    // Tag keys: the antenna bits cleared, so a tag read by any antenna is one key.
+    query_.stamp = fingerprint.stamp;
+    query_.keys.clear();
+    for (const auto key : fingerprint.keys) query_.keys.push_back(key & ~rfid_sensor_model::TagAntennaKey{0xFFFF});
+    query_.normalize();
+    query = &query_;
+  }
+  const auto ranking =
+      params_.similarity == Similarity::kEqu ? CandidateRanking::kEqu : CandidateRanking::kJaccard;
+  index_.findCandidates(*query, params_.e_min, params_.s_max, end_id, candidates_, ranking);
+  index_.add(*query, step_now);
+  const int query_size = static_cast<int>(query->keys.size());
 
   // π/2 (to the 10 digits a parameter file holds) keeps every candidate: no need to walk the tree for it.
   if (params_.candidate_axis_tolerance < M_PI / 2 - 1e-9) dropTurnedCandidates(report);
@@ -99,15 +137,18 @@ void TrajectoryFilter::correct(const rfid_sensor_model::Fingerprint& fingerprint
     report.best_equ = candidates_.front().equ;
     report.best_candidate_stamp = index_.stamp(candidates_.front().fingerprint);
     const int n = particleCount();
-    log_weights_.resize(n);
-    for (int i = 0; i < n; ++i) log_weights_[i] = std::log(weights_[i]);
+    log_likelihoods_.assign(n, 0.0);
     for (const auto& c : candidates_) {
       tree_.ancestorsAt(leaves_, index_.step(c.fingerprint), ancestors_);
       for (int i = 0; i < n; ++i) {
         const double d = distance(tree_.pose(ancestors_[i]), tree_.pose(leaves_[i]));
-        log_weights_[i] += std::log(model_->likelihood(c.equ, d));
+        log_likelihoods_[i] += std::log(likelihood(c, query_size, d));
       }
     }
+    const double alpha = params_.min_ess_ratio > 0.0 ? guardExponent() : 1.0;
+    report.exponent = alpha;
+    log_weights_.resize(n);
+    for (int i = 0; i < n; ++i) log_weights_[i] = std::log(weights_[i]) + alpha * log_likelihoods_[i];
     const double max_log = *std::max_element(log_weights_.begin(), log_weights_.end());
     double sum = 0.0;
     for (int i = 0; i < n; ++i) sum += (weights_[i] = std::exp(log_weights_[i] - max_log));
@@ -121,6 +162,75 @@ void TrajectoryFilter::correct(const rfid_sensor_model::Fingerprint& fingerprint
     }
   }
   report.correction_seconds = threadCpuSeconds() - start;
+}
+
+double TrajectoryFilter::likelihood(const SimilarityCandidate& c, int query_size, double d) const {
+  if (params_.similarity == Similarity::kEqu) return table_->likelihood(c.equ, d);
+  return table_->likelihood(rfid_sensor_model::FingerprintModel::jaccardRow(c.equ, query_size, c.size, table_->kMax()), d);
+}
+
+double TrajectoryFilter::guardExponent() const {
+  const int n = particleCount();
+  const double max_ll = *std::max_element(log_likelihoods_.begin(), log_likelihoods_.end());
+  // N_eff of w · L^α relative to N_eff of w; w normalized.
+  const auto ess_after = [&](double alpha) {
+    double s = 0.0, s2 = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double v = weights_[i] * std::exp(alpha * (log_likelihoods_[i] - max_ll));
+      s += v;
+      s2 += v * v;
+    }
+    return s2 > 0.0 ? s * s / s2 : 0.0;
+  };
+  const double target = params_.min_ess_ratio * effectiveSampleSize();
+  if (ess_after(1.0) >= target) return 1.0;
+  // N_eff falls monotonically with α for a fixed likelihood: bisection, 12 halvings (α to 2.4e-4).
+  double lo = 0.0, hi = 1.0;
+  for (int k = 0; k < 12; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (ess_after(mid) >= target ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+std::vector<StampedPose2D> TrajectoryFilter::smoothedTrajectory() const {
+  std::vector<StampedPose2D> out(stamps_.size());
+  // One entry per distinct node of the current depth with the summed weight of the particles below it.
+  std::vector<AncestryTree::NodeId> nodes(leaves_.begin(), leaves_.end()), next;
+  std::vector<double> mass(weights_.begin(), weights_.end()), next_mass;
+  std::vector<int> slot(tree_.poolSize(), -1);
+  const auto merge = [&](std::vector<AncestryTree::NodeId>& ids, std::vector<double>& w) {
+    next.clear();
+    next_mass.clear();
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+      int& s = slot[ids[k]];
+      if (s < 0) {
+        s = static_cast<int>(next.size());
+        next.push_back(ids[k]);
+        next_mass.push_back(0.0);
+      }
+      next_mass[s] += w[k];
+    }
+    for (const auto id : next) slot[id] = -1;
+    ids.swap(next);
+    w.swap(next_mass);
+  };
+  for (std::size_t depth = stamps_.size(); depth-- > 0;) {
+    merge(nodes, mass);
+    double sx = 0, sy = 0, sc = 0, ss = 0, total = 0;
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      const Pose2D& p = tree_.pose(nodes[k]);
+      sx += mass[k] * p.x;
+      sy += mass[k] * p.y;
+      sc += mass[k] * std::cos(p.theta);
+      ss += mass[k] * std::sin(p.theta);
+      total += mass[k];
+    }
+    out[depth] = {stamps_[depth], {sx / total, sy / total, std::atan2(ss, sc)}};
+    if (depth == 0) break;
+    for (auto& id : nodes) id = tree_.parent(id);
+  }
+  return out;
 }
 
 void TrajectoryFilter::dropTurnedCandidates(StepReport& report) {

@@ -65,6 +65,26 @@ TEST(FingerprintIndex, HandCheckedCandidates) {
   EXPECT_EQ(index.lastPostingsVisited(), 4u);
 }
 
+TEST(FingerprintIndex, JaccardRankingPrefersTheCloserRoundOverTheBiggerOne) {
+  FingerprintIndex index;
+  Fingerprint big, small, q;
+  big.keys = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};  // shares 5 with q: J = 5 / (6 + 12 - 5) = 5/13
+  small.keys = {1, 2, 3, 4};                           // shares 4 with q: J = 4 / (6 + 4 - 4) = 4/6
+  q.keys = {1, 2, 3, 4, 5, 20};
+  index.add(big, 0);
+  index.add(small, 1);
+  std::vector<SimilarityCandidate> out;
+  index.findCandidates(q, 2, 1, index.size(), out);  // EQU (the paper): the big round
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].fingerprint, 0u);
+  EXPECT_EQ(out[0].size, 12);
+  index.findCandidates(q, 2, 1, index.size(), out, CandidateRanking::kJaccard);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].fingerprint, 1u);
+  EXPECT_EQ(out[0].equ, 4);
+  EXPECT_EQ(out[0].size, 4);
+}
+
 TEST(FingerprintIndex, MatchesBruteForceScan) {
   std::mt19937 rng(11);
   FingerprintIndex index;

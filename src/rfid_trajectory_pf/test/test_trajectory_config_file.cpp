@@ -50,6 +50,11 @@ TEST(TrajectoryConfigFile, ShippedConfigEqualsTheCodeDefaults) {
   EXPECT_EQ(c.estimator.odometry_wait, d.odometry_wait);
   EXPECT_EQ(c.estimator.rot_noise_scale, d.rot_noise_scale);
   EXPECT_EQ(c.estimator.max_pending, d.max_pending);
+  EXPECT_EQ(c.estimator.density_tolerance, d.density_tolerance);
+  EXPECT_EQ(f.similarity, d.filter.similarity);
+  EXPECT_EQ(f.min_ess_ratio, d.filter.min_ess_ratio);
+  EXPECT_EQ(c.estimator.estimate, d.estimate);
+  EXPECT_EQ(c.estimator.motion_from_model, d.motion_from_model);
   EXPECT_TRUE(c.estimator.antennas.empty());
   EXPECT_TRUE(c.model.empty());  // the model is per robot, not a default
 }
@@ -95,5 +100,18 @@ TEST(TrajectoryConfigFile, BadFilesAreRefusedWithFileKeyAndProblem) {
   e = errorOf("particles: [1\n");
   EXPECT_NE(e.find("not YAML"), std::string::npos) << e;
   EXPECT_THROW(loadTrajectoryConfig("/nonexistent/trajectory.yaml"), std::runtime_error);
+  e = errorOf("similarity: cosine\n");
+  EXPECT_NE(e.find("'similarity'"), std::string::npos) << e;
+  EXPECT_NE(e.find("tag_jaccard"), std::string::npos) << e;  // names the allowed values
+  e = errorOf("estimate: median\n");
+  EXPECT_NE(e.find("'estimate'"), std::string::npos) << e;
+  e = errorOf("min_ess_ratio: 1.0\n");
+  EXPECT_NE(e.find("min_ess_ratio"), std::string::npos) << e;
+  e = errorOf("motion:\n  from_model: sometimes\n");
+  EXPECT_NE(e.find("'motion/from_model'"), std::string::npos) << e;
+  const auto c = loadTrajectoryConfig(writeFile("similarity: jaccard\nestimate: smoothed\nmotion:\n  from_model: false\n"));
+  EXPECT_EQ(c.estimator.filter.similarity, Similarity::kJaccard);
+  EXPECT_EQ(c.estimator.estimate, TrajectoryEstimate::kSmoothed);
+  EXPECT_FALSE(c.estimator.motion_from_model);
   EXPECT_EQ(errorOf(""), "");  // empty file: all defaults
 }

@@ -138,6 +138,53 @@ TEST(TrajectoryEstimator, RotationalCorruptionWidensTheFilter) {
   EXPECT_THROW(TrajectoryEstimator(test::proximityModel(0.7), p), std::invalid_argument);
 }
 
+TEST(TrajectoryEstimator, MotionNoiseComesFromTheModelFileWhenItHasOne) {
+  auto model = std::make_shared<rfid_sensor_model::FingerprintModel>(*test::proximityModel(0.7));
+  auto p = params();
+  p.filter.motion.min_rot_std = 0.001;
+  // A model without odometry noise (an older file): the parameters' values.
+  EXPECT_EQ(TrajectoryEstimator(model, p).motionParams().rot_per_trans, p.filter.motion.rot_per_trans);
+  rfid_sensor_model::OdometryNoise noise;
+  noise.known = true;
+  noise.rot_per_rot = 0.03;
+  noise.rot_per_trans = 0.004;
+  noise.trans_per_trans = 0.011;
+  noise.trans_per_rot = 0.002;
+  model->setOdometryNoise(noise);
+  const TrajectoryEstimator learned(model, p);
+  EXPECT_EQ(learned.motionParams().rot_per_rot, 0.03);
+  EXPECT_EQ(learned.motionParams().rot_per_trans, 0.004);
+  EXPECT_EQ(learned.motionParams().trans_per_trans, 0.011);
+  EXPECT_EQ(learned.motionParams().trans_per_rot, 0.002);
+  EXPECT_EQ(learned.motionParams().min_rot_std, 0.001);  // not part of the learned noise
+  p.motion_from_model = false;
+  EXPECT_EQ(TrajectoryEstimator(model, p).motionParams().rot_per_rot, 0.05);
+  p.motion_from_model = true;
+  p.rot_noise_scale = 0.04;  // Fig. 7 widens the learned value
+  EXPECT_NEAR(TrajectoryEstimator(model, p).motionParams().rot_per_rot, 0.05, 1e-12);
+}
+
+TEST(TrajectoryEstimator, ReportsTheChosenEstimate) {
+  auto p = params();
+  p.filter.motion.rot_per_rot = p.filter.motion.rot_per_trans = p.filter.motion.trans_per_trans = 0.0;
+  p.motion_from_model = false;
+  p.estimate = parseTrajectoryEstimate("mean");
+  TrajectoryEstimator est(test::proximityModel(0.7), p);
+  est.addOdometry(0.0, {0.0, 0.0, 0.0});
+  est.addOdometry(2.0, {2.0, 0.0, 0.0});
+  est.addInventory(round(1.0, {"a"}, {}));
+  est.process(true);
+  // No noise: best, mean and smoothed all equal the odometry, at the start and at the round.
+  for (const auto kind : {TrajectoryEstimate::kBest, TrajectoryEstimate::kMean, TrajectoryEstimate::kSmoothed}) {
+    const auto t = est.trajectory(kind);
+    ASSERT_EQ(t.size(), 2u) << trajectoryEstimateName(kind);
+    EXPECT_NEAR(t[1].pose.x, 1.0, 1e-12);
+    EXPECT_EQ(t[1].stamp, 1.0);
+  }
+  EXPECT_EQ(est.trajectory().size(), 2u);
+  EXPECT_THROW(parseTrajectoryEstimate("median"), std::invalid_argument);
+}
+
 namespace {
 std::vector<StampedPose2D> runEstimator(const test::SyntheticRun& run, double jump_x) {
   auto p = params();

@@ -164,3 +164,124 @@ TEST(TrajectoryFilter, AxisToleranceSkipsOnlySidewaysRevisits) {
   bad.candidate_axis_tolerance = 2.0;
   EXPECT_THROW(bad.validate(), std::invalid_argument);
 }
+
+TEST(TrajectoryFilter, SmoothedTrajectoryIsTheWeightedMeanOfTheWholePaths) {
+  // No noise: every particle follows the odometry, so all three estimates are the odometry itself.
+  TrajectoryFilterParams p = smallParams(50);
+  p.motion.rot_per_rot = p.motion.rot_per_trans = p.motion.trans_per_trans = 0.0;
+  TrajectoryFilter f(test::proximityModel(0.7), p);
+  f.reset({1.0, 2.0, 0.0}, 0.0);
+  f.step(1.0, {1.0, 0.0, M_PI / 2}, nullptr);
+  f.step(2.0, {2.0, 0.0, 0.0}, nullptr);
+  const auto smoothed = f.smoothedTrajectory();
+  ASSERT_EQ(smoothed.size(), 3u);
+  EXPECT_NEAR(smoothed[1].pose.x, 2.0, 1e-12);
+  EXPECT_NEAR(smoothed[1].pose.y, 2.0, 1e-12);
+  EXPECT_NEAR(smoothed[2].pose.x, 2.0, 1e-12);
+  EXPECT_NEAR(smoothed[2].pose.y, 4.0, 1e-12);
+  EXPECT_NEAR(smoothed[2].pose.theta, M_PI / 2, 1e-12);
+  EXPECT_EQ(smoothed[2].stamp, 2.0);
+}
+
+TEST(TrajectoryFilter, SmoothedTrajectoryMatchesPerStepAncestorMeans) {
+  // After a run with corrections and resampling, the smoothed pose at each step equals the weighted mean
+  // of the particles' ancestors at that step, computed the slow way.
+  const auto run = test::makeRectangleRun(1, 0.02);
+  TrajectoryFilter f(test::proximityModel(0.7), smallParams(100));
+  f.reset(run.odometry[0], run.stamps[0] - 0.5);
+  FingerprintBuilder builder;
+  Pose2D prev = run.odometry[0];
+  for (std::size_t s = 0; s < run.stamps.size(); ++s) {
+    const auto fp = builder.build(run.rounds[s]);
+    f.step(run.stamps[s], between(prev, run.odometry[s]), &fp);
+    prev = run.odometry[s];
+  }
+  ASSERT_GT(f.corrections(), 0u);
+  const auto smoothed = f.smoothedTrajectory();
+  ASSERT_EQ(smoothed.size(), f.stepCount());
+  for (std::uint32_t depth : {0u, 10u, 60u, f.stepCount() - 1}) {
+    double x = 0.0, y = 0.0;
+    for (int i = 0; i < f.particleCount(); ++i) {
+      const Pose2D& a = f.particleTrajectory(i)[depth].pose;
+      x += f.weights()[i] * a.x;
+      y += f.weights()[i] * a.y;
+    }
+    EXPECT_NEAR(smoothed[depth].pose.x, x, 1e-9) << depth;
+    EXPECT_NEAR(smoothed[depth].pose.y, y, 1e-9) << depth;
+  }
+}
+
+TEST(TrajectoryFilter, EssGuardLimitsWhatOneCorrectionThrowsAway) {
+  // The same run with and without the guard: with min_ess_ratio 0.5, no correction may bring N_eff below
+  // half its value before, so every tempered step reports an exponent < 1 and N_eff stays high.
+  const auto run = test::makeRectangleRun(1, 0.02);
+  for (const double ratio : {0.0, 0.5}) {
+    TrajectoryFilterParams p = smallParams(200);
+    p.min_ess_ratio = ratio;
+    p.resample_threshold = 0.0;  // never resample: N_eff before each correction is the previous one's after
+    TrajectoryFilter f(test::proximityModel(0.3), p);
+    f.reset(run.odometry[0], run.stamps[0] - 0.5);
+    FingerprintBuilder builder;
+    Pose2D prev = run.odometry[0];
+    double ess = f.effectiveSampleSize();
+    int tempered = 0, broke = 0;
+    for (std::size_t s = 0; s < run.stamps.size(); ++s) {
+      const auto fp = builder.build(run.rounds[s]);
+      const auto r = f.step(run.stamps[s], between(prev, run.odometry[s]), &fp);
+      prev = run.odometry[s];
+      if (r.corrected) {
+        tempered += r.exponent < 1.0;
+        broke += r.effective_sample_size < 0.5 * ess - 1e-6;
+      }
+      ess = r.effective_sample_size;
+    }
+    if (ratio > 0.0) {
+      EXPECT_GT(tempered, 0);
+      EXPECT_EQ(broke, 0);
+    } else {
+      EXPECT_EQ(tempered, 0);
+      EXPECT_GT(broke, 0);  // without the guard single corrections do cut N_eff by more than half
+    }
+  }
+}
+
+TEST(TrajectoryFilter, JaccardSimilarityNeedsAModelWithJaccardTables) {
+  TrajectoryFilterParams p = smallParams(10);
+  p.similarity = Similarity::kTagJaccard;
+  try {
+    TrajectoryFilter f(test::proximityModel(0.7), p);
+    FAIL() << "a model without Jaccard tables was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("similarity"), std::string::npos);
+  }
+  EXPECT_EQ(parseSimilarity("tag_jaccard"), Similarity::kTagJaccard);
+  EXPECT_EQ(similarityName(Similarity::kJaccard), "jaccard");
+  EXPECT_THROW(parseSimilarity("cosine"), std::invalid_argument);
+}
+
+TEST(TrajectoryFilter, TagJaccardFindsARevisitSeenByOtherAntennas) {
+  // The same tags seen first by antenna 0 and, 20 s later, by antenna 1 (the robot turned): no tag/antenna
+  // pair is shared, so EQU finds no candidate; over tags the rounds are identical (J = 1).
+  auto base = test::proximityModel(0.7, 2);
+  auto model = std::make_shared<rfid_sensor_model::FingerprintModel>(*base);
+  model->setJaccard(test::proximityModel(0.7, 2));
+  model->setTagJaccard(test::proximityModel(0.7, 2));
+  for (const Similarity s : {Similarity::kEqu, Similarity::kTagJaccard}) {
+    TrajectoryFilterParams p = smallParams(20);
+    p.e_min = 3;
+    p.similarity = s;
+    TrajectoryFilter f(model, p);
+    f.reset({}, 0.0);
+    rfid_sensor_model::Fingerprint a, b;
+    for (std::uint32_t tag = 1; tag <= 5; ++tag) {
+      a.keys.push_back(rfid_sensor_model::makeTagAntennaKey(tag, 0));
+      b.keys.push_back(rfid_sensor_model::makeTagAntennaKey(tag, 1));
+    }
+    a.stamp = 1.0;
+    b.stamp = 30.0;
+    f.step(1.0, {0.1, 0.0, 0.0}, &a);
+    const auto r = f.step(30.0, {0.1, 0.0, 0.0}, &b);
+    EXPECT_EQ(r.candidates, s == Similarity::kEqu ? 0 : 1) << similarityName(s);
+    if (s == Similarity::kTagJaccard) EXPECT_EQ(r.best_equ, 5);
+  }
+}

@@ -8,6 +8,12 @@
 //   info: {source: ..., created: ..., pairs: n, bandwidth: h, keys_per_round: m}   # keys_per_round optional
 //   table: [[p(Z=0|d) ...], [p(Z=1|d) ...], ...]   # k_max + 1 rows
 //   prior: [p(Z=0), ..., p(Z=k_max)]                # optional, by counting
+//   jaccard_bins: 20                                # optional (all four keys together): Jaccard tables,
+//   jaccard_table: [[p(J row 0 | d) ...], ...]      #   jaccard_bins + 1 rows over the same distances,
+//   tag_jaccard_table: [[...], ...]                 #   rows as FingerprintModel::jaccardRow()
+//   odometry_noise: {rot_per_rot: a, rot_per_trans: b, trans_per_trans: c, trans_per_rot: e, steps: n,
+//                    horizon_steps: h}              # optional: learned from the training run's odometry
+// Files without the optional keys (written before they existed) load as before.
 #pragma once
 
 #include <string>

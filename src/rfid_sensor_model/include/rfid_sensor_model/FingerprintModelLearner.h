@@ -4,6 +4,10 @@
 //   p(d | Z = k)  Gaussian KDE of the pairs with EQU = k, bandwidth h_k = 1.06 sigma_k n_k^(-1/5);
 //   p(d)          = sum_k p(Z = k) p(d | Z = k): the KDE of all pair distances with those same kernels.
 //   p(Z = k | d)  = p(d | Z = k) p(Z = k) / p(d)   (Eq. 5), tabulated over d.
+// The same KDE + Bayes tabulates p(J | d) for the Jaccard index J = k / (n_i + n_j - k) binned into
+// jaccard_bins rows, over tag/antenna pairs and over tags alone (FingerprintModel::jaccard(), tagJaccard()):
+// EQU grows with the number of tags a round holds, J much less so, which lets a model learned in one
+// environment serve another with fewer or more tags per round.
 // The paper estimates p(d) by a KDE of its own (one bandwidth for all pairs); that differs from the mixture
 // by O(h^2) and would leave sum_k p(Z = k | d) != 1, which a likelihood used to compare particles must not.
 // Speed: tag/antenna keys are inverted so that EQU is counted only for pairs sharing a key, and distances
@@ -24,6 +28,9 @@ struct FingerprintModelLearnerParams {
   double max_distance = 0.0;     // m, table extent; 0 = the largest training pair distance
   double histogram_bin = 0.005;  // m, pair-distance histogram bin, in (0, distance_step]
   double bandwidth = 0.0;        // m; 0 = normal reference rule per k (the paper), > 0 = fixed for all k
+  // Bins of the Jaccard tables learned with the EQU table (FingerprintModel::jaccard(), tagJaccard());
+  // 0 = learn none (the model file then holds only the paper's EQU table); in [0, 1000].
+  int jaccard_bins = 20;
   // Throws std::invalid_argument naming the parameter and its allowed range.
   void validate() const;
 };

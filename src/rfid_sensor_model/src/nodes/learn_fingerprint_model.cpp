@@ -25,6 +25,9 @@ int main(int argc, char** argv) {
   cl.option("max-distance", "table extent (m); 0 = the largest training pair distance", "0");
   cl.option("histogram-bin", "pair-distance histogram bin before the KDE (m)", "0.005");
   cl.option("bandwidth", "KDE bandwidth (m); 0 = normal reference rule 1.06 sigma n^-1/5 per k", "0");
+  cl.option("jaccard-bins", "bins of the Jaccard tables (tag/antenna pairs and tags) written with the EQU table; 0 = none", "20");
+  cl.option("odom-topic", "nav_msgs/Odometry topic of the robot's odometry, for the odometry noise; empty = none", "/odom");
+  cl.option("motion-horizon", "longest window (rounds) of accumulated heading error the odometry noise fit matches", "64");
   try {
     if (!cl.parse(argc, argv)) {
       std::cout << cl.help();
@@ -41,6 +44,11 @@ int main(int argc, char** argv) {
     p.max_distance = cl.getDouble("max-distance", 0.0, 1e5);
     p.histogram_bin = cl.getDouble("histogram-bin", 1e-5, 10.0);
     p.bandwidth = cl.getDouble("bandwidth", 0.0, 1e3);
+    p.jaccard_bins = static_cast<int>(cl.getInt("jaccard-bins", 0, 1000));
+    const int motion_horizon = static_cast<int>(cl.getInt("motion-horizon", 1, 1000000));
+    OdometryNoiseLearner noise_learner;
+    options.odom_topic = cl.get("odom-topic");
+    if (!options.odom_topic.empty()) options.odometry_noise = &noise_learner;
     FingerprintModelLearner learner(p);
     const std::vector<std::string> bags = cl.getList("bag"), truths = cl.getList("truth");
     if (!truths.empty() && truths.size() != bags.size()) {
@@ -56,6 +64,7 @@ int main(int argc, char** argv) {
       report.fingerprints += r.fingerprints;
       report.without_pose += r.without_pose;
       report.empty += r.empty;
+      report.odometry_steps += r.odometry_steps;
       report.tags = r.tags;  // the shared dictionaries' sizes so far
       report.antennas = r.antennas;
     }
@@ -63,7 +72,8 @@ int main(int argc, char** argv) {
     info.source = cl.get("bag");
     info.created = isoTimestampNow();
     const auto start = std::chrono::steady_clock::now();
-    const FingerprintModelLearning result = learner.learn(info);
+    FingerprintModelLearning result = learner.learn(info);
+    if (noise_learner.steps() >= 10) result.model.setOdometryNoise(noise_learner.learn(motion_horizon));
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     saveFingerprintModel(cl.get("out"), result.model, result.prior);
     std::cout << "learn_fingerprint_model: " << cl.get("out") << ": " << report.fingerprints << " fingerprints ("
@@ -73,6 +83,15 @@ int main(int argc, char** argv) {
               << result.model.info().bandwidth << " m, " << result.model.info().keys_per_round
               << " tag/antenna pairs per round, table " << result.model.kMax() + 1 << " x "
               << result.model.distanceBins() << " to " << result.model.maxDistance() << " m\n";
+    const OdometryNoise& noise = result.model.odometryNoise();
+    if (noise.known) {
+      std::cout << "learn_fingerprint_model: odometry noise from " << noise.steps << " steps (horizon "
+                << noise.horizon_steps << "): rot_per_rot " << noise.rot_per_rot << ", rot_per_trans "
+                << noise.rot_per_trans << ", trans_per_trans " << noise.trans_per_trans << ", trans_per_rot "
+                << noise.trans_per_rot << "\n";
+    } else {
+      std::cout << "learn_fingerprint_model: no odometry noise (no odometry on '" << options.odom_topic << "')\n";
+    }
   } catch (const CommandLineError& e) {
     std::cerr << e.what() << "\n";
     return 2;

@@ -5,6 +5,7 @@
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 
+#include <cmath>
 #include <algorithm>
 #include <ctime>
 #include <set>
@@ -230,12 +231,30 @@ FingerprintBagLearningReport learnFingerprintModelFromBag(const FingerprintBagLe
       options.truth_tum.empty() ? readOdometryTrajectory(options.bag, options.pose_topic) : readTum(options.truth_tum);
   if (poses.empty()) throw std::runtime_error(options.truth_tum + ": no poses");
   FingerprintBagLearningReport report;
+  std::vector<StampedPose> odometry;
+  if (options.odometry_noise != nullptr) {
+    try {
+      odometry = readOdometryTrajectory(options.bag, options.odom_topic);
+    } catch (const std::runtime_error&) {
+      odometry.clear();  // no odometry in this bag: the fingerprint model is learned all the same
+    }
+    options.odometry_noise->startSequence();
+  }
+  const auto yaw = [](const StampedPose& s) {
+    const Eigen::Matrix3d r = s.orientation.toRotationMatrix();
+    return std::atan2(r(1, 0), r(0, 0));
+  };
   for (const InventoryRound& round : rounds) {
     ++report.inventories;
     StampedPose p;
     if (!interpolatePose(poses, round.stamp, p)) {
       ++report.without_pose;
       continue;
+    }
+    StampedPose o;
+    if (!odometry.empty() && interpolatePose(odometry, round.stamp, o)) {
+      options.odometry_noise->add({p.position.x(), p.position.y(), yaw(p)}, {o.position.x(), o.position.y(), yaw(o)});
+      ++report.odometry_steps;
     }
     Fingerprint f;
     f.stamp = round.stamp;

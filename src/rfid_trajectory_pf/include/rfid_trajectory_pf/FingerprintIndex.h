@@ -15,6 +15,13 @@ namespace rfid_trajectory_pf {
 struct SimilarityCandidate {
   std::uint32_t fingerprint = 0;  // id in the index (order of addition)
   int equ = 0;                    // EQU with the query
+  int size = 0;                   // keys of the candidate fingerprint (for the Jaccard index)
+};
+
+// How candidates are ranked for the s_max slots.
+enum class CandidateRanking {
+  kEqu,      // most shared keys first (the paper)
+  kJaccard,  // largest shared / (n_query + n_candidate - shared) first
 };
 
 class FingerprintIndex {
@@ -26,7 +33,8 @@ class FingerprintIndex {
   // highest EQU first, ties to the older fingerprint (a revisit after a long loop is what corrects drift).
   // `query` must be normalized.
   void findCandidates(const rfid_sensor_model::Fingerprint& query, int e_min, int s_max, std::uint32_t end_id,
-                      std::vector<SimilarityCandidate>& out) const;
+                      std::vector<SimilarityCandidate>& out,
+                      CandidateRanking ranking = CandidateRanking::kEqu) const;
 
   // Oblivion: fingerprints with id < first are never returned again and their postings are released.
   void forgetBefore(std::uint32_t first);
@@ -46,6 +54,7 @@ class FingerprintIndex {
   std::unordered_map<rfid_sensor_model::TagAntennaKey, std::vector<std::uint32_t>> postings_;
   std::vector<std::uint32_t> steps_;
   std::vector<double> stamps_;
+  std::vector<std::uint32_t> sizes_;
   std::uint32_t oldest_ = 0;
   std::uint32_t compacted_up_to_ = 0;
   std::size_t posting_count_ = 0;

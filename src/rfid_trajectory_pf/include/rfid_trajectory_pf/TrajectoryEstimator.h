@@ -20,8 +20,23 @@
 
 namespace rfid_trajectory_pf {
 
+// Which trajectory the estimator reports (node Path, offline twin output).
+enum class TrajectoryEstimate {
+  kBest,      // the most likely particle's trajectory (the paper)
+  kMean,      // the weighted mean pose after each step (filtering: a later closure does not move it)
+  kSmoothed,  // the weighted mean of the particles' whole trajectories (smoothing: it does)
+};
+// "best", "mean", "smoothed"; throws std::invalid_argument naming `estimate`.
+TrajectoryEstimate parseTrajectoryEstimate(const std::string& name);
+std::string trajectoryEstimateName(TrajectoryEstimate e);
+
 struct TrajectoryEstimatorParams {
   TrajectoryFilterParams filter;
+  // Take motion.rot_per_rot, rot_per_trans, trans_per_trans and trans_per_rot from the fingerprint model's
+  // odometry_noise (learned from the training run's odometry against its truth) when the model file has
+  // one; false, or a model without it: the values of filter.motion.
+  bool motion_from_model = true;
+  TrajectoryEstimate estimate = TrajectoryEstimate::kBest;
   OdometryTrackerParams odometry;
   std::vector<std::string> antennas;  // accepted antenna frames; empty = all queried ones
   // A round whose stamp odometry has not reached yet is processed with the newest odometry once a later
@@ -97,6 +112,12 @@ class TrajectoryEstimator {
   OdometryCounters odometryCounters() const;
   // Odometry pose (jump-corrected) at the last step: map→odom = best pose ⊕ inverse(this).
   const Pose2D& lastOdometryPose() const { return last_odom_pose_; }
+  // The trajectory of params.estimate (kMean: as recorded after each step; kSmoothed: computed now, cost
+  // the distinct tree nodes alive).
+  std::vector<StampedPose2D> trajectory() const { return trajectory(params_.estimate); }
+  std::vector<StampedPose2D> trajectory(TrajectoryEstimate kind) const;
+  // The motion noise the filter uses (after motion_from_model and rot_noise_scale).
+  const OdometryMotionParams& motionParams() const { return filter_.params().motion; }
   // Odometry poses at every step (the dead-reckoning baseline at the same stamps as the estimate).
   const std::vector<StampedPose2D>& odometryTrajectory() const { return odometry_trajectory_; }
   EstimatorCounters counters() const;
@@ -117,6 +138,7 @@ class TrajectoryEstimator {
   double last_step_stamp_ = 0.0;
   Pose2D last_odom_pose_;
   std::vector<StampedPose2D> odometry_trajectory_;
+  std::vector<StampedPose2D> mean_trajectory_;
   EstimatorCounters counters_;
   // What the filter, the tracker and the builder counted before the last restart (they start from 0).
   std::size_t corrections_before_ = 0, resamplings_before_ = 0;

@@ -21,6 +21,16 @@
 
 namespace rfid_trajectory_pf {
 
+// Which similarity of two fingerprints the correction uses, and so which table of the model.
+enum class Similarity {
+  kEqu,         // shared tag/antenna pairs, p(Z = k | d) (the paper)
+  kJaccard,     // shared / (n_i + n_j - shared) over tag/antenna pairs: less dependent on the tags per round
+  kTagJaccard,  // the same over tags, whichever antenna read them: also revisits at any heading
+};
+// "equ", "jaccard", "tag_jaccard"; throws std::invalid_argument naming `similarity` and the allowed values.
+Similarity parseSimilarity(const std::string& name);
+std::string similarityName(Similarity s);
+
 struct TrajectoryFilterParams {
   int particles = 1000;               // N
   int e_min = 5;                      // minimal EQU of a similarity candidate (paper: 5)
@@ -37,6 +47,13 @@ struct TrajectoryFilterParams {
   // apart". Default π/2 = every candidate (the paper): on the tuning run π/4 is no better (doc/RESULTS.md,
   // "Accuracy investigation"), and it skips good candidates when the filter's heading is poor.
   double candidate_axis_tolerance = M_PI / 2;
+  Similarity similarity = Similarity::kEqu;
+  // Guard against a correction that does not fit (a model learned elsewhere, a wrong revisit): each
+  // correction's likelihood is tempered, L^α with the largest α in (0, 1] for which N_eff after the
+  // correction stays >= min_ess_ratio · N_eff before. Consistent evidence still accumulates over the
+  // rounds of a revisit; one round cannot throw away more than (1 - min_ess_ratio) of the particles.
+  // 0 = off (the paper's Bayes update); [0, 1).
+  double min_ess_ratio = 0.0;
   std::uint64_t seed = 1;
   OdometryMotionParams motion;
   // Throws std::invalid_argument naming the parameter and its allowed range.
@@ -54,6 +71,7 @@ struct StepReport {
   int best_equ = 0;              // EQU of the best candidate (0 if none)
   double best_candidate_stamp = 0.0;  // when the best candidate's fingerprint was taken
   int candidates_skipped_turn = 0;  // candidates skipped by candidate_axis_tolerance
+  double exponent = 1.0;         // α the guard (min_ess_ratio) applied to this correction
   bool corrected = false;
   bool resampled = false;
   double effective_sample_size = 0.0;
@@ -83,6 +101,10 @@ class TrajectoryFilter {
   Pose2D particlePose(int i) const { return tree_.pose(leaves_[i]); }
   std::vector<StampedPose2D> particleTrajectory(int i) const;
   std::vector<StampedPose2D> bestTrajectory() const { return particleTrajectory(best_); }
+  // The weighted mean of every particle's whole trajectory (circular mean of heading), one pose per step:
+  // the smoothed estimate p(x_j | z_0:t) of the particle set, which a late loop closure moves all the way
+  // back. Cost: the distinct tree nodes alive (N per step only as far back as the lineages differ).
+  std::vector<StampedPose2D> smoothedTrajectory() const;
   // Weighted mean pose (circular mean of heading) and the 3×3 covariance of (x, y, θ), row-major.
   void meanAndCovariance(Pose2D& mean, double covariance[9]) const;
 
@@ -95,10 +117,14 @@ class TrajectoryFilter {
  private:
   void correct(const rfid_sensor_model::Fingerprint& fingerprint, StepReport& report);
   void dropTurnedCandidates(StepReport& report);
+  double likelihood(const SimilarityCandidate& c, int query_size, double d) const;
+  // Tempering exponent for min_ess_ratio (log_likelihoods_ per particle, weights_ before the correction).
+  double guardExponent() const;
   void resample();
   void updateBest();
 
   std::shared_ptr<const rfid_sensor_model::FingerprintModel> model_;
+  const rfid_sensor_model::FingerprintModel* table_ = nullptr;  // the table of params_.similarity
   TrajectoryFilterParams params_;
   OdometryMotionModel motion_;
   std::mt19937_64 rng_;
@@ -107,6 +133,8 @@ class TrajectoryFilter {
   std::vector<AncestryTree::NodeId> leaves_;
   std::vector<double> weights_;      // normalized
   std::vector<double> log_weights_;  // scratch
+  std::vector<double> log_likelihoods_;  // scratch: this correction's log-likelihood per particle
+  rfid_sensor_model::Fingerprint query_;  // scratch: the fingerprint in the key space of the similarity
   std::vector<double> stamps_;       // per step (depth)
   std::vector<AncestryTree::NodeId> ancestors_, resampled_;
   std::vector<SimilarityCandidate> candidates_;

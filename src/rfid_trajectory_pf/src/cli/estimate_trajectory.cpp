@@ -33,6 +33,8 @@ const char* kUsage =
     "         [--candidate-axis-tolerance rad=pi/2 (every candidate)]\n"
     "         [--rot-per-rot a=0.05] [--rot-per-trans a=0.02] [--trans-per-trans a=0.02]\n"
     "         [--odometry-wait s=2] [--density-tolerance factor=1.5 (0 = off)]\n"
+    "         [--similarity equ|jaccard|tag_jaccard] [--min-ess-ratio r] [--estimate best|mean|smoothed]\n"
+    "         [--motion-from-model 0|1] [--estimates-out <prefix> (writes <prefix>.{best,mean,smoothed}.tum)]\n"
     "         [--odom-topic /odom] [--inventory-topic /rfid/inventory]\n"
     "         [--odometry-out <odom.tum>] [--stats-out <stats.json>] [--trace-out <steps.csv>] [--quiet]\n";
 
@@ -87,7 +89,8 @@ int main(int argc, char** argv) {
                                 "--rot-noise-scale", "--candidate-min-age", "--oblivion-age",
                                 "--resample-threshold", "--rot-per-rot", "--rot-per-trans",
                                 "--trans-per-trans", "--odom-topic", "--inventory-topic", "--odometry-out",
-                                "--stats-out", "--trace-out"};
+                                "--stats-out", "--trace-out", "--similarity", "--min-ess-ratio", "--estimate",
+                                "--motion-from-model", "--estimates-out"};
   for (const auto& [k, v] : args) {
     bool ok = false;
     for (const char* n : known) ok |= k == n;
@@ -131,6 +134,14 @@ int main(int argc, char** argv) {
     p.rot_noise_scale = number(args, "--rot-noise-scale", p.rot_noise_scale);
     p.odometry_wait = number(args, "--odometry-wait", p.odometry_wait);
     p.density_tolerance = number(args, "--density-tolerance", p.density_tolerance);
+    f.min_ess_ratio = number(args, "--min-ess-ratio", f.min_ess_ratio);
+    if (args.count("--similarity")) f.similarity = rfid_trajectory_pf::parseSimilarity(args["--similarity"]);
+    if (args.count("--estimate")) p.estimate = rfid_trajectory_pf::parseTrajectoryEstimate(args["--estimate"]);
+    if (args.count("--motion-from-model")) {
+      const double v = number(args, "--motion-from-model", 1.0);
+      if (v != 0.0 && v != 1.0) throw std::invalid_argument("--motion-from-model takes 0 or 1");
+      p.motion_from_model = v == 1.0;
+    }
     const std::string odom_topic = args.count("--odom-topic") ? args["--odom-topic"] : "/odom";
     const std::string inv_topic = args.count("--inventory-topic") ? args["--inventory-topic"] : "/rfid/inventory";
 
@@ -180,8 +191,17 @@ int main(int argc, char** argv) {
     if (!estimator.started()) throw std::runtime_error("no odometry on " + odom_topic + " in the bag");
 
     std::vector<rfid_sensor_model::StampedPose> out, odo;
-    for (const auto& s : estimator.filter().bestTrajectory()) out.push_back(toTum(s));
+    for (const auto& s : estimator.trajectory()) out.push_back(toTum(s));
     rfid_sensor_model::writeTum(args["--out"], out);
+    if (args.count("--estimates-out")) {
+      for (const auto kind : {rfid_trajectory_pf::TrajectoryEstimate::kBest, rfid_trajectory_pf::TrajectoryEstimate::kMean,
+                              rfid_trajectory_pf::TrajectoryEstimate::kSmoothed}) {
+        std::vector<rfid_sensor_model::StampedPose> poses;
+        for (const auto& s : estimator.trajectory(kind)) poses.push_back(toTum(s));
+        rfid_sensor_model::writeTum(args["--estimates-out"] + "." + rfid_trajectory_pf::trajectoryEstimateName(kind) + ".tum",
+                                    poses);
+      }
+    }
     if (args.count("--odometry-out")) {
       for (const auto& s : estimator.odometryTrajectory()) odo.push_back(toTum(s));
       rfid_sensor_model::writeTum(args["--odometry-out"], odo);
@@ -202,7 +222,11 @@ int main(int argc, char** argv) {
                 << "); the model maps absolute tag counts to distances, so loop closures will be biased\n";
     }
     std::ostringstream json;
-    json << "{\"particles\": " << f.particles << ", \"e_min\": " << f.e_min << ", \"s_max\": " << f.s_max
+    const auto& motion = estimator.motionParams();
+    json << "{\"similarity\": \"" << rfid_trajectory_pf::similarityName(f.similarity) << "\", \"estimate\": \""
+         << rfid_trajectory_pf::trajectoryEstimateName(p.estimate) << "\", \"min_ess_ratio\": " << f.min_ess_ratio
+         << ", \"motion\": [" << motion.rot_per_rot << ", " << motion.rot_per_trans << ", " << motion.trans_per_trans
+         << ", " << motion.trans_per_rot << "], \"particles\": " << f.particles << ", \"e_min\": " << f.e_min << ", \"s_max\": " << f.s_max
          << ", \"seed\": " << f.seed << ", \"rot_noise_scale\": " << p.rot_noise_scale
          << ", \"steps\": " << c.steps << ", \"corrections\": " << c.corrections
          << ", \"resamplings\": " << c.resamplings << ", \"fingerprints\": " << estimator.filter().index().size()

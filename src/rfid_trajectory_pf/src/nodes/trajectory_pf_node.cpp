@@ -86,6 +86,12 @@ class TrajectoryPfNode {
     p.rot_noise_scale = readParam(pnh, "rot_noise_scale", p.rot_noise_scale, 0.0, 10.0);
     p.max_pending = readParam(pnh, "max_pending", p.max_pending, 1, 1000000);
     p.density_tolerance = readParam(pnh, "density_tolerance", p.density_tolerance, 0.0, 100.0);
+    f.min_ess_ratio = readParam(pnh, "min_ess_ratio", f.min_ess_ratio, 0.0, 0.999);
+    f.similarity = rfid_trajectory_pf::parseSimilarity(rfid_sensor_model::readParamChoice(
+        pnh, "similarity", rfid_trajectory_pf::similarityName(f.similarity), {"equ", "jaccard", "tag_jaccard"}));
+    p.estimate = rfid_trajectory_pf::parseTrajectoryEstimate(rfid_sensor_model::readParamChoice(
+        pnh, "estimate", rfid_trajectory_pf::trajectoryEstimateName(p.estimate), {"best", "mean", "smoothed"}));
+    p.motion_from_model = readParam(pnh, "motion/from_model", p.motion_from_model);
     p.antennas = readParam(pnh, "antennas", std::vector<std::string>{});
     for (const auto& a : p.antennas)
       if (a.empty()) rfid_sensor_model::failParam(pnh, "antennas", "contains an empty frame name");
@@ -302,7 +308,7 @@ class TrajectoryPfNode {
       nav_msgs::Path path;
       path.header.stamp = stamp;
       path.header.frame_id = map_frame_;
-      for (const auto& s : filter.bestTrajectory()) {
+      for (const auto& s : estimator_->trajectory()) {
         geometry_msgs::PoseStamped ps;
         ps.header.stamp = ros::Time(s.stamp);
         ps.header.frame_id = map_frame_;

@@ -10,6 +10,7 @@
 
 #include "rfid_sensor_model/AntennaModelLearner.h"
 #include "rfid_sensor_model/FingerprintModelLearner.h"
+#include "rfid_sensor_model/OdometryNoiseLearner.h"
 #include "rfid_sensor_model/TumTrajectory.h"
 
 namespace rfid_sensor_model {
@@ -63,6 +64,10 @@ struct FingerprintBagLearningOptions {
   std::string pose_topic = "/ground_truth/odom";  // nav_msgs/Odometry; ignored if truth_tum is set
   std::string truth_tum;                          // optional TUM file with the true poses instead
   std::vector<std::string> antennas;              // empty: all
+  // Optional: also fed with the truth and the odometry (odom_topic) at every round with both, for the
+  // odometry noise of the model file; a bag without odometry adds nothing to it.
+  OdometryNoiseLearner* odometry_noise = nullptr;
+  std::string odom_topic = "/odom";
 };
 
 struct FingerprintBagLearningReport {
@@ -70,6 +75,7 @@ struct FingerprintBagLearningReport {
   long long fingerprints = 0;
   long long without_pose = 0;   // inventories outside the pose trajectory's time span
   long long empty = 0;          // fingerprints without any read (kept: they are k = 0 evidence)
+  long long odometry_steps = 0; // rounds given to options.odometry_noise
   std::size_t tags = 0, antennas = 0;
 };
 

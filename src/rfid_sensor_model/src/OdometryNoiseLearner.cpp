@@ -67,8 +67,10 @@ void OdometryNoiseLearner::add(const Eigen::Vector3d& truth, const Eigen::Vector
   if (have_last_) {
     const Eigen::Vector3d ut = increment(last_truth_, truth), uo = increment(last_odometry_, odometry);
     Step s;
-    s.turn = std::abs(uo.z());
-    s.length = std::hypot(uo.x(), uo.y());
+    // The std's terms from the true increment: the odometry's own turn contains the error being fitted
+    // (a straight step that odometry reports as a 0.004 rad turn would "explain" its error as 100 % of it).
+    s.turn = std::abs(ut.z());
+    s.length = std::hypot(ut.x(), ut.y());
     s.heading_error = wrap(ut.z() - uo.z());
     s.along = ut.x() - uo.x();
     s.across = ut.y() - uo.y();

@@ -1,7 +1,8 @@
 // Learns the odometry noise of the robot that recorded a training run, from its odometry poses against its
 // true poses at the inventory stamps (one step = one round, as the trajectory filter steps), in the form of
 // the filter's motion model (OdometryNoise): heading std per step = a·|Δθ| + b·d, position std per axis =
-// c·d + e·|Δθ|, with Δθ, d the odometry increment's turn and length.
+// c·d + e·|Δθ|, with Δθ, d the increment's turn and length (the filter takes them from the odometry; the
+// fit from the truth, whose turn does not contain the error being fitted).
 //
 // Heading: a and b maximise the Gaussian likelihood of the heading error accumulated over windows of 1, 2,
 // 4, … up to `horizon_steps` steps (each window length weighs the same), with the window's variance the sum
@@ -31,7 +32,7 @@ class OdometryNoiseLearner {
 
  private:
   struct Step {
-    double turn = 0.0, length = 0.0;  // odometry increment |Δθ|, d
+    double turn = 0.0, length = 0.0;  // true increment |Δθ|, d
     double heading_error = 0.0;       // true Δθ - odometry Δθ
     double along = 0.0, across = 0.0;  // translation error in the robot frame
   };

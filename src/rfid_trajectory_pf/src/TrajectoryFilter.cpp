@@ -194,42 +194,46 @@ double TrajectoryFilter::guardExponent() const {
 }
 
 std::vector<StampedPose2D> TrajectoryFilter::smoothedTrajectory() const {
-  std::vector<StampedPose2D> out(stamps_.size());
+  const std::size_t steps = stamps_.size();
+  std::vector<Pose2D> increments(steps);  // weighted mean increment from step j - 1 to j
   // One entry per distinct node of the current depth with the summed weight of the particles below it.
   std::vector<AncestryTree::NodeId> nodes(leaves_.begin(), leaves_.end()), next;
   std::vector<double> mass(weights_.begin(), weights_.end()), next_mass;
   std::vector<int> slot(tree_.poolSize(), -1);
-  const auto merge = [&](std::vector<AncestryTree::NodeId>& ids, std::vector<double>& w) {
+  Pose2D root;
+  for (std::size_t depth = steps; depth-- > 0;) {
     next.clear();
     next_mass.clear();
-    for (std::size_t k = 0; k < ids.size(); ++k) {
-      int& s = slot[ids[k]];
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      int& s = slot[nodes[k]];
       if (s < 0) {
         s = static_cast<int>(next.size());
-        next.push_back(ids[k]);
+        next.push_back(nodes[k]);
         next_mass.push_back(0.0);
       }
-      next_mass[s] += w[k];
+      next_mass[s] += mass[k];
     }
     for (const auto id : next) slot[id] = -1;
-    ids.swap(next);
-    w.swap(next_mass);
-  };
-  for (std::size_t depth = stamps_.size(); depth-- > 0;) {
-    merge(nodes, mass);
-    double sx = 0, sy = 0, sc = 0, ss = 0, total = 0;
+    nodes.swap(next);
+    mass.swap(next_mass);
+    if (depth == 0) {
+      root = tree_.pose(nodes.front());  // one root: every particle starts there
+      break;
+    }
+    double dx = 0, dy = 0, dth = 0, total = 0;
     for (std::size_t k = 0; k < nodes.size(); ++k) {
-      const Pose2D& p = tree_.pose(nodes[k]);
-      sx += mass[k] * p.x;
-      sy += mass[k] * p.y;
-      sc += mass[k] * std::cos(p.theta);
-      ss += mass[k] * std::sin(p.theta);
+      const Pose2D u = between(tree_.pose(tree_.parent(nodes[k])), tree_.pose(nodes[k]));
+      dx += mass[k] * u.x;
+      dy += mass[k] * u.y;
+      dth += mass[k] * u.theta;  // increments are small turns: no wrap-around to average across
       total += mass[k];
     }
-    out[depth] = {stamps_[depth], {sx / total, sy / total, std::atan2(ss, sc)}};
-    if (depth == 0) break;
+    increments[depth] = {dx / total, dy / total, dth / total};
     for (auto& id : nodes) id = tree_.parent(id);
   }
+  std::vector<StampedPose2D> out(steps);
+  out[0] = {stamps_[0], root};
+  for (std::size_t j = 1; j < steps; ++j) out[j] = {stamps_[j], compose(out[j - 1].pose, increments[j])};
   return out;
 }
 

@@ -183,9 +183,9 @@ TEST(TrajectoryFilter, SmoothedTrajectoryIsTheWeightedMeanOfTheWholePaths) {
   EXPECT_EQ(smoothed[2].stamp, 2.0);
 }
 
-TEST(TrajectoryFilter, SmoothedTrajectoryMatchesPerStepAncestorMeans) {
-  // After a run with corrections and resampling, the smoothed pose at each step equals the weighted mean
-  // of the particles' ancestors at that step, computed the slow way.
+TEST(TrajectoryFilter, SmoothedTrajectoryComposesTheWeightedMeanIncrements) {
+  // After a run with corrections and resampling, the smoothed trajectory equals the composition of each
+  // step's increment averaged over the particles' paths with their weights, computed the slow way.
   const auto run = test::makeRectangleRun(1, 0.02);
   TrajectoryFilter f(test::proximityModel(0.7), smallParams(100));
   f.reset(run.odometry[0], run.stamps[0] - 0.5);
@@ -197,17 +197,23 @@ TEST(TrajectoryFilter, SmoothedTrajectoryMatchesPerStepAncestorMeans) {
     prev = run.odometry[s];
   }
   ASSERT_GT(f.corrections(), 0u);
+  ASSERT_GT(f.resamplings(), 0u);
+  std::vector<std::vector<StampedPose2D>> paths;
+  for (int i = 0; i < f.particleCount(); ++i) paths.push_back(f.particleTrajectory(i));
+  Pose2D slow = paths[0][0].pose;
   const auto smoothed = f.smoothedTrajectory();
   ASSERT_EQ(smoothed.size(), f.stepCount());
-  for (std::uint32_t depth : {0u, 10u, 60u, f.stepCount() - 1}) {
-    double x = 0.0, y = 0.0;
+  for (std::size_t j = 1; j < smoothed.size(); ++j) {
+    Pose2D u{0, 0, 0};
     for (int i = 0; i < f.particleCount(); ++i) {
-      const Pose2D& a = f.particleTrajectory(i)[depth].pose;
-      x += f.weights()[i] * a.x;
-      y += f.weights()[i] * a.y;
+      const Pose2D d = between(paths[i][j - 1].pose, paths[i][j].pose);
+      u.x += f.weights()[i] * d.x;
+      u.y += f.weights()[i] * d.y;
+      u.theta += f.weights()[i] * d.theta;
     }
-    EXPECT_NEAR(smoothed[depth].pose.x, x, 1e-9) << depth;
-    EXPECT_NEAR(smoothed[depth].pose.y, y, 1e-9) << depth;
+    slow = compose(slow, u);
+    ASSERT_NEAR(smoothed[j].pose.x, slow.x, 1e-9) << j;
+    ASSERT_NEAR(smoothed[j].pose.y, slow.y, 1e-9) << j;
   }
 }
 

@@ -101,9 +101,11 @@ class TrajectoryFilter {
   Pose2D particlePose(int i) const { return tree_.pose(leaves_[i]); }
   std::vector<StampedPose2D> particleTrajectory(int i) const;
   std::vector<StampedPose2D> bestTrajectory() const { return particleTrajectory(best_); }
-  // The weighted mean of every particle's whole trajectory (circular mean of heading), one pose per step:
-  // the smoothed estimate p(x_j | z_0:t) of the particle set, which a late loop closure moves all the way
-  // back. Cost: the distinct tree nodes alive (N per step only as far back as the lineages differ).
+  // The smoothed trajectory, one pose per step: each step's increment (robot frame) averaged over the
+  // particles' whole trajectories with their current weights, composed from x_0. A late loop closure moves
+  // it all the way back (the weights are today's), and, unlike the mean of the poses, it does not shrink
+  // a path whose particles differ in heading (a mean of rotated copies is shorter than each), so without
+  // corrections it is the odometry itself. Cost: the distinct tree nodes alive.
   std::vector<StampedPose2D> smoothedTrajectory() const;
   // Weighted mean pose (circular mean of heading) and the 3×3 covariance of (x, y, θ), row-major.
   void meanAndCovariance(Pose2D& mean, double covariance[9]) const;

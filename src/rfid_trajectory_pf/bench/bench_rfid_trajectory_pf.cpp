@@ -15,6 +15,7 @@
 #include <cmath>
 #include <memory>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "rfid_sensor_model/FingerprintModel.h"
@@ -33,7 +34,11 @@ std::shared_ptr<const rfid_sensor_model::FingerprintModel> model() {
     const double sigma = 3.0 / (1.0 + 0.3 * k);
     for (int i = 0; i < bins; ++i) table.push_back(std::exp(-0.5 * std::pow(i * step / sigma, 2)) / sigma);
   }
-  return std::make_shared<rfid_sensor_model::FingerprintModel>(k_max, step, bins, table);
+  // The Jaccard tables (rows = Jaccard bins) of the same shape: the default similarity reads them.
+  auto m = std::make_shared<rfid_sensor_model::FingerprintModel>(k_max, step, bins, table);
+  m->setJaccard(std::make_shared<rfid_sensor_model::FingerprintModel>(k_max, step, bins, table));
+  m->setTagJaccard(std::make_shared<rfid_sensor_model::FingerprintModel>(k_max, step, bins, table));
+  return m;
 }
 
 class SyntheticHistory {
@@ -75,13 +80,23 @@ class SyntheticHistory {
   std::uniform_real_distribution<double> drop_{0.0, 1.0};
 };
 
-void runCorrection(benchmark::State& state, long period) {
+// The shipped defaults (TrajectoryFilterParams: tag_jaccard, ESS guard 0.5, e_min 8, candidates >= 60 s
+// old), or the paper's rule (EQU, no guard, e_min 5, candidates >= 10 s old).
+void runCorrection(benchmark::State& state, long period, bool paper) {
   const int n = static_cast<int>(state.range(0));
   const long history = state.range(1);
   TrajectoryFilterParams p;
   p.particles = n;
-  p.e_min = 5;
-  p.s_max = 1;
+  if (paper) {
+    p.similarity = Similarity::kEqu;
+    p.min_ess_ratio = 0.0;
+    p.e_min = 5;
+    p.candidate_min_age = 10.0;
+  }
+  // What the numbers time: the correction step's thread CPU time (candidate search; on steps with a
+  // candidate also reweighting, normalisation, the ESS guard and resampling when due), not the prediction.
+  state.SetLabel(std::string("Time: correction step CPU per step; us_per_reweighting: per step with a candidate; ") +
+                 (paper ? "paper's rule (equ)" : "defaults (" + similarityName(p.similarity) + ")"));
   TrajectoryFilter filter(model(), p);
   SyntheticHistory world(period);
   filter.reset({}, 0.0);
@@ -113,8 +128,9 @@ void runCorrection(benchmark::State& state, long period) {
   state.counters["resamplings"] = static_cast<double>(filter.resamplings());
 }
 
-void BM_CorrectionStep(benchmark::State& state) { runCorrection(state, 0); }
-void BM_CorrectionStepRevisit(benchmark::State& state) { runCorrection(state, 300); }
+void BM_CorrectionStep(benchmark::State& state) { runCorrection(state, 0, false); }
+void BM_CorrectionStepRevisit(benchmark::State& state) { runCorrection(state, 300, false); }
+void BM_CorrectionStepPaper(benchmark::State& state) { runCorrection(state, 0, true); }
 
 }  // namespace
 
@@ -128,6 +144,14 @@ BENCHMARK(BM_CorrectionStep)
     ->Args({100, 10000})
     ->Args({300, 10000})
     ->Args({3000, 10000})
+    ->Iterations(400)
+    ->UseManualTime()
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CorrectionStepPaper)
+    ->ArgNames({"N", "t"})
+    ->Args({1000, 1000})
+    ->Args({1000, 10000})
+    ->Args({1000, 100000})
     ->Iterations(400)
     ->UseManualTime()
     ->Unit(benchmark::kMicrosecond);

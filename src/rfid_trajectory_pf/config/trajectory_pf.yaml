@@ -7,18 +7,20 @@
 # model: /path/to/fingerprint_model.yaml
 
 particles: 1000            # N, [1, 1e7]
-e_min: 5                   # minimal EQU (shared tag/antenna pairs) of a similarity candidate, [1, 10000]; paper 5
+e_min: 8                   # minimal shared keys (tags with tag_jaccard, tag/antenna pairs else) of a candidate, [1, 10000]; paper 5
 s_max: 1                   # similarity candidates used per correction, [1, 10000]; paper 1
 resample_threshold: 0.05   # resample when N_eff < threshold * N, [0, 1]; paper 5 %
-candidate_min_age: 10.0    # s, [0, 1e9]; younger fingerprints are no candidates (they are the last few metres)
+candidate_min_age: 60.0    # s, [0, 1e9]; younger fingerprints are no candidates (they are the last few metres)
 candidate_axis_tolerance: 1.5707963267 # rad, (0, pi/2]; candidates only if the heading changed by less than this
                            # from 0 or pi since; pi/2 = every candidate (the paper); pi/4 skips sideways revisits,
                            # which a heading-free model learned in a corridor has hardly seen
-similarity: equ           # equ (the paper: shared tag/antenna pairs, p(Z = k | d)), jaccard (shared / union of the
+similarity: tag_jaccard   # equ (the paper: shared tag/antenna pairs, p(Z = k | d)), jaccard (shared / union of the
                            # two rounds' pairs) or tag_jaccard (the same over tags, any antenna: revisits at any heading)
-min_ess_ratio: 0.0         # [0, 1); > 0: a correction is tempered (L^a, a <= 1) so that N_eff keeps at least this
+min_ess_ratio: 0.5         # [0, 1); > 0: a correction is tempered (L^a, a <= 1) so that N_eff keeps at least this
                            # fraction of its value before; 0 = off (the paper's Bayes update)
-estimate: best             # best (most likely particle, the paper), mean (weighted mean after each step) or smoothed
+min_evidence_ratio: 0.0    # [0, 1); > 0: a candidate is skipped when its likelihood averaged over the particles is below
+                           # this fraction of the most its similarity ever gets (the model contradicts every particle)
+estimate: smoothed         # best (most likely particle, the paper), mean (weighted mean after each step) or smoothed
                            # (weighted mean of the particles' whole trajectories): the published/written trajectory
 oblivion_age: 0.0          # s, [0, 1e12]; > 0 forgets older fingerprints (paper's oblivion), 0 = off
 seed: 1                    # random seed of the filter, [0, 2^31)

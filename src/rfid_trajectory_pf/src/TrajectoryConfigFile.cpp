@@ -134,6 +134,7 @@ TrajectoryConfig loadTrajectoryConfig(const std::string& path, const TrajectoryE
       {"max_pending", integer(p.max_pending, 1, 1000000)},
       {"density_tolerance", num(p.density_tolerance)},
       {"min_ess_ratio", num(f.min_ess_ratio)},
+      {"min_evidence_ratio", num(f.min_evidence_ratio)},
       {"similarity", [&f](const Reader& r, const YAML::Node& n, const std::string& k) {
          try {
            f.similarity = parseSimilarity(r.text(n, k));

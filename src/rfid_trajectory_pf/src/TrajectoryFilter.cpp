@@ -43,6 +43,7 @@ void TrajectoryFilterParams::validate() const {
   requireRange("oblivion_age", oblivion_age, 0.0, 1e12);
   requireRange("candidate_axis_tolerance", candidate_axis_tolerance, 1e-6, M_PI / 2);
   requireRange("min_ess_ratio", min_ess_ratio, 0.0, 0.999);
+  requireRange("min_evidence_ratio", min_evidence_ratio, 0.0, 0.999);
   motion.validate("motion.");
 }
 
@@ -59,6 +60,10 @@ TrajectoryFilter::TrajectoryFilter(std::shared_ptr<const rfid_sensor_model::Fing
     throw std::invalid_argument("parameter similarity = " + similarityName(params_.similarity) +
                                 ": the fingerprint model has no Jaccard tables (learned before they existed: "
                                 "relearn it with learn_fingerprint_model, or use similarity equ)");
+  row_max_.assign(table_->kMax() + 1, 0.0);
+  for (int k = 0; k <= table_->kMax(); ++k)
+    for (int c = 0; c < table_->distanceBins(); ++c)
+      row_max_[k] = std::max(row_max_[k], table_->table()[static_cast<std::size_t>(k) * table_->distanceBins() + c]);
   reset(Pose2D{}, 0.0);
 }
 
@@ -138,12 +143,27 @@ void TrajectoryFilter::correct(const rfid_sensor_model::Fingerprint& fingerprint
     report.best_candidate_stamp = index_.stamp(candidates_.front().fingerprint);
     const int n = particleCount();
     log_likelihoods_.assign(n, 0.0);
+    candidate_likelihoods_.resize(n);
+    int used = 0;
     for (const auto& c : candidates_) {
       tree_.ancestorsAt(leaves_, index_.step(c.fingerprint), ancestors_);
+      double evidence = 0.0;
       for (int i = 0; i < n; ++i) {
         const double d = distance(tree_.pose(ancestors_[i]), tree_.pose(leaves_[i]));
-        log_likelihoods_[i] += std::log(likelihood(c, query_size, d));
+        evidence += weights_[i] * (candidate_likelihoods_[i] = likelihood(c, query_size, d));
       }
+      if (params_.min_evidence_ratio > 0.0 &&
+          evidence < params_.min_evidence_ratio * row_max_[std::clamp(row(c, query_size), 0, table_->kMax())]) {
+        ++report.candidates_skipped_misfit;
+        continue;
+      }
+      ++used;
+      for (int i = 0; i < n; ++i) log_likelihoods_[i] += std::log(candidate_likelihoods_[i]);
+    }
+    report.candidates = used;
+    if (used == 0) {
+      report.correction_seconds = threadCpuSeconds() - start;
+      return;
     }
     const double alpha = params_.min_ess_ratio > 0.0 ? guardExponent() : 1.0;
     report.exponent = alpha;
@@ -164,9 +184,13 @@ void TrajectoryFilter::correct(const rfid_sensor_model::Fingerprint& fingerprint
   report.correction_seconds = threadCpuSeconds() - start;
 }
 
+int TrajectoryFilter::row(const SimilarityCandidate& c, int query_size) const {
+  if (params_.similarity == Similarity::kEqu) return c.equ;
+  return rfid_sensor_model::FingerprintModel::jaccardRow(c.equ, query_size, c.size, table_->kMax());
+}
+
 double TrajectoryFilter::likelihood(const SimilarityCandidate& c, int query_size, double d) const {
-  if (params_.similarity == Similarity::kEqu) return table_->likelihood(c.equ, d);
-  return table_->likelihood(rfid_sensor_model::FingerprintModel::jaccardRow(c.equ, query_size, c.size, table_->kMax()), d);
+  return table_->likelihood(row(c, query_size), d);
 }
 
 double TrajectoryFilter::guardExponent() const {

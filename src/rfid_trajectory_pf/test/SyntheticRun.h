@@ -22,7 +22,11 @@ inline std::shared_ptr<const rfid_sensor_model::FingerprintModel> proximityModel
   std::vector<double> table;
   for (int k = 0; k <= k_max; ++k)
     for (int i = 0; i < bins; ++i) table.push_back(std::exp(-0.5 * std::pow(i * step / sigma, 2)) + 1e-3);
-  return std::make_shared<rfid_sensor_model::FingerprintModel>(k_max, step, bins, table);
+  // The Jaccard tables (rows = Jaccard bins) the same: the filter's default similarity needs them.
+  auto model = std::make_shared<rfid_sensor_model::FingerprintModel>(k_max, step, bins, table);
+  model->setJaccard(std::make_shared<rfid_sensor_model::FingerprintModel>(k_max, step, bins, table));
+  model->setTagJaccard(std::make_shared<rfid_sensor_model::FingerprintModel>(k_max, step, bins, table));
+  return model;
 }
 
 struct SyntheticRun {

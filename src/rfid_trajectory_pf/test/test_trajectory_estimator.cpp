@@ -81,6 +81,7 @@ std::shared_ptr<const rfid_sensor_model::FingerprintModel> modelLearnedOn(double
 FingerprintDensity densityAfter(double model_keys, int rounds, int keys, double tolerance = 1.5) {
   TrajectoryEstimatorParams p = params();
   p.density_tolerance = tolerance;
+  p.filter.similarity = Similarity::kEqu;  // a model with the EQU table only
   TrajectoryEstimator est(modelLearnedOn(model_keys), p);
   for (int i = 0; i <= rounds + 1; ++i) est.addOdometry(i, {0.1 * i, 0, 0});
   for (int i = 1; i <= rounds; ++i) {

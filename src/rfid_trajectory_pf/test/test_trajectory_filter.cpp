@@ -125,6 +125,7 @@ std::pair<int, int> revisitAfterTurn(double turn, double axis_tolerance) {
   TrajectoryFilterParams p;
   p.particles = 10;
   p.e_min = 3;
+  p.candidate_min_age = 10.0;  // the revisit is 20 s later
   p.candidate_axis_tolerance = axis_tolerance;
   p.motion = OdometryMotionParams{};
   p.motion.rot_per_rot = p.motion.rot_per_trans = p.motion.trans_per_trans = 0.0;
@@ -254,8 +255,11 @@ TEST(TrajectoryFilter, EssGuardLimitsWhatOneCorrectionThrowsAway) {
 TEST(TrajectoryFilter, JaccardSimilarityNeedsAModelWithJaccardTables) {
   TrajectoryFilterParams p = smallParams(10);
   p.similarity = Similarity::kTagJaccard;
+  // The EQU table alone, as in a model file written before the Jaccard tables existed.
+  const auto equ_only = std::make_shared<rfid_sensor_model::FingerprintModel>(
+      0, 0.1, 2, std::vector<double>{1.0, 1.0});
   try {
-    TrajectoryFilter f(test::proximityModel(0.7), p);
+    TrajectoryFilter f(equ_only, p);
     FAIL() << "a model without Jaccard tables was accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("similarity"), std::string::npos);
@@ -275,6 +279,7 @@ TEST(TrajectoryFilter, TagJaccardFindsARevisitSeenByOtherAntennas) {
   for (const Similarity s : {Similarity::kEqu, Similarity::kTagJaccard}) {
     TrajectoryFilterParams p = smallParams(20);
     p.e_min = 3;
+    p.candidate_min_age = 10.0;  // the revisit is 29 s later
     p.similarity = s;
     TrajectoryFilter f(model, p);
     f.reset({}, 0.0);

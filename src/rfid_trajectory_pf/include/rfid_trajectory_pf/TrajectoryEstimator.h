@@ -36,7 +36,8 @@ struct TrajectoryEstimatorParams {
   // odometry_noise (learned from the training run's odometry against its truth) when the model file has
   // one; false, or a model without it: the values of filter.motion.
   bool motion_from_model = true;
-  TrajectoryEstimate estimate = TrajectoryEstimate::kBest;
+  // Default smoothed: held-out office runs (doc/RESULTS.md, "Issue 18"); kBest = the paper.
+  TrajectoryEstimate estimate = TrajectoryEstimate::kSmoothed;
   OdometryTrackerParams odometry;
   std::vector<std::string> antennas;  // accepted antenna frames; empty = all queried ones
   // A round whose stamp odometry has not reached yet is processed with the newest odometry once a later

@@ -33,12 +33,16 @@ std::string similarityName(Similarity s);
 
 struct TrajectoryFilterParams {
   int particles = 1000;               // N
-  int e_min = 5;                      // minimal EQU of a similarity candidate (paper: 5)
+  // Minimal shared keys of a similarity candidate (paper: 5 tag/antenna pairs). Default 8 (with
+  // tag_jaccard: tags), chosen on held-out office runs (doc/RESULTS.md, "Issue 18").
+  int e_min = 8;
   int s_max = 1;                      // candidates used per correction (paper: 1)
   double resample_threshold = 0.05;   // resample when N_eff < threshold · N (paper: 5 %)
   // Fingerprints younger than this (s) are no candidates: the previous rounds, taken a few centimetres
   // away, always share the most tags and would take the s_max slots without telling anything about drift.
-  double candidate_min_age = 10.0;
+  // Default 60 s (held-out office runs): revisits 10–60 s old are the last few metres of the path, whose
+  // length odometry already knows; with a model learned elsewhere they bend it more than they correct it.
+  double candidate_min_age = 60.0;
   double oblivion_age = 0.0;          // s; > 0 forgets fingerprints older than this (paper's suggestion)
   // rad, (0, π/2]: a similarity candidate is used only if the particles' weighted mean heading change
   // since it was taken lies within this of 0 or of ±π. The antenna-wise EQU depends on heading, the model
@@ -47,13 +51,21 @@ struct TrajectoryFilterParams {
   // apart". Default π/2 = every candidate (the paper): on the tuning run π/4 is no better (doc/RESULTS.md,
   // "Accuracy investigation"), and it skips good candidates when the filter's heading is poor.
   double candidate_axis_tolerance = M_PI / 2;
-  Similarity similarity = Similarity::kEqu;
+  Similarity similarity = Similarity::kTagJaccard;  // held-out office runs; kEqu = the paper
   // Guard against a correction that does not fit (a model learned elsewhere, a wrong revisit): each
   // correction's likelihood is tempered, L^α with the largest α in (0, 1] for which N_eff after the
   // correction stays >= min_ess_ratio · N_eff before. Consistent evidence still accumulates over the
   // rounds of a revisit; one round cannot throw away more than (1 - min_ess_ratio) of the particles.
-  // 0 = off (the paper's Bayes update); [0, 1).
-  double min_ess_ratio = 0.0;
+  // 0 = off (the paper's Bayes update); [0, 1). Default 0.5: held-out office runs.
+  double min_ess_ratio = 0.5;
+  // Guard against a model that does not fit the place (a small room where every tag is seen from
+  // everywhere, a tag density unlike the training site's): a candidate is skipped when its likelihood
+  // averaged over the particles, Σ w_i p(s | d_i), is below min_evidence_ratio × the largest p(s | d) of its
+  // similarity s at any distance, i.e. when no particle is near where the model puts that similarity. A
+  // revisit after drift still counts (some particles are where the model says); a model that contradicts
+  // what all particles agree on (recent odometry) is not followed. 0 = off (the paper); [0, 1). Off by
+  // default: on the held-out office runs 0.1 changed nothing and 0.3 / 0.5 cost most closures.
+  double min_evidence_ratio = 0.0;
   std::uint64_t seed = 1;
   OdometryMotionParams motion;
   // Throws std::invalid_argument naming the parameter and its allowed range.
@@ -71,6 +83,7 @@ struct StepReport {
   int best_equ = 0;              // EQU of the best candidate (0 if none)
   double best_candidate_stamp = 0.0;  // when the best candidate's fingerprint was taken
   int candidates_skipped_turn = 0;  // candidates skipped by candidate_axis_tolerance
+  int candidates_skipped_misfit = 0;  // candidates skipped by min_evidence_ratio
   double exponent = 1.0;         // α the guard (min_ess_ratio) applied to this correction
   bool corrected = false;
   bool resampled = false;
@@ -119,6 +132,7 @@ class TrajectoryFilter {
  private:
   void correct(const rfid_sensor_model::Fingerprint& fingerprint, StepReport& report);
   void dropTurnedCandidates(StepReport& report);
+  int row(const SimilarityCandidate& c, int query_size) const;  // the table row of a candidate
   double likelihood(const SimilarityCandidate& c, int query_size, double d) const;
   // Tempering exponent for min_ess_ratio (log_likelihoods_ per particle, weights_ before the correction).
   double guardExponent() const;
@@ -136,6 +150,8 @@ class TrajectoryFilter {
   std::vector<double> weights_;      // normalized
   std::vector<double> log_weights_;  // scratch
   std::vector<double> log_likelihoods_;  // scratch: this correction's log-likelihood per particle
+  std::vector<double> candidate_likelihoods_;  // scratch: one candidate's likelihood per particle
+  std::vector<double> row_max_;  // largest value of each row of table_ (min_evidence_ratio)
   rfid_sensor_model::Fingerprint query_;  // scratch: the fingerprint in the key space of the similarity
   std::vector<double> stamps_;       // per step (depth)
   std::vector<AncestryTree::NodeId> ancestors_, resampled_;

@@ -33,7 +33,8 @@ const char* kUsage =
     "         [--candidate-axis-tolerance rad=pi/2 (every candidate)]\n"
     "         [--rot-per-rot a=0.05] [--rot-per-trans a=0.02] [--trans-per-trans a=0.02]\n"
     "         [--odometry-wait s=2] [--density-tolerance factor=1.5 (0 = off)]\n"
-    "         [--similarity equ|jaccard|tag_jaccard] [--min-ess-ratio r] [--estimate best|mean|smoothed]\n"
+    "         [--similarity equ|jaccard|tag_jaccard] [--min-ess-ratio r] [--min-evidence-ratio r]\n"
+    "         [--estimate best|mean|smoothed]\n"
     "         [--motion-from-model 0|1] [--estimates-out <prefix> (writes <prefix>.{best,mean,smoothed}.tum)]\n"
     "         [--odom-topic /odom] [--inventory-topic /rfid/inventory]\n"
     "         [--odometry-out <odom.tum>] [--stats-out <stats.json>] [--trace-out <steps.csv>] [--quiet]\n";
@@ -89,7 +90,7 @@ int main(int argc, char** argv) {
                                 "--rot-noise-scale", "--candidate-min-age", "--oblivion-age",
                                 "--resample-threshold", "--rot-per-rot", "--rot-per-trans",
                                 "--trans-per-trans", "--odom-topic", "--inventory-topic", "--odometry-out",
-                                "--stats-out", "--trace-out", "--similarity", "--min-ess-ratio", "--estimate",
+                                "--stats-out", "--trace-out", "--similarity", "--min-ess-ratio", "--min-evidence-ratio", "--estimate",
                                 "--motion-from-model", "--estimates-out"};
   for (const auto& [k, v] : args) {
     bool ok = false;
@@ -135,6 +136,7 @@ int main(int argc, char** argv) {
     p.odometry_wait = number(args, "--odometry-wait", p.odometry_wait);
     p.density_tolerance = number(args, "--density-tolerance", p.density_tolerance);
     f.min_ess_ratio = number(args, "--min-ess-ratio", f.min_ess_ratio);
+    f.min_evidence_ratio = number(args, "--min-evidence-ratio", f.min_evidence_ratio);
     if (args.count("--similarity")) f.similarity = rfid_trajectory_pf::parseSimilarity(args["--similarity"]);
     if (args.count("--estimate")) p.estimate = rfid_trajectory_pf::parseTrajectoryEstimate(args["--estimate"]);
     if (args.count("--motion-from-model")) {
@@ -224,7 +226,7 @@ int main(int argc, char** argv) {
     std::ostringstream json;
     const auto& motion = estimator.motionParams();
     json << "{\"similarity\": \"" << rfid_trajectory_pf::similarityName(f.similarity) << "\", \"estimate\": \""
-         << rfid_trajectory_pf::trajectoryEstimateName(p.estimate) << "\", \"min_ess_ratio\": " << f.min_ess_ratio
+         << rfid_trajectory_pf::trajectoryEstimateName(p.estimate) << "\", \"min_ess_ratio\": " << f.min_ess_ratio << ", \"min_evidence_ratio\": " << f.min_evidence_ratio
          << ", \"motion\": [" << motion.rot_per_rot << ", " << motion.rot_per_trans << ", " << motion.trans_per_trans
          << ", " << motion.trans_per_rot << "], \"particles\": " << f.particles << ", \"e_min\": " << f.e_min << ", \"s_max\": " << f.s_max
          << ", \"seed\": " << f.seed << ", \"rot_noise_scale\": " << p.rot_noise_scale

@@ -87,6 +87,7 @@ class TrajectoryPfNode {
     p.max_pending = readParam(pnh, "max_pending", p.max_pending, 1, 1000000);
     p.density_tolerance = readParam(pnh, "density_tolerance", p.density_tolerance, 0.0, 100.0);
     f.min_ess_ratio = readParam(pnh, "min_ess_ratio", f.min_ess_ratio, 0.0, 0.999);
+    f.min_evidence_ratio = readParam(pnh, "min_evidence_ratio", f.min_evidence_ratio, 0.0, 0.999);
     f.similarity = rfid_trajectory_pf::parseSimilarity(rfid_sensor_model::readParamChoice(
         pnh, "similarity", rfid_trajectory_pf::similarityName(f.similarity), {"equ", "jaccard", "tag_jaccard"}));
     p.estimate = rfid_trajectory_pf::parseTrajectoryEstimate(rfid_sensor_model::readParamChoice(

@@ -30,6 +30,10 @@ TUNE_SEED = 2
 HALVES = {"A": LOOPS[:6], "B": LOOPS[6:]}
 AXIS_PAPER = "1.5707963"  # candidate_axis_tolerance = pi/2: every similarity candidate, as the paper (default)
 AXIS_OPTION = "0.7853982"  # pi/4: the option that skips sideways revisits
+# The paper's method, whatever the shipped defaults are (since issue 18 they are not the paper's): every
+# run starts from these and its own flags override them (estimate_trajectory keeps the last value given).
+PAPER_FLAGS = ["--similarity", "equ", "--e-min", "5", "--s-max", "1", "--candidate-min-age", "10",
+               "--min-ess-ratio", "0", "--estimate", "best", "--motion-from-model", "0"]
 
 
 def sh(cmd):
@@ -75,7 +79,7 @@ def run_one(job):
     est = out_prefix + ".tum"
     stats = out_prefix + ".stats.json"
     cmd = [os.path.join(devel, "lib/rfid_trajectory_pf/estimate_trajectory"), "--bag", bag, "--model", model,
-           "--out", est, "--stats-out", stats, "--quiet"] + flags
+           "--out", est, "--stats-out", stats, "--quiet"] + PAPER_FLAGS + flags
     if with_odometry:
         cmd += ["--odometry-out", out_prefix + ".odom.tum"]
     t0 = time.time()

@@ -4,6 +4,8 @@
 #include <ctime>
 #include <cmath>
 #include <numeric>
+#include <tuple>
+#include <utility>
 #include <stdexcept>
 
 #include "rfid_trajectory_pf/SystematicResampler.h"
@@ -165,14 +167,36 @@ void TrajectoryFilter::correct(const rfid_sensor_model::Fingerprint& fingerprint
       report.correction_seconds = threadCpuSeconds() - start;
       return;
     }
-    const double alpha = params_.min_ess_ratio > 0.0 ? guardExponent() : 1.0;
+    // w · L^α, with L scaled by its largest value (one exp per particle); α = 1 unless the ESS guard
+    // finds that this correction would cut N_eff below min_ess_ratio of its value.
+    const double max_ll = *std::max_element(log_likelihoods_.begin(), log_likelihoods_.end());
+    const auto reweight = [&](double alpha, std::vector<double>& out) {
+      out.resize(n);
+      double sum = 0.0, sum_sq = 0.0;
+      for (int i = 0; i < n; ++i) {
+        const double v = weights_[i] * std::exp(alpha * (log_likelihoods_[i] - max_ll));
+        out[i] = v;
+        sum += v;
+        sum_sq += v * v;
+      }
+      return std::make_pair(sum, sum_sq);
+    };
+    auto [sum, sum_sq] = reweight(1.0, log_weights_);
+    double alpha = 1.0;
+    if (params_.min_ess_ratio > 0.0 && !(sum * sum >= params_.min_ess_ratio * effectiveSampleSize() * sum_sq)) {
+      alpha = guardExponent();
+      std::tie(sum, sum_sq) = reweight(alpha, log_weights_);
+    }
     report.exponent = alpha;
-    log_weights_.resize(n);
-    for (int i = 0; i < n; ++i) log_weights_[i] = std::log(weights_[i]) + alpha * log_likelihoods_[i];
-    const double max_log = *std::max_element(log_weights_.begin(), log_weights_.end());
-    double sum = 0.0;
-    for (int i = 0; i < n; ++i) sum += (weights_[i] = std::exp(log_weights_[i] - max_log));
-    for (auto& w : weights_) w /= sum;
+    if (sum > 1e-250) {
+      for (int i = 0; i < n; ++i) weights_[i] = log_weights_[i] / sum;
+    } else {  // every product underflowed: the same in log space
+      for (int i = 0; i < n; ++i) log_weights_[i] = std::log(weights_[i]) + alpha * log_likelihoods_[i];
+      const double max_log = *std::max_element(log_weights_.begin(), log_weights_.end());
+      double total = 0.0;
+      for (int i = 0; i < n; ++i) total += (weights_[i] = std::exp(log_weights_[i] - max_log));
+      for (auto& w : weights_) w /= total;
+    }
     report.corrected = true;
     ++corrections_;
     updateBest();
@@ -196,23 +220,37 @@ double TrajectoryFilter::likelihood(const SimilarityCandidate& c, int query_size
 double TrajectoryFilter::guardExponent() const {
   const int n = particleCount();
   const double max_ll = *std::max_element(log_likelihoods_.begin(), log_likelihoods_.end());
-  // N_eff of w · L^α relative to N_eff of w; w normalized.
-  const auto ess_after = [&](double alpha) {
+  // log N_eff of w · L^α (w normalized), one exp per particle.
+  const auto log_ess = [&](double alpha) {
     double s = 0.0, s2 = 0.0;
     for (int i = 0; i < n; ++i) {
       const double v = weights_[i] * std::exp(alpha * (log_likelihoods_[i] - max_ll));
       s += v;
       s2 += v * v;
     }
-    return s2 > 0.0 ? s * s / s2 : 0.0;
+    return s2 > 0.0 ? 2.0 * std::log(s) - std::log(s2) : -1e300;
   };
-  const double target = params_.min_ess_ratio * effectiveSampleSize();
-  if (ess_after(1.0) >= target) return 1.0;
-  // N_eff falls monotonically with α for a fixed likelihood: bisection, 12 halvings (α to 2.4e-4).
-  double lo = 0.0, hi = 1.0;
-  for (int k = 0; k < 12; ++k) {
-    const double mid = 0.5 * (lo + hi);
-    (ess_after(mid) >= target ? lo : hi) = mid;
+  const double log_target = std::log(params_.min_ess_ratio * effectiveSampleSize());
+  double hi = 1.0, g_hi = log_ess(1.0) - log_target;  // the caller found α = 1 infeasible; one pass more
+  if (g_hi >= 0.0) return 1.0;
+  // log N_eff falls monotonically and smoothly with α: false position (Illinois) between α = 0 (N_eff
+  // unchanged, g >= 0) and α = 1, keeping the feasible end; a few evaluations instead of a bisection's 12.
+  double lo = 0.0, g_lo = std::log(effectiveSampleSize()) - log_target;
+  int side = 0;
+  for (int k = 0; k < 8 && hi - lo > 1e-3; ++k) {
+    const double mid = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
+    const double g = log_ess(mid) - log_target;
+    if (g >= 0.0) {
+      lo = mid;
+      g_lo = g;
+      if (side == 1) g_hi *= 0.5;
+      side = 1;
+    } else {
+      hi = mid;
+      g_hi = g;
+      if (side == -1) g_lo *= 0.5;
+      side = -1;
+    }
   }
   return lo;
 }

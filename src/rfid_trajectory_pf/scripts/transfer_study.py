@@ -15,20 +15,14 @@ import glob
 import json
 import os
 import statistics
-import subprocess
 import sys
 from multiprocessing import Pool
+
+from reproduce_vorst import sh  # runs a command, exits with its stderr on failure
 
 PKG = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ROOT = os.path.dirname(os.path.dirname(PKG))
 ESTIMATES = ["best", "mean", "smoothed"]
-
-
-def sh(cmd):
-    res = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    if res.returncode != 0:
-        sys.exit("failed (%d): %s\n%s" % (res.returncode, " ".join(cmd), res.stderr))
-    return res.stdout
 
 
 def run_one(job):

@@ -184,7 +184,7 @@ void TrajectoryFilter::correct(const rfid_sensor_model::Fingerprint& fingerprint
     auto [sum, sum_sq] = reweight(1.0, log_weights_);
     double alpha = 1.0;
     if (params_.min_ess_ratio > 0.0 && !(sum * sum >= params_.min_ess_ratio * effectiveSampleSize() * sum_sq)) {
-      alpha = guardExponent();
+      alpha = guardExponent(sum, sum_sq);
       std::tie(sum, sum_sq) = reweight(alpha, log_weights_);
     }
     report.exponent = alpha;
@@ -217,7 +217,7 @@ double TrajectoryFilter::likelihood(const SimilarityCandidate& c, int query_size
   return table_->likelihood(row(c, query_size), d);
 }
 
-double TrajectoryFilter::guardExponent() const {
+double TrajectoryFilter::guardExponent(double sum1, double sum_sq1) const {
   const int n = particleCount();
   const double max_ll = *std::max_element(log_likelihoods_.begin(), log_likelihoods_.end());
   // log N_eff of w · L^α (w normalized), one exp per particle.
@@ -231,13 +231,28 @@ double TrajectoryFilter::guardExponent() const {
     return s2 > 0.0 ? 2.0 * std::log(s) - std::log(s2) : -1e300;
   };
   const double log_target = std::log(params_.min_ess_ratio * effectiveSampleSize());
-  double hi = 1.0, g_hi = log_ess(1.0) - log_target;  // the caller found α = 1 infeasible; one pass more
+  // α = 1 from the caller's pass (Σ v and Σ v², the same arithmetic as log_ess(1)), found infeasible.
+  double hi = 1.0, g_hi = (sum_sq1 > 0.0 ? 2.0 * std::log(sum1) - std::log(sum_sq1) : -1e300) - log_target;
   if (g_hi >= 0.0) return 1.0;
-  // log N_eff falls monotonically and smoothly with α: false position (Illinois) between α = 0 (N_eff
-  // unchanged, g >= 0) and α = 1, keeping the feasible end; a few evaluations instead of a bisection's 12.
-  double lo = 0.0, g_lo = std::log(effectiveSampleSize()) - log_target;
+  // log N_eff falls monotonically and smoothly with α. First guess from a Gaussian log-likelihood, for
+  // which N_eff(α) / N_eff(0) = exp(-α² Var_w(log L)) (one pass, no exp); then false position (Illinois)
+  // on the bracket, keeping the feasible end, until N_eff is within 2 % above the target.
+  double mean = 0.0, var = 0.0;
+  for (int i = 0; i < n; ++i) mean += weights_[i] * log_likelihoods_[i];
+  for (int i = 0; i < n; ++i) var += weights_[i] * (log_likelihoods_[i] - mean) * (log_likelihoods_[i] - mean);
+  double lo = 0.0, g_lo = -std::log(params_.min_ess_ratio);  // α = 0: N_eff unchanged
+  double guess = var > 0.0 ? std::sqrt(g_lo / var) : 0.5;
+  guess = std::clamp(guess, 1e-4, 0.999);
+  const double g_guess = log_ess(guess) - log_target;
+  if (g_guess >= 0.0) {
+    lo = guess;
+    g_lo = g_guess;
+  } else {
+    hi = guess;
+    g_hi = g_guess;
+  }
   int side = 0;
-  for (int k = 0; k < 8 && hi - lo > 1e-3; ++k) {
+  for (int k = 0; k < 8 && g_lo > 0.02 && hi - lo > 1e-4; ++k) {
     const double mid = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
     const double g = log_ess(mid) - log_target;
     if (g >= 0.0) {

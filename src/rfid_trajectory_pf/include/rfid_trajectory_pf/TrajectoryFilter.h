@@ -135,7 +135,8 @@ class TrajectoryFilter {
   int row(const SimilarityCandidate& c, int query_size) const;  // the table row of a candidate
   double likelihood(const SimilarityCandidate& c, int query_size, double d) const;
   // Tempering exponent for min_ess_ratio (log_likelihoods_ per particle, weights_ before the correction).
-  double guardExponent() const;
+  // sum1, sum_sq1: Σ w·L and Σ (w·L)² at α = 1 (L scaled by its largest value), already computed.
+  double guardExponent(double sum1, double sum_sq1) const;
   void resample();
   void updateBest();
 

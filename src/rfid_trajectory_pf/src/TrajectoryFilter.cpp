@@ -181,20 +181,20 @@ void TrajectoryFilter::correct(const rfid_sensor_model::Fingerprint& fingerprint
       }
       return std::make_pair(sum, sum_sq);
     };
-    auto [sum, sum_sq] = reweight(1.0, log_weights_);
+    auto [sum, sum_sq] = reweight(1.0, scratch_weights_);
     double alpha = 1.0;
     if (params_.min_ess_ratio > 0.0 && !(sum * sum >= params_.min_ess_ratio * effectiveSampleSize() * sum_sq)) {
       alpha = guardExponent(sum, sum_sq);
-      std::tie(sum, sum_sq) = reweight(alpha, log_weights_);
+      std::tie(sum, sum_sq) = reweight(alpha, scratch_weights_);
     }
     report.exponent = alpha;
     if (sum > 1e-250) {
-      for (int i = 0; i < n; ++i) weights_[i] = log_weights_[i] / sum;
+      for (int i = 0; i < n; ++i) weights_[i] = scratch_weights_[i] / sum;
     } else {  // every product underflowed: the same in log space
-      for (int i = 0; i < n; ++i) log_weights_[i] = std::log(weights_[i]) + alpha * log_likelihoods_[i];
-      const double max_log = *std::max_element(log_weights_.begin(), log_weights_.end());
+      for (int i = 0; i < n; ++i) scratch_weights_[i] = std::log(weights_[i]) + alpha * log_likelihoods_[i];
+      const double max_log = *std::max_element(scratch_weights_.begin(), scratch_weights_.end());
       double total = 0.0;
-      for (int i = 0; i < n; ++i) total += (weights_[i] = std::exp(log_weights_[i] - max_log));
+      for (int i = 0; i < n; ++i) total += (weights_[i] = std::exp(scratch_weights_[i] - max_log));
       for (auto& w : weights_) w /= total;
     }
     report.corrected = true;

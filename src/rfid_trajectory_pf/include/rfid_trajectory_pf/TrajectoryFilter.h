@@ -149,7 +149,7 @@ class TrajectoryFilter {
   FingerprintIndex index_;
   std::vector<AncestryTree::NodeId> leaves_;
   std::vector<double> weights_;      // normalized
-  std::vector<double> log_weights_;  // scratch
+  std::vector<double> scratch_weights_;  // scratch: the unnormalized new weights (log weights on underflow)
   std::vector<double> log_likelihoods_;  // scratch: this correction's log-likelihood per particle
   std::vector<double> candidate_likelihoods_;  // scratch: one candidate's likelihood per particle
   std::vector<double> row_max_;  // largest value of each row of table_ (min_evidence_ratio)

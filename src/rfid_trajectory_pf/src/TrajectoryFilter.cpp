@@ -4,6 +4,8 @@
 #include <ctime>
 #include <cmath>
 #include <numeric>
+#include <tuple>
+#include <utility>
 #include <stdexcept>
 
 #include "rfid_trajectory_pf/SystematicResampler.h"
@@ -18,6 +20,22 @@ void requireRange(const std::string& name, double value, double lo, double hi) {
 }
 }  // namespace
 
+Similarity parseSimilarity(const std::string& name) {
+  if (name == "equ") return Similarity::kEqu;
+  if (name == "jaccard") return Similarity::kJaccard;
+  if (name == "tag_jaccard") return Similarity::kTagJaccard;
+  throw std::invalid_argument("parameter similarity = '" + name + "' is none of equ, jaccard, tag_jaccard");
+}
+
+std::string similarityName(Similarity s) {
+  switch (s) {
+    case Similarity::kJaccard: return "jaccard";
+    case Similarity::kTagJaccard: return "tag_jaccard";
+    case Similarity::kEqu: break;
+  }
+  return "equ";
+}
+
 void TrajectoryFilterParams::validate() const {
   requireRange("particles", particles, 1, 1e7);
   requireRange("e_min", e_min, 1, 10000);
@@ -26,6 +44,8 @@ void TrajectoryFilterParams::validate() const {
   requireRange("candidate_min_age", candidate_min_age, 0.0, 1e9);
   requireRange("oblivion_age", oblivion_age, 0.0, 1e12);
   requireRange("candidate_axis_tolerance", candidate_axis_tolerance, 1e-6, M_PI / 2);
+  requireRange("min_ess_ratio", min_ess_ratio, 0.0, 0.999);
+  requireRange("min_evidence_ratio", min_evidence_ratio, 0.0, 0.999);
   motion.validate("motion.");
 }
 
@@ -33,6 +53,19 @@ TrajectoryFilter::TrajectoryFilter(std::shared_ptr<const rfid_sensor_model::Fing
                                    const TrajectoryFilterParams& params)
     : model_(std::move(model)), params_(params), motion_((params.validate(), params.motion)) {
   if (!model_) throw std::invalid_argument("TrajectoryFilter: no fingerprint model");
+  switch (params_.similarity) {
+    case Similarity::kEqu: table_ = model_.get(); break;
+    case Similarity::kJaccard: table_ = model_->jaccard().get(); break;
+    case Similarity::kTagJaccard: table_ = model_->tagJaccard().get(); break;
+  }
+  if (table_ == nullptr)
+    throw std::invalid_argument("parameter similarity = " + similarityName(params_.similarity) +
+                                ": the fingerprint model has no Jaccard tables (learned before they existed: "
+                                "relearn it with learn_fingerprint_model, or use similarity equ)");
+  row_max_.assign(table_->kMax() + 1, 0.0);
+  for (int k = 0; k <= table_->kMax(); ++k)
+    for (int c = 0; c < table_->distanceBins(); ++c)
+      row_max_[k] = std::max(row_max_[k], table_->table()[static_cast<std::size_t>(k) * table_->distanceBins() + c]);
   reset(Pose2D{}, 0.0);
 }
 
@@ -89,8 +122,20 @@ void TrajectoryFilter::correct(const rfid_sensor_model::Fingerprint& fingerprint
   // Candidates must be older than candidate_min_age: the ids are in time order, so this is a prefix.
   std::uint32_t end_id = index_.size();
   while (end_id > 0 && index_.stamp(end_id - 1) > stamp - params_.candidate_min_age) --end_id;
-  index_.findCandidates(fingerprint, params_.e_min, params_.s_max, end_id, candidates_);
-  index_.add(fingerprint, step_now);
+  const rfid_sensor_model::Fingerprint* query = &fingerprint;
+  if (params_.similarity == Similarity::kTagJaccard) {
+    // Tag keys: the antenna bits cleared, so a tag read by any antenna is one key.
+    query_.stamp = fingerprint.stamp;
+    query_.keys.clear();
+    for (const auto key : fingerprint.keys) query_.keys.push_back(key & ~rfid_sensor_model::TagAntennaKey{0xFFFF});
+    query_.normalize();
+    query = &query_;
+  }
+  const auto ranking =
+      params_.similarity == Similarity::kEqu ? CandidateRanking::kEqu : CandidateRanking::kJaccard;
+  index_.findCandidates(*query, params_.e_min, params_.s_max, end_id, candidates_, ranking);
+  index_.add(*query, step_now);
+  const int query_size = static_cast<int>(query->keys.size());
 
   // π/2 (to the 10 digits a parameter file holds) keeps every candidate: no need to walk the tree for it.
   if (params_.candidate_axis_tolerance < M_PI / 2 - 1e-9) dropTurnedCandidates(report);
@@ -99,19 +144,59 @@ void TrajectoryFilter::correct(const rfid_sensor_model::Fingerprint& fingerprint
     report.best_equ = candidates_.front().equ;
     report.best_candidate_stamp = index_.stamp(candidates_.front().fingerprint);
     const int n = particleCount();
-    log_weights_.resize(n);
-    for (int i = 0; i < n; ++i) log_weights_[i] = std::log(weights_[i]);
+    log_likelihoods_.assign(n, 0.0);
+    candidate_likelihoods_.resize(n);
+    int used = 0;
     for (const auto& c : candidates_) {
       tree_.ancestorsAt(leaves_, index_.step(c.fingerprint), ancestors_);
+      double evidence = 0.0;
       for (int i = 0; i < n; ++i) {
         const double d = distance(tree_.pose(ancestors_[i]), tree_.pose(leaves_[i]));
-        log_weights_[i] += std::log(model_->likelihood(c.equ, d));
+        evidence += weights_[i] * (candidate_likelihoods_[i] = likelihood(c, query_size, d));
       }
+      if (params_.min_evidence_ratio > 0.0 &&
+          evidence < params_.min_evidence_ratio * row_max_[std::clamp(row(c, query_size), 0, table_->kMax())]) {
+        ++report.candidates_skipped_misfit;
+        continue;
+      }
+      ++used;
+      for (int i = 0; i < n; ++i) log_likelihoods_[i] += std::log(candidate_likelihoods_[i]);
     }
-    const double max_log = *std::max_element(log_weights_.begin(), log_weights_.end());
-    double sum = 0.0;
-    for (int i = 0; i < n; ++i) sum += (weights_[i] = std::exp(log_weights_[i] - max_log));
-    for (auto& w : weights_) w /= sum;
+    report.candidates = used;
+    if (used == 0) {
+      report.correction_seconds = threadCpuSeconds() - start;
+      return;
+    }
+    // w · L^α, with L scaled by its largest value (one exp per particle); α = 1 unless the ESS guard
+    // finds that this correction would cut N_eff below min_ess_ratio of its value.
+    const double max_ll = *std::max_element(log_likelihoods_.begin(), log_likelihoods_.end());
+    const auto reweight = [&](double alpha, std::vector<double>& out) {
+      out.resize(n);
+      double sum = 0.0, sum_sq = 0.0;
+      for (int i = 0; i < n; ++i) {
+        const double v = weights_[i] * std::exp(alpha * (log_likelihoods_[i] - max_ll));
+        out[i] = v;
+        sum += v;
+        sum_sq += v * v;
+      }
+      return std::make_pair(sum, sum_sq);
+    };
+    auto [sum, sum_sq] = reweight(1.0, scratch_weights_);
+    double alpha = 1.0;
+    if (params_.min_ess_ratio > 0.0 && !(sum * sum >= params_.min_ess_ratio * effectiveSampleSize() * sum_sq)) {
+      alpha = guardExponent(sum, sum_sq);
+      std::tie(sum, sum_sq) = reweight(alpha, scratch_weights_);
+    }
+    report.exponent = alpha;
+    if (sum > 1e-250) {
+      for (int i = 0; i < n; ++i) weights_[i] = scratch_weights_[i] / sum;
+    } else {  // every product underflowed: the same in log space
+      for (int i = 0; i < n; ++i) scratch_weights_[i] = std::log(weights_[i]) + alpha * log_likelihoods_[i];
+      const double max_log = *std::max_element(scratch_weights_.begin(), scratch_weights_.end());
+      double total = 0.0;
+      for (int i = 0; i < n; ++i) total += (weights_[i] = std::exp(scratch_weights_[i] - max_log));
+      for (auto& w : weights_) w /= total;
+    }
     report.corrected = true;
     ++corrections_;
     updateBest();
@@ -121,6 +206,112 @@ void TrajectoryFilter::correct(const rfid_sensor_model::Fingerprint& fingerprint
     }
   }
   report.correction_seconds = threadCpuSeconds() - start;
+}
+
+int TrajectoryFilter::row(const SimilarityCandidate& c, int query_size) const {
+  if (params_.similarity == Similarity::kEqu) return c.equ;
+  return rfid_sensor_model::FingerprintModel::jaccardRow(c.equ, query_size, c.size, table_->kMax());
+}
+
+double TrajectoryFilter::likelihood(const SimilarityCandidate& c, int query_size, double d) const {
+  return table_->likelihood(row(c, query_size), d);
+}
+
+double TrajectoryFilter::guardExponent(double sum1, double sum_sq1) const {
+  const int n = particleCount();
+  const double max_ll = *std::max_element(log_likelihoods_.begin(), log_likelihoods_.end());
+  // log N_eff of w · L^α (w normalized), one exp per particle.
+  const auto log_ess = [&](double alpha) {
+    double s = 0.0, s2 = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double v = weights_[i] * std::exp(alpha * (log_likelihoods_[i] - max_ll));
+      s += v;
+      s2 += v * v;
+    }
+    return s2 > 0.0 ? 2.0 * std::log(s) - std::log(s2) : -1e300;
+  };
+  const double log_target = std::log(params_.min_ess_ratio * effectiveSampleSize());
+  // α = 1 from the caller's pass (Σ v and Σ v², the same arithmetic as log_ess(1)), found infeasible.
+  double hi = 1.0, g_hi = (sum_sq1 > 0.0 ? 2.0 * std::log(sum1) - std::log(sum_sq1) : -1e300) - log_target;
+  if (g_hi >= 0.0) return 1.0;
+  // log N_eff falls monotonically and smoothly with α. First guess from a Gaussian log-likelihood, for
+  // which N_eff(α) / N_eff(0) = exp(-α² Var_w(log L)) (one pass, no exp); then false position (Illinois)
+  // on the bracket, keeping the feasible end, until N_eff is within 2 % above the target.
+  double mean = 0.0, var = 0.0;
+  for (int i = 0; i < n; ++i) mean += weights_[i] * log_likelihoods_[i];
+  for (int i = 0; i < n; ++i) var += weights_[i] * (log_likelihoods_[i] - mean) * (log_likelihoods_[i] - mean);
+  double lo = 0.0, g_lo = -std::log(params_.min_ess_ratio);  // α = 0: N_eff unchanged
+  double guess = var > 0.0 ? std::sqrt(g_lo / var) : 0.5;
+  guess = std::clamp(guess, 1e-4, 0.999);
+  const double g_guess = log_ess(guess) - log_target;
+  if (g_guess >= 0.0) {
+    lo = guess;
+    g_lo = g_guess;
+  } else {
+    hi = guess;
+    g_hi = g_guess;
+  }
+  int side = 0;
+  for (int k = 0; k < 8 && g_lo > 0.02 && hi - lo > 1e-4; ++k) {
+    const double mid = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
+    const double g = log_ess(mid) - log_target;
+    if (g >= 0.0) {
+      lo = mid;
+      g_lo = g;
+      if (side == 1) g_hi *= 0.5;
+      side = 1;
+    } else {
+      hi = mid;
+      g_hi = g;
+      if (side == -1) g_lo *= 0.5;
+      side = -1;
+    }
+  }
+  return lo;
+}
+
+std::vector<StampedPose2D> TrajectoryFilter::smoothedTrajectory() const {
+  const std::size_t steps = stamps_.size();
+  std::vector<Pose2D> increments(steps);  // weighted mean increment from step j - 1 to j
+  // One entry per distinct node of the current depth with the summed weight of the particles below it.
+  std::vector<AncestryTree::NodeId> nodes(leaves_.begin(), leaves_.end()), next;
+  std::vector<double> mass(weights_.begin(), weights_.end()), next_mass;
+  std::vector<int> slot(tree_.poolSize(), -1);
+  Pose2D root;
+  for (std::size_t depth = steps; depth-- > 0;) {
+    next.clear();
+    next_mass.clear();
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      int& s = slot[nodes[k]];
+      if (s < 0) {
+        s = static_cast<int>(next.size());
+        next.push_back(nodes[k]);
+        next_mass.push_back(0.0);
+      }
+      next_mass[s] += mass[k];
+    }
+    for (const auto id : next) slot[id] = -1;
+    nodes.swap(next);
+    mass.swap(next_mass);
+    if (depth == 0) {
+      root = tree_.pose(nodes.front());  // one root: every particle starts there
+      break;
+    }
+    double dx = 0, dy = 0, dth = 0, total = 0;
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      const Pose2D u = between(tree_.pose(tree_.parent(nodes[k])), tree_.pose(nodes[k]));
+      dx += mass[k] * u.x;
+      dy += mass[k] * u.y;
+      dth += mass[k] * u.theta;  // increments are small turns: no wrap-around to average across
+      total += mass[k];
+    }
+    increments[depth] = {dx / total, dy / total, dth / total};
+    for (auto& id : nodes) id = tree_.parent(id);
+  }
+  std::vector<StampedPose2D> out(steps);
+  out[0] = {stamps_[0], root};
+  for (std::size_t j = 1; j < steps; ++j) out[j] = {stamps_[j], compose(out[j - 1].pose, increments[j])};
+  return out;
 }
 
 void TrajectoryFilter::dropTurnedCandidates(StepReport& report) {

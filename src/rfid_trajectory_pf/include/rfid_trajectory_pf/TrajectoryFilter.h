@@ -21,14 +21,28 @@
 
 namespace rfid_trajectory_pf {
 
+// Which similarity of two fingerprints the correction uses, and so which table of the model.
+enum class Similarity {
+  kEqu,         // shared tag/antenna pairs, p(Z = k | d) (the paper)
+  kJaccard,     // shared / (n_i + n_j - shared) over tag/antenna pairs: less dependent on the tags per round
+  kTagJaccard,  // the same over tags, whichever antenna read them: also revisits at any heading
+};
+// "equ", "jaccard", "tag_jaccard"; throws std::invalid_argument naming `similarity` and the allowed values.
+Similarity parseSimilarity(const std::string& name);
+std::string similarityName(Similarity s);
+
 struct TrajectoryFilterParams {
   int particles = 1000;               // N
-  int e_min = 5;                      // minimal EQU of a similarity candidate (paper: 5)
+  // Minimal shared keys of a similarity candidate (paper: 5 tag/antenna pairs). Default 8 (with
+  // tag_jaccard: tags), chosen on held-out office runs (doc/RESULTS.md, "Issue 18").
+  int e_min = 8;
   int s_max = 1;                      // candidates used per correction (paper: 1)
   double resample_threshold = 0.05;   // resample when N_eff < threshold · N (paper: 5 %)
   // Fingerprints younger than this (s) are no candidates: the previous rounds, taken a few centimetres
   // away, always share the most tags and would take the s_max slots without telling anything about drift.
-  double candidate_min_age = 10.0;
+  // Default 60 s (held-out office runs): revisits 10–60 s old are the last few metres of the path, whose
+  // length odometry already knows; with a model learned elsewhere they bend it more than they correct it.
+  double candidate_min_age = 60.0;
   double oblivion_age = 0.0;          // s; > 0 forgets fingerprints older than this (paper's suggestion)
   // rad, (0, π/2]: a similarity candidate is used only if the particles' weighted mean heading change
   // since it was taken lies within this of 0 or of ±π. The antenna-wise EQU depends on heading, the model
@@ -37,6 +51,21 @@ struct TrajectoryFilterParams {
   // apart". Default π/2 = every candidate (the paper): on the tuning run π/4 is no better (doc/RESULTS.md,
   // "Accuracy investigation"), and it skips good candidates when the filter's heading is poor.
   double candidate_axis_tolerance = M_PI / 2;
+  Similarity similarity = Similarity::kTagJaccard;  // held-out office runs; kEqu = the paper
+  // Guard against a correction that does not fit (a model learned elsewhere, a wrong revisit): each
+  // correction's likelihood is tempered, L^α with the largest α in (0, 1] for which N_eff after the
+  // correction stays >= min_ess_ratio · N_eff before. Consistent evidence still accumulates over the
+  // rounds of a revisit; one round cannot throw away more than (1 - min_ess_ratio) of the particles.
+  // 0 = off (the paper's Bayes update); [0, 1). Default 0.5: held-out office runs.
+  double min_ess_ratio = 0.5;
+  // Guard against a model that does not fit the place (a small room where every tag is seen from
+  // everywhere, a tag density unlike the training site's): a candidate is skipped when its likelihood
+  // averaged over the particles, Σ w_i p(s | d_i), is below min_evidence_ratio × the largest p(s | d) of its
+  // similarity s at any distance, i.e. when no particle is near where the model puts that similarity. A
+  // revisit after drift still counts (some particles are where the model says); a model that contradicts
+  // what all particles agree on (recent odometry) is not followed. 0 = off (the paper); [0, 1). Off by
+  // default: on the held-out office runs 0.1 changed nothing and 0.3 / 0.5 cost most closures.
+  double min_evidence_ratio = 0.0;
   std::uint64_t seed = 1;
   OdometryMotionParams motion;
   // Throws std::invalid_argument naming the parameter and its allowed range.
@@ -54,6 +83,8 @@ struct StepReport {
   int best_equ = 0;              // EQU of the best candidate (0 if none)
   double best_candidate_stamp = 0.0;  // when the best candidate's fingerprint was taken
   int candidates_skipped_turn = 0;  // candidates skipped by candidate_axis_tolerance
+  int candidates_skipped_misfit = 0;  // candidates skipped by min_evidence_ratio
+  double exponent = 1.0;         // α the guard (min_ess_ratio) applied to this correction
   bool corrected = false;
   bool resampled = false;
   double effective_sample_size = 0.0;
@@ -83,6 +114,12 @@ class TrajectoryFilter {
   Pose2D particlePose(int i) const { return tree_.pose(leaves_[i]); }
   std::vector<StampedPose2D> particleTrajectory(int i) const;
   std::vector<StampedPose2D> bestTrajectory() const { return particleTrajectory(best_); }
+  // The smoothed trajectory, one pose per step: each step's increment (robot frame) averaged over the
+  // particles' whole trajectories with their current weights, composed from x_0. A late loop closure moves
+  // it all the way back (the weights are today's), and, unlike the mean of the poses, it does not shrink
+  // a path whose particles differ in heading (a mean of rotated copies is shorter than each), so without
+  // corrections it is the odometry itself. Cost: the distinct tree nodes alive.
+  std::vector<StampedPose2D> smoothedTrajectory() const;
   // Weighted mean pose (circular mean of heading) and the 3×3 covariance of (x, y, θ), row-major.
   void meanAndCovariance(Pose2D& mean, double covariance[9]) const;
 
@@ -95,10 +132,16 @@ class TrajectoryFilter {
  private:
   void correct(const rfid_sensor_model::Fingerprint& fingerprint, StepReport& report);
   void dropTurnedCandidates(StepReport& report);
+  int row(const SimilarityCandidate& c, int query_size) const;  // the table row of a candidate
+  double likelihood(const SimilarityCandidate& c, int query_size, double d) const;
+  // Tempering exponent for min_ess_ratio (log_likelihoods_ per particle, weights_ before the correction).
+  // sum1, sum_sq1: Σ w·L and Σ (w·L)² at α = 1 (L scaled by its largest value), already computed.
+  double guardExponent(double sum1, double sum_sq1) const;
   void resample();
   void updateBest();
 
   std::shared_ptr<const rfid_sensor_model::FingerprintModel> model_;
+  const rfid_sensor_model::FingerprintModel* table_ = nullptr;  // the table of params_.similarity
   TrajectoryFilterParams params_;
   OdometryMotionModel motion_;
   std::mt19937_64 rng_;
@@ -106,7 +149,11 @@ class TrajectoryFilter {
   FingerprintIndex index_;
   std::vector<AncestryTree::NodeId> leaves_;
   std::vector<double> weights_;      // normalized
-  std::vector<double> log_weights_;  // scratch
+  std::vector<double> scratch_weights_;  // scratch: the unnormalized new weights (log weights on underflow)
+  std::vector<double> log_likelihoods_;  // scratch: this correction's log-likelihood per particle
+  std::vector<double> candidate_likelihoods_;  // scratch: one candidate's likelihood per particle
+  std::vector<double> row_max_;  // largest value of each row of table_ (min_evidence_ratio)
+  rfid_sensor_model::Fingerprint query_;  // scratch: the fingerprint in the key space of the similarity
   std::vector<double> stamps_;       // per step (depth)
   std::vector<AncestryTree::NodeId> ancestors_, resampled_;
   std::vector<SimilarityCandidate> candidates_;

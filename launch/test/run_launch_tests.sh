@@ -32,6 +32,11 @@ write_skipped() {  # <name> <reason>: one skipped JUnit case, counted by scripts
 <testsuite name="$1" tests="1" errors="0" failures="0" skipped="1"><testcase classname="launch.$1" name="$1"><skipped message="$reason"/></testcase></testsuite>
 XML
 }
+# A test that serves TCP (the simulated LLRP reader) declares <arg name="port">: it gets a port that is free
+# now, so that two suites on one machine (rostest's random master ports allow that) never share a reader.
+free_port() {
+  /usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1]); s.close()'
+}
 skipped=()
 mkdir -p "$results/launch"
 for test_file in "$here"/*.test; do
@@ -44,8 +49,10 @@ for test_file in "$here"/*.test; do
     continue
   fi
   # launch/ is no ROS package: --pkgdir/--package name it for rostest's result files.
+  test_args=()
+  if grep -q '<arg name="port"' "$test_file"; then test_args+=("port:=$(free_port)"); fi
   if rostest --pkgdir="$root/launch" --package=launch --results-base-dir="$results" \
-       --results-filename="$name.xml" "$test_file"; then
+       --results-filename="$name.xml" "$test_file" "${test_args[@]}"; then
     echo "run_launch_tests.sh: $name: PASS ($((SECONDS - start)) s)"
     passed=$((passed + 1))
   else

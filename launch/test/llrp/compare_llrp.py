@@ -7,10 +7,14 @@ LLRP messages into ~llrp_topic. Once ~rounds rounds have come both ways:
     resolution, 2 pi / 4096); and no direct round after the first LLRP one is missing from LLRP (but the
     last ~max_in_flight, on their way when the test stopped);
  2. the tag map of map_tags (the tag mapper's offline twin, --seed 0) on a bag of the LLRP rounds equals
-    the map on a bag of the direct rounds (same rounds, same tf) within ~tolerance (m).
+    the map on a bag of the direct rounds (same rounds, same tf) within ~tolerance (m). The direct rounds'
+    stamps go into their bag at the protocol's resolution (1 us, what a reader reports): the particle
+    filter's resampling is discontinuous in its input, so the sub-microsecond differences alone moved
+    tags by up to 2.7 mm in one run of 3; point 1 has already checked that nothing else differs.
 Started by launch-prefix (launch/ is no ROS package): the placeholder executable path in argv is dropped.
 """
 import bisect
+import copy
 import math
 import os
 import subprocess
@@ -35,6 +39,20 @@ def key(stamp):
     """Microseconds, from the integer seconds and nanoseconds (to_sec() of a wall-clock stamp is only good
     to ~0.2 us)."""
     return stamp.secs * 1000000 + int(round(stamp.nsecs / 1000.0))
+
+
+def to_microseconds(stamp):
+    us = key(stamp)
+    return rospy.Time(us // 1000000, (us % 1000000) * 1000)
+
+
+def at_reader_resolution(m):
+    """A copy of round m with every stamp rounded to the microsecond."""
+    q = copy.deepcopy(m)
+    q.header.stamp = to_microseconds(q.header.stamp)
+    for r in q.reads:
+        r.stamp = to_microseconds(r.stamp)
+    return q
 
 
 def match(direct, llrp):
@@ -144,7 +162,7 @@ class LlrpAgreement(unittest.TestCase):
         self.assertGreater(reads, 100, "too few reads to compare")
 
         work = tempfile.mkdtemp(prefix="llrp_agreement_")
-        self.write_bag(os.path.join(work, "direct.bag"), [direct[k] for k in common])
+        self.write_bag(os.path.join(work, "direct.bag"), [at_reader_resolution(direct[k]) for k in common])
         self.write_bag(os.path.join(work, "llrp.bag"), [llrp[pairs[k]] for k in common])
         a = self.map_tags(os.path.join(work, "direct.bag"), os.path.join(work, "direct.yaml"))
         b = self.map_tags(os.path.join(work, "llrp.bag"), os.path.join(work, "llrp.yaml"))

@@ -74,7 +74,9 @@ std::vector<InventoryRound> everyRead(double t0, double t1, const std::vector<Ta
     for (const auto& tag : tags) {
       for (const char* a : {"side", "back"}) {
         const int cell = model->cellIndex(antennaPose(a, xAt(t)).inverse() * tag.position);
-        if (u(rng) >= model->detectionProbability(cell)) continue;
+        // This reader reads only inside the modelled lobe (outside it the model has a floor probability
+        // but no RSS cell to draw from).
+        if (cell < 0 || u(rng) >= model->detectionProbability(cell)) continue;
         const int reads = 1 + extra(rng);
         const double fading = noise(rng);  // the round's reads are milliseconds apart: they share the fading
         for (int k = 0; k < reads; ++k) {

@@ -18,8 +18,11 @@ add_library(rfid_tag_mapper
   src/ChiSquareQuantile.cpp
   src/MapCalibration.cpp
   src/KldSampler.cpp
+  src/SiteZones.cpp
   src/TagFilter.cpp
+  src/TagMapExport.cpp
   src/TagMapFile.cpp
+  src/TagMapMerger.cpp
   src/TagMapper.cpp
 )
 target_include_directories(rfid_tag_mapper PUBLIC include)
@@ -33,7 +36,8 @@ if(RFID_BUILD_NODES)
   target_include_directories(map_tags SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   add_dependencies(map_tags ${catkin_EXPORTED_TARGETS})
 
-  add_executable(rfid_tag_mapper_node src/nodes/rfid_tag_mapper_node.cpp src/nodes/TagMapperNode.cpp)
+  add_executable(rfid_tag_mapper_node src/nodes/rfid_tag_mapper_node.cpp src/nodes/TagMapperNode.cpp
+    src/nodes/TagMapMessages.cpp)
   set_target_properties(rfid_tag_mapper_node PROPERTIES OUTPUT_NAME rfid_tag_mapper)
   target_link_libraries(rfid_tag_mapper_node rfid_tag_mapper rfid_sensor_model_ros ${catkin_LIBRARIES})
   target_include_directories(rfid_tag_mapper_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
@@ -42,11 +46,20 @@ if(RFID_BUILD_NODES)
   add_executable(evaluate_map src/cli/evaluate_map.cpp)
   target_link_libraries(evaluate_map rfid_tag_mapper)
 
+  # The site map from N shard mappers (issue 20), and the map files' merge / CSV / query tool.
+  add_executable(tag_map_merger src/nodes/tag_map_merger_node.cpp src/nodes/TagMapMergerNode.cpp
+    src/nodes/TagMapMessages.cpp)
+  target_link_libraries(tag_map_merger rfid_tag_mapper rfid_sensor_model_ros ${catkin_LIBRARIES})
+  target_include_directories(tag_map_merger SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  add_dependencies(tag_map_merger ${catkin_EXPORTED_TARGETS})
+  add_executable(tag_map_tool src/cli/tag_map_tool.cpp)
+  target_link_libraries(tag_map_tool rfid_tag_mapper)
+
   find_package(benchmark REQUIRED)
   add_executable(bench_rfid_tag_mapper bench/bench_rfid_tag_mapper.cpp)
   target_link_libraries(bench_rfid_tag_mapper rfid_tag_mapper benchmark::benchmark)
 
-  install(TARGETS rfid_tag_mapper_node map_tags evaluate_map RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  install(TARGETS rfid_tag_mapper_node map_tags evaluate_map tag_map_merger tag_map_tool RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 endif()
 
@@ -58,6 +71,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_read_rate.cpp
     test/test_tag_filter.cpp
     test/test_tag_map_file.cpp
+    test/test_tag_map_merger.cpp
     test/test_tag_mapper.cpp
   )
   target_link_libraries(test_rfid_tag_mapper_core rfid_tag_mapper gtest_main)

@@ -20,3 +20,8 @@ bool converged
 
 # True once the tag's reads stopped fitting its estimate (it was moved) and it was re-mapped from scratch.
 bool moved
+
+# Stamps (s, the clock of the inventories) of the tag's first and last detection; -1 when unknown (a tag
+# resumed from a map file written before they were kept).
+float64 first_seen
+float64 last_seen

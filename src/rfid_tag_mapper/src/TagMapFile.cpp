@@ -127,6 +127,10 @@ std::string tagMapToYaml(const std::vector<TagEstimate>& tags, const std::string
     e << YAML::Key << "detections" << YAML::Value << t.detections;
     // Optional (only for tags found moved): older readers of the fixed four-key schema read every other tag.
     if (t.moves > 0) e << YAML::Key << "moves" << YAML::Value << t.moves;
+    // Optional as well (stamps of the first and last detection, s): maps written before they were kept
+    // still load, as tags with unknown times.
+    if (t.first_seen >= 0.0) e << YAML::Key << "first_seen" << YAML::Value << t.first_seen;
+    if (t.last_seen >= 0.0) e << YAML::Key << "last_seen" << YAML::Value << t.last_seen;
     e << YAML::EndMap;
     out += (i == 0 ? "\n  " : ",\n  ") + std::string(e.c_str());
   }
@@ -186,13 +190,23 @@ std::vector<TagEstimate> loadTagMap(const std::string& path, std::string* frame)
     const YAML::Node detections = n["detections"];
     if (!detections) r.fail(n, where + ".detections", "missing");
     t.detections = r.count(detections, where + ".detections");
+    std::vector<std::string> keys = {"epc", "position", "covariance", "detections"};
     const YAML::Node moves = n["moves"];
     if (moves) {
       t.moves = static_cast<int>(std::min<long long>(r.count(moves, where + ".moves"), 1000000000LL));
-      r.checkKeys(n, where, {"epc", "position", "covariance", "detections", "moves"});
-    } else {
-      r.checkKeys(n, where, {"epc", "position", "covariance", "detections"});
+      keys.push_back("moves");
     }
+    for (const auto& [key, value] : {std::make_pair("first_seen", &t.first_seen), std::make_pair("last_seen", &t.last_seen)}) {
+      const YAML::Node stamp = n[key];
+      if (!stamp) continue;
+      *value = r.finite(stamp, where + "." + key);
+      if (*value < 0.0) r.fail(stamp, where + "." + key, "must be >= 0 s, got " + stamp.Scalar());
+      keys.push_back(key);
+    }
+    if (t.first_seen >= 0.0 && t.last_seen >= 0.0 && t.last_seen < t.first_seen) {
+      r.fail(n, where, "last_seen is before first_seen");
+    }
+    r.checkKeys(n, where, keys);
     t.converged = true;
     tags.push_back(std::move(t));
   }

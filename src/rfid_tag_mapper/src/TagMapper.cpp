@@ -97,16 +97,15 @@ RoundStatus TagMapper::processRound(const rfid_sensor_model::InventoryRound& rou
     ++stats_.time_jumps_back;
   }
   last_stamp_ = round.stamp;
-  const auto allowed = [&](const std::string& frame) {
-    return params_.antennas.empty() ||
-           std::find(params_.antennas.begin(), params_.antennas.end(), frame) != params_.antennas.end();
-  };
+  const auto allowed = [&](const std::string& frame) { return usesAntenna(frame); };
+  updateAntennaTracks(round, poses);
 
   // Valid detections grouped by tag (ordered by EPC: deterministic), and every antenna that saw the tag.
   struct TagReads {
     std::vector<DetectionInput> detections;
     std::vector<const std::string*> frames;  // antenna of each detection
     std::set<std::string> seen_by;
+    double first_stamp = 0.0, last_stamp = 0.0;  // of the detections
   };
   std::map<std::string, TagReads> by_tag;
   for (const auto& read : round.reads) {
@@ -146,6 +145,8 @@ RoundStatus TagMapper::processRound(const rfid_sensor_model::InventoryRound& rou
       ++stats_.detections_too_close;
       continue;
     }
+    if (entry.detections.empty() || stamp < entry.first_stamp) entry.first_stamp = stamp;
+    if (entry.detections.empty() || stamp > entry.last_stamp) entry.last_stamp = stamp;
     entry.detections.push_back(DetectionInput{table, *pose, read.rssi, 1.0f});
     entry.frames.push_back(&read.antenna);
   }
@@ -188,6 +189,8 @@ RoundStatus TagMapper::processRound(const rfid_sensor_model::InventoryRound& rou
     Work work;
     work.epc = epc;
     work.detections = std::move(entry.detections);
+    work.first_stamp = entry.first_stamp;
+    work.last_stamp = entry.last_stamp;
     // Sect. VI: only a tag detected in this round gets the non-detections of the other antennas.
     for (const auto& [frame, miss] : queried) {
       if (entry.seen_by.count(frame) != 0) continue;
@@ -224,17 +227,69 @@ double TagMapper::stretchFraction(const Eigen::Isometry3d& from, const Eigen::Is
   return moved / params_.decorrelation_length + turned / params_.decorrelation_angle;
 }
 
-double TagMapper::decorrelationWeight(const std::string& epc, const std::string& frame, const Eigen::Isometry3d& pose) {
-  // The antenna's own motion since its previous round (0 for its first round).
+bool TagMapper::usesAntenna(const std::string& frame) const {
+  return params_.antennas.empty() ||
+         std::find(params_.antennas.begin(), params_.antennas.end(), frame) != params_.antennas.end();
+}
+
+void TagMapper::moveTrack(const std::string& frame, const Eigen::Isometry3d& pose) {
   AntennaTrack& track = antenna_tracks_[frame];
-  if (track.round != stats_.rounds) {
-    if (track.round >= 0) {
-      track.previous = track.current;
-      track.has_previous = true;
-    }
-    track.current = pose;
-    track.round = stats_.rounds;
+  if (track.round == stats_.rounds) return;
+  if (track.round >= 0) {
+    track.previous = track.current;
+    track.has_previous = true;
   }
+  track.current = pose;
+  track.round = stats_.rounds;
+}
+
+void TagMapper::updateAntennaTracks(const rfid_sensor_model::InventoryRound& round, const PoseLookup& poses) {
+  if (params_.update != UpdateRule::kDecorrelated) return;
+  // The pose a single mapper's first weight of the round would take for each antenna: its first usable
+  // detection in EPC order (then read order), at the read's stamp; an antenna without one that is queried
+  // gets its non-detection pose (round stamp) when some tag of the round was read by another antenna only.
+  std::vector<std::size_t> usable;
+  for (std::size_t i = 0; i < round.reads.size(); ++i) {
+    const auto& read = round.reads[i];
+    if (!usesAntenna(read.antenna) || tableFor(read.antenna) == nullptr) continue;
+    if (!std::isnan(read.rssi) && !(read.rssi >= params_.rss_min && read.rssi <= params_.rss_max)) continue;
+    usable.push_back(i);
+  }
+  std::stable_sort(usable.begin(), usable.end(),
+                   [&](std::size_t a, std::size_t b) { return round.reads[a].epc < round.reads[b].epc; });
+  std::set<std::string> tracked;
+  for (const std::size_t i : usable) {
+    const auto& read = round.reads[i];
+    if (tracked.count(read.antenna) != 0) continue;
+    const auto pose = poses(read.antenna, read.stamp > 0.0 ? read.stamp : round.stamp);
+    if (!pose || !pose->matrix().allFinite()) continue;
+    moveTrack(read.antenna, *pose);
+    tracked.insert(read.antenna);
+  }
+  if (!params_.negative_information || usable.empty()) return;
+  std::map<std::string, std::set<std::string>> read_by;  // EPC -> antennas (in `antennas`) that read it
+  for (const auto& read : round.reads) {
+    if (usesAntenna(read.antenna)) read_by[read.epc].insert(read.antenna);
+  }
+  std::set<std::string> detected;  // tags with a usable detection
+  for (const std::size_t i : usable) detected.insert(round.reads[i].epc);
+  for (const auto& frame : round.antennas) {
+    if (tracked.count(frame) != 0 || !usesAntenna(frame) || tableFor(frame) == nullptr) continue;
+    bool misses = false;
+    for (const auto& epc : detected) misses = misses || read_by[epc].count(frame) == 0;
+    if (!misses) continue;
+    const auto pose = poses(frame, round.stamp);
+    if (!pose || !pose->matrix().allFinite()) continue;
+    moveTrack(frame, *pose);
+    tracked.insert(frame);
+  }
+}
+
+double TagMapper::decorrelationWeight(const std::string& epc, const std::string& frame, const Eigen::Isometry3d& pose) {
+  // The antenna's own motion since its previous round (0 for its first round); updateAntennaTracks moved
+  // the track already, this only covers a read it could not foresee.
+  moveTrack(frame, pose);
+  const AntennaTrack& track = antenna_tracks_[frame];
   const double per_round = track.has_previous ? stretchFraction(track.previous, track.current) : 0.0;
   auto& last = last_pose_[epc];
   for (auto& [f, p] : last) {
@@ -260,6 +315,9 @@ void TagMapper::runPartition(Partition& p) {
   for (const auto& work : p.queue) {
     TagFilter& filter = filterFor(p, work.epc);
     const TagRoundReport r = filter.processRound(work.detections, work.misses, p.kld.get());
+    SeenTimes& seen = p.seen[work.epc];
+    if (seen.first < 0.0 || work.first_stamp < seen.first) seen.first = work.first_stamp;
+    if (work.last_stamp > seen.last) seen.last = work.last_stamp;
     p.stats.detections_applied += r.detections;
     p.stats.misses_applied += r.misses;
     if (r.reinitialized) {
@@ -327,6 +385,11 @@ std::vector<TagEstimate> TagMapper::estimates() {
       e.particles = filter->size();
       e.converged = filter->compact();
       e.moves = filter->moves();
+      const auto seen = p.seen.find(epc);
+      if (seen != p.seen.end()) {
+        e.first_seen = seen->second.first;
+        e.last_seen = seen->second.last;
+      }
       out.push_back(std::move(e));
     }
   }
@@ -362,6 +425,7 @@ int TagMapper::load(const std::vector<TagEstimate>& tags) {
     filter.restoreCompact(t.position, t.covariance);
     filter.setDetections(t.detections);
     filter.setMoves(t.moves);
+    if (t.first_seen >= 0.0 || t.last_seen >= 0.0) p.seen[t.epc] = SeenTimes{t.first_seen, t.last_seen};
     if (t.moves > 0) moved_tags_.insert(t.epc);
     ++kept;
   }
@@ -374,6 +438,7 @@ bool TagMapper::resetTag(const std::string& epc) {
   last_update_.erase(epc);
   last_pose_.erase(epc);
   moved_tags_.erase(epc);
+  partitions_[partitionOf(epc)].seen.erase(epc);
   return partitions_[partitionOf(epc)].tags.erase(epc) > 0;
 }
 
@@ -383,7 +448,10 @@ void TagMapper::resetAll() {
   last_pose_.clear();
   antenna_tracks_.clear();
   moved_tags_.clear();
-  for (auto& p : partitions_) p.tags.clear();
+  for (auto& p : partitions_) {
+    p.tags.clear();
+    p.seen.clear();
+  }
 }
 
 std::size_t TagMapper::tagCount() {

@@ -69,6 +69,11 @@ struct TagEstimate {
   int particles = 0;       // 0 for a compact Gaussian
   bool converged = false;  // kept as a compact Gaussian
   int moves = 0;           // times the tag was found moved and re-mapped (moved = moves > 0)
+  // Stamps (s) of the tag's first and last detection; kNotSeen when unknown (maps written before they were
+  // kept). Detections only: a non-detection does not say the tag is still there.
+  static constexpr double kNotSeen = -1.0;
+  double first_seen = kNotSeen;
+  double last_seen = kNotSeen;
 };
 
 struct TagMapperStats {
@@ -138,9 +143,14 @@ class TagMapper {
     std::string epc;
     std::vector<DetectionInput> detections;
     std::vector<MissInput> misses;
+    double first_stamp = 0.0, last_stamp = 0.0;  // of this round's detections of the tag
+  };
+  struct SeenTimes {
+    double first = TagEstimate::kNotSeen, last = TagEstimate::kNotSeen;
   };
   struct Partition {
     std::unordered_map<std::string, std::unique_ptr<TagFilter>> tags;
+    std::unordered_map<std::string, SeenTimes> seen;  // the same keys as `tags` once detected
     std::vector<Work> queue;
     std::unique_ptr<KldSampler> kld;
     TagMapperStats stats;  // this partition's share, merged at flush
@@ -148,6 +158,7 @@ class TagMapper {
     std::vector<std::string> moved;
   };
   const CellLikelihoodTable* tableFor(const std::string& frame) const;
+  bool usesAntenna(const std::string& frame) const;  // in `antennas` (or that list is empty)
   int partitionOf(const std::string& epc) const;
   void runPartition(Partition& p);
   TagFilter& filterFor(Partition& p, const std::string& epc);
@@ -171,6 +182,11 @@ class TagMapper {
     Eigen::Isometry3d current = Eigen::Isometry3d::Identity(), previous = Eigen::Isometry3d::Identity();
   };
   std::map<std::string, AntennaTrack> antenna_tracks_;
+  // Moves every antenna's track to this round from all of the round's reads, this shard's tags or not, so
+  // that the decorrelation weights of a tag do not depend on which other tags the mapper keeps: N shards
+  // then compute, tag for tag, the single mapper's weights (their union is the single mapper's map).
+  void updateAntennaTracks(const rfid_sensor_model::InventoryRound& round, const PoseLookup& poses);
+  void moveTrack(const std::string& frame, const Eigen::Isometry3d& pose);
   double stretchFraction(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to) const;
   TagMapperStats stats_;
   std::vector<std::string> events_;

@@ -22,6 +22,7 @@
 #include <rfid_sensor_model/ros/BagTfBuffer.h>
 #include <rfid_sensor_model/ros/InventoryConversion.h>
 
+#include "rfid_tag_mapper/TagMapExport.h"
 #include "rfid_tag_mapper/TagMapFile.h"
 #include "rfid_tag_mapper/TagMapper.h"
 
@@ -84,6 +85,9 @@ int main(int argc, char** argv) {
   cl.option("compact", "keep converged tags as compact Gaussians on|off", "off");
   cl.option("map-frame", "map frame", "map");
   cl.option("topic", "inventory topic", "/rfid/inventory");
+  cl.option("shard-count", "shards of the site: this run keeps tags with fnv1a64(EPC) % shard-count == shard-index", "1");
+  cl.option("shard-index", "this run's shard in [0, shard-count - 1]", "0");
+  cl.option("csv", "also write the map as CSV (epc,x,y,z,sd_xy,sd_z,detections,first_seen,last_seen)", "");
   cl.flag("stats", "print one line of key=value statistics to stdout");
   try {
     if (!cl.parse(argc, argv)) {
@@ -122,6 +126,8 @@ int main(int argc, char** argv) {
     p.spread_floor_cells = cl.getDouble("spread-floor", 0.0, 10.0);
     p.filter.moved_after = cl.getDouble("moved-after", 0.0, 1e6);
     p.filter.moved_p_detect = cl.getDouble("moved-p-detect", 0.0, 0.99);
+    p.shard_count = static_cast<int>(cl.getInt("shard-count", 1, 100000));
+    p.shard_index = static_cast<int>(cl.getInt("shard-index", 0, p.shard_count - 1));
     const bool stats_line = cl.given("stats");
     const auto get = [&](const std::string& k) { return cl.get(k); };
     const std::string map_frame = get("map-frame");
@@ -190,6 +196,7 @@ int main(int argc, char** argv) {
     bar.finish();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     saveTagMap(get("out"), estimates, map_frame);
+    if (!get("csv").empty()) saveTagMapCsv(get("csv"), estimates);
 
     const auto& s = mapper.stats();
     struct rusage usage {};
@@ -205,10 +212,11 @@ int main(int argc, char** argv) {
     if (stats_line) {
       std::printf("tags=%zu rounds=%lld detections=%lld misses=%lld wall_s=%.4f mapping_s=%.4f "
                   "mapping_cpu_s=%.4f detections_per_cpu_s=%.1f particle_bytes=%zu peak_rss_kb=%ld no_pose=%lld malformed=%lld "
-                  "detections_too_close=%lld misses_too_close=%lld moves=%lld\n",
+                  "detections_too_close=%lld misses_too_close=%lld moves=%lld reads=%lld reads_other_shard=%lld\n",
                   estimates.size(), s.rounds, s.detections_applied, s.misses_applied, wall, mapping_seconds,
                   mapping_cpu, s.detections_applied / std::max(mapping_cpu, 1e-9), mapper.particleMemoryBytes(),
-                  usage.ru_maxrss, s.reads_no_pose, malformed, s.detections_too_close, s.misses_too_close, s.moves);
+                  usage.ru_maxrss, s.reads_no_pose, malformed, s.detections_too_close, s.misses_too_close, s.moves,
+                  s.reads, s.reads_other_shard);
     }
   } catch (const rfid_sensor_model::CommandLineError& e) {
     std::cerr << e.what() << "\n" << cl.help();

@@ -22,6 +22,7 @@
 #include <rfid_sensor_model/ros/ParamCheck.h>
 
 #include "rfid_tag_mapper/TagMapFile.h"
+#include "TagMapMessages.h"
 
 namespace rfid_tag_mapper {
 
@@ -487,75 +488,15 @@ void TagMapperNode::publish() {
     map.header.stamp = ros::Time(newest_stamp_);
   }
   map.header.frame_id = map_frame_;
-  for (const auto& t : tags) {
-    rfid_msgs::TagEstimate e;
-    e.epc = t.epc;
-    e.position.x = t.position.x();
-    e.position.y = t.position.y();
-    e.position.z = t.position.z();
-    for (int k = 0; k < 9; ++k) e.covariance[k] = t.covariance(k / 3, k % 3);
-    e.detections = static_cast<std::uint32_t>(t.detections);
-    e.particles = static_cast<std::uint32_t>(t.particles);
-    e.converged = t.converged;
-    e.moved = t.moves > 0;
-    map.tags.push_back(std::move(e));
-  }
+  map.tags.reserve(tags.size());
+  for (const auto& t : tags) map.tags.push_back(toMsg(t));
   map_pub_.publish(map);
   if (marker_pub_.getNumSubscribers() > 0) publishMarkers(tags, map.header.stamp);
   if (particle_pub_.getNumSubscribers() > 0 && !particle_tags_.empty()) publishParticles(map.header.stamp);
 }
 
 void TagMapperNode::publishMarkers(const std::vector<TagEstimate>& tags, const ros::Time& stamp) {
-  visualization_msgs::MarkerArray array;
-  visualization_msgs::Marker clear;
-  clear.action = visualization_msgs::Marker::DELETEALL;
-  array.markers.push_back(clear);
-  int id = 0;
-  for (const auto& t : tags) {
-    visualization_msgs::Marker m;
-    m.header.frame_id = map_frame_;
-    m.header.stamp = stamp;
-    m.pose.position.x = t.position.x();
-    m.pose.position.y = t.position.y();
-    m.pose.position.z = t.position.z();
-    m.pose.orientation.w = 1.0;
-    m.ns = "tags";
-    m.id = id++;
-    m.type = visualization_msgs::Marker::SPHERE;
-    m.scale.x = m.scale.y = m.scale.z = 0.08;
-    m.color.r = t.converged ? 0.1f : 1.0f;
-    m.color.g = t.converged ? 0.8f : 0.5f;
-    m.color.b = 0.1f;
-    m.color.a = 1.0f;
-    array.markers.push_back(m);
-    // Ellipsoid: axes along the covariance's eigenvectors, marker_sigma standard deviations.
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(t.covariance);
-    Eigen::Matrix3d axes = eig.eigenvectors();
-    if (axes.determinant() < 0) axes.col(0) *= -1.0;
-    const Eigen::Quaterniond q(axes);
-    const Eigen::Vector3d sd = eig.eigenvalues().cwiseMax(1e-6).cwiseSqrt();
-    m.ns = "covariance";
-    m.pose.orientation.x = q.x();
-    m.pose.orientation.y = q.y();
-    m.pose.orientation.z = q.z();
-    m.pose.orientation.w = q.w();
-    m.scale.x = std::max(0.01, 2.0 * marker_scale_sigma_ * sd.x());
-    m.scale.y = std::max(0.01, 2.0 * marker_scale_sigma_ * sd.y());
-    m.scale.z = std::max(0.01, 2.0 * marker_scale_sigma_ * sd.z());
-    m.color.a = 0.3f;
-    array.markers.push_back(m);
-    m.ns = "labels";
-    m.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
-    m.pose.orientation = geometry_msgs::Quaternion();
-    m.pose.orientation.w = 1.0;
-    m.pose.position.z += 0.12;
-    m.scale.x = m.scale.y = m.scale.z = 0.08;
-    m.color.r = m.color.g = m.color.b = 1.0f;
-    m.color.a = 1.0f;
-    m.text = t.epc.size() > 8 ? t.epc.substr(t.epc.size() - 8) : t.epc;
-    array.markers.push_back(m);
-  }
-  marker_pub_.publish(array);
+  marker_pub_.publish(tagMarkers(tags, map_frame_, stamp, marker_scale_sigma_));
 }
 
 void TagMapperNode::publishParticles(const ros::Time& stamp) {

@@ -1,6 +1,7 @@
 #!/bin/bash
 # Renders each simulator pipeline in rviz under Xvfb and saves a screenshot to doc/screenshots/<pipeline>.png.
-# Usage: launch/screenshots.sh [tag_mapping|trajectory|floor ...]   (default: all three)
+# Usage: launch/screenshots.sh [tag_mapping|trajectory|floor|store ...]   (default: the first three; store:
+# STORE_MAP_DIR=<dir with shard_<i>.yaml> [STORE_SHARDS=n], see launch/store_map_view.launch)
 # Environment: RFID_DEVEL_DIR (devel space with all packages), SHOT_SECONDS_<PIPELINE> (wall-clock seconds
 # before the shot) and SHOT_SPEED_<PIPELINE> (simulated time per wall-clock second; defaults below), SHOT_SEED (1). Starts roslaunch on a free port inside xvfb-run
 # and stops it by its PID.
@@ -53,14 +54,17 @@ for p in "${pipelines[@]}"; do
     tag_mapping) seconds="${SHOT_SECONDS_TAG_MAPPING:-60}"; speed="${SHOT_SPEED_TAG_MAPPING:-4}" ;;
     trajectory) seconds="${SHOT_SECONDS_TRAJECTORY:-50}"; speed="${SHOT_SPEED_TRAJECTORY:-4}" ;;
     floor) seconds="${SHOT_SECONDS_FLOOR:-55}"; speed="${SHOT_SPEED_FLOOR:-1}" ;;
-    *) echo "screenshots.sh: unknown pipeline '$p' (tag_mapping|trajectory|floor)" >&2; exit 2 ;;
+    # A saved store map (STORE_MAP_DIR/shard_<i>.yaml, STORE_SHARDS) through the merger; no simulator.
+    store) seconds="${SHOT_SECONDS_STORE:-15}"; speed=1 ;;
+    *) echo "screenshots.sh: unknown pipeline '$p' (tag_mapping|trajectory|floor|store)" >&2; exit 2 ;;
   esac
   port=$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("", 0)); print(s.getsockname()[1])')
   log="$ROS_LOG_DIR/screenshot_$p.log"
   png="$out_dir/$p.png"
   echo "screenshots.sh: $p: ${seconds} s at ${speed}x real time, rviz on a virtual 1280x800 screen -> $png"
   if xvfb-run -a -s "-screen 0 1280x800x24" "$here/screenshots.sh" --inside-x \
-       "$here/sim_$p.launch" "$seconds" "$png.tmp.png" "$port" "$log" "$seed" "$speed"; then
+       "$here/$([ "$p" = store ] && echo store_map_view || echo "sim_$p").launch" "$seconds" "$png.tmp.png" \
+       "$port" "$log" "$seed" "$speed"; then
     # 8-bit palette PNG keeps each shot well under 500 KB.
     convert "$png.tmp.png" -colors 256 "PNG8:$png" && rm -f "$png.tmp.png"
     ls -la "$png"

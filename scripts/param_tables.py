@@ -14,6 +14,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # (node, config file relative to ROOT)
 NODES = [
     ("rfid_tag_mapper", "src/rfid_tag_mapper/config/tag_mapper.yaml"),
+    ("tag_map_merger", "src/rfid_tag_mapper/config/tag_map_merger.yaml"),
     ("rfid_trajectory_pf", "src/rfid_trajectory_pf/config/trajectory_pf.yaml"),
     ("rfid_floor_localizer_node", "src/rfid_floor_localizer/config/floor_localizer.yaml"),
     ("inventory_adapter", "src/rfid_sensor_model/config/inventory_adapter.yaml"),

@@ -92,6 +92,9 @@ if(CATKIN_ENABLE_TESTING AND RFID_BUILD_NODES)
   add_rostest(test/tag_mapper_loop.test DEPENDENCIES rfid_tag_mapper_node)
   # A moved tag: flagged on /rfid/tag_map and /diagnostics and re-mapped where it is read now.
   add_rostest(test/tag_mapper_moved.test DEPENDENCIES rfid_tag_mapper_node)
+  # Issue 20: two live shards merged by tag_map_merger equal one mapper, tag for tag; the query service.
+  add_rostest(test/tag_map_merger.test DEPENDENCIES rfid_tag_mapper_node tag_map_merger)
+  add_rostest(test/tag_mapper_crash_shard.test DEPENDENCIES rfid_tag_mapper_node)
 endif()
 
 # libFuzzer target of the tag map loader (scripts/build.sh fuzz; scripts/fuzz.sh runs it).

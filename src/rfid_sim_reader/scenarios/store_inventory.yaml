@@ -2,6 +2,7 @@
 name: store_inventory
 description: "Inventory robot through all 41 aisles of the store at 1 m/s: the whole store, about an hour"
 world: store
+max_duration: 4500
 robot:
   drive: differential
   odom_rate: 50

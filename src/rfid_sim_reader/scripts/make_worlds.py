@@ -551,7 +551,8 @@ def store():
     for k in range(STORE_ROWS + 1):
         y = STORE_Y0 - (STORE_PITCH - STORE_DEPTH) / 2 + STORE_PITCH * k
         pts += [(1.0, y), (width - 1.0, y)] if k % 2 == 0 else [(width - 1.0, y), (1.0, y)]
-    for name, limit, what in [("store_inventory", None, "the whole store, about an hour"),
+    # max_duration: the whole route takes ~3900 s (turns slow the robot below 1 m/s).
+    for name, limit, what in [("store_inventory", 4500, "the whole store, about an hour"),
                               ("store_inventory_10min", 600, "the first 10 minutes of store_inventory (measurements)")]:
         write_scenario(name, """
 name: %s

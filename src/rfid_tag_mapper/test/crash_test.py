@@ -10,6 +10,8 @@ each saved tag with the same position, covariance and detections). Before one re
 `<map>.tmp.torn` and a torn copy of the map named like a dead process's temporary file are put next to the
 map: the node must ignore both (and remove the dead process's one). Last, with the periodic autosave off, a
 clean shutdown (SIGINT) must save the tags sent just before it.
+With ~shard_count / ~shard_index (tag_mapper_crash_shard.test) the node is one shard of a site: the same
+must hold for its share of the tags, and its file must hold no other shard's tag.
 """
 import math
 import os
@@ -37,6 +39,14 @@ KILLS = 6
 HEX = re.compile(r"^[0-9A-F]+$")
 
 
+def epc_hash(epc):
+    """FNV-1a 64 of the EPC's characters, as rfid_tag_mapper's EpcHash.h (the shard of a tag)."""
+    h = 0xCBF29CE484222325
+    for c in epc.encode():
+        h = ((h ^ c) * 0x100000001B3) & 0xFFFFFFFFFFFFFFFF
+    return h
+
+
 def check_map_file(test, path):
     """The file is a complete, valid tag map; returns {epc: tag}."""
     with open(path) as f:
@@ -45,7 +55,9 @@ def check_map_file(test, path):
     test.assertEqual(sorted(doc.keys()), ["frame", "tags"], path)
     tags = {}
     for t in doc["tags"]:
-        test.assertEqual(sorted(t.keys()), ["covariance", "detections", "epc", "position"])
+        test.assertEqual(sorted(k for k in t.keys() if k not in ("first_seen", "last_seen")),
+                         ["covariance", "detections", "epc", "position"])
+        test.assertEqual(epc_hash(t["epc"]) % test.shard_count, test.shard_index, "a tag of another shard: %s" % t)
         test.assertTrue(HEX.match(t["epc"]), t)
         test.assertEqual(len(t["position"]), 3)
         test.assertEqual(len(t["covariance"]), 9)
@@ -58,6 +70,9 @@ def check_map_file(test, path):
 
 class CrashTest(unittest.TestCase):
     def setUp(self):
+        self.shard_count = rospy.get_param("~shard_count", 1)
+        self.shard_index = rospy.get_param("~shard_index", 0)
+        self.kills = rospy.get_param("~kills", KILLS)
         self.folder = tempfile.mkdtemp(prefix="rfid_tag_mapper_crash_")
         self.map_file = os.path.join(self.folder, "map.yaml")
         self.lock = threading.Lock()
@@ -69,7 +84,8 @@ class CrashTest(unittest.TestCase):
         self.pub = rospy.Publisher("rfid/inventory", Inventory, queue_size=100)
         model = os.path.join(roslib.packages.get_pkg_dir("rfid_tag_mapper"), "test", "data", "liu_rostest_model.yaml")
         for k, v in {"model_file": model, "map_file": self.map_file, "autosave_period": 0.2, "publish_rate": 5.0,
-                     "dims": "3", "particles": 3000, "resume": True}.items():
+                     "dims": "3", "particles": 3000, "resume": True, "shard_count": self.shard_count,
+                     "shard_index": self.shard_index}.items():
             rospy.set_param("/rfid_tag_mapper/" + k, v)
         self.binary = roslib.packages.find_node("rfid_tag_mapper", "rfid_tag_mapper")[0]
         self.node = None
@@ -114,7 +130,7 @@ class CrashTest(unittest.TestCase):
         epc_count = 10
         kills = 0
         mid_save_kills = 0  # kills that left a torn temporary file (the node was killed inside a save)
-        for cycle in range(KILLS + 1):
+        for cycle in range(self.kills + 1):
             if cycle == 2:
                 # Garbage next to the map: a torn temporary file of the killed node, and an unrelated one.
                 with open(self.map_file) as f:
@@ -137,7 +153,7 @@ class CrashTest(unittest.TestCase):
             if cycle == 2:
                 self.assertFalse(os.path.exists(torn_dead), "the dead process's temporary file was not removed")
                 self.assertTrue(os.path.exists(self.map_file + ".tmp.torn"))
-            if cycle == KILLS:
+            if cycle == self.kills:
                 break
             # Feed it (new tags each cycle), then kill it at a random moment.
             while self.pub.get_num_connections() == 0:
@@ -168,7 +184,7 @@ class CrashTest(unittest.TestCase):
             print("kill %d after %.2f s: %d tags in the last save, temporary files left: %s" %
                   (kills, time.monotonic() - started, len(saved), torn or "none"))
         print("%d kills, %d of them inside a save" % (kills, mid_save_kills))
-        self.assertEqual(kills, KILLS)
+        self.assertEqual(kills, self.kills)
         self.assertGreater(len(saved), 10)
 
         # A clean shutdown saves once more, after the rounds still queued: with no periodic autosave in the
@@ -180,6 +196,8 @@ class CrashTest(unittest.TestCase):
         while self.pub.get_num_connections() == 0:
             time.sleep(0.02)
         new = ["E2000017221101441891%04X" % i for i in range(20)]
+        mine = [e for e in new if epc_hash(e) % self.shard_count == self.shard_index]
+        self.assertGreater(len(mine), 0)
         for _ in range(25):
             self.pub.publish(node_probe.inventory(rospy.Time.now(), new, 1))
             time.sleep(0.02)
@@ -188,7 +206,7 @@ class CrashTest(unittest.TestCase):
         self.assertEqual(self.node.wait(30), 0, self.node_log())
         final = check_map_file(self, self.map_file)
         self.assertTrue(set(saved) <= set(final))
-        self.assertTrue(set(new) <= set(final), "the final save lacks the last tags: " + self.node_log())
+        self.assertTrue(set(mine) <= set(final), "the final save lacks the last tags: " + self.node_log())
 
 
 if __name__ == "__main__":

@@ -62,7 +62,7 @@ void expectSameTag(const TagEstimate& a, const TagEstimate& b) {
 }
 
 TEST(ShardUnion, EqualsTheSingleMapperTagForTag) {
-  // 12 tags over 7 m passed at 0.5 m/s by both antennas (20 rounds/s): about 5000 rounds.
+  // 12 tags over 7 m passed at 0.5 m/s by both antennas (20 rounds/s): 440 rounds.
   const auto rounds = lobe_fixture::everyRead(0.0, 22.0, lineOfTags(12), 5);
   const auto single = mapWith(rounds, shardParams(1, 0));
   ASSERT_EQ(single.size(), 12u);

@@ -2,8 +2,9 @@
 """Summarises store_scale.sh's runs: reads per second of the route, CPU time per read, real-time factor on
 one core, memory per tag, and the shards' CPU against one process, with the model for N > 2:
   CPU of a shard = a * (reads of the whole round stream) + b * (detections it owns)
-(every shard parses every read and looks up the antennas' poses; only its own tags cost filter updates),
-fitted by least squares to the single run and every shard run. Usage: store_scale.py <out-dir>
+(every shard sees every read and moves the antenna tracks; only its own tags cost filter updates). a is
+measured by the run as shard 0 of 1000 (it owns ~0.1 % of the tags: nearly all its CPU is the per-read
+cost), b from the single run. Usage: store_scale.py <out-dir>
 """
 import glob
 import os
@@ -43,15 +44,14 @@ def main():
     shard_runs = {}
     for path in sorted(glob.glob(os.path.join(out, "shards*_*.stats"))):
         m = re.match(r"shards(\d+)_(\d+)\.stats", os.path.basename(path))
+        if not m or not open(path).read().strip():
+            continue  # a run still going
         s = stats(path)
         shard_runs.setdefault(int(m.group(1)), []).append(s)
         rows.append((s["reads"], s["detections"], s["mapping_cpu_s"]))
-    # least squares for a, b (2 unknowns)
-    sxx = sum(r * r for r, d, c in rows); sxy = sum(r * d for r, d, c in rows); syy = sum(d * d for r, d, c in rows)
-    sxc = sum(r * c for r, d, c in rows); syc = sum(d * c for r, d, c in rows)
-    det = sxx * syy - sxy * sxy
-    a = (sxc * syy - syc * sxy) / det
-    b = (syc * sxx - sxc * sxy) / det
+    overhead = stats(os.path.join(out, "overhead_1000.stats"))
+    a = overhead["mapping_cpu_s"] / overhead["reads"]
+    b = (cpu - a * reads) / single["detections"]
     print("model: CPU = %.2f us per read of the stream + %.2f us per owned detection" % (1e6 * a, 1e6 * b))
     for n, runs in sorted(shard_runs.items()):
         worst = max(s["mapping_cpu_s"] for s in runs)

@@ -106,4 +106,4 @@ class MergerTest(unittest.TestCase):
 
 if __name__ == "__main__":
     rospy.init_node("merger_test")
-    rostest.rosrun("rfid_tag_mapper", "tag_map_merger", MergerTest)
+    rostest.rosrun("rfid_tag_mapper", "tag_map_merger_union", MergerTest)

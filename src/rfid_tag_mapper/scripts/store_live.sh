@@ -1,0 +1,52 @@
+#!/bin/bash
+# Issue 20, live: launch/sim_store_mapping.launch (store_inventory_10min, real time) with `shards` mappers
+# for SECONDS wall seconds; then per shard node its CPU seconds (from /proc, all threads) per wall second,
+# its dropped_queue_overflow and rounds processed (from /diagnostics), and the rate of the merged
+# /rfid/tag_map. Usage: store_live.sh [shards] [seconds] [out-dir]   (outside the CI suite)
+set -eo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+root="$(cd "$here/../.." && pwd)"
+source "$root/scripts/env.sh"
+rfid_source_devel
+shards="${1:-1}"; seconds="${2:-120}"; out="${3:-$root/results/store_live}"
+mkdir -p "$out"
+[ -f "$root/src/rfid_sim_reader/worlds/store.yaml" ] || /usr/bin/python3 "$root/src/rfid_sim_reader/scripts/make_worlds.py" store
+port=$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("", 0)); print(s.getsockname()[1])')
+export ROS_MASTER_URI=http://localhost:$port ROS_HOSTNAME=localhost
+roslaunch -p "$port" "$root/launch/sim_store_mapping.launch" shards:="$shards" scenario:=store_inventory_10min \
+  > "$out/roslaunch_$shards.log" 2>&1 &
+launch_pid=$!
+trap 'kill -INT $launch_pid 2>/dev/null || true; wait $launch_pid 2>/dev/null || true' EXIT
+sleep 15  # nodes up, world loaded
+/usr/bin/python3 - "$shards" "$seconds" <<'PY' | tee "$out/live_$shards.txt"
+import os, sys, time, rospy, rosnode, rosgraph, xmlrpc.client
+from rfid_msgs.msg import TagMap
+from diagnostic_msgs.msg import DiagnosticArray
+shards, seconds = int(sys.argv[1]), float(sys.argv[2])
+rospy.init_node("store_live_probe", anonymous=True)
+stamps, diag = [], {}
+rospy.Subscriber("/rfid/tag_map", TagMap, lambda m: stamps.append((time.time(), len(m.tags))), queue_size=5)
+def on_diag(msg):
+    for s in msg.status:
+        diag[s.name] = {kv.key: kv.value for kv in s.values}
+rospy.Subscriber("/diagnostics", DiagnosticArray, on_diag, queue_size=50)
+def pid(name):
+    uri = rosnode.get_api_uri(rosgraph.Master("/probe"), name, skip_cache=True)
+    return xmlrpc.client.ServerProxy(uri).getPid("/probe")[2]
+def cpu(p):
+    f = open("/proc/%d/stat" % p).read().rsplit(")", 1)[1].split()
+    return (int(f[11]) + int(f[12])) / os.sysconf("SC_CLK_TCK")
+pids = {i: pid("/rfid_tag_mapper_shard_%d" % i) for i in range(shards)}
+c0 = {i: cpu(p) for i, p in pids.items()}
+t0 = time.time()
+time.sleep(seconds)
+wall = time.time() - t0
+maps = [s for s in stamps if s[0] >= t0]
+print("shards=%d wall_s=%.0f merged_maps=%d merged_map_rate_hz=%.2f merged_tags_last=%d" %
+      (shards, wall, len(maps), len(maps) / wall, maps[-1][1] if maps else 0))
+for i, p in pids.items():
+    d = next((v for k, v in diag.items() if k.startswith("rfid_tag_mapper_shard_%d:" % i)), {})
+    print("shard=%d cpu_per_wall_s=%.3f rounds_processed=%s reads_processed=%s queue_overflow=%s queue_length=%s tags=%s" %
+          (i, (cpu(p) - c0[i]) / wall, d.get("rounds_processed"), d.get("reads_processed"),
+           d.get("dropped_queue_overflow"), d.get("queue_length"), d.get("tags")))
+PY

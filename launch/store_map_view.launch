@@ -9,7 +9,8 @@
   <arg name="speed" default="1"/>
   <arg name="map_dir" default="$(optenv STORE_MAP_DIR)"/>
   <arg name="shards" default="$(optenv STORE_SHARDS 1)"/>
-  <arg name="robot_xy" default="40 20.5"/>
+  <arg name="robot_xy" default="40 10"/>  <!-- in aisle 3 -->
+  <arg name="marker_nearest" default="40"/>
   <arg name="model_file" default="$(find rfid_sensor_model)/models/liu_3d_combined.yaml"/>
   <arg name="zones_file" default="$(find rfid_sim_reader)/worlds/store.zones.yaml"/>
   <include file="$(dirname)/include/tag_mapper_shards.xml">
@@ -22,6 +23,7 @@
     <rosparam command="load" file="$(find rfid_tag_mapper)/config/tag_map_merger.yaml"/>
     <param name="shards" value="$(arg shards)"/>
     <param name="zones_file" value="$(arg zones_file)"/>
+    <param name="marker_nearest" value="$(arg marker_nearest)"/>
   </node>
   <node pkg="tf2_ros" type="static_transform_publisher" name="robot_pose"
         args="$(arg robot_xy) 0 0 0 0 map base_link"/>

@@ -48,7 +48,7 @@ def tag_mapping(rows):
     os.makedirs(os.path.dirname(out_map), exist_ok=True)
     _, secs = run([tool("rfid_tag_mapper", "map_tags"), "--bag", bag, "--model",
                    os.path.join(MODELS, "liu_3d_combined.yaml"), "--out", out_map, "--dims", "3",
-                   "--kld", "on", "--negative", "on", "--seed", "1"])
+                   "--kld", "on", "--negative", "on", "--compact", "off", "--seed", "1"])
     text, _ = run([tool("rfid_tag_mapper", "evaluate_map"), "--map", out_map, "--world",
                    os.path.join(WORLDS, "liu_lab.yaml"), "--json"], capture=True)
     ev = json.loads(text)

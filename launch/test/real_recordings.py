@@ -110,7 +110,7 @@ class RealRecording(unittest.TestCase):
         model = os.path.join(ROOT, "src", "rfid_sensor_model", "models", spec["model"])
         tag_map = os.path.join(tmp, name + ".map.yaml")
         run([executable("rfid_tag_mapper", "map_tags"), "--bag", bag, "--model", model, "--out", tag_map,
-             "--dims", "2", "--fixed-height", "0", "--seed", "1"])
+             "--dims", "2", "--fixed-height", "0", "--compact", "off", "--seed", "1"])
         with open(tag_map) as f:
             text = f.read()
         for epc in spec["tags"]:

@@ -3,8 +3,11 @@
 # (map_tags, estimate_trajectory, localize_floor) and replay.launch with the same seed and parameters, and
 # checks that both give the same result (agreement/compare_replay.py; tolerance 1 mm); then plays the same bag
 # in a loop (agreement/replay_loop.test) and checks that the estimator counts the jumps back and goes on.
-# Usage: launch/test/replay_agreement.sh <results-dir> [tag_mapping|trajectory|floor ...]
-#   default: all three. The floor node and localize_floor share one processing order (FloorPipeline: inputs
+# Usage: launch/test/replay_agreement.sh <results-dir> [tag_mapping|tag_mapping_amcl|trajectory|floor ...]
+#   default: all four. tag_mapping_amcl: the tag mapping bag with pose_source amcl (/amcl_pose composed with
+#   /odom and the static base -> antenna tf) in both: TagMapperPipeline makes the node and map_tags process
+#   each round once odometry reaches its stamp, with the AMCL updates recorded before it, so both compose the
+#   same poses (tolerance 1 mm as for tf; no loop run, the tf one covers the jumps). The floor node and localize_floor share one processing order (FloorPipeline: inputs
 #   wait reorder_delay = 0.1 s of stamp time, then run in stamp order), so arrival order does not matter.
 # Needs a devel space with every package (RFID_DEVEL_DIR, default devel/). Bags go to results/launch_tests/.
 set -eo pipefail
@@ -13,7 +16,7 @@ root="$(cd "$here/../.." && pwd)"
 results="${1:?usage: $0 <results-dir> [pipeline ...]}"
 shift
 pipelines=("$@")
-[ ${#pipelines[@]} -eq 0 ] && pipelines=(tag_mapping trajectory floor)
+[ ${#pipelines[@]} -eq 0 ] && pipelines=(tag_mapping tag_mapping_amcl trajectory floor)
 source "$root/scripts/env.sh"
 rfid_source_devel
 mkdir -p "$results"
@@ -52,12 +55,18 @@ status=0
 for p in "${pipelines[@]}"; do
   start=$SECONDS
   extra=()
+  pipeline="$p"
+  loop=true
   case "$p" in
-    tag_mapping)
+    tag_mapping|tag_mapping_amcl)
+      # Both read config/tag_mapper.yaml (the node through tag_mapper.xml, map_tags with --config).
       rate=4
-      bag="$work/agreement_liu.bag"; expected="$work/agreement_liu.offline.yaml"
-      generate "$root/src/rfid_tag_mapper/test/data/liu_rostest_scenario.yaml" 60 "$bag"
-      "$lib/rfid_tag_mapper/map_tags" --bag "$bag" --model "$root/src/rfid_sensor_model/models/liu_3d_combined.yaml" \
+      pose_source=tf
+      [ "$p" = tag_mapping_amcl ] && { pose_source=amcl; pipeline=tag_mapping; loop=false; extra=(pose_source:=amcl); }
+      bag="$work/agreement_liu.bag"; expected="$work/agreement_liu.$pose_source.offline.yaml"
+      [ -f "$bag" ] && [ "$p" = tag_mapping_amcl ] || generate "$root/src/rfid_tag_mapper/test/data/liu_rostest_scenario.yaml" 60 "$bag"
+      "$lib/rfid_tag_mapper/map_tags" --bag "$bag" --config "$root/src/rfid_tag_mapper/config/tag_mapper.yaml" \
+        --model_file "$root/src/rfid_sensor_model/models/liu_3d_combined.yaml" --pose_source "$pose_source" \
         --out "$expected" --seed 0 2>&1 | tail -n 1 ;;
     trajectory)
       rate=4
@@ -82,13 +91,14 @@ for p in "${pipelines[@]}"; do
   esac
   if rostest --pkgdir="$root/launch" --package=launch --results-base-dir="$results" \
        --results-filename="replay_agreement_$p.xml" "$here/agreement/replay_agreement.test" \
-       pipeline:="$p" bag:="$bag" expected:="$expected" rate:="$rate" "${extra[@]}"; then
+       pipeline:="$pipeline" bag:="$bag" expected:="$expected" rate:="$rate" "${extra[@]}"; then
     echo "replay_agreement.sh: $p: PASS ($((SECONDS - start)) s)"
   else
     echo "replay_agreement.sh: $p: FAIL ($((SECONDS - start)) s)" >&2
     status=1
   fi
   # The same bag once more, played in a loop: time jumps back at every restart (replay_loop.test).
+  [ "$loop" = true ] || continue
   start=$SECONDS
   if rostest --pkgdir="$root/launch" --package=launch --results-base-dir="$results" \
        --results-filename="replay_loop_$p.xml" "$here/agreement/replay_loop.test" \

@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.10)
 project(rfid_tag_mapper)
 
-find_package(catkin REQUIRED COMPONENTS rfid_msgs rfid_sensor_model roscpp rosbag tf2 tf2_ros tf2_msgs
+find_package(catkin REQUIRED COMPONENTS rfid_msgs rfid_sensor_model rfid_sim_reader roscpp rosbag tf2 tf2_ros tf2_msgs
   tf2_geometry_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs std_msgs std_srvs diagnostic_updater)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -9,23 +9,30 @@ find_package(yaml-cpp REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rfid_tag_mapper
-  CATKIN_DEPENDS rfid_msgs rfid_sensor_model
+  CATKIN_DEPENDS rfid_msgs rfid_sensor_model rfid_sim_reader
 )
 
-# ROS-free core: per-tag particle filters, KLD-sampling, the multi-tag mapper and its map file.
+# ROS-free core: per-tag particle filters, KLD-sampling, the multi-tag mapper and its map file; the
+# pipeline shared by the node and map_tags, and the parameter table.
 add_library(rfid_tag_mapper
+  src/AmclOdometryPoses.cpp
   src/CellLikelihoodTable.cpp
   src/ChiSquareQuantile.cpp
   src/MapCalibration.cpp
   src/KldSampler.cpp
+  src/MapFileKeeper.cpp
+  src/RoundQueue.cpp
   src/TagFilter.cpp
   src/TagMapFile.cpp
   src/TagMapper.cpp
+  src/TagMapperParameters.cpp
+  src/TagMapperPipeline.cpp
 )
 target_include_directories(rfid_tag_mapper PUBLIC include)
 target_include_directories(rfid_tag_mapper SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(rfid_tag_mapper PUBLIC rfid_sensor_model yaml-cpp Threads::Threads)
+# rfid_sim_reader: its strict YAML reader (YamlMap) for the parameter file, until a shared one exists.
+target_link_libraries(rfid_tag_mapper PUBLIC rfid_sensor_model rfid_sim_reader yaml-cpp Threads::Threads)
 
 if(RFID_BUILD_NODES)
   add_executable(map_tags src/cli/map_tags.cpp)
@@ -59,8 +66,12 @@ if(CATKIN_ENABLE_TESTING)
     test/test_tag_filter.cpp
     test/test_tag_map_file.cpp
     test/test_tag_mapper.cpp
+    test/test_tag_mapper_parameters.cpp
+    test/test_tag_mapper_pipeline.cpp
   )
   target_link_libraries(test_rfid_tag_mapper_core rfid_tag_mapper gtest_main)
+  # The parameter test reads config/tag_mapper.yaml from the source tree.
+  target_compile_definitions(test_rfid_tag_mapper_core PRIVATE RFID_TAG_MAPPER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endif()
 
 if(CATKIN_ENABLE_TESTING AND RFID_BUILD_NODES)

@@ -8,6 +8,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>rfid_msgs</depend>
   <depend>rfid_sensor_model</depend>
+  <depend>rfid_sim_reader</depend>  <!-- its YamlMap reads config/tag_mapper.yaml -->
   <depend>roscpp</depend>
   <depend>rosbag</depend>
   <depend>tf2</depend>
@@ -24,6 +25,5 @@
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <test_depend>rostest</test_depend>
-  <test_depend>rfid_sim_reader</test_depend>
   <test_depend>gtest</test_depend>
 </package>

@@ -57,6 +57,7 @@ Eigen::Isometry3d antennaPose() {
 void runUpdate(benchmark::State& state, bool three_d) {
   CellLikelihoodTable table(syntheticModel(three_d));
   TagFilterParams p;
+  p.compact_enabled = false;  // particles throughout, as these benchmarks were measured
   p.dims = three_d ? FilterDims::k3D : FilterDims::k2D;
   p.particles = static_cast<int>(state.range(0));
   TagFilter f(p, 1);
@@ -85,6 +86,7 @@ void BM_Update2D(benchmark::State& state) { runUpdate(state, false); }
 void BM_Kld3D(benchmark::State& state) {
   CellLikelihoodTable table(syntheticModel(true));
   TagFilterParams p;
+  p.compact_enabled = false;  // particles throughout, as these benchmarks were measured
   p.particles = static_cast<int>(state.range(0));
   KldSampler kld(KldParams{});
   TagFilter f(p, 1);
@@ -106,6 +108,7 @@ void BM_Memory2D(benchmark::State& state) {
     std::vector<std::unique_ptr<TagFilter>> filters;
     filters.reserve(tags);
     TagFilterParams p;
+    p.compact_enabled = false;
     p.dims = FilterDims::k2D;
     p.particles = particles;
     const auto shared = std::make_shared<const TagFilterParams>(p);  // as TagMapper shares them
@@ -127,6 +130,7 @@ void BM_Memory2D(benchmark::State& state) {
 // rounds along the same 97-pose path; each round: 2 detections by "a" with RSS from 46 values, a miss by "b".
 void runRound(benchmark::State& state, bool three_d) {
   TagMapperParams p;
+  p.filter.compact_enabled = false;
   p.filter.dims = three_d ? FilterDims::k3D : FilterDims::k2D;
   p.filter.particles = static_cast<int>(state.range(0));
   p.filter.init_range = 4.0;
@@ -171,6 +175,7 @@ void BM_Round2D(benchmark::State& state) { runRound(state, false); }
 
 void runPlainPass(benchmark::State& state, bool three_d) {
   TagFilterParams p;
+  p.compact_enabled = false;  // particles throughout, as these benchmarks were measured
   p.dims = three_d ? FilterDims::k3D : FilterDims::k2D;
   p.particles = static_cast<int>(state.range(0));
   TagFilter f(p, 1);

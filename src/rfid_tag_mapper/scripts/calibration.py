@@ -56,7 +56,8 @@ class Lab:
         stats_file = out + ".stats.json"
         if not (os.path.exists(out) and os.path.exists(stats_file)):
             stdout = run([self.bin("rfid_tag_mapper", "map_tags"), "--bag", self.bag("liu_b110", seed),
-                          "--model", self.model(), "--out", out, "--threads", "1", "--seed", "1", "--stats"] + extra)
+                          "--model", self.model(), "--out", out, "--threads", "1", "--seed", "1", "--stats",
+                          "--compact", "off"] + extra)  # compact off unless stated (the tables below)
             with open(stats_file, "w") as f:
                 json.dump(dict(kv.split("=") for kv in stdout.split()), f)
         with open(stats_file) as f:

@@ -44,7 +44,7 @@ class Runner:
         if not (os.path.exists(out) and os.path.exists(stats_file)):
             cmd = [a.map_tags, "--bag", bagp, "--model", os.path.join(a.work, model), "--out", out, "--threads", "1",
                    "--seed", "1", "--stats",
-                   "--update", "paper", "--moved-after", "0"] + extra  # the paper's update
+                   "--update", "paper", "--moved-after", "0", "--compact", "off"] + extra  # the paper's update and filter
             if truth:
                 cmd += ["--truth", bagp + ".truth.tum"]
             res = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)

@@ -100,7 +100,7 @@ def main():
             for setting, extra in SETTINGS:
                 m = os.path.join(a.work, "%s_map_%s_%s.yaml" % (name, epc, "paper" if extra else "decor"))
                 run([exe("rfid_tag_mapper", "map_tags"), "--bag", bag, "--model", model, "--out", m, "--dims", "2",
-                     "--fixed-height", "0", "--threads", "1", "--seed", "1"] + extra)
+                     "--fixed-height", "0", "--threads", "1", "--seed", "1", "--compact", "off"] + extra)
                 e = json.loads(run([exe("rfid_tag_mapper", "evaluate_map"), "--map", m, "--world", one, "--json"]))
                 if e["tags"] != 1:
                     out.append("| %s | %d | %s | not mapped | | | |" % (epc, counts[epc.upper()], setting))

@@ -24,7 +24,7 @@ def run_map(args, bag, model, extra, tag):
     out = os.path.join(args.work, "maps", tag + ".yaml")
     cmd = [args.map_tags, "--bag", bag, "--model", model, "--out", out, "--threads", str(args.threads),
            "--seed", "1", "--stats",
-           "--update", "paper", "--moved-after", "0"] + extra  # the paper's experiments: its update
+           "--update", "paper", "--moved-after", "0", "--compact", "off"] + extra  # the paper's experiments: its update, its filter
     res = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     if res.returncode != 0:
         sys.exit("map_tags failed: %s\n%s" % (" ".join(cmd), res.stderr))

@@ -128,6 +128,7 @@ TagMapperParams params(UpdateRule update, double spread_floor_cells) {
   p.filter.fixed_height = 1.0;
   p.filter.init_range = 4.0;
   p.batch_rounds = 16;
+  p.filter.compact_enabled = false;
   return p;
 }
 

@@ -14,6 +14,7 @@ TagFilterParams params3D() {
   TagFilterParams p;
   p.dims = FilterDims::k3D;
   p.particles = 2000;
+  p.compact_enabled = false;  // the particle filter itself; compact Gaussians are tested on their own
   return p;
 }
 
@@ -169,6 +170,7 @@ TEST(TagFilter, UniformInitialisationRespectsRangeAndHeights) {
   EXPECT_EQ(*levels.rbegin(), 24);
 
   TagFilterParams p2;
+  p2.compact_enabled = false;
   p2.dims = FilterDims::k2D;
   p2.particles = 1000;
   p2.fixed_height = 1.0;

@@ -48,6 +48,7 @@ TagMapperParams smallParams() {
   p.filter.init_range = 3.0;
   p.kld.enabled = false;
   p.batch_rounds = 1;
+  p.filter.compact_enabled = false;  // particles throughout (CompactGaussians turns it on)
   p.update = UpdateRule::kPaper;  // these tests check the paper's update by hand
   return p;
 }

@@ -31,8 +31,9 @@ struct TagFilterParams {
   double fixed_height = 1.0;    // m, z of every particle in 2D
   double init_range = 0.0;      // m, x/y radius of a new filter around the antenna; 0: the model's maxRange
   int collapse_detections = 3;  // consecutive detections that contradict every particle before a re-init
-  // Compact Gaussians for converged tags (off: the paper's filter).
-  bool compact_enabled = false;
+  // Compact Gaussians for converged tags (off: the paper's filter). On by default, as the node always ran:
+  // memory then grows with the uncertain tags only.
+  bool compact_enabled = true;
   double converge_std = 0.15;       // m, largest standard deviation of a converged tag
   int converge_min_detections = 30;
   double disagree_p_detect = 0.05;  // a detection where p(d | mean) is below this disagrees with the Gaussian

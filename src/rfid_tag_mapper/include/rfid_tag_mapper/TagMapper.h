@@ -35,25 +35,27 @@ namespace rfid_tag_mapper {
 // longer depends on how often the reader reports a tag, only on the path.
 enum class UpdateRule { kPaper, kDecorrelated };
 
+// Defaults: these initializers; allowed ranges: the parameter table (TagMapperParameters.cpp), which every
+// node, twin and config file reads. validate() here only guards the mapper's own preconditions.
 struct TagMapperParams {
   TagFilterParams filter;
   UpdateRule update = UpdateRule::kDecorrelated;
-  double decorrelation_length = 2.0;  // m, (0, 100]; 2.0 and spread_floor_cells 6 chosen in doc/CALIBRATION.md
-  double decorrelation_angle = 0.5;   // rad, (0, 10]
+  double decorrelation_length = 2.0;  // m; 2.0 and spread_floor_cells 6 chosen in doc/CALIBRATION.md
+  double decorrelation_angle = 0.5;   // rad
   // Times the antenna model's cell edge / sqrt(12), per axis: filter.spread_floor (decorrelated update
-  // only; the paper's update publishes the cloud's own covariance). [0, 10].
+  // only; the paper's update publishes the cloud's own covariance).
   double spread_floor_cells = 6.0;
   KldParams kld;
   bool negative_information = true;  // Sect. VI
-  double likelihood_exponent = 1.0;  // (0, 1]: log-likelihoods are scaled by it (1 = the paper)
-  // m, >= 0: a tag is updated with a read (detection or non-detection) of an antenna only when that antenna
+  double likelihood_exponent = 1.0;  // log-likelihoods are scaled by it (1 = the paper)
+  // m: a tag is updated with a read (detection or non-detection) of an antenna only when that antenna
   // moved more than this since it last updated the tag; 0 = every read (the paper). Reads from (nearly) the
   // same pose share their errors (shadowing, tag orientation), so Eq. 3's independence does not hold for them.
   double min_update_distance = 0.0;
   int shard_count = 1;
   int shard_index = 0;
   int threads = 1;                   // worker threads (partitions of the tags)
-  int batch_rounds = 64;             // rounds queued before the workers run (1: process at once)
+  int batch_rounds = 1;              // rounds queued before the workers run (1: process at once, as the node)
   std::uint64_t seed = 0;
   double rss_min = -100.0;           // dBm: reads outside [rss_min, rss_max] are rejected
   double rss_max = 0.0;

@@ -1,29 +1,40 @@
-// Offline twin of the rfid_tag_mapper node: the same TagMapper on a bag's /rfid/inventory, with antenna poses
-// from the bag's tf (map -> antenna frame at each read's stamp), as fast as the CPU allows.
-//   map_tags --bag run.bag --model model.yaml --out map.yaml [--dims 2|3] [--particles N] [--kld on|off]
-//            [--negative on|off] [--antennas a,b] [--seed n] [...]  (--help lists all)
+// Offline twin of the rfid_tag_mapper node: the same TagMapperPipeline on a bag, as fast as the CPU allows.
+// The bag's messages go in in their recorded order with the clock at their record time (as rosbag play
+// publishes them): /rfid/inventory through the same stale/future filter and queue, and, for
+// pose_source amcl, /amcl_pose and /odom into the same AMCL∘odometry composition; a round is processed
+// when the node would process it (its poses are there, or the clock is tf_wait past it). Antenna poses come
+// from the bag's tf (the whole bag, so pose_source tf never waits).
+//   map_tags --bag run.bag --model model.yaml --out map.yaml [--config config/tag_mapper.yaml]
+//            [--<parameter> <value> ...]   every parameter of config/tag_mapper.yaml, '.' for nested keys
+//            (--kld.delta 0.02); --help lists all. Flags override --config, which overrides the defaults.
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sys/resource.h>
+
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <nav_msgs/Odometry.h>
 
 #include <chrono>
 #include <ctime>
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 
 #include <rfid_msgs/Inventory.h>
 #include <rfid_sensor_model/AntennaModelFile.h>
 #include <rfid_sensor_model/CommandLine.h>
+#include <rfid_sensor_model/DropCounters.h>
 #include <rfid_sensor_model/ProgressBar.h>
 #include <rfid_sensor_model/TumTrajectory.h>
 #include <rfid_sensor_model/ros/BagTfBuffer.h>
 #include <rfid_sensor_model/ros/InventoryConversion.h>
 
 #include "rfid_tag_mapper/TagMapFile.h"
-#include "rfid_tag_mapper/TagMapper.h"
+#include "rfid_tag_mapper/TagMapperParameters.h"
+#include "rfid_tag_mapper/TagMapperPipeline.h"
 
 using namespace rfid_tag_mapper;
 
@@ -36,125 +47,121 @@ double cpuSeconds() {
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
-bool onOff(const rfid_sensor_model::CommandLine& cl, const std::string& name) {
-  const std::string v = cl.get(name);
-  if (v == "on") return true;
-  if (v == "off") return false;
-  throw rfid_sensor_model::CommandLineError("--" + name + " must be on or off, got '" + v + "'");
+// The names map_tags had before it read the parameter table (scripts use them); each sets the parameter.
+const std::map<std::string, std::string>& oldFlagNames() {
+  static const std::map<std::string, std::string> names{
+      {"model", "model_file"}, {"kld", "kld.enabled"}, {"kld-epsilon", "kld.epsilon"}, {"kld-kmin", "kld.k_min"},
+      {"kld-bin", "kld.bin_size"}, {"negative", "negative_information"}, {"z-min", "z_min"}, {"z-max", "z_max"},
+      {"z-levels", "z_levels"}, {"fixed-height", "fixed_height"}, {"init-range", "init_range"},
+      {"exponent", "likelihood_exponent"}, {"decorrelation-length", "decorrelation_length"},
+      {"decorrelation-angle", "decorrelation_angle"}, {"spread-floor", "spread_floor"}, {"moved-after", "moved.after"},
+      {"moved-p-detect", "moved.p_detect"}, {"min-update-distance", "min_update_distance"}, {"compact", "compact.enabled"},
+      {"map-frame", "map_frame"}, {"base-frame", "base_frame"}};
+  return names;
+}
+
+Eigen::Isometry3d toIso(const geometry_msgs::Pose& p) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  out.linear() = Eigen::Quaterniond(p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z).normalized().toRotationMatrix();
+  return out;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  rfid_sensor_model::CommandLine cl("map_tags", "maps the tags of a bag with the rfid_tag_mapper core (offline twin)");
-  cl.option("bag", "bag with /rfid/inventory, /tf, /tf_static", "", true);
-  cl.option("model", "antenna model YAML (learn_antenna_model)", "", true);
+  rfid_sensor_model::CommandLine cl("map_tags", "maps the tags of a bag with the rfid_tag_mapper pipeline (offline twin)");
+  cl.option("bag", "bag with /rfid/inventory, /tf, /tf_static (and /amcl_pose, /odom for pose_source amcl)", "", true);
   cl.option("out", "tag map YAML to write", "", true);
-  cl.option("dims", "filter dimension: 3, or 2 (fixed height)", "3");
-  cl.option("particles", "particles of a new tag (default 13000 in 3D, 1000 in 2D)", "");
-  cl.option("kld", "KLD-sampling on|off", "on");
-  cl.option("kld-epsilon", "KLD epsilon", "0.01");
-  cl.option("kld-kmin", "KLD k_min", "1000");
-  cl.option("kld-bin", "KLD bin edge (m)", "0.5");
-  cl.option("negative", "negative information (Sect. VI) on|off", "on");
-  cl.option("antennas", "comma-separated antenna frames to use (default: all)", "");
-  cl.option("seed", "random seed", "0");
-  cl.option("threads", "worker threads (the result does not depend on it)", "2");
-  cl.option("z-min", "lowest height of a new 3D tag (m)", "0");
-  cl.option("z-max", "highest height of a new 3D tag (m)", "3");
-  cl.option("z-levels", "0: continuous heights; n >= 2: n equally spaced heights (Table I: 13 over 0..2.4)", "0");
-  cl.option("fixed-height", "height of the 2D filter (m)", "1.0");
-  cl.option("init-range", "x/y radius of a new tag (m); 0: the model's maximum range", "0");
-  cl.option("exponent", "likelihood exponent in (0, 1]; 1: the paper's update", "1");
-  cl.option("update", "decorrelated: a (tag, antenna) pair's reads over decorrelation-length of travel count as "
-            "one observation (config/tag_mapper.yaml's default); paper: every read is independent (Liu et al.)",
-            "decorrelated");
-  cl.option("decorrelation-length", "m of antenna travel per independent observation (decorrelated update)", "2");
-  cl.option("decorrelation-angle", "rad of antenna turn per independent observation (decorrelated update)", "0.5");
-  cl.option("spread-floor", "cells: sd floor of the published covariance, times the model's cell edge / sqrt(12) "
-            "(decorrelated update)", "6");
-  cl.option("moved-after", "observations in a row (stretches of travel; paper: reads) that do not fit a mapped tag's estimate before it is flagged "
-            "moved and re-mapped (0: off)", "3");
-  cl.option("moved-p-detect", "p(d | estimate) below which a detection does not fit a mapped tag", "0.01");
-  cl.option("min-update-distance", "m: update a tag from an antenna only after it moved this far since its last "
-            "update of that tag; 0: every read (the paper)", "0");
+  cl.option("config", "parameters YAML with the node's keys (config/tag_mapper.yaml); flags override it");
+  for (const auto& e : tagMapperParameterTable()) {
+    std::string help = e.doc;
+    if (!e.unit.empty()) help += " (" + e.unit + ")";
+    const std::string range = e.rangeText();
+    if (!range.empty()) help += "; " + range;
+    help += "; default " + ParameterEntry::format(e.defaultValue());
+    cl.option(e.name, help);
+  }
+  for (const auto& kv : oldFlagNames()) cl.option(kv.first, "= --" + kv.second);
   cl.option("truth", "TUM file with the true map -> base pose (<bag>.truth.tum): antenna poses from it and the "
-            "bag's static base -> antenna tf instead of the bag's localisation (an oracle for experiments)", "");
-  cl.option("base-frame", "robot frame of --truth", "base_link");
-  cl.option("compact", "keep converged tags as compact Gaussians on|off", "off");
-  cl.option("map-frame", "map frame", "map");
+            "bag's static base_frame -> antenna tf instead of the bag's localisation (an oracle for experiments)", "");
   cl.option("topic", "inventory topic", "/rfid/inventory");
+  cl.option("amcl-topic", "AMCL pose topic (pose_source amcl)", "/amcl_pose");
+  cl.option("odom-topic", "odometry topic (pose_source amcl)", "/odom");
   cl.flag("stats", "print one line of key=value statistics to stdout");
   try {
     if (!cl.parse(argc, argv)) {
       std::cout << cl.help();
       return 0;
     }
-    TagMapperParams p;
-    const int dims = static_cast<int>(cl.getInt("dims", 2, 3));
-    p.filter.dims = dims == 2 ? FilterDims::k2D : FilterDims::k3D;
-    p.filter.particles = cl.given("particles") ? static_cast<int>(cl.getInt("particles", 1, 10000000))
-                                               : (dims == 2 ? 1000 : 13000);
-    p.kld.enabled = onOff(cl, "kld");
-    p.kld.epsilon = cl.getDouble("kld-epsilon", 1e-6, 1.0);
-    p.kld.k_min = static_cast<int>(cl.getInt("kld-kmin", 1, 10000000));
-    p.kld.bin_size = cl.getDouble("kld-bin", 0.01, 100.0);
-    p.negative_information = onOff(cl, "negative");
-    p.antennas = cl.getList("antennas");
-    p.seed = static_cast<std::uint64_t>(cl.getInt("seed", 0, 1LL << 62));
-    p.threads = static_cast<int>(cl.getInt("threads", 1, 64));
-    p.batch_rounds = 256;
-    p.filter.z_min = cl.getDouble("z-min", -100.0, 100.0);
-    p.filter.z_max = cl.getDouble("z-max", -100.0, 100.0);
-    p.filter.z_levels = static_cast<int>(cl.getInt("z-levels", 0, 1000));
-    p.filter.fixed_height = cl.getDouble("fixed-height", -100.0, 100.0);
-    p.filter.init_range = cl.getDouble("init-range", 0.0, 1000.0);
-    p.likelihood_exponent = cl.getDouble("exponent", 1e-6, 1.0);
-    p.filter.compact_enabled = onOff(cl, "compact");
-    p.min_update_distance = cl.getDouble("min-update-distance", 0.0, 100.0);
-    const std::string update = cl.get("update");
-    if (update != "paper" && update != "decorrelated") {
-      throw rfid_sensor_model::CommandLineError("--update must be paper or decorrelated, got '" + update + "'");
+    TagMapperParameters params;
+    std::set<std::string> given;
+    if (cl.given("config")) loadTagMapperParameters(cl.get("config"), params, &given);
+    const auto set = [&](const std::string& flag, const std::string& name) {
+      if (!cl.given(flag)) return;
+      try {
+        setTagMapperParameter(params, *findTagMapperParameter(name), cl.get(flag));
+      } catch (const ParameterError& e) {
+        throw rfid_sensor_model::CommandLineError("--" + flag + ": " + e.detail());
+      }
+      given.insert(name);
+    };
+    for (const auto& kv : oldFlagNames()) set(kv.first, kv.second);
+    for (const auto& e : tagMapperParameterTable()) set(e.name, e.name);
+    applyDependentDefaults(params, given);
+    try {
+      params.validate();
+    } catch (const ParameterError& e) {
+      throw rfid_sensor_model::CommandLineError("--" + e.name() + ": " + e.detail());
     }
-    p.update = update == "paper" ? UpdateRule::kPaper : UpdateRule::kDecorrelated;
-    p.decorrelation_length = cl.getDouble("decorrelation-length", 1e-3, 100.0);
-    p.decorrelation_angle = cl.getDouble("decorrelation-angle", 1e-3, 10.0);
-    p.spread_floor_cells = cl.getDouble("spread-floor", 0.0, 10.0);
-    p.filter.moved_after = cl.getDouble("moved-after", 0.0, 1e6);
-    p.filter.moved_p_detect = cl.getDouble("moved-p-detect", 0.0, 0.99);
+    if (params.outputs.model_file.empty()) throw rfid_sensor_model::CommandLineError("--model (model_file) is required");
     const bool stats_line = cl.given("stats");
     const auto get = [&](const std::string& k) { return cl.get(k); };
-    const std::string map_frame = get("map-frame");
-    const std::string topic = get("topic");
+    const std::string topic = get("topic"), amcl_topic = get("amcl-topic"), odom_topic = get("odom-topic");
+    const TagMapperPipelineParams& pp = params.pipeline;
 
-    auto model = std::make_shared<rfid_sensor_model::AntennaModel>(rfid_sensor_model::loadAntennaModel(get("model")));
-    TagMapper mapper(p);
-    mapper.setModel(model);
+    auto model = std::make_shared<rfid_sensor_model::AntennaModel>(rfid_sensor_model::loadAntennaModel(params.outputs.model_file));
+    TagMapperPipeline pipeline(params.mapper, pp, model);
+    rfid_sensor_model::DropCounters drops;
+    for (const auto& kind : TagMapperPipeline::dropKinds()) drops.declare(kind);
+    pipeline.onDrop([&](const std::string& kind, const std::string& detail, std::uint64_t n) {
+      if (drops.add(kind, n) && !detail.empty()) std::cerr << "map_tags: dropped (" << kind << "): " << detail << "\n";
+    });
+    TagMapper& mapper = pipeline.mapper();
 
     std::vector<rfid_sensor_model::StampedPose> truth;
     if (!get("truth").empty()) truth = rfid_sensor_model::readTum(get("truth"));
-    const std::string base_frame = get("base-frame");
 
     const auto wall_start = std::chrono::steady_clock::now();
     rfid_sensor_model::BagTfBuffer tf(get("bag"));
+    const TagMapperPipeline::TfLookup bag_tf = [&](const std::string& target, const std::string& source,
+                                                   double stamp) -> std::optional<Eigen::Isometry3d> {
+      Eigen::Isometry3d t;
+      if (tf.lookup(target, source, ros::Time(stamp), t)) return t;
+      return std::nullopt;
+    };
     rosbag::Bag bag(get("bag"), rosbag::bagmode::Read);
-    rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{topic}));
+    std::vector<std::string> topics{topic};
+    if (pipeline.amcl()) {
+      topics.push_back(amcl_topic);
+      topics.push_back(odom_topic);
+    }
+    rosbag::View view(bag, rosbag::TopicQuery(topics));
     rfid_sensor_model::ProgressBar bar("map_tags", static_cast<long long>(view.size()));
-    long long messages = 0, malformed = 0;
+    long long messages = 0, malformed = 0, pose_resets = 0;
     double mapping_seconds = 0.0, mapping_cpu = 0.0;
     std::map<std::pair<std::string, double>, std::optional<Eigen::Isometry3d>> cache;
     const TagMapper::PoseLookup poses = [&](const std::string& frame, double stamp) {
       const auto key = std::make_pair(frame, stamp);
       auto it = cache.find(key);
       if (it != cache.end()) return it->second;
-      Eigen::Isometry3d t;
       std::optional<Eigen::Isometry3d> out;
       if (truth.empty()) {
-        if (tf.lookup(map_frame, frame, ros::Time(stamp), t)) out = t;
+        out = pipeline.antennaPose(frame, stamp, bag_tf);
       } else {
         rfid_sensor_model::StampedPose base;
-        if (rfid_sensor_model::interpolatePose(truth, stamp, base) &&
-            tf.lookup(base_frame, frame, ros::Time(stamp), t)) {
+        Eigen::Isometry3d t;
+        if (rfid_sensor_model::interpolatePose(truth, stamp, base) && tf.lookup(pp.base_frame, frame, ros::Time(stamp), t)) {
           Eigen::Isometry3d map_base = Eigen::Isometry3d::Identity();
           map_base.linear() = base.orientation.normalized().toRotationMatrix();
           map_base.translation() = base.position;
@@ -164,24 +171,72 @@ int main(int argc, char** argv) {
       cache.emplace(key, out);
       return out;
     };
-    for (const rosbag::MessageInstance& m : view) {
-      const auto msg = m.instantiate<rfid_msgs::Inventory>();
-      ++messages;
-      if (!msg) continue;
-      rfid_sensor_model::InventoryRound round;
-      std::string error;
-      if (!rfid_sensor_model::toInventoryRound(*msg, round, &error)) {
-        if (malformed++ < 5) std::cerr << "map_tags: skipping malformed inventory: " << error << "\n";
-        continue;
+    // The node's worker: the oldest queued round goes as soon as it may (RoundQueue, readyToProcess).
+    // `stopping`: the end of the bag, everything goes.
+    const auto drain = [&](double now, bool stopping) {
+      while (const QueuedRound* front = pipeline.queue().front()) {
+        const bool forced = pipeline.queue().mustProcessNow(*front, stopping);
+        const bool ready = pipeline.readyToProcess(*front, forced, now, false) ||
+                           pipeline.posesReady(front->round, [](const std::string&, double) { return true; });
+        if (!ready) break;
+        const QueuedRound item = *pipeline.take();
+        if (item.reset) {
+          ++pose_resets;
+          pipeline.clearPoses();
+          pipeline.resetStamp();
+          continue;
+        }
+        cache.clear();
+        const auto t0 = std::chrono::steady_clock::now();
+        const double c0 = cpuSeconds();
+        pipeline.process(item.round, poses);
+        mapping_cpu += cpuSeconds() - c0;
+        mapping_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       }
-      cache.clear();
-      const auto t0 = std::chrono::steady_clock::now();
-      const double c0 = cpuSeconds();
-      mapper.processRound(round, poses);
-      mapping_cpu += cpuSeconds() - c0;
-      mapping_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
+    const auto resetPoses = [&] {
+      ++pose_resets;
+      pipeline.clearPoses();
+      pipeline.resetStamp();
+    };
+    double now = 0.0;
+    for (const rosbag::MessageInstance& m : view) {
+      ++messages;
+      now = m.getTime().toSec();
+      pipeline.observeClock(now, now);  // wall time = bag time: the clock never stands still here
+      if (m.getTopic() == topic) {
+        const auto msg = m.instantiate<rfid_msgs::Inventory>();
+        if (msg) {
+          rfid_sensor_model::InventoryRound round;
+          std::string error;
+          if (!rfid_sensor_model::toInventoryRound(*msg, round, &error)) {
+            if (malformed++ < 5) std::cerr << "map_tags: skipping malformed inventory: " << error << "\n";
+            drops.add("malformed_inventory");
+          } else {
+            pipeline.addRound(std::move(round), now);
+          }
+        }
+      } else if (m.getTopic() == amcl_topic) {
+        if (const auto msg = m.instantiate<geometry_msgs::PoseWithCovarianceStamped>()) {
+          const double t = msg->header.stamp.toSec();
+          if (pipeline.addAmcl(t, toIso(msg->pose.pose))) {
+            resetPoses();
+            pipeline.addAmcl(t, toIso(msg->pose.pose));
+          }
+        }
+      } else if (m.getTopic() == odom_topic) {
+        if (const auto msg = m.instantiate<nav_msgs::Odometry>()) {
+          const double t = msg->header.stamp.toSec();
+          if (pipeline.addOdometry(t, toIso(msg->pose.pose))) {
+            resetPoses();
+            pipeline.addOdometry(t, toIso(msg->pose.pose));
+          }
+        }
+      }
+      drain(now, false);
       bar.update(messages);
     }
+    drain(now, true);
     const auto t0 = std::chrono::steady_clock::now();
     const double c0 = cpuSeconds();
     const auto estimates = mapper.estimates();
@@ -189,7 +244,7 @@ int main(int argc, char** argv) {
     mapping_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     bar.finish();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    saveTagMap(get("out"), estimates, map_frame);
+    saveTagMap(get("out"), estimates, pp.map_frame);
 
     const auto& s = mapper.stats();
     struct rusage usage {};
@@ -197,11 +252,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr,
                  "map_tags: %zu tags from %lld rounds, %lld detections (+%lld non-detections) in %.2f s "
                  "(mapping %.2f s wall, %.2f s CPU: %.0f detections per CPU second); skipped reads: %lld unknown antenna, %lld no pose, "
-                 "%lld bad RSS; %lld NaN RSS; %lld re-initialised; %lld found moved; %lld time jumps back; wrote %s\n",
+                 "%lld bad RSS; %lld NaN RSS; %lld re-initialised; %lld found moved; %lld time jumps back; poses from %s; "
+                 "dropped: %s; wrote %s\n",
                  estimates.size(), s.rounds, s.detections_applied, s.misses_applied, wall, mapping_seconds,
                  mapping_cpu, s.detections_applied / std::max(mapping_cpu, 1e-9), s.reads_unknown_antenna,
                  s.reads_no_pose, s.reads_bad_rss, s.reads_nan_rss, s.reinitializations, s.moves, s.time_jumps_back,
-                 get("out").c_str());
+                 pp.pose_source.c_str(), drops.summary().c_str(), get("out").c_str());
     if (stats_line) {
       std::printf("tags=%zu rounds=%lld detections=%lld misses=%lld wall_s=%.4f mapping_s=%.4f "
                   "mapping_cpu_s=%.4f detections_per_cpu_s=%.1f particle_bytes=%zu peak_rss_kb=%ld no_pose=%lld malformed=%lld "

@@ -6,16 +6,11 @@
 #include <sensor_msgs/point_cloud2_iterator.h>
 #include <visualization_msgs/MarkerArray.h>
 
-#include <signal.h>
-
 #include <Eigen/Eigenvalues>
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
+#include <set>
 
 #include <rfid_sensor_model/AntennaModelFile.h>
 #include <rfid_sensor_model/ros/InventoryConversion.h>
@@ -41,136 +36,99 @@ Eigen::Isometry3d toIso(const geometry_msgs::Pose& p) {
   return out;
 }
 
-// Interpolated pose of a time-ordered buffer at t (nothing outside its span).
-std::optional<Eigen::Isometry3d> interpolate(const std::deque<std::pair<double, Eigen::Isometry3d>>& buf, double t) {
-  if (buf.empty() || t < buf.front().first || t > buf.back().first) return std::nullopt;
-  auto hi = std::lower_bound(buf.begin(), buf.end(), t, [](const auto& e, double v) { return e.first < v; });
-  if (hi == buf.begin()) return hi->second;
-  auto lo = hi - 1;
-  const double span = hi->first - lo->first;
-  const double a = span > 0.0 ? (t - lo->first) / span : 0.0;
-  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  out.translation() = (1.0 - a) * lo->second.translation() + a * hi->second.translation();
-  out.linear() = Eigen::Quaterniond(lo->second.linear()).slerp(a, Eigen::Quaterniond(hi->second.linear())).toRotationMatrix();
-  return out;
+// Every parameter of the table from the private namespace ('/' for the table's '.'), typed as the table
+// says; a missing one keeps its default, a bad one stops the node naming it and its allowed range.
+TagMapperParameters readParameters(const ros::NodeHandle& pnh) {
+  using rfid_sensor_model::readParam;
+  TagMapperParameters p;
+  std::set<std::string> given;
+  for (const auto& e : tagMapperParameterTable()) {
+    const std::string name = e.rosName();
+    if (!pnh.hasParam(name)) continue;
+    given.insert(e.name);
+    ParameterValue v;
+    switch (e.type) {
+      case ParameterType::kDouble: v = readParam<double>(pnh, name, 0.0); break;
+      case ParameterType::kInt: v = static_cast<long long>(readParam<int>(pnh, name, 0)); break;
+      case ParameterType::kBool: v = readParam<bool>(pnh, name, false); break;
+      case ParameterType::kChoice:
+      case ParameterType::kString: v = readParam<std::string>(pnh, name, ""); break;
+      case ParameterType::kStringList: v = readParam<std::vector<std::string>>(pnh, name, {}); break;
+    }
+    try {
+      checkTagMapperParameter(e, v);
+    } catch (const ParameterError& err) {
+      rfid_sensor_model::failParam(pnh, name, err.detail());
+    }
+    e.set(p, v);
+  }
+  applyDependentDefaults(p, given);
+  try {
+    p.validate();
+  } catch (const ParameterError& err) {
+    const ParameterEntry* e = findTagMapperParameter(err.name());
+    rfid_sensor_model::failParam(pnh, e != nullptr ? e->rosName() : err.name(), err.detail());
+  }
+  if (p.outputs.model_file.empty()) rfid_sensor_model::failParam(pnh, "model_file", "is required (an antenna model YAML)");
+  return p;
 }
-
 
 }  // namespace
 
 TagMapperNode::TagMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh)
     : nh_(nh), pnh_(pnh), tf_buffer_(ros::Duration(120.0)), tf_listener_(tf_buffer_) {
-  using rfid_sensor_model::readParam;
-  using rfid_sensor_model::readParamChoice;
-  TagMapperParams p;
-  const std::string dims = readParamChoice(pnh_, "dims", "3", {"2", "3"});
-  p.filter.dims = dims == "2" ? FilterDims::k2D : FilterDims::k3D;
-  p.filter.particles = readParam(pnh_, "particles", dims == "2" ? 1000 : 13000, 1, 10000000);
-  p.filter.z_min = readParam(pnh_, "z_min", 0.0, -100.0, 100.0);
-  p.filter.z_max = readParam(pnh_, "z_max", 3.0, p.filter.z_min, 100.0);
-  p.filter.z_levels = readParam(pnh_, "z_levels", 0, 0, 1000);
-  p.filter.fixed_height = readParam(pnh_, "fixed_height", 1.0, -100.0, 100.0);
-  p.filter.init_range = readParam(pnh_, "init_range", 0.0, 0.0, 1000.0);
-  p.filter.collapse_detections = readParam(pnh_, "collapse_detections", 3, 1, 1000);
-  p.filter.compact_enabled = readParam(pnh_, "compact/enabled", true);
-  p.filter.converge_std = readParam(pnh_, "compact/converge_std", 0.15, 1e-3, 10.0);
-  p.filter.converge_min_detections = readParam(pnh_, "compact/min_detections", 30, 1, 1000000);
-  p.filter.disagree_p_detect = readParam(pnh_, "compact/disagree_p_detect", 0.05, 0.0, 0.99);
-  p.filter.expand_after = readParam(pnh_, "compact/expand_after", 2, 1, 1000);
-  p.filter.expand_particles = readParam(pnh_, "compact/expand_particles", 3000, 1, 10000000);
-  p.filter.expand_inflation = readParam(pnh_, "compact/expand_inflation", 3.0, 1.0, 100.0);
-  p.kld.enabled = readParam(pnh_, "kld/enabled", true);
-  p.kld.delta = readParam(pnh_, "kld/delta", 0.01, 1e-9, 0.5);
-  p.kld.epsilon = readParam(pnh_, "kld/epsilon", 0.01, 1e-6, 1.0);
-  p.kld.bin_size = readParam(pnh_, "kld/bin_size", 0.5, 0.01, 100.0);
-  p.kld.k_min = readParam(pnh_, "kld/k_min", 1000, 1, 10000000);
-  p.kld.n_max = readParam(pnh_, "kld/n_max", 300000, 1, 100000000);
-  p.negative_information = readParam(pnh_, "negative_information", true);
-  p.likelihood_exponent = readParam(pnh_, "likelihood_exponent", 1.0, 1e-3, 1.0);
-  p.min_update_distance = readParam(pnh_, "min_update_distance", 0.0, 0.0, 100.0);
-  const std::string update = readParamChoice(pnh_, "update", "decorrelated", {"decorrelated", "paper"});
-  p.update = update == "paper" ? UpdateRule::kPaper : UpdateRule::kDecorrelated;
-  p.decorrelation_length = readParam(pnh_, "decorrelation_length", 2.0, 1e-3, 100.0);
-  p.decorrelation_angle = readParam(pnh_, "decorrelation_angle", 0.5, 1e-3, 10.0);
-  p.spread_floor_cells = readParam(pnh_, "spread_floor", 6.0, 0.0, 10.0);
-  p.filter.moved_after = readParam(pnh_, "moved/after", 3.0, 0.0, 1e6);
-  p.filter.moved_p_detect = readParam(pnh_, "moved/p_detect", 0.01, 0.0, 0.99);
-  p.filter.moved_min_detections = readParam(pnh_, "moved/min_detections", 30, 1, 1000000);
-  p.filter.moved_max_std = readParam(pnh_, "moved/max_std", 1.0, 1e-3, 100.0);
-  p.shard_count = readParam(pnh_, "shard_count", 1, 1, 100000);
-  p.shard_index = readParam(pnh_, "shard_index", 0, 0, p.shard_count - 1);
-  p.threads = readParam(pnh_, "threads", 1, 1, 64);
-  p.batch_rounds = 1;
-  p.seed = static_cast<std::uint64_t>(readParam(pnh_, "seed", 0, 0, 2147483647));
-  p.rss_min = readParam(pnh_, "rss_min", -100.0, -200.0, 50.0);
-  p.rss_max = readParam(pnh_, "rss_max", 0.0, p.rss_min, 50.0);
-  p.antennas = readParam(pnh_, "antennas", std::vector<std::string>{});
-  map_frame_ = readParam<std::string>(pnh_, "map_frame", "map");
-  if (map_frame_.empty()) rfid_sensor_model::failParam(pnh_, "map_frame", "must not be empty");
-  base_frame_ = readParam<std::string>(pnh_, "base_frame", "base_link");
-  if (base_frame_.empty()) rfid_sensor_model::failParam(pnh_, "base_frame", "must not be empty");
-  pose_source_ = readParamChoice(pnh_, "pose_source", "tf", {"tf", "amcl"});
-  tf_wait_ = readParam(pnh_, "tf_wait", 0.5, 0.0, 10.0);
-  queue_size_ = static_cast<std::size_t>(readParam(pnh_, "queue_size", 200, 1, 1000000));
-  max_future_ = readParam(pnh_, "max_future", 5.0, 0.0, 3600.0);
   // The tf buffer keeps 120 s: a round older than that can never get a pose, so max_age stays below it.
-  max_age_ = readParam(pnh_, "max_age", 60.0, 0.0, 110.0);
-  const double jump_tolerance = readParam(pnh_, "time_jump_tolerance", 1.0, 0.0, 3600.0);
-  stalled_clock_wait_ = readParam(pnh_, "stalled_clock_wait", 1.0, 0.05, 60.0);
-  map_file_ = readParam<std::string>(pnh_, "map_file", "");
-  particle_tags_ = readParam(pnh_, "particle_tags", std::vector<std::string>{"*"});
-  particles_max_points_ = readParam(pnh_, "particles_max_points", 50000, 0, 10000000);
-  marker_scale_sigma_ = readParam(pnh_, "marker_sigma", 2.0, 0.1, 10.0);
-  const double publish_rate = readParam(pnh_, "publish_rate", 1.0, 0.01, 100.0);
-  autosave_period_ = readParam(pnh_, "autosave_period", 30.0, 0.0, 86400.0);
-  const bool resume = readParam(pnh_, "resume", true);
-  const double diagnostics_period = readParam(pnh_, "diagnostics_period", 1.0, 0.05, 60.0);
-  const std::string model_file = readParam<std::string>(pnh_, "model_file", "");
-  if (model_file.empty()) rfid_sensor_model::failParam(pnh_, "model_file", "is required (an antenna model YAML)");
-  stamp_jumps_ = rfid_sensor_model::TimeJumpDetector(jump_tolerance);
-  clock_jumps_ = rfid_sensor_model::TimeJumpDetector(jump_tolerance);
+  params_ = readParameters(pnh_);
+  const TagMapperParams& p = params_.mapper;
+  const TagMapperOutputParams& out = params_.outputs;
+  map_frame_ = params_.pipeline.map_frame;
+  map_file_ = out.map_file;
+  particle_tags_ = out.particle_tags;
+  particles_max_points_ = out.particles_max_points;
+  marker_scale_sigma_ = out.marker_sigma;
+  autosave_period_ = out.autosave_period;
 
   try {
-    mapper_ = std::make_unique<TagMapper>(p);
-    mapper_->setModel(std::make_shared<rfid_sensor_model::AntennaModel>(rfid_sensor_model::loadAntennaModel(model_file)));
+    pipeline_ = std::make_unique<TagMapperPipeline>(
+        p, params_.pipeline,
+        std::make_shared<rfid_sensor_model::AntennaModel>(rfid_sensor_model::loadAntennaModel(out.model_file)));
   } catch (const std::exception& e) {
     ROS_FATAL_STREAM("rfid_tag_mapper: " << e.what());
     throw;
   }
-  ROS_INFO_STREAM("rfid_tag_mapper: " << dims << "D, " << p.filter.particles << " particles, KLD "
-                                      << (p.kld.enabled ? "on" : "off") << ", negative information "
+  mapper_ = &pipeline_->mapper();
+  pipeline_->onDrop([this](const std::string& kind, const std::string& detail, std::uint64_t n) {
+    diagnostics_->drop(kind, detail, n);
+  });
+  ROS_INFO_STREAM("rfid_tag_mapper: " << (p.filter.dims == FilterDims::k2D ? "2" : "3") << "D, " << p.filter.particles
+                                      << " particles, KLD " << (p.kld.enabled ? "on" : "off") << ", negative information "
                                       << (p.negative_information ? "on" : "off") << ", shard " << p.shard_index
-                                      << "/" << p.shard_count << ", poses from " << pose_source_ << ", queue of "
-                                      << queue_size_ << " rounds");
-  if (!map_file_.empty()) removeTornTemporaryFiles();
-  if (resume && !map_file_.empty() && std::ifstream(map_file_).good()) {
-    try {
-      const int n = mapper_->load(loadTagMap(map_file_));
-      resume_status_ = "resumed " + std::to_string(n) + " tags from " + map_file_;
-      ROS_INFO_STREAM("rfid_tag_mapper: " << resume_status_);
-    } catch (const std::exception& e) {
-      // Autosave would overwrite the file with the new, empty map: keep it for the user instead.
-      const std::string aside = map_file_ + ".unreadable." + std::to_string(static_cast<long long>(ros::WallTime::now().toSec()));
-      const bool moved = std::rename(map_file_.c_str(), aside.c_str()) == 0;
-      resume_status_ = std::string("cannot resume: ") + e.what() + (moved ? "; moved it to " + aside : "") + " (started empty)";
-      ROS_ERROR_STREAM("rfid_tag_mapper: " << resume_status_);
+                                      << "/" << p.shard_count << ", poses from " << params_.pipeline.pose_source
+                                      << ", queue of " << params_.pipeline.queue_size << " rounds");
+  map_file_keeper_ = std::make_unique<MapFileKeeper>(map_file_);
+  for (const auto& line : map_file_keeper_->removeTornTemporaryFiles()) ROS_WARN_STREAM("rfid_tag_mapper: " << line);
+  if (out.resume) {
+    const bool ok = map_file_keeper_->resume(*mapper_, ros::WallTime::now().toSec());
+    if (!map_file_keeper_->resumeStatus().empty()) {
+      if (ok) {
+        ROS_INFO_STREAM("rfid_tag_mapper: " << map_file_keeper_->resumeStatus());
+      } else {
+        ROS_ERROR_STREAM("rfid_tag_mapper: " << map_file_keeper_->resumeStatus());
+      }
     }
   }
   snapshot_.tags = mapper_->tagCount();
-  last_clock_change_ = ros::WallTime::now();
+  pipeline_->observeClock(ros::Time::now().toSec(), ros::WallTime::now().toSec());
 
   diagnostics_ = std::make_unique<rfid_sensor_model::NodeDiagnostics>(
       nh_, pnh_, "rfid_tag_mapper", "tag mapper",
-      [this](diagnostic_updater::DiagnosticStatusWrapper& stat) { fillDiagnostics(stat); }, diagnostics_period);
-  for (const char* kind : {"malformed_inventory", "queue_overflow", "future_round", "stale_round", "future_read",
-                           "stale_read", "unknown_antenna", "no_pose", "bad_rss"}) {
-    diagnostics_->declare(kind);
-  }
+      [this](diagnostic_updater::DiagnosticStatusWrapper& stat) { fillDiagnostics(stat); }, out.diagnostics_period);
+  for (const auto& kind : TagMapperPipeline::dropKinds()) diagnostics_->declare(kind);
 
   map_pub_ = nh_.advertise<rfid_msgs::TagMap>("rfid/tag_map", 1, true);
   marker_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("rfid/tag_markers", 1, true);
   particle_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("rfid/tag_particles", 1, true);
-  if (pose_source_ == "amcl") {
+  if (pipeline_->amcl()) {
     amcl_sub_ = nh_.subscribe("amcl_pose", 10, &TagMapperNode::amclCallback, this);
     odom_sub_ = nh_.subscribe("odom", 200, &TagMapperNode::odomCallback, this);
   }
@@ -178,7 +136,7 @@ TagMapperNode::TagMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   load_srv_ = pnh_.advertiseService("load_map", &TagMapperNode::loadMapService, this);
   reset_srv_ = pnh_.advertiseService("reset_tag", &TagMapperNode::resetTagService, this);
   // Wall timers: the map and the autosave keep coming while sim time is paused, 0 or jumps back.
-  publish_timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / publish_rate), [this](const ros::WallTimerEvent&) { publish(); });
+  publish_timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / out.publish_rate), [this](const ros::WallTimerEvent&) { publish(); });
   if (autosave_period_ > 0.0 && !map_file_.empty()) {
     autosave_timer_ = nh_.createWallTimer(ros::WallDuration(autosave_period_), [this](const ros::WallTimerEvent&) { autosave(); });
   }
@@ -214,145 +172,64 @@ TagMapperNode::~TagMapperNode() {
 }
 
 void TagMapperNode::inventoryCallback(const rfid_msgs::Inventory::ConstPtr& msg) {
-  const double stamp = msg->header.stamp.toSec();
+  rfid_sensor_model::InventoryRound round;
+  std::string error;
+  if (!rfid_sensor_model::toInventoryRound(*msg, round, &error)) {
+    diagnostics_->drop("malformed_inventory", error);
+    return;
+  }
   const double now = ros::Time::now().toSec();
-  const bool clock_ok = std::isfinite(now) && now > 0.0;
-  rfid_msgs::Inventory::ConstPtr use = msg;
-  if (stamp > 0.0 && clock_ok) {  // a zero stamp is refused as malformed by the worker
-    if (stamp > now + max_future_) {
-      diagnostics_->drop("future_round", "stamp " + std::to_string(stamp) + " is " + std::to_string(stamp - now) +
-                                             " s ahead of the clock (max_future " + std::to_string(max_future_) + ")");
-      return;
-    }
-    if (max_age_ > 0.0 && stamp < now - max_age_) {
-      diagnostics_->drop("stale_round", "stamp " + std::to_string(stamp) + " is " + std::to_string(now - stamp) +
-                                            " s old (max_age " + std::to_string(max_age_) + ")");
-      return;
-    }
-    // Reads with their own stamp: the same limits, read by read (copy only when one fails).
-    std::uint64_t future = 0, stale = 0;
-    for (const auto& r : msg->reads) {
-      const double t = r.stamp.toSec();
-      if (t <= 0.0) continue;
-      future += t > now + max_future_;
-      stale += max_age_ > 0.0 && t < now - max_age_;
-    }
-    if (future + stale > 0) {
-      auto copy = boost::make_shared<rfid_msgs::Inventory>(*msg);
-      copy->reads.clear();
-      for (const auto& r : msg->reads) {
-        const double t = r.stamp.toSec();
-        if (t > 0.0 && (t > now + max_future_ || (max_age_ > 0.0 && t < now - max_age_))) continue;
-        copy->reads.push_back(r);
-      }
-      if (future > 0) diagnostics_->drop("future_read", "read stamps ahead of the clock by more than max_future", future);
-      if (stale > 0) diagnostics_->drop("stale_read", "read stamps older than max_age", stale);
-      use = copy;
-    }
-  }
-  // Stamps going back while the clock does not (readers with unsynchronised clocks, a delayed reader) are
-  // reported but reset nothing: tf still holds the poses of those stamps, and clearing it would cost the
-  // poses of every following round. A clock going back resets (watchClock); rounds too old are stale above.
-  if (stamp > 0.0 && stamp_jumps_.observe(stamp) == rfid_sensor_model::TimeJumpDetector::Result::kJumpBack) {
-    ++stamp_jump_count_;
-    ROS_WARN_STREAM_THROTTLE(10.0, "rfid_tag_mapper: inventory stamps jumped back to " << std::to_string(stamp)
-                                       << " (" << stamp_jump_count_ << " so far); a reset follows only if the clock jumps too");
-  }
-  std::uint64_t overflow = 0;
+  long long jumps_before = 0, jumps = 0;
   {
     std::lock_guard<std::mutex> lock(queue_mutex_);
-    Item item;
-    item.msg = use;
-    item.seq = next_seq_++;
-    queue_.push_back(std::move(item));
-    ++rounds_queued_;
-    // Full: the oldest round goes (reset markers stay, they separate two time lines).
-    while (rounds_queued_ > queue_size_) {
-      auto it = std::find_if(queue_.begin(), queue_.end(), [](const Item& i) { return !i.reset; });
-      queue_.erase(it);
-      --rounds_queued_;
-      ++overflow;
-    }
+    jumps_before = pipeline_->stampJumps();
+    pipeline_->addRound(std::move(round), now);
+    jumps = pipeline_->stampJumps();
   }
   queue_cv_.notify_one();
-  if (overflow > 0) {
-    diagnostics_->drop("queue_overflow", "more than queue_size = " + std::to_string(queue_size_) +
-                                             " rounds wait; dropped the oldest", overflow);
+  if (jumps > jumps_before) {
+    ROS_WARN_STREAM_THROTTLE(10.0, "rfid_tag_mapper: inventory stamps jumped back to " << std::to_string(msg->header.stamp.toSec())
+                                       << " (" << jumps << " so far); a reset follows only if the clock jumps too");
   }
 }
 
-void TagMapperNode::watchClock() {
-  const double now = ros::Time::now().toSec();
-  if (now != last_clock_) {
-    last_clock_ = now;
-    last_clock_change_ = ros::WallTime::now();
-  }
-  const auto r = clock_jumps_.observe(now);
-  clock_valid_ = r != rfid_sensor_model::TimeJumpDetector::Result::kInvalid;
-  if (r == rfid_sensor_model::TimeJumpDetector::Result::kJumpBack) {
-    ++clock_jump_count_;
-    std::lock_guard<std::mutex> lock(queue_mutex_);
-    Item marker;
-    marker.reset = true;
-    marker.seq = next_seq_++;
-    marker.reason = "the clock jumped back to " + std::to_string(now);
-    queue_.push_back(std::move(marker));
-    ++markers_queued_;
-  }
-}
-
-bool TagMapperNode::poseReady(const rfid_msgs::Inventory& msg) {
-  if (msg.antennas.empty() || msg.header.stamp.isZero()) return true;  // malformed: counted at once
-  if (pose_source_ == "amcl") {
-    std::lock_guard<std::mutex> lock(pose_mutex_);
-    return !odom_.empty() && odom_.back().stamp >= msg.header.stamp.toSec();
-  }
-  for (const auto& frame : msg.antennas) {
-    if (frame.empty() || !tf_buffer_.canTransform(map_frame_, frame, msg.header.stamp)) return false;
-  }
-  return true;
+bool TagMapperNode::posesReady(const rfid_sensor_model::InventoryRound& round) {
+  std::lock_guard<std::mutex> lock(pose_mutex_);
+  return pipeline_->posesReady(round, [this](const std::string& frame, double stamp) {
+    return !frame.empty() && tf_buffer_.canTransform(map_frame_, frame, ros::Time(stamp));
+  });
 }
 
 void TagMapperNode::workerLoop() {
-  std::optional<Item> current;
+  std::optional<QueuedRound> current;
   while (true) {
-    watchClock();
     bool forced = false;
     {
       std::unique_lock<std::mutex> lock(queue_mutex_);
+      pipeline_->observeClock(ros::Time::now().toSec(), ros::WallTime::now().toSec());
       if (!current) {
-        queue_cv_.wait_for(lock, std::chrono::milliseconds(50), [this] { return stop_ || !queue_.empty(); });
-        if (queue_.empty()) {
+        queue_cv_.wait_for(lock, std::chrono::milliseconds(50), [this] { return stop_ || !pipeline_->queue().empty(); });
+        if (pipeline_->queue().empty()) {
           if (stop_) break;
           continue;
         }
-        current = std::move(queue_.front());
-        queue_.pop_front();
-        if (current->reset) {
-          --markers_queued_;
-        } else {
-          --rounds_queued_;
-        }
+        current = pipeline_->take();
         worker_busy_ = true;
       }
-      // Rounds before a time jump, before a flush (save_map, shutdown) or at the end of a bag do not wait
-      // for poses any longer: they are processed now (what has no pose is counted), not lost.
-      forced = stop_ || current->seq <= flush_seq_ || markers_queued_ > 0;
+      forced = pipeline_->queue().mustProcessNow(*current, stop_);
     }
     if (current->reset) {
       resetPoseBuffers(current->reason);
     } else {
-      const auto& msg = *current->msg;
-      const double stamp = msg.header.stamp.toSec();
-      const double now = ros::Time::now().toSec();
-      const bool stalled = (ros::WallTime::now() - last_clock_change_).toSec() > stalled_clock_wait_;
-      const bool ready = forced || stalled || (clock_valid_ && now - stamp > tf_wait_) || poseReady(msg);
+      // The clock fields readyToProcess reads are written by this thread only (observeClock above).
+      const bool ready = pipeline_->readyToProcess(*current, forced, ros::WallTime::now().toSec(), false) ||
+                         posesReady(current->round);
       if (!ready) {
         std::unique_lock<std::mutex> lock(queue_mutex_);
         queue_cv_.wait_for(lock, std::chrono::milliseconds(10));
         continue;
       }
-      processOne(msg);
+      processOne(current->round);
     }
     {
       std::lock_guard<std::mutex> lock(queue_mutex_);
@@ -369,12 +246,12 @@ void TagMapperNode::workerLoop() {
 
 bool TagMapperNode::flushQueue(double timeout) {
   std::unique_lock<std::mutex> lock(queue_mutex_);
-  const std::uint64_t target = next_seq_ - 1;
-  const auto done = [&] { return processed_seq_ >= target || (queue_.empty() && !worker_busy_); };
+  const std::uint64_t target = pipeline_->queue().lastSeq();
+  const auto done = [&] { return processed_seq_ >= target || (pipeline_->queue().empty() && !worker_busy_); };
   // First let the rounds finish as they would anyway: their poses may still arrive, and tf_wait or a stalled
   // clock bound the wait. Only if that takes longer than `timeout` are they processed without waiting.
   if (done_cv_.wait_for(lock, std::chrono::duration<double>(timeout), done)) return true;
-  flush_seq_ = std::max(flush_seq_, target);
+  pipeline_->queue().flushUpTo(target);
   queue_cv_.notify_all();
   return done_cv_.wait_for(lock, std::chrono::duration<double>(timeout), done);
 }
@@ -386,27 +263,17 @@ void TagMapperNode::resetPoseBuffers(const std::string& why) {
   tf_buffer_.clear();
   {
     std::lock_guard<std::mutex> lock(pose_mutex_);
-    odom_.clear();
-    amcl_.clear();
+    pipeline_->clearPoses();
   }
   std::lock_guard<std::mutex> lock(mapper_mutex_);
-  newest_stamp_ = 0.0;
+  pipeline_->resetStamp();
 }
 
-void TagMapperNode::processOne(const rfid_msgs::Inventory& msg) {
-  rfid_sensor_model::InventoryRound round;
-  std::string error;
-  if (!rfid_sensor_model::toInventoryRound(msg, round, &error)) {
-    diagnostics_->drop("malformed_inventory", error);
-    return;
-  }
-  RoundStatus s;
+void TagMapperNode::processOne(const rfid_sensor_model::InventoryRound& round) {
   std::vector<std::string> events;
   {
     std::lock_guard<std::mutex> lock(mapper_mutex_);
-    newest_stamp_ = std::max(newest_stamp_, round.stamp);
-    s = mapper_->processRound(round, [this](const std::string& frame, double stamp) { return antennaPose(frame, stamp); });
-    events = mapper_->takeEvents();
+    events = pipeline_->process(round, [this](const std::string& frame, double stamp) { return antennaPose(frame, stamp); });
     std::lock_guard<std::mutex> snap(snapshot_mutex_);
     snapshot_.stats = mapper_->stats();
     snapshot_.tags = mapper_->tagCount();
@@ -414,68 +281,47 @@ void TagMapperNode::processOne(const rfid_msgs::Inventory& msg) {
       snapshot_.moved_tags.assign(mapper_->movedTags().begin(), mapper_->movedTags().end());
     }
   }
-  if (s.unknown_antenna) diagnostics_->drop("unknown_antenna", "reads from antennas without a model", s.unknown_antenna);
-  if (s.no_pose) diagnostics_->drop("no_pose", "reads without an antenna pose near their stamp", s.no_pose);
-  if (s.bad_rss) diagnostics_->drop("bad_rss", "reads with RSS outside [rss_min, rss_max] or infinite", s.bad_rss);
   for (const auto& event : events) ROS_WARN_STREAM_THROTTLE(1.0, "rfid_tag_mapper: " << event);
 }
 
 std::optional<Eigen::Isometry3d> TagMapperNode::antennaPose(const std::string& frame, double stamp) {
-  try {
-    if (pose_source_ == "tf") {
-      return toIso(tf_buffer_.lookupTransform(map_frame_, frame, ros::Time(stamp)).transform);
+  const auto tf = [this](const std::string& target, const std::string& source, double t) -> std::optional<Eigen::Isometry3d> {
+    try {
+      return toIso(tf_buffer_.lookupTransform(target, source, ros::Time(t)).transform);
+    } catch (const tf2::TransformException&) {
+      return std::nullopt;
     }
-    const auto base = basePoseFromAmcl(stamp);
-    if (!base) return std::nullopt;
-    return *base * toIso(tf_buffer_.lookupTransform(base_frame_, frame, ros::Time(0)).transform);
-  } catch (const tf2::TransformException&) {
-    return std::nullopt;
-  }
-}
-
-std::optional<Eigen::Isometry3d> TagMapperNode::basePoseFromAmcl(double stamp) {
-  // map->base(t) = amcl(t_a) * odom(t_a)^-1 * odom(t), t_a the newest AMCL update not after t.
+  };
   std::lock_guard<std::mutex> lock(pose_mutex_);
-  const StampedIso* a = nullptr;
-  for (auto it = amcl_.rbegin(); it != amcl_.rend(); ++it) {
-    if (it->stamp <= stamp) {
-      a = &*it;
-      break;
-    }
-  }
-  if (a == nullptr) return std::nullopt;
-  std::deque<std::pair<double, Eigen::Isometry3d>> buf;
-  for (const auto& o : odom_) buf.emplace_back(o.stamp, o.pose);
-  const auto oa = interpolate(buf, a->stamp);
-  const auto ot = interpolate(buf, stamp);
-  if (!oa || !ot) return std::nullopt;
-  return a->pose * oa->inverse() * *ot;
+  return pipeline_->antennaPose(frame, stamp, tf);
 }
 
 void TagMapperNode::amclCallback(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg) {
   const double t = msg->header.stamp.toSec();
+  const Eigen::Isometry3d pose = toIso(msg->pose.pose);
   bool jumped = false;
   {
     std::lock_guard<std::mutex> lock(pose_mutex_);
-    jumped = !amcl_.empty() && t < amcl_.back().stamp;
+    jumped = pipeline_->addAmcl(t, pose);
   }
-  if (jumped) resetPoseBuffers("/amcl_pose time jumped back");
+  if (!jumped) return;
+  resetPoseBuffers("/amcl_pose time jumped back");
   std::lock_guard<std::mutex> lock(pose_mutex_);
-  amcl_.push_back({t, toIso(msg->pose.pose)});
-  while (amcl_.size() > 50) amcl_.pop_front();
+  pipeline_->addAmcl(t, pose);
 }
 
 void TagMapperNode::odomCallback(const nav_msgs::Odometry::ConstPtr& msg) {
   const double t = msg->header.stamp.toSec();
+  const Eigen::Isometry3d pose = toIso(msg->pose.pose);
   bool jumped = false;
   {
     std::lock_guard<std::mutex> lock(pose_mutex_);
-    jumped = !odom_.empty() && t < odom_.back().stamp;
+    jumped = pipeline_->addOdometry(t, pose);
   }
-  if (jumped) resetPoseBuffers("/odom time jumped back");
+  if (!jumped) return;
+  resetPoseBuffers("/odom time jumped back");
   std::lock_guard<std::mutex> lock(pose_mutex_);
-  odom_.push_back({t, toIso(msg->pose.pose)});
-  while (!odom_.empty() && odom_.front().stamp < t - 60.0) odom_.pop_front();
+  pipeline_->addOdometry(t, pose);
 }
 
 void TagMapperNode::publish() {
@@ -484,7 +330,7 @@ void TagMapperNode::publish() {
   {
     std::lock_guard<std::mutex> lock(mapper_mutex_);
     tags = mapper_->estimates();
-    map.header.stamp = ros::Time(newest_stamp_);
+    map.header.stamp = ros::Time(pipeline_->newestStamp());
   }
   map.header.frame_id = map_frame_;
   for (const auto& t : tags) {
@@ -610,53 +456,13 @@ bool TagMapperNode::saveMap(const std::string& path, std::string& message) {
     tags = mapper_->estimates();
   }
   std::lock_guard<std::mutex> lock(save_mutex_);
-  const bool own_file = path == map_file_;
-  try {
-    saveTagMap(path, tags, map_frame_);  // temporary file, fsync, rename: a kill leaves the old map whole
-    message = "wrote " + std::to_string(tags.size()) + " tags to " + path;
-    if (own_file) {
-      last_save_ = ros::WallTime::now();
-      last_save_tags_ = tags.size();
-      ++saves_;
-      last_save_error_.clear();
-    }
-    return true;
-  } catch (const std::exception& e) {
-    message = e.what();
-    if (own_file) {
-      ++save_failures_;
-      last_save_error_ = message;
-    }
-    return false;
-  }
+  // Temporary file, fsync, rename: a kill leaves the old map whole.
+  return map_file_keeper_->save(path, tags, map_frame_, ros::WallTime::now().toSec(), message);
 }
 
 void TagMapperNode::autosave() {
   std::string message;
   if (!saveMap(map_file_, message)) ROS_ERROR_STREAM_THROTTLE(60.0, "rfid_tag_mapper: autosave: " << message);
-}
-
-void TagMapperNode::removeTornTemporaryFiles() {
-  // writeFileAtomically writes <map_file>.tmp.<pid>; one left behind was being written when its process died,
-  // so it is never loaded. Those of dead processes are removed, anything else with that prefix is only named.
-  namespace fs = std::filesystem;
-  const fs::path map_path(map_file_);
-  const fs::path folder = map_path.has_parent_path() ? map_path.parent_path() : fs::path(".");
-  const std::string prefix = map_path.filename().string() + ".tmp";
-  std::error_code ec;
-  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
-    const std::string name = it->path().filename().string();
-    if (name.compare(0, prefix.size(), prefix) != 0) continue;
-    const std::string suffix = name.size() > prefix.size() + 1 ? name.substr(prefix.size() + 1) : "";
-    const bool numeric = !suffix.empty() && std::all_of(suffix.begin(), suffix.end(), [](char c) { return c >= '0' && c <= '9'; });
-    const bool dead = numeric && suffix.size() < 10 && ::kill(static_cast<pid_t>(std::stol(suffix)), 0) != 0 && errno == ESRCH;
-    if (dead && fs::remove(it->path(), ec)) {
-      ROS_WARN_STREAM("rfid_tag_mapper: removed " << it->path().string()
-                      << ", a temporary map file of a process that died while saving (not loaded)");
-    } else {
-      ROS_WARN_STREAM("rfid_tag_mapper: ignoring " << it->path().string() << " (not the map file; not loaded)");
-    }
-  }
 }
 
 void TagMapperNode::fillDiagnostics(diagnostic_updater::DiagnosticStatusWrapper& stat) {
@@ -666,9 +472,14 @@ void TagMapperNode::fillDiagnostics(diagnostic_updater::DiagnosticStatusWrapper&
     snap = snapshot_;
   }
   std::size_t queued = 0;
+  bool clock_valid = false;
+  long long clock_jumps = 0, stamp_jumps = 0;
   {
     std::lock_guard<std::mutex> lock(queue_mutex_);
-    queued = rounds_queued_ + (worker_busy_ ? 1 : 0);
+    queued = pipeline_->queue().rounds() + (worker_busy_ ? 1 : 0);
+    clock_valid = pipeline_->clockValid();
+    clock_jumps = pipeline_->clockJumps();
+    stamp_jumps = pipeline_->stampJumps();
   }
   stat.add("tags", snap.tags);
   stat.add("rounds_processed", snap.stats.rounds);
@@ -690,29 +501,31 @@ void TagMapperNode::fillDiagnostics(diagnostic_updater::DiagnosticStatusWrapper&
                       std::to_string(snap.moved_tags.size()) + " tag(s) found moved and re-mapped: " + list);
   }
   stat.add("queue_length", queued);
-  stat.add("queue_size", queue_size_);
-  stat.add("clock_valid", clock_valid_ ? "true" : "false");
-  stat.add("time_jumps_clock", clock_jump_count_.load());
-  stat.add("time_jumps_stamps", stamp_jump_count_.load());
+  stat.add("queue_size", pipeline_->queue().capacity());
+  stat.add("clock_valid", clock_valid ? "true" : "false");
+  stat.add("time_jumps_clock", clock_jumps);
+  stat.add("time_jumps_stamps", stamp_jumps);
   stat.add("pose_resets", pose_resets_.load());
   {
     std::lock_guard<std::mutex> lock(save_mutex_);
+    const MapFileKeeper::SaveStats& saves = map_file_keeper_->stats();
     stat.add("map_file", map_file_.empty() ? "(none)" : map_file_);
-    stat.add("autosaves", saves_);
-    stat.add("autosave_failures", save_failures_);
-    if (saves_ > 0) {
-      stat.add("last_autosave_wall_time", last_save_.toSec());
-      stat.add("last_autosave_age", (ros::WallTime::now() - last_save_).toSec());
-      stat.add("last_autosave_tags", last_save_tags_);
+    stat.add("autosaves", saves.saves);
+    stat.add("autosave_failures", saves.failures);
+    if (saves.saves > 0) {
+      stat.add("last_autosave_wall_time", saves.last_save_wall);
+      stat.add("last_autosave_age", ros::WallTime::now().toSec() - saves.last_save_wall);
+      stat.add("last_autosave_tags", saves.last_save_tags);
     } else {
       stat.add("last_autosave_wall_time", "never");
       stat.add("last_autosave_age", "never");
       stat.add("last_autosave_tags", 0);
     }
-    if (!last_save_error_.empty()) stat.mergeSummary(diagnostic_msgs::DiagnosticStatus::ERROR, "autosave failed: " + last_save_error_);
-    stat.add("resume", resume_status_.empty() ? "(nothing to resume)" : resume_status_);
+    if (!saves.last_error.empty()) stat.mergeSummary(diagnostic_msgs::DiagnosticStatus::ERROR, "autosave failed: " + saves.last_error);
+    const std::string& resume = map_file_keeper_->resumeStatus();
+    stat.add("resume", resume.empty() ? "(nothing to resume)" : resume);
   }
-  if (!clock_valid_) stat.mergeSummary(diagnostic_msgs::DiagnosticStatus::WARN, "waiting for the clock (time is 0)");
+  if (!clock_valid) stat.mergeSummary(diagnostic_msgs::DiagnosticStatus::WARN, "waiting for the clock (time is 0)");
 }
 
 bool TagMapperNode::saveMapService(rfid_msgs::SaveMap::Request& req, rfid_msgs::SaveMap::Response& res) {

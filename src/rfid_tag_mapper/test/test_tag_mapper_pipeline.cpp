@@ -30,7 +30,7 @@ Eigen::Isometry3d pose(double x, double y, double yaw) {
 
 double yawOf(const Eigen::Isometry3d& t) { return std::atan2(t.linear()(1, 0), t.linear()(0, 0)); }
 
-InventoryRound round(double stamp, std::vector<double> read_stamps = {}) {
+InventoryRound inventory(double stamp, std::vector<double> read_stamps = {}) {
   InventoryRound r;
   r.stamp = stamp;
   r.antennas = {"top"};
@@ -114,10 +114,10 @@ TEST(TagMapperPipeline, DropsFutureAndStaleRoundsAndReads) {
   TagMapperPipeline p = makePipeline();  // max_future 5 s, max_age 60 s
   Recorder rec;
   p.onDrop(rec.callback());
-  EXPECT_FALSE(p.addRound(round(106.0), 100.0));
-  EXPECT_FALSE(p.addRound(round(39.0), 100.0));
-  EXPECT_TRUE(p.addRound(round(100.0, {100.0, 106.0, 20.0, 99.0}), 100.0));
-  EXPECT_TRUE(p.addRound(round(3.0), 0.0));  // no clock yet: nothing is old
+  EXPECT_FALSE(p.addRound(inventory(106.0), 100.0));
+  EXPECT_FALSE(p.addRound(inventory(39.0), 100.0));
+  EXPECT_TRUE(p.addRound(inventory(100.0, {100.0, 106.0, 20.0, 99.0}), 100.0));
+  EXPECT_TRUE(p.addRound(inventory(3.0), 0.0));  // no clock yet: nothing is old
   EXPECT_EQ(rec.drops["future_round"], 1u);
   EXPECT_EQ(rec.drops["stale_round"], 1u);
   EXPECT_EQ(rec.drops["future_read"], 1u);
@@ -135,11 +135,11 @@ TEST(TagMapperPipeline, FullQueueDropsTheOldestRoundButNoResetMarker) {
   TagMapperPipeline p = makePipeline(pp);
   Recorder rec;
   p.onDrop(rec.callback());
-  p.addRound(round(10.0), 10.0);
+  p.addRound(inventory(10.0), 10.0);
   p.observeClock(10.0, 0.0);
   p.observeClock(5.0, 0.0);  // the clock jumps back by 5 s > 1 s: reset marker (seq 2)
-  p.addRound(round(5.0), 5.0);
-  p.addRound(round(6.0), 6.0);
+  p.addRound(inventory(5.0), 5.0);
+  p.addRound(inventory(6.0), 6.0);
   EXPECT_EQ(rec.drops["queue_overflow"], 1u);
   EXPECT_EQ(p.clockJumps(), 1);
   EXPECT_EQ(p.queue().markers(), 1u);
@@ -153,7 +153,7 @@ TEST(TagMapperPipeline, RoundWaitsForOdometryOrTfWait) {
   TagMapperPipelineParams pp;
   pp.pose_source = "amcl";  // tf_wait 0.5 s, stalled_clock_wait 1 s (wall)
   TagMapperPipeline p = makePipeline(pp);
-  p.addRound(round(10.0), 10.0);
+  p.addRound(inventory(10.0), 10.0);
   const QueuedRound item = *p.queue().front();
   const auto ready = [&](double wall) {
     const bool forced = p.queue().mustProcessNow(item, false);
@@ -168,7 +168,7 @@ TEST(TagMapperPipeline, RoundWaitsForOdometryOrTfWait) {
   p.addOdometry(10.0, pose(0, 0, 0));
   EXPECT_TRUE(ready(101.3));   // odometry reached the stamp
   TagMapperPipeline q = makePipeline(pp);
-  q.addRound(round(10.0), 10.0);
+  q.addRound(inventory(10.0), 10.0);
   q.observeClock(10.6, 0.0);
   EXPECT_TRUE(q.readyToProcess(*q.queue().front(), false, 0.0, false));  // 0.6 s > tf_wait
   q.observeClock(2.0, 0.0);  // jump back: the marker behind the round forces it

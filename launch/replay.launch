@@ -14,6 +14,9 @@
   <arg name="required" default="false"/>
   <arg name="paths" default="true"/>
   <arg name="loop" default="false"/>
+  <!-- "" = every topic; otherwise play only these (space-separated) and wait until each has a subscriber, so
+       that a node still starting misses nothing (replay_agreement.test) -->
+  <arg name="topics" default=""/>
   <!-- estimator settings (defaults as in the sim launch files and the offline twins' defaults) -->
   <arg name="model_file" default="$(find rfid_sensor_model)/models/liu_3d_combined.yaml"/>
   <arg name="pose_source" default="tf"/>
@@ -30,7 +33,7 @@
 
   <param name="/use_sim_time" value="true"/>
   <node pkg="rosbag" type="play" name="player" output="screen" required="$(arg required)"
-        args="$(eval '--clock -q -d %s -r %s -s %s %s%s' % (delay, rate, start, '-l ' if str(loop).lower() in ('true', '1') else '', bag))"/>
+        args="$(eval '--clock -q -d %s -r %s -s %s %s%s%s' % (delay, rate, start, '-l ' if str(loop).lower() in ('true', '1') else '', '--wait-for-subscribers ' if topics else '', bag) + (' --topics ' + topics if topics else ''))"/>
 
   <include if="$(eval pipeline == 'tag_mapping')" file="$(dirname)/include/tag_mapper.xml">
     <arg name="model_file" value="$(arg model_file)"/>

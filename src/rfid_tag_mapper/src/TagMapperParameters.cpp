@@ -403,7 +403,7 @@ void loadTagMapperParameters(const std::string& path, TagMapperParameters& p, st
         case ParameterType::kDouble: v = m.number(key); break;
         case ParameterType::kInt: {
           const double x = m.number(key);
-          if (std::floor(x) != x) m.fail(m.node()[key], "'" + key + "' must be an integer");
+          if (std::floor(x) != x || std::fabs(x) > 9e15) m.fail(m.node()[key], "'" + key + "' must be an integer");
           v = static_cast<long long>(x);
           break;
         }

@@ -32,6 +32,7 @@
 #include <rfid_sensor_model/ros/BagTfBuffer.h>
 #include <rfid_sensor_model/ros/InventoryConversion.h>
 
+#include "../nodes/IsometryFromMsg.h"
 #include "rfid_tag_mapper/TagMapFile.h"
 #include "rfid_tag_mapper/TagMapperParameters.h"
 #include "rfid_tag_mapper/TagMapperPipeline.h"
@@ -58,13 +59,6 @@ const std::map<std::string, std::string>& oldFlagNames() {
       {"moved-p-detect", "moved.p_detect"}, {"min-update-distance", "min_update_distance"}, {"compact", "compact.enabled"},
       {"map-frame", "map_frame"}, {"base-frame", "base_frame"}};
   return names;
-}
-
-Eigen::Isometry3d toIso(const geometry_msgs::Pose& p) {
-  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  out.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
-  out.linear() = Eigen::Quaterniond(p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z).normalized().toRotationMatrix();
-  return out;
 }
 
 }  // namespace
@@ -171,6 +165,19 @@ int main(int argc, char** argv) {
       cache.emplace(key, out);
       return out;
     };
+    // A jump back in time: what the node does but clear its tf buffer (the bag's tf spans the whole bag).
+    const auto resetPoses = [&] {
+      ++pose_resets;
+      pipeline.clearPoses();
+      pipeline.resetStamp();
+    };
+    const auto addPose = [&](bool amcl_msg, double t, const Eigen::Isometry3d& pose) {
+      const auto add = [&] { return amcl_msg ? pipeline.addAmcl(t, pose) : pipeline.addOdometry(t, pose); };
+      if (add()) {
+        resetPoses();
+        add();
+      }
+    };
     // The node's worker: the oldest queued round goes as soon as it may (RoundQueue, readyToProcess).
     // `stopping`: the end of the bag, everything goes.
     const auto drain = [&](double now, bool stopping) {
@@ -181,9 +188,7 @@ int main(int argc, char** argv) {
         if (!ready) break;
         const QueuedRound item = *pipeline.take();
         if (item.reset) {
-          ++pose_resets;
-          pipeline.clearPoses();
-          pipeline.resetStamp();
+          resetPoses();
           continue;
         }
         cache.clear();
@@ -193,11 +198,6 @@ int main(int argc, char** argv) {
         mapping_cpu += cpuSeconds() - c0;
         mapping_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       }
-    };
-    const auto resetPoses = [&] {
-      ++pose_resets;
-      pipeline.clearPoses();
-      pipeline.resetStamp();
     };
     double now = 0.0;
     for (const rosbag::MessageInstance& m : view) {
@@ -218,19 +218,11 @@ int main(int argc, char** argv) {
         }
       } else if (m.getTopic() == amcl_topic) {
         if (const auto msg = m.instantiate<geometry_msgs::PoseWithCovarianceStamped>()) {
-          const double t = msg->header.stamp.toSec();
-          if (pipeline.addAmcl(t, toIso(msg->pose.pose))) {
-            resetPoses();
-            pipeline.addAmcl(t, toIso(msg->pose.pose));
-          }
+          addPose(true, msg->header.stamp.toSec(), toIso(msg->pose.pose));
         }
       } else if (m.getTopic() == odom_topic) {
         if (const auto msg = m.instantiate<nav_msgs::Odometry>()) {
-          const double t = msg->header.stamp.toSec();
-          if (pipeline.addOdometry(t, toIso(msg->pose.pose))) {
-            resetPoses();
-            pipeline.addOdometry(t, toIso(msg->pose.pose));
-          }
+          addPose(false, msg->header.stamp.toSec(), toIso(msg->pose.pose));
         }
       }
       drain(now, false);
@@ -252,12 +244,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr,
                  "map_tags: %zu tags from %lld rounds, %lld detections (+%lld non-detections) in %.2f s "
                  "(mapping %.2f s wall, %.2f s CPU: %.0f detections per CPU second); skipped reads: %lld unknown antenna, %lld no pose, "
-                 "%lld bad RSS; %lld NaN RSS; %lld re-initialised; %lld found moved; %lld time jumps back; poses from %s; "
-                 "dropped: %s; wrote %s\n",
+                 "%lld bad RSS; %lld NaN RSS; %lld re-initialised; %lld found moved; %lld time jumps back; poses from %s "
+                 "(%lld pose resets); dropped: %s; wrote %s\n",
                  estimates.size(), s.rounds, s.detections_applied, s.misses_applied, wall, mapping_seconds,
                  mapping_cpu, s.detections_applied / std::max(mapping_cpu, 1e-9), s.reads_unknown_antenna,
                  s.reads_no_pose, s.reads_bad_rss, s.reads_nan_rss, s.reinitializations, s.moves, s.time_jumps_back,
-                 pp.pose_source.c_str(), drops.summary().c_str(), get("out").c_str());
+                 pp.pose_source.c_str(), pose_resets, drops.summary().c_str(), get("out").c_str());
     if (stats_line) {
       std::printf("tags=%zu rounds=%lld detections=%lld misses=%lld wall_s=%.4f mapping_s=%.4f "
                   "mapping_cpu_s=%.4f detections_per_cpu_s=%.1f particle_bytes=%zu peak_rss_kb=%ld no_pose=%lld malformed=%lld "

@@ -16,25 +16,12 @@
 #include <rfid_sensor_model/ros/InventoryConversion.h>
 #include <rfid_sensor_model/ros/ParamCheck.h>
 
+#include "IsometryFromMsg.h"
 #include "rfid_tag_mapper/TagMapFile.h"
 
 namespace rfid_tag_mapper {
 
 namespace {
-
-Eigen::Isometry3d toIso(const geometry_msgs::Transform& t) {
-  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  out.translation() = Eigen::Vector3d(t.translation.x, t.translation.y, t.translation.z);
-  out.linear() = Eigen::Quaterniond(t.rotation.w, t.rotation.x, t.rotation.y, t.rotation.z).normalized().toRotationMatrix();
-  return out;
-}
-
-Eigen::Isometry3d toIso(const geometry_msgs::Pose& p) {
-  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  out.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
-  out.linear() = Eigen::Quaterniond(p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z).normalized().toRotationMatrix();
-  return out;
-}
 
 // Every parameter of the table from the private namespace ('/' for the table's '.'), typed as the table
 // says; a missing one keeps its default, a bad one stops the node naming it and its allowed range.

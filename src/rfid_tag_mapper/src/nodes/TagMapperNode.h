@@ -1,7 +1,8 @@
-// ROS wrapper of TagMapperPipeline (the TagMapper behind the intake shared with map_tags): /rfid/inventory in, the tag map, rviz markers and particle clouds out, services
-// to save, load and reset, periodic autosave and resume, /diagnostics. Antenna poses come from tf map ->
-// antenna frame at the read's stamp (pose_source: tf) or from /amcl_pose composed with odometry since that
-// AMCL update (pose_source: amcl) and the static tf base -> antenna.
+// ROS wrapper of TagMapperPipeline (the TagMapper behind the intake it shares with map_tags): /rfid/inventory
+// in, the tag map, rviz markers and particle clouds out, services to save, load and reset, periodic autosave
+// and resume, /diagnostics. Antenna poses come from tf map -> antenna frame at the read's stamp (pose_source:
+// tf) or from /amcl_pose composed with odometry since that AMCL update (pose_source: amcl) and the static tf
+// base -> antenna.
 //
 // Threads: inventories arrive on their own spinner and only go into a bounded queue (the oldest round is
 // dropped and counted when it is full), one worker thread waits for each round's poses and runs the filters,

@@ -17,6 +17,8 @@
   <!-- "" = every topic; otherwise play only these (space-separated) and wait until each has a subscriber, so
        that a node still starting misses nothing (replay_agreement.test) -->
   <arg name="topics" default=""/>
+  <arg name="tf_wait" default=""/>  <!-- tag_mapping: "" = config/tag_mapper.yaml's 0.5 s -->
+  <arg name="amcl_latency" default=""/>  <!-- tag_mapping: "" = config/tag_mapper.yaml's 0 s -->
   <!-- estimator settings (defaults as in the sim launch files and the offline twins' defaults) -->
   <arg name="model_file" default="$(find rfid_sensor_model)/models/liu_3d_combined.yaml"/>
   <arg name="pose_source" default="tf"/>
@@ -41,6 +43,8 @@
     <arg name="compact" value="$(arg compact)"/>
     <arg name="map_file" value="$(arg map_file)"/>
     <arg name="seed" value="$(arg seed)"/>
+    <arg name="tf_wait" value="$(arg tf_wait)"/>
+    <arg name="amcl_latency" value="$(arg amcl_latency)"/>
   </include>
   <include if="$(eval pipeline == 'trajectory')" file="$(dirname)/include/trajectory_pf.xml">
     <arg name="model" value="$(arg fingerprint_model)"/>

@@ -12,6 +12,8 @@
   <arg name="amcl_pose_topic" default="/amcl_pose"/>
   <arg name="odom_topic" default="/odom"/>
   <arg name="inventory_topic" default="/rfid/inventory"/>
+  <arg name="tf_wait" default=""/>  <!-- "" = config/tag_mapper.yaml's -->
+  <arg name="amcl_latency" default=""/>  <!-- "" = config/tag_mapper.yaml's -->
   <node pkg="rfid_tag_mapper" type="rfid_tag_mapper" name="rfid_tag_mapper" output="screen">
     <rosparam command="load" file="$(find rfid_tag_mapper)/config/tag_mapper.yaml"/>
     <param name="model_file" value="$(arg model_file)"/>
@@ -23,6 +25,8 @@
     <param name="publish_rate" value="$(arg publish_rate)"/>
     <param name="base_frame" value="$(arg base_frame)"/>
     <param name="map_frame" value="$(arg map_frame)"/>
+    <param if="$(eval tf_wait != '')" name="tf_wait" value="$(arg tf_wait)"/>
+    <param if="$(eval amcl_latency != '')" name="amcl_latency" value="$(arg amcl_latency)"/>
     <remap from="amcl_pose" to="$(arg amcl_pose_topic)"/>
     <remap from="odom" to="$(arg odom_topic)"/>
     <remap from="rfid/inventory" to="$(arg inventory_topic)"/>

@@ -7,7 +7,15 @@
 #   default: all four. tag_mapping_amcl: the tag mapping bag with pose_source amcl (/amcl_pose composed with
 #   /odom and the static base -> antenna tf) in both: TagMapperPipeline makes the node and map_tags process
 #   each round once odometry reaches its stamp, with the AMCL updates recorded before it, so both compose the
-#   same poses (tolerance 1 mm as for tf; no loop run, the tf one covers the jumps). The floor node and localize_floor share one processing order (FloorPipeline: inputs
+#   same poses (tolerance 1 mm as for tf; no loop run, the tf one covers the jumps). Both run with
+#   amcl_latency 0.5 s and tf_wait 5 s. Why: the bag's AMCL updates are stamped on odometry ticks and
+#   recorded right after that tick's /odom, so the update a round uses precedes the odometry that covers the
+#   round by one tick (20 ms, 5 ms of wall time at 4x); /amcl_pose and /odom are separate connections, and on a
+#   loaded machine the node got them in the other order (2 of 3 runs failed: 0.72 m, 0.11 m), and once a round
+#   went before its odometry (tf_wait 0.5 s = 125 ms wall: 10 reads without a pose). amcl_latency 0.5 s makes
+#   the round wait for odometry 0.5 s past it (125 ms of wall time for the AMCL update to arrive); map_tags sees
+#   the bag in order, so neither value changes its map except at the bag's end, which the cut (rounds end 1 s
+#   before the poses) keeps out. The floor node and localize_floor share one processing order (FloorPipeline: inputs
 #   wait reorder_delay = 0.1 s of stamp time, then run in stamp order), so arrival order does not matter.
 # Needs a devel space with every package (RFID_DEVEL_DIR, default devel/). Bags go to results/launch_tests/.
 set -eo pipefail
@@ -62,12 +70,16 @@ for p in "${pipelines[@]}"; do
       # Both read config/tag_mapper.yaml (the node through tag_mapper.xml, map_tags with --config).
       rate=4
       pose_source=tf
-      [ "$p" = tag_mapping_amcl ] && { pose_source=amcl; pipeline=tag_mapping; loop=false; extra=(pose_source:=amcl); }
+      twin=()
+      if [ "$p" = tag_mapping_amcl ]; then
+        pose_source=amcl; pipeline=tag_mapping; loop=false
+        extra=(pose_source:=amcl tf_wait:=5.0 amcl_latency:=0.5); twin=(--tf_wait 5.0 --amcl_latency 0.5)
+      fi
       bag="$work/agreement_liu.bag"; expected="$work/agreement_liu.$pose_source.offline.yaml"
       [ -f "$bag" ] && [ "$p" = tag_mapping_amcl ] || generate "$root/src/rfid_tag_mapper/test/data/liu_rostest_scenario.yaml" 60 "$bag"
       "$lib/rfid_tag_mapper/map_tags" --bag "$bag" --config "$root/src/rfid_tag_mapper/config/tag_mapper.yaml" \
         --model_file "$root/src/rfid_sensor_model/models/liu_3d_combined.yaml" --pose_source "$pose_source" \
-        --out "$expected" --seed 0 2>&1 | tail -n 1 ;;
+        "${twin[@]}" --out "$expected" --seed 0 2>&1 | tail -n 1 ;;
     trajectory)
       rate=4
       bag="$work/agreement_vorst.bag"; expected="$work/agreement_vorst.offline.tum"

@@ -10,6 +10,8 @@ map_frame: map            # frame of the map and of the published estimates
 pose_source: tf           # tf: tf map -> <antenna frame> at each read's stamp; amcl: /amcl_pose + /odom
 base_frame: base_link     # robot frame (pose_source amcl: static tf base_frame -> antenna frames)
 tf_wait: 0.5              # [0, 10] s: an inventory waits at most this long for its poses to arrive
+amcl_latency: 0.0         # [0, 10] s, pose_source amcl: a round waits until odometry is this far past its stamp, so
+                          # that an AMCL update stamped before it but arriving later (AMCL's processing) is used
 queue_size: 200           # [1, 1000000] rounds waiting for the filters; when full the oldest is dropped (queue_overflow)
 max_future: 5.0           # [0, 3600] s: rounds (reads) stamped more than this ahead of the clock are dropped
 max_age: 60.0             # [0, 110] s: rounds (reads) older than this are dropped (0 = off; the tf buffer keeps 120 s)

@@ -106,6 +106,8 @@ std::vector<ParameterEntry> makeTable() {
                    [](auto& p) -> auto& { return p.pipeline.base_frame; }));
   t.push_back(number("tf_wait", 0.0, 10.0, "s", "an inventory waits at most this long for its poses",
                      [](auto& p) -> auto& { return p.pipeline.tf_wait; }));
+  t.push_back(number("amcl_latency", 0.0, 10.0, "s", "pose_source amcl: a round waits until odometry is this far past it",
+                     [](auto& p) -> auto& { return p.pipeline.amcl_latency; }));
   t.push_back(integer("queue_size", 1, 1000000, "rounds", "waiting for the filters; when full the oldest is dropped (queue_overflow)",
                       [](auto& p) -> auto& { return p.pipeline.queue_size; }));
   t.push_back(number("max_future", 0.0, 3600.0, "s", "rounds (reads) stamped more than this ahead of the clock are dropped",

@@ -106,7 +106,7 @@ bool TagMapperPipeline::addOdometry(double stamp, const Eigen::Isometry3d& odom_
 
 bool TagMapperPipeline::posesReady(const rfid_sensor_model::InventoryRound& round,
                                    const std::function<bool(const std::string& frame, double stamp)>& tf_ready) const {
-  if (amcl()) return poses_.covers(round.stamp);
+  if (amcl()) return poses_.covers(round.stamp + params_.amcl_latency);
   for (const auto& frame : round.antennas) {
     if (!tf_ready(frame, round.stamp)) return false;
   }

@@ -108,7 +108,9 @@ TEST(TagMapperParameters, ConfigCommentsStateTheTablesRangesOnly) {
     }
   }
   for (const auto& e : tagMapperParameterTable()) {
-    if (e.type == ParameterType::kDouble || e.type == ParameterType::kInt) EXPECT_EQ(ranged.count(e.name), 1u) << e.name;
+    if (e.type == ParameterType::kDouble || e.type == ParameterType::kInt) {
+      EXPECT_EQ(ranged.count(e.name), 1u) << e.name;
+    }
   }
 }
 

@@ -175,6 +175,20 @@ TEST(TagMapperPipeline, RoundWaitsForOdometryOrTfWait) {
   EXPECT_TRUE(q.queue().mustProcessNow(*q.queue().front(), false));
 }
 
+TEST(TagMapperPipeline, AmclLatencyWaitsForOdometryPastTheStamp) {
+  TagMapperPipelineParams pp;
+  pp.pose_source = "amcl";
+  pp.amcl_latency = 0.5;
+  TagMapperPipeline p = makePipeline(pp);
+  const InventoryRound r = inventory(10.0);
+  p.addOdometry(10.0, pose(0, 0, 0));
+  EXPECT_FALSE(p.posesReady(r, nullptr));  // odometry at the stamp, not 0.5 s past it
+  p.addOdometry(10.4, pose(0, 0, 0));
+  EXPECT_FALSE(p.posesReady(r, nullptr));
+  p.addOdometry(10.5, pose(0, 0, 0));
+  EXPECT_TRUE(p.posesReady(r, nullptr));
+}
+
 TEST(MapFileKeeper, RemovesTornFilesOfDeadProcessesOnly) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::path(::testing::TempDir()) / "map_file_keeper_torn";

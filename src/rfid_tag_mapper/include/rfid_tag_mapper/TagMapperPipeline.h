@@ -43,6 +43,10 @@ struct TagMapperPipelineParams {
   std::string map_frame = "map";
   std::string base_frame = "base_link";
   double tf_wait = 0.5;               // s of clock time a round waits for its poses
+  // s, pose_source amcl: a round waits until odometry is this far past its stamp, so that an AMCL update
+  // stamped before the round but arriving after the odometry that covers it (AMCL's processing time, or a
+  // slower connection) is used. 0: as soon as odometry reaches the stamp.
+  double amcl_latency = 0.0;
   int queue_size = 200;               // rounds waiting at most
   double max_future = 5.0;            // s ahead of the clock
   double max_age = 60.0;              // s behind the clock; 0 = off
@@ -90,7 +94,7 @@ class TagMapperPipeline {
   // pose buffers, and its tf buffer, then adds again).
   bool addAmcl(double stamp, const Eigen::Isometry3d& map_base);
   bool addOdometry(double stamp, const Eigen::Isometry3d& odom_base);
-  // amcl: odometry reached the round's stamp; tf: `tf_ready(frame, stamp)` for every antenna of the round.
+  // amcl: odometry reached the round's stamp + amcl_latency; tf: `tf_ready(frame, stamp)` for every antenna of the round.
   bool posesReady(const rfid_sensor_model::InventoryRound& round,
                   const std::function<bool(const std::string& frame, double stamp)>& tf_ready) const;
   std::optional<Eigen::Isometry3d> antennaPose(const std::string& frame, double stamp, const TfLookup& tf) const;

@@ -100,7 +100,7 @@ def floor(rows):
     bag = generate("navifloor_square_cw5", 1)
     prefix = os.path.join(OUT, "floor", "square_cw5")
     os.makedirs(os.path.dirname(prefix), exist_ok=True)
-    _, secs = run([tool("rfid_floor_localizer", "localize_floor"), "--bag", bag, "--floor",
+    _, secs = run([tool("rfid_floor_localizer", "localize_floor"), "--bag", bag, "--floor-map",
                    os.path.join(WORLDS, "navifloor.yaml"), "--out", prefix, "--seed", "1"])
     truth = bag + ".truth.tum"
     first = True

@@ -69,13 +69,6 @@ run_suite() {
 
 status=0
 checks_failed=0
-# The README's parameter tables are generated from config/*.yaml: a default changed in one place only fails.
-# A check of the tree, not a test case: it fails the suite but is not counted among the tests.
-if ! /usr/bin/python3 "$here/param_tables.py" --check; then
-  echo "test.sh: README parameter tables differ from config/*.yaml: run scripts/param_tables.py" >&2
-  checks_failed=$((checks_failed + 1))
-  status=1
-fi
 if [ "$sanitize" != "only" ]; then
   run_suite release "$RFID_BUILD_DIR" "$RFID_DEVEL_DIR" || status=1
 fi
@@ -85,6 +78,16 @@ if [ "$sanitize" != "0" ]; then
   export LSAN_OPTIONS="suppressions=$here/sanitizers/lsan.supp:print_suppressions=0"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$here/sanitizers/ubsan.supp"
   run_suite sanitize "$RFID_ROOT/build_asan" "$RFID_ROOT/devel_asan" || status=1
+fi
+# The README's parameter tables and the table-driven config/*.yaml are generated from the components'
+# parameter tables (their nodes' --print-parameters, so this runs after a build): a default or range changed in
+# one place only fails. A check of the tree, not a test case: it fails the suite but is not counted.
+check_devel="$RFID_DEVEL_DIR"
+[ "$sanitize" = "only" ] && check_devel="$RFID_ROOT/devel_asan"
+if ! ASAN_OPTIONS=detect_leaks=0 /usr/bin/python3 "$here/param_tables.py" --check --devel "$check_devel"; then
+  echo "test.sh: README parameter tables or config/*.yaml differ from the parameter tables: run scripts/param_tables.py" >&2
+  checks_failed=$((checks_failed + 1))
+  status=1
 fi
 echo "${total_passed} passed, ${total_failed} failed, ${total_skipped} skipped; ${checks_failed} tree checks failed"
 exit $status

@@ -76,7 +76,7 @@ for p in "${pipelines[@]}"; do
       bag="$work/agreement_navifloor.bag"; expected="$work/agreement_navifloor.offline"
       generate navifloor_square_cw5 20 "$bag"
       "$lib/rfid_floor_localizer/localize_floor" --bag "$bag" \
-        --floor "$root/src/rfid_floor_localizer/config/navifloor_floor.yaml" \
+        --floor-map "$root/src/rfid_floor_localizer/config/navifloor_floor.yaml" \
         --config "$root/src/rfid_floor_localizer/config/floor_localizer.yaml" --out "$expected" --seed 1 --quiet ;;
     *) echo "replay_agreement.sh: unknown pipeline '$p'" >&2; exit 2 ;;
   esac

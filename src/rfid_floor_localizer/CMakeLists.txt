@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.10)
 project(rfid_floor_localizer)
 
-find_package(catkin REQUIRED COMPONENTS rfid_msgs rfid_sensor_model roscpp rosbag tf2 tf2_ros tf2_msgs
+find_package(catkin REQUIRED COMPONENTS rfid_core rfid_msgs rfid_sensor_model roscpp rosbag tf2 tf2_ros tf2_msgs
   tf2_geometry_msgs geometry_msgs nav_msgs visualization_msgs std_msgs diagnostic_updater)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -9,7 +9,7 @@ find_package(yaml-cpp REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rfid_floor_localizer
-  CATKIN_DEPENDS rfid_msgs rfid_sensor_model roscpp rosbag tf2 tf2_ros geometry_msgs nav_msgs
+  CATKIN_DEPENDS rfid_core rfid_msgs rfid_sensor_model roscpp rosbag tf2 tf2_ros geometry_msgs nav_msgs
     visualization_msgs std_msgs)
 
 # ROS-free core: floor map, Mecanum motion model, measurement model, MCPF / QEKF / QEFIR, global
@@ -25,7 +25,6 @@ add_library(rfid_floor_localizer
   src/FloorLocalizer.cpp
   src/FloorPipeline.cpp
   src/FloorLocalizerConfig.cpp
-  src/YamlFields.cpp
   src/PoseEvaluation.cpp
 )
 target_include_directories(rfid_floor_localizer PUBLIC include)

@@ -1,23 +1,24 @@
 cmake_minimum_required(VERSION 3.10)
 project(rfid_llrp)
 
-# The protocol library (rfid_llrp) needs only the shared CMake settings of rfid_msgs: rfid_sim_reader links
+# The protocol library (rfid_llrp) needs rfid_core (parameter tables) and rfid_msgs' CMake settings: rfid_sim_reader links
 # it, and the simulator never depends on rfid_sensor_model. The node llrp_reader uses rfid_sensor_model's
-# ReaderClockCheck, NodeDiagnostics and ParamCheck; that dependency is not exported.
-find_package(catkin REQUIRED COMPONENTS rfid_msgs)
+# ReaderClockCheck and rfid_core's NodeDiagnostics and ParamCheck; those dependencies are not exported.
+find_package(catkin REQUIRED COMPONENTS rfid_core rfid_msgs)
 if(RFID_BUILD_NODES)
-  find_package(catkin REQUIRED COMPONENTS rfid_msgs roscpp diagnostic_updater rfid_sensor_model)
+  find_package(catkin REQUIRED COMPONENTS rfid_msgs roscpp diagnostic_updater rfid_core rfid_sensor_model)
 endif()
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rfid_llrp
-  CATKIN_DEPENDS rfid_msgs)
+  CATKIN_DEPENDS rfid_core rfid_msgs)
 
 # ROS-free core: codec, round assembly, TCP client. No ROS header may appear here.
 add_library(rfid_llrp
   src/ClientMessages.cpp
   src/LlrpClient.cpp
+  src/LlrpReaderConfig.cpp
   src/Message.cpp
   src/ReaderMessages.cpp
   src/RoundAssembler.cpp
@@ -25,7 +26,7 @@ add_library(rfid_llrp
 )
 target_include_directories(rfid_llrp PUBLIC include)
 find_package(Threads REQUIRED)
-target_link_libraries(rfid_llrp PUBLIC Threads::Threads)
+target_link_libraries(rfid_llrp PUBLIC rfid_core Threads::Threads)
 
 if(RFID_BUILD_NODES)
   # ROS glue: rounds -> rfid_msgs/Inventory (shared by the node and the benchmark).

@@ -8,6 +8,7 @@
   <maintainer email="rfid@example.org">RFID package set maintainers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>rfid_core</depend>
   <depend>rfid_msgs</depend>
   <!-- the node only (clock check, diagnostics, parameter checks); the protocol library does not use it and
        it is not exported, so rfid_sim_reader (which links the library) does not get it -->

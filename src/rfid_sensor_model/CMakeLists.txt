@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.10)
 project(rfid_sensor_model)
 
-find_package(catkin REQUIRED COMPONENTS rfid_msgs roscpp rosbag tf2 tf2_ros tf2_msgs geometry_msgs
+find_package(catkin REQUIRED COMPONENTS rfid_core rfid_msgs roscpp rosbag tf2 tf2_ros tf2_msgs geometry_msgs
   nav_msgs sensor_msgs visualization_msgs std_msgs diagnostic_updater)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -15,7 +15,7 @@ endif()
 catkin_package(
   INCLUDE_DIRS include ${EIGEN3_INCLUDE_DIR}
   LIBRARIES ${RFID_SENSOR_MODEL_LIBRARIES}
-  CATKIN_DEPENDS rfid_msgs roscpp rosbag tf2 tf2_ros tf2_msgs geometry_msgs nav_msgs sensor_msgs
+  CATKIN_DEPENDS rfid_core rfid_msgs roscpp rosbag tf2 tf2_ros tf2_msgs geometry_msgs nav_msgs sensor_msgs
     visualization_msgs std_msgs diagnostic_updater
   DEPENDS YAML_CPP)
 
@@ -25,13 +25,10 @@ add_library(rfid_sensor_model
   src/AntennaModelFile.cpp
   src/AntennaModelLearner.cpp
   src/AntennaModelScore.cpp
-  src/AtomicFile.cpp
-  src/CommandLine.cpp
   src/CsvPoseLog.cpp
   src/CsvReadLog.cpp
   src/CsvRows.cpp
   src/DetectionArea.cpp
-  src/DropCounters.cpp
   src/ErrorStatistics.cpp
   src/Fingerprint.cpp
   src/FingerprintModel.cpp
@@ -39,18 +36,16 @@ add_library(rfid_sensor_model
   src/FingerprintModelLearner.cpp
   src/OdometryNoiseLearner.cpp
   src/HistogramKde.cpp
+  src/InventoryAdapterConfig.cpp
   src/InventoryGrouper.cpp
   src/MercuryReadParser.cpp
-  src/ProgressBar.cpp
   src/ReaderClockCheck.cpp
   src/TagWorld.cpp
-  src/TimeJumpDetector.cpp
-  src/TumTrajectory.cpp
   src/YamlChecks.cpp
 )
 target_include_directories(rfid_sensor_model PUBLIC include)
 target_include_directories(rfid_sensor_model SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR})
-target_link_libraries(rfid_sensor_model PUBLIC yaml-cpp)
+target_link_libraries(rfid_sensor_model PUBLIC rfid_core yaml-cpp)
 
 if(RFID_BUILD_NODES)
   # ROS glue shared by the nodes and offline twins of several packages (message conversion, bag tf, params).
@@ -64,7 +59,7 @@ if(RFID_BUILD_NODES)
   )
   target_include_directories(rfid_sensor_model_ros PUBLIC include)
   target_include_directories(rfid_sensor_model_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
-  target_link_libraries(rfid_sensor_model_ros PUBLIC rfid_sensor_model ${catkin_LIBRARIES})
+  target_link_libraries(rfid_sensor_model_ros PUBLIC rfid_sensor_model rfid_core_ros ${catkin_LIBRARIES})
   add_dependencies(rfid_sensor_model_ros ${catkin_EXPORTED_TARGETS})
 
   # Offline CLIs.
@@ -93,7 +88,6 @@ endif()
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_rfid_sensor_model_core
     test/test_antenna_model.cpp
-    test/test_command_line.cpp
     test/test_csv_logs.cpp
     test/test_detection_area.cpp
     test/test_error_statistics.cpp
@@ -102,8 +96,6 @@ if(CATKIN_ENABLE_TESTING)
     test/test_learning.cpp
     test/test_model_files.cpp
     test/test_tag_world.cpp
-    test/test_time_jump.cpp
-    test/test_tum_trajectory.cpp
   )
   target_link_libraries(test_rfid_sensor_model_core rfid_sensor_model gtest_main)
   # The shipped model files must stay loadable by this build.
@@ -115,8 +107,6 @@ if(CATKIN_ENABLE_TESTING AND RFID_BUILD_NODES)
   find_package(rostest REQUIRED)
   catkin_add_gtest(test_rfid_sensor_model_ros test/test_bag_learning.cpp test/test_csv_bag_import.cpp test/test_ros_glue.cpp)
   target_link_libraries(test_rfid_sensor_model_ros rfid_sensor_model_ros gtest_main)
-  add_rostest_gtest(test_param_check test/param_check.test test/test_param_check.cpp)
-  target_link_libraries(test_param_check rfid_sensor_model_ros)
   add_rostest_gtest(test_antenna_model_view test/antenna_model_view.test test/test_antenna_model_view.cpp)
   target_link_libraries(test_antenna_model_view ${catkin_LIBRARIES})
   target_include_directories(test_antenna_model_view SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
@@ -140,7 +130,6 @@ endif()
 rfid_add_fuzzer(fuzz_antenna_model_file fuzz/fuzz_antenna_model_file.cpp LIBS rfid_sensor_model)
 rfid_add_fuzzer(fuzz_fingerprint_model_file fuzz/fuzz_fingerprint_model_file.cpp LIBS rfid_sensor_model)
 rfid_add_fuzzer(fuzz_tag_world fuzz/fuzz_tag_world.cpp LIBS rfid_sensor_model)
-rfid_add_fuzzer(fuzz_tum_trajectory fuzz/fuzz_tum_trajectory.cpp LIBS rfid_sensor_model)
 rfid_add_fuzzer(fuzz_mercury_read fuzz/fuzz_mercury_read.cpp LIBS rfid_sensor_model)
 rfid_add_fuzzer(fuzz_csv_reads fuzz/fuzz_csv_reads.cpp LIBS rfid_sensor_model)
 rfid_add_fuzzer(fuzz_csv_poses fuzz/fuzz_csv_poses.cpp LIBS rfid_sensor_model)

@@ -1,16 +1,16 @@
 cmake_minimum_required(VERSION 3.10)
 project(rfid_sim_reader)
 
-# The simulator depends on rfid_msgs (and rfid_llrp's protocol library) only: its physics never uses the
-# estimators' models (DESIGN.md).
-find_package(catkin REQUIRED COMPONENTS rfid_msgs roscpp rosbag tf2 tf2_ros tf2_msgs geometry_msgs nav_msgs std_msgs)
+# The simulator depends on rfid_msgs, rfid_core (shared infrastructure, no models) and rfid_llrp's protocol
+# library only: its physics never uses the estimators' models (DESIGN.md).
+find_package(catkin REQUIRED COMPONENTS rfid_core rfid_msgs roscpp rosbag tf2 tf2_ros tf2_msgs geometry_msgs nav_msgs std_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rfid_sim_reader
-  CATKIN_DEPENDS rfid_msgs roscpp rosbag tf2 tf2_ros tf2_msgs geometry_msgs nav_msgs std_msgs
+  CATKIN_DEPENDS rfid_core rfid_msgs roscpp rosbag tf2 tf2_ros tf2_msgs geometry_msgs nav_msgs std_msgs
   DEPENDS YAML_CPP)
 
 # The simulated LLRP reader (SimLlrpReader, sim_llrp_reader) needs rfid_llrp's protocol library, which
@@ -33,7 +33,6 @@ add_library(rfid_sim_reader
   src/DiffDriveOdometry.cpp
   src/HfReader.cpp
   src/MecanumOdometry.cpp
-  src/ParameterTable.cpp
   src/PatchAntennaPattern.cpp
   src/PathFollower.cpp
   src/PoseHistory.cpp
@@ -48,11 +47,10 @@ add_library(rfid_sim_reader
   src/UhfReader.cpp
   src/UhfReaderParams.cpp
   src/World.cpp
-  src/YamlMap.cpp
 )
 target_include_directories(rfid_sim_reader PUBLIC include PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_include_directories(rfid_sim_reader SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR})
-target_link_libraries(rfid_sim_reader PUBLIC yaml-cpp)
+target_link_libraries(rfid_sim_reader PUBLIC rfid_core yaml-cpp)
 if(RFID_SIM_LLRP)
   target_link_libraries(rfid_sim_reader PUBLIC rfid_llrp)
 endif()
@@ -61,7 +59,7 @@ if(RFID_BUILD_NODES)
   # ROS glue shared by the CLI and the nodes: core samples -> messages.
   add_library(rfid_sim_reader_ros src/nodes/MessageConversion.cpp src/nodes/NodeSetup.cpp)
   target_include_directories(rfid_sim_reader_ros PUBLIC include src/nodes ${catkin_INCLUDE_DIRS})
-  target_link_libraries(rfid_sim_reader_ros PUBLIC rfid_sim_reader ${catkin_LIBRARIES})
+  target_link_libraries(rfid_sim_reader_ros PUBLIC rfid_sim_reader rfid_core_ros ${catkin_LIBRARIES})
   add_dependencies(rfid_sim_reader_ros ${catkin_EXPORTED_TARGETS})
 
   add_executable(generate_dataset src/cli/generate_dataset.cpp)
@@ -118,7 +116,6 @@ if(CATKIN_ENABLE_TESTING)
   endif()
 endif()
 
-# libFuzzer targets, one per file loader (scripts/build.sh fuzz; scripts/fuzz.sh runs them). The harness is
-# fuzz/SimFuzzInput.h (this package may not use rfid_sensor_model's).
+# libFuzzer targets, one per file loader (scripts/build.sh fuzz; scripts/fuzz.sh runs them; rfid_core/FuzzInputFile.h).
 rfid_add_fuzzer(fuzz_sim_world fuzz/fuzz_sim_world.cpp LIBS rfid_sim_reader)
 rfid_add_fuzzer(fuzz_sim_scenario fuzz/fuzz_sim_scenario.cpp LIBS rfid_sim_reader)

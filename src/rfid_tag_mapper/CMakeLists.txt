@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.10)
 project(rfid_tag_mapper)
 
-find_package(catkin REQUIRED COMPONENTS rfid_msgs rfid_sensor_model roscpp rosbag tf2 tf2_ros tf2_msgs
+find_package(catkin REQUIRED COMPONENTS rfid_core rfid_msgs rfid_sensor_model roscpp rosbag tf2 tf2_ros tf2_msgs
   tf2_geometry_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs std_msgs std_srvs diagnostic_updater)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -9,7 +9,7 @@ find_package(yaml-cpp REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rfid_tag_mapper
-  CATKIN_DEPENDS rfid_msgs rfid_sensor_model
+  CATKIN_DEPENDS rfid_core rfid_msgs rfid_sensor_model
 )
 
 # ROS-free core: per-tag particle filters, KLD-sampling, the multi-tag mapper and its map file.

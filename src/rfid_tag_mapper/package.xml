@@ -6,6 +6,7 @@
   <maintainer email="rfid@example.org">RFID package set maintainers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>rfid_core</depend>
   <depend>rfid_msgs</depend>
   <depend>rfid_sensor_model</depend>
   <depend>roscpp</depend>

@@ -1,14 +1,14 @@
 cmake_minimum_required(VERSION 3.10)
 project(rfid_trajectory_pf)
 
-find_package(catkin REQUIRED COMPONENTS rfid_msgs rfid_sensor_model roscpp rosbag tf2 tf2_ros tf2_msgs
+find_package(catkin REQUIRED COMPONENTS rfid_core rfid_msgs rfid_sensor_model roscpp rosbag tf2 tf2_ros tf2_msgs
   tf2_geometry_msgs geometry_msgs nav_msgs std_msgs diagnostic_updater diagnostic_msgs)
 find_package(Eigen3 REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rfid_trajectory_pf
-  CATKIN_DEPENDS rfid_msgs rfid_sensor_model roscpp rosbag tf2 tf2_ros tf2_msgs tf2_geometry_msgs
+  CATKIN_DEPENDS rfid_core rfid_msgs rfid_sensor_model roscpp rosbag tf2 tf2_ros tf2_msgs tf2_geometry_msgs
     geometry_msgs nav_msgs std_msgs diagnostic_updater diagnostic_msgs)
 
 # ROS-free core: the trajectory particle filter and its evaluation. No ROS header may appear here.
@@ -18,7 +18,6 @@ add_library(rfid_trajectory_pf
   src/FingerprintIndex.cpp
   src/OdometryMotionModel.cpp
   src/OdometryTracker.cpp
-  src/SystematicResampler.cpp
   src/TrajectoryAlignment.cpp
   src/TrajectoryConfigFile.cpp
   src/TrajectoryEstimator.cpp
@@ -36,7 +35,6 @@ if(CATKIN_ENABLE_TESTING)
     test/test_trajectory_alignment.cpp
     test/test_trajectory_filter.cpp
     test/test_trajectory_estimator.cpp
-    test/test_systematic_resampler.cpp
     test/test_trajectory_config_file.cpp
   )
   target_link_libraries(test_rfid_trajectory_pf_core rfid_trajectory_pf gtest_main)

@@ -28,13 +28,13 @@ FloorMap navifloor() {
 // A diagonal drive across the floor, 5° to the grid, with the reader's observations of the true pose.
 std::vector<FloorStep> driveSteps(const FloorMap& map, int n) {
   std::vector<FloorStep> steps;
-  Pose2 truth(0.5, 0.5, 5.0 * M_PI / 180.0);
+  PoseVector truth(0.5, 0.5, 5.0 * M_PI / 180.0);
   for (int k = 0; k < n; ++k) {
     FloorStep s;
     s.u << 0.003, 0.0, 0.0, 0.0;
     s.dt = 0.01;
     truth = MecanumMotionModel::apply(truth, s.u);
-    if (truth.x() > 9.5) truth = Pose2(0.5, truth.y() + 0.3 > 5.5 ? 0.5 : truth.y() + 0.3, truth.z());
+    if (truth.x() > 9.5) truth = PoseVector(0.5, truth.y() + 0.3 > 5.5 ? 0.5 : truth.y() + 0.3, truth.z());
     if (k % 3 == 0) {
       s.observation = ReaderObservation::kNoTag;
       map.forEachTagNear(truth.head<2>(), 0.1, [&](const FloorTag& t) {
@@ -65,7 +65,7 @@ void BM_QekfStep(benchmark::State& state) {
   const MecanumMotionModel motion;
   const FloorMeasurementModel meas(DetectionArea::circle(0.1));
   Qekf f(motion, meas);
-  f.initialize(Pose2(0.5, 0.5, 0.08), kInitialCovariance);
+  f.initialize(PoseVector(0.5, 0.5, 0.08), kInitialCovariance);
   std::size_t i = 0;
   for (auto _ : state) {
     f.step(steps()[i]);
@@ -81,7 +81,7 @@ void BM_QefirStep(benchmark::State& state) {
   QefirParams params;
   params.horizon = static_cast<int>(state.range(0));
   Qefir f(motion, meas, params);
-  f.initialize(Pose2(0.5, 0.5, 0.08), kInitialCovariance);
+  f.initialize(PoseVector(0.5, 0.5, 0.08), kInitialCovariance);
   std::size_t i = 0;
   for (; i < static_cast<std::size_t>(params.horizon); ++i) f.step(steps()[i]);  // past the bootstrap
   for (auto _ : state) {
@@ -99,7 +99,7 @@ void BM_McpfStep(benchmark::State& state) {
   McpfParams params;
   params.particles = static_cast<int>(state.range(0));
   Mcpf f(motion, meas, floorMap(), params);
-  f.initialize(Pose2(0.5, 0.5, 0.08), kInitialCovariance);
+  f.initialize(PoseVector(0.5, 0.5, 0.08), kInitialCovariance);
   std::size_t i = 0;
   for (auto _ : state) {
     f.step(steps()[i]);
@@ -116,7 +116,7 @@ void BM_McpfStepKind(benchmark::State& state) {
   const MecanumMotionModel motion;
   const FloorMeasurementModel meas(DetectionArea::circle(0.1));
   Mcpf f(motion, meas, floorMap(), McpfParams{});
-  f.initialize(Pose2(1.125, 1.125, 0.08), kInitialCovariance);
+  f.initialize(PoseVector(1.125, 1.125, 0.08), kInitialCovariance);
   FloorStep s;
   s.u << 0.0, 0.0, 0.0, 0.0;
   s.dt = 0.01;

@@ -28,7 +28,7 @@ run_one() {
   set -eo pipefail
   local scenario="$1" seed="$2" base="$out/$1_s$2"
   [ -f "$base.bag" ] || "$bin/rfid_sim_reader/generate_dataset" --scenario "$scenario" --seed "$seed" --out "$base.bag" >/dev/null
-  "$bin/rfid_floor_localizer/localize_floor" --bag "$base.bag" --floor "$RFID_ROOT/src/rfid_floor_localizer/config/navifloor_floor.yaml" \
+  "$bin/rfid_floor_localizer/localize_floor" --bag "$base.bag" --floor-map "$RFID_ROOT/src/rfid_floor_localizer/config/navifloor_floor.yaml" \
     --out "$base" --seed "$seed" > "$base.log"
   for e in mcpf qekf qefir; do
     "$bin/rfid_floor_localizer/evaluate_poses" --estimate "$base.$e.tum" --truth "$base.bag.truth.tum" --json \
@@ -39,8 +39,8 @@ run_one() {
 run_horizon() {
   set -eo pipefail
   local seed="$1" n="$2" base="$out/navifloor_square_cw5_s$1"
-  "$bin/rfid_floor_localizer/localize_floor" --bag "$base.bag" --floor "$RFID_ROOT/src/rfid_floor_localizer/config/navifloor_floor.yaml" \
-    --out "$base.N$n" --estimators qefir --horizon "$n" --quiet
+  "$bin/rfid_floor_localizer/localize_floor" --bag "$base.bag" --floor-map "$RFID_ROOT/src/rfid_floor_localizer/config/navifloor_floor.yaml" \
+    --out "$base.N$n" --estimators qefir --qefir-horizon "$n" --quiet
   "$bin/rfid_floor_localizer/evaluate_poses" --estimate "$base.N$n.qefir.tum" --truth "$base.bag.truth.tum" --json > "$base.N$n.qefir.json"
 }
 export -f run_one run_horizon

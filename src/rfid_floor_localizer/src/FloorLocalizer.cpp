@@ -7,27 +7,33 @@
 namespace rfid_floor_localizer {
 
 void FloorLocalizerParams::validate() const {
-  if (estimators.empty()) throw std::invalid_argument("estimators must name at least one of mcpf, qekf, qefir");
+  auto fail = [](const std::string& problem) { throw rfid_core::ParameterError("floor localizer", "estimators", problem); };
+  if (estimators.empty()) fail("must name at least one of mcpf, qekf, qefir");
   for (std::size_t i = 0; i < estimators.size(); ++i) {
     const std::string& e = estimators[i];
     if (e != "mcpf" && e != "qekf" && e != "qefir") {
-      throw std::invalid_argument("estimators: unknown estimator '" + e + "' (allowed: mcpf, qekf, qefir)");
+      fail("names an unknown estimator '" + e + "' (allowed: mcpf, qekf, qefir)");
     }
     for (std::size_t j = 0; j < i; ++j) {
-      if (estimators[j] == e) throw std::invalid_argument("estimators: '" + e + "' listed twice");
+      if (estimators[j] == e) fail("names '" + e + "' twice");
     }
   }
-  motion.validate();
-  measurement.validate();
-  mcpf.validate();
-  qefir.validate();
-  global.validate();
-  if (!(max_translation_step > 0.0 && max_translation_step <= 100.0)) {
-    throw std::invalid_argument("max_translation_step must be in (0, 100] m, got " + std::to_string(max_translation_step));
-  }
-  if (!(max_rotation_step > 0.0 && max_rotation_step <= M_PI)) {
-    throw std::invalid_argument("max_rotation_step must be in (0, pi] rad, got " + std::to_string(max_rotation_step));
-  }
+  FloorLocalizerParams copy = *this;
+  rfid_core::ParameterTable t("floor localizer");
+  copy.addParameters(t);
+  t.validate();
+}
+
+void FloorLocalizerParams::addParameters(rfid_core::ParameterTable& t) {
+  t.addTexts("estimators", estimators, "estimators run side by side: mcpf, qekf, qefir (a list or \"mcpf,qekf\")");
+  t.add("seed", mcpf.seed, 2147483647, "random seed of the MCPF");
+  measurement.addParameters(t);
+  motion.addParameters(t);
+  mcpf.addParameters(t, "mcpf_");
+  qefir.addParameters(t, "qefir_");
+  global.addParameters(t);
+  t.add("max_translation_step", max_translation_step, 1e-3, 100.0, "m; a longer odometry increment is a jump");
+  t.add("max_rotation_step", max_rotation_step, 1e-3, M_PI, "rad; a larger odometry rotation is a jump");
 }
 
 FloorLocalizer::FloorLocalizer(const FloorMap& map, const rfid_sensor_model::DetectionArea& area,
@@ -106,7 +112,7 @@ void FloorLocalizer::addRead(double stamp, const std::vector<std::string>& uids)
   if (pending_.size() > kMaxPendingPolls) pending_.pop_front();
 }
 
-bool FloorLocalizer::addOdometry(double stamp, const Pose2& odom_pose) {
+bool FloorLocalizer::addOdometry(double stamp, const PoseVector& odom_pose) {
   ++counters_.odometry_messages;
   if (!std::isfinite(stamp) || !odom_pose.allFinite()) {
     ++counters_.odometry_jumps;
@@ -177,7 +183,7 @@ void FloorLocalizer::dropPollsUpTo(double stamp) {
   while (!pending_.empty() && pending_.front().stamp <= stamp + 1e-9) pending_.pop_front();
 }
 
-Pose2 FloorLocalizer::mapFromOdom(const FloorEstimator& estimator) const {
+PoseVector FloorLocalizer::mapFromOdom(const FloorEstimator& estimator) const {
   return compose(estimator.pose(), inverse(last_odom_));
 }
 

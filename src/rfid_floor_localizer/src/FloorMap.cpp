@@ -1,6 +1,7 @@
 #include "rfid_floor_localizer/FloorMap.h"
 
-#include "YamlFields.h"
+#include "rfid_core/ConfigError.h"
+#include "rfid_core/YamlMap.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -174,54 +175,61 @@ const FloorTag* FloorMap::find(const std::string& uid) const {
 }
 
 FloorMap FloorMap::loadYaml(const std::string& path) {
-  const YamlFields yaml(path);
-  const YAML::Node root = yaml.load();
+  rfid_core::YamlMap root = rfid_core::YamlMap::loadFile(path);
   // The world file schema (doc/CONTRACTS.md) is accepted as it is: its simulator-only keys are ignored.
-  yaml.checkKeys(root, "", {"frame", "grid", "tags", "name", "bounds", "obstacles"});
-  if (root["frame"] && yaml.string(root["frame"], "frame") != "map") {
-    yaml.fail("frame", root["frame"], "must be 'map', got '" + root["frame"].Scalar() + "'");
+  for (const char* ignored : {"name", "bounds", "obstacles"}) {
+    if (root.has(ignored)) root.take(ignored);
   }
-  if (!root["grid"] && !root["tags"]) yaml.fail("neither 'grid' nor 'tags' given");
+  if (root.has("frame") && root.text("frame") != "map") {
+    root.fail(root.node()["frame"], "'frame' must be 'map', got '" + root.node()["frame"].Scalar() + "'");
+  }
+  if (!root.has("grid") && !root.has("tags")) root.fail(root.node(), "neither 'grid' nor 'tags' given");
   std::vector<FloorTag> tags;
   std::vector<std::string> places;  // where each tag came from, for the messages of fromTags
-  if (const YAML::Node g = root["grid"]) {
-    yaml.checkKeys(g, "grid", {"origin", "pitch", "rows", "columns", "uid_prefix", "uid_first", "uid_digits"},
-                   {"origin", "pitch", "rows", "columns", "uid_prefix"});
+  if (root.has("grid")) {
+    const YAML::Node grid_node = root.node()["grid"];
+    rfid_core::YamlMap g = root.map("grid");
     FloorGridDefinition def;
-    const std::vector<double> o = yaml.finiteSequence(g["origin"], "grid.origin", 2, 2);
+    const std::vector<double> o = g.numbers("origin", 2);
     def.origin = Eigen::Vector2d(o[0], o[1]);
-    def.pitch = yaml.finite(g["pitch"], "grid.pitch");
-    def.rows = static_cast<int>(yaml.integer(g["rows"], "grid.rows", 1, kMaxTags));
-    def.columns = static_cast<int>(yaml.integer(g["columns"], "grid.columns", 1, kMaxTags));
-    def.uid_prefix = yaml.string(g["uid_prefix"], "grid.uid_prefix");
-    if (g["uid_first"]) def.uid_first = yaml.unsignedInteger(g["uid_first"], "grid.uid_first");
-    if (g["uid_digits"]) def.uid_digits = static_cast<int>(yaml.integer(g["uid_digits"], "grid.uid_digits", 1, 16));
+    def.pitch = g.number("pitch");
+    def.rows = static_cast<int>(g.integer("rows", 1, kMaxTags));
+    def.columns = static_cast<int>(g.integer("columns", 1, kMaxTags));
+    def.uid_prefix = g.text("uid_prefix");
+    def.uid_first = g.unsignedInteger("uid_first", def.uid_first);
+    if (g.has("uid_digits")) def.uid_digits = static_cast<int>(g.integer("uid_digits", 1, 16));
+    g.finish();
     try {
       tags = gridTags(def);
     } catch (const std::invalid_argument& e) {
-      yaml.fail("grid", g, e.what());
+      root.fail(grid_node, std::string("grid: ") + e.what());
     }
     places.assign(tags.size(), "grid");
   }
-  if (const YAML::Node list = root["tags"]) {
-    if (!list.IsSequence()) yaml.fail("tags", list, "must be a list of {epc, position}");
+  if (root.has("tags")) {
+    const YAML::Node list = root.sequence("tags");
     if (tags.size() + list.size() > static_cast<std::size_t>(kMaxTags)) {
-      yaml.fail("tags", list, "more than " + std::to_string(kMaxTags) + " tags");
+      root.fail(list, "more than " + std::to_string(kMaxTags) + " tags");
     }
     for (std::size_t i = 0; i < list.size(); ++i) {
-      const std::string place = "tags[" + std::to_string(i) + "]";
-      const YAML::Node t = list[i];
+      rfid_core::YamlMap t = root.element(list[i], i, "tags");
       // `normal` (tag orientation) belongs to the world schema; the floor localizer does not use it.
-      yaml.checkKeys(t, place, {"epc", "position", "normal"}, {"epc", "position"});
-      const std::vector<double> p = yaml.finiteSequence(t["position"], place + ".position", 2, 3);
-      tags.push_back({yaml.string(t["epc"], place + ".epc"), Eigen::Vector2d(p[0], p[1])});
-      places.push_back(place + " (line " + std::to_string(t.Mark().line + 1) + ")");
+      if (t.has("normal")) t.take("normal");
+      const YAML::Node position = t.has("position") ? t.node()["position"] : YAML::Node();
+      if (position && position.IsSequence() && (position.size() < 2 || position.size() > 3)) {
+        t.fail(position, "'position' must have 2 or 3 numbers, has " + std::to_string(position.size()));
+      }
+      const std::vector<double> p = t.numbers("position", -1);
+      tags.push_back({t.text("epc"), Eigen::Vector2d(p[0], p[1])});
+      t.finish();
+      places.push_back("tags[" + std::to_string(i) + "] (line " + std::to_string(list[i].Mark().line + 1) + ")");
     }
   }
+  root.finish();
   try {
     return fromTags(std::move(tags), &places);
   } catch (const std::invalid_argument& e) {
-    yaml.fail(e.what());
+    throw rfid_core::ConfigError(path + ": " + e.what());
   }
 }
 

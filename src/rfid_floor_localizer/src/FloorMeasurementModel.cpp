@@ -5,21 +5,21 @@
 #include <string>
 
 namespace rfid_floor_localizer {
-namespace {
-void require(bool ok, const std::string& name, const std::string& range, double value) {
-  if (!ok) throw std::invalid_argument(name + " must be " + range + ", got " + std::to_string(value));
+void FloorMeasurementParams::addParameters(rfid_core::ParameterTable& t) {
+  t.add("latency", latency, 0.0, 1.0, "s from the tag entering the field to the read's stamp");
+  t.add("tag_placement_sigma", tag_placement_sigma, 0.0, 0.1, "m; std of the tags' placement in the floor");
+  t.add("detection_probability", detection_probability, 1e-6, 1.0, "probability that a tag inside the area is read in a poll");
+  t.add("edge_sigma_min", edge_sigma_min, 1e-6, 0.1, "m; smallest std of the quantized position along an area edge");
 }
-}  // namespace
 
 void FloorMeasurementParams::validate() const {
-  for (int i = 0; i < 3; ++i) require(std::isfinite(antenna_offset(i)), "antenna_offset", "finite", antenna_offset(i));
-  require(std::isfinite(latency) && latency >= 0.0 && latency <= 1.0, "latency", "in [0, 1] s", latency);
-  require(std::isfinite(tag_placement_sigma) && tag_placement_sigma >= 0.0 && tag_placement_sigma <= 0.1,
-          "tag_placement_sigma", "in [0, 0.1] m", tag_placement_sigma);
-  require(detection_probability > 0.0 && detection_probability <= 1.0, "detection_probability", "in (0, 1]",
-          detection_probability);
-  require(std::isfinite(edge_sigma_min) && edge_sigma_min > 0.0 && edge_sigma_min <= 0.1, "edge_sigma_min",
-          "in (0, 0.1] m", edge_sigma_min);
+  for (int i = 0; i < 3; ++i) {
+    if (!std::isfinite(antenna_offset(i))) throw std::invalid_argument("antenna_offset must be finite");
+  }
+  FloorMeasurementParams copy = *this;
+  rfid_core::ParameterTable t("floor measurement");
+  copy.addParameters(t);
+  t.validate();
 }
 
 FloorMeasurementModel::FloorMeasurementModel(const rfid_sensor_model::DetectionArea& area,
@@ -28,18 +28,18 @@ FloorMeasurementModel::FloorMeasurementModel(const rfid_sensor_model::DetectionA
   params_.validate();
 }
 
-Pose2 FloorMeasurementModel::antennaOffsetOnFloor(const Eigen::Isometry3d& base_from_antenna) {
+PoseVector FloorMeasurementModel::antennaOffsetOnFloor(const Eigen::Isometry3d& base_from_antenna) {
   const Eigen::Vector3d y = base_from_antenna.linear().col(1);
-  return Pose2(base_from_antenna.translation().x(), base_from_antenna.translation().y(),
+  return PoseVector(base_from_antenna.translation().x(), base_from_antenna.translation().y(),
                wrapAngle(std::atan2(y.y(), y.x()) - M_PI / 2));
 }
 
-Eigen::Vector2d FloorMeasurementModel::predict(const Pose2& x, const Eigen::Vector2d& t) const {
-  const Pose2 a = antennaPose(x);
+Eigen::Vector2d FloorMeasurementModel::predict(const PoseVector& x, const Eigen::Vector2d& t) const {
+  const PoseVector a = antennaPose(x);
   return rotation2(a.z()).transpose() * (t - a.head<2>());
 }
 
-void FloorMeasurementModel::predictWithJacobian(const Pose2& x, const Eigen::Vector2d& t, Eigen::Vector2d& z,
+void FloorMeasurementModel::predictWithJacobian(const PoseVector& x, const Eigen::Vector2d& t, Eigen::Vector2d& z,
                                                 Jacobian& h) const {
   const double th = x.z(), ca = std::cos(th + params_.antenna_offset.z()), sa = std::sin(th + params_.antenna_offset.z());
   const double c = std::cos(th), s = std::sin(th);
@@ -55,7 +55,7 @@ void FloorMeasurementModel::predictWithJacobian(const Pose2& x, const Eigen::Vec
         sa, -ca, dz1;
 }
 
-FloorMeasurementModel::Jacobian FloorMeasurementModel::jacobian(const Pose2& x, const Eigen::Vector2d& t) const {
+FloorMeasurementModel::Jacobian FloorMeasurementModel::jacobian(const PoseVector& x, const Eigen::Vector2d& t) const {
   Eigen::Vector2d z;
   Jacobian h;
   predictWithJacobian(x, t, z, h);

@@ -23,16 +23,17 @@ std::string join(const std::vector<std::string>& v) {
 
 }  // namespace
 
+void FloorPipelineParams::addParameters(rfid_core::ParameterTable& t) {
+  t.add("reorder_delay", reorder_delay, 0.0, 10.0, "s; inputs are put in stamp order this long (0: arrival order)");
+  t.add("time_jump_tolerance", time_jump_tolerance, 1e-3, 3600.0, "s; stamps going back by more restart the localizer");
+  t.add("max_queued", max_queued, 1, 10000000, "inputs waiting at most; beyond, the oldest is dropped (queue_overflow)");
+}
+
 void FloorPipelineParams::validate() const {
-  if (!(reorder_delay >= 0.0 && reorder_delay <= 10.0)) {
-    throw std::invalid_argument("reorder_delay must be in [0, 10] s, got " + number(reorder_delay));
-  }
-  if (!(time_jump_tolerance > 0.0 && time_jump_tolerance <= 3600.0)) {
-    throw std::invalid_argument("time_jump_tolerance must be in (0, 3600] s, got " + number(time_jump_tolerance));
-  }
-  if (max_queued < 1 || max_queued > 10000000) {
-    throw std::invalid_argument("max_queued must be in [1, 10^7], got " + std::to_string(max_queued));
-  }
+  FloorPipelineParams copy = *this;
+  rfid_core::ParameterTable t("floor pipeline");
+  copy.addParameters(t);
+  t.validate();
 }
 
 const std::vector<std::string>& FloorPipeline::dropKinds() {
@@ -81,7 +82,7 @@ void FloorPipeline::addCouplingError(double stamp, double phi_e) {
     return;
   }
   if (late(stamp, kCoupling, "coupling error")) return;
-  enqueue({stamp, kCoupling, Pose2::Zero(), phi_e, {}});
+  enqueue({stamp, kCoupling, PoseVector::Zero(), phi_e, {}});
 }
 
 void FloorPipeline::addRead(double stamp, const std::vector<std::string>& uids) {
@@ -95,16 +96,16 @@ void FloorPipeline::addRead(double stamp, const std::vector<std::string>& uids) 
   }
   if (!check.use) return;
   if (late(stamp, kRead, "floor read")) return;
-  enqueue({stamp, kRead, Pose2::Zero(), 0.0, uids});
+  enqueue({stamp, kRead, PoseVector::Zero(), 0.0, uids});
 }
 
-void FloorPipeline::addOdometry(double stamp, const Pose2& odom_pose) {
+void FloorPipeline::addOdometry(double stamp, const PoseVector& odom_pose) {
   if (!validStamp(stamp, "odometry")) return;
   if (!odom_pose.allFinite()) {
     drop("nan", "odometry pose not finite at " + number(stamp));
     return;
   }
-  if (odometry_time_.observe(stamp) == rfid_sensor_model::TimeJumpDetector::Result::kJumpBack) {
+  if (odometry_time_.observe(stamp) == rfid_core::TimeJumpDetector::Result::kJumpBack) {
     const double from = newest_odometry_;
     restart();
     ++time_jumps_;
@@ -129,7 +130,7 @@ void FloorPipeline::enqueue(Input input) {
     --it;
   }
   queue_.insert(it, std::move(input));
-  while (queue_.size() > params_.max_queued) {
+  while (queue_.size() > static_cast<std::size_t>(params_.max_queued)) {
     drop("queue_overflow", "more than " + std::to_string(params_.max_queued) +
                                " inputs waiting for odometry: the oldest dropped");
     queue_.pop_front();

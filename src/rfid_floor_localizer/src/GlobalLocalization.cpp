@@ -5,11 +5,15 @@
 
 namespace rfid_floor_localizer {
 
+void GlobalLocalizationParams::addParameters(rfid_core::ParameterTable& t) {
+  t.add("min_baseline", min_baseline, 1e-3, 100.0, "m; shortest odometry baseline between the two detections of the global localization");
+}
+
 void GlobalLocalizationParams::validate() const {
-  if (!(min_baseline > 0.0 && min_baseline <= 100.0)) {
-    throw std::invalid_argument("global_localization min_baseline must be in (0, 100] m, got " +
-                                std::to_string(min_baseline));
-  }
+  GlobalLocalizationParams copy = *this;
+  rfid_core::ParameterTable t("global localization");
+  copy.addParameters(t);
+  t.validate();
 }
 
 GlobalLocalization::GlobalLocalization(const FloorMeasurementModel& measurement,
@@ -29,10 +33,10 @@ void GlobalLocalization::reset() {
 void GlobalLocalization::addNoTag() { first_run_open_ = false; }
 
 bool GlobalLocalization::addDetection(const std::string& uid, const Eigen::Vector2d& tag_position,
-                                      const Pose2& odom_pose) {
+                                      const PoseVector& odom_pose) {
   if (localized_) return false;
   // Where the detected area's mean lies in the odom frame: the tag is there, as far as odometry knows.
-  const Pose2 antenna = measurement_.antennaPose(odom_pose);
+  const PoseVector antenna = measurement_.antennaPose(odom_pose);
   const Eigen::Vector2d seen = antenna.head<2>() + rotation2(antenna.z()) * measurement_.areaMean();
   if (first_count_ == 0 || (uid == first_uid_ && first_run_open_)) {
     if (first_count_ == 0) {
@@ -64,7 +68,7 @@ bool GlobalLocalization::addDetection(const std::string& uid, const Eigen::Vecto
   const double entry_depth = 0.25 * M_PI * std::sqrt(measurement_.area().area() / M_PI);
   const Eigen::Vector2d seen_tag = seen + entry_depth * ds.normalized();
   const Eigen::Vector2d translation = tag_position - rotation2(rotation) * seen_tag;
-  map_from_odom_ = Pose2(translation.x(), translation.y(), rotation);
+  map_from_odom_ = PoseVector(translation.x(), translation.y(), rotation);
   pose_ = compose(map_from_odom_, odom_pose);
   baseline_ = baseline;
 

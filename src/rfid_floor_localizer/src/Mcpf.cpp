@@ -1,5 +1,7 @@
 #include "rfid_floor_localizer/Mcpf.h"
 
+#include "rfid_core/SystematicResampler.h"
+
 #include <Eigen/Cholesky>
 #include <cmath>
 #include <stdexcept>
@@ -7,16 +9,20 @@
 
 namespace rfid_floor_localizer {
 
+void McpfParams::addParameters(rfid_core::ParameterTable& t, const std::string& prefix) {
+  t.add(prefix + "particles", particles, 10, 1000000, "MCPF particles");
+  t.add(prefix + "resample_threshold", resample_threshold, 1e-6, 1.0,
+        "resample when N_eff < threshold x N; 1 = every weighted step (Algorithm 1)");
+  t.add(prefix + "likelihood_floor", likelihood_floor, 0.0, 0.999999,
+        "lowest likelihood of a particle (robust to a missed or misplaced tag)");
+  t.add(prefix + "use_no_tag", use_no_tag, "weight polls without a tag (Algorithm 1, line 12)");
+}
+
 void McpfParams::validate() const {
-  if (particles < 10 || particles > 1000000) {
-    throw std::invalid_argument("mcpf particles must be in [10, 1000000], got " + std::to_string(particles));
-  }
-  if (!(resample_threshold > 0.0 && resample_threshold <= 1.0)) {
-    throw std::invalid_argument("mcpf resample_threshold must be in (0, 1], got " + std::to_string(resample_threshold));
-  }
-  if (!(likelihood_floor >= 0.0 && likelihood_floor < 1.0)) {
-    throw std::invalid_argument("mcpf likelihood_floor must be in [0, 1), got " + std::to_string(likelihood_floor));
-  }
+  McpfParams copy = *this;
+  rfid_core::ParameterTable t("mcpf");
+  copy.addParameters(t, "");
+  t.validate();
 }
 
 Mcpf::Mcpf(const MecanumMotionModel& motion, const FloorMeasurementModel& measurement, const FloorMap& map,
@@ -24,13 +30,13 @@ Mcpf::Mcpf(const MecanumMotionModel& motion, const FloorMeasurementModel& measur
     : motion_(motion), measurement_(measurement), map_(map), params_(params), rng_(params.seed) {
   params_.validate();
   const auto n = static_cast<std::size_t>(params_.particles);
-  particles_.assign(n, Pose2::Zero());
-  scratch_.assign(n, Pose2::Zero());
+  particles_.assign(n, PoseVector::Zero());
+  scratch_.assign(n, PoseVector::Zero());
   weights_.assign(n, 1.0 / static_cast<double>(n));
   likelihood_.assign(n, 1.0);
 }
 
-void Mcpf::initialize(const Pose2& pose, const Eigen::Matrix3d& covariance) {
+void Mcpf::initialize(const PoseVector& pose, const Eigen::Matrix3d& covariance) {
   // The initial covariance may be singular (an exactly known pose): the LDLT factor copes with that.
   const Eigen::LDLT<Eigen::Matrix3d> ldlt(covariance);
   const Eigen::Matrix3d l = ldlt.transpositionsP().transpose() * Eigen::Matrix3d(ldlt.matrixL()) *
@@ -61,7 +67,7 @@ void Mcpf::step(const FloorStep& step) {
     }
   } else {
     for (std::size_t i = 0; i < n; ++i) {
-      const Pose2 antenna = measurement_.antennaPose(particles_[i]);
+      const PoseVector antenna = measurement_.antennaPose(particles_[i]);
       const Eigen::Matrix2d rt = rotation2(antenna.z()).transpose();
       double none = 1.0;
       map_.forEachTagNear(antenna.head<2>(), reach, [&](const FloorTag& t) {
@@ -80,30 +86,20 @@ void Mcpf::step(const FloorStep& step) {
   if (effectiveSampleSize() < params_.resample_threshold * static_cast<double>(n)) resample();
 }
 
-double Mcpf::effectiveSampleSize() const {
-  double sq = 0.0;
-  for (double w : weights_) sq += w * w;
-  return sq > 0.0 ? 1.0 / sq : 0.0;
-}
+double Mcpf::effectiveSampleSize() const { return rfid_core::effectiveSampleSize(weights_); }
 
 void Mcpf::resample() {
   const std::size_t n = particles_.size();
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   const double step = 1.0 / static_cast<double>(n);
-  double target = u01(rng_) * step;
-  double cumulative = weights_[0];
-  std::size_t j = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    while (cumulative < target && j + 1 < n) cumulative += weights_[++j];
-    scratch_[i] = particles_[j];
-    target += step;
-  }
+  rfid_core::SystematicResampler::resample(weights_, u01(rng_) * step, sources_);
+  for (std::size_t i = 0; i < n; ++i) scratch_[i] = particles_[static_cast<std::size_t>(sources_[i])];
   particles_.swap(scratch_);
   std::fill(weights_.begin(), weights_.end(), step);
   ++resamplings_;
 }
 
-Pose2 Mcpf::pose() const {
+PoseVector Mcpf::pose() const {
   Eigen::Vector2d p = Eigen::Vector2d::Zero();
   double c = 0.0, s = 0.0;
   for (std::size_t i = 0; i < particles_.size(); ++i) {
@@ -111,11 +107,11 @@ Pose2 Mcpf::pose() const {
     c += weights_[i] * std::cos(particles_[i].z());
     s += weights_[i] * std::sin(particles_[i].z());
   }
-  return Pose2(p.x(), p.y(), std::atan2(s, c));
+  return PoseVector(p.x(), p.y(), std::atan2(s, c));
 }
 
 Eigen::Matrix3d Mcpf::covariance() const {
-  const Pose2 m = pose();
+  const PoseVector m = pose();
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
   for (std::size_t i = 0; i < particles_.size(); ++i) {
     Eigen::Vector3d d = particles_[i] - m;

@@ -6,35 +6,31 @@
 
 namespace rfid_floor_localizer {
 
+void MecanumMotionParams::addParameters(rfid_core::ParameterTable& t) {
+  t.addMatrix("motion_alpha", alpha, 0.0, 1e6,
+              "rows sigma_x, sigma_y, sigma_theta; columns |dx_R| (m), |dy_R| (m), |dtheta_R| (rad), |dphi_e| (rad)");
+  t.addMatrix("motion_sigma_min", sigma_min, 1e-12, 1e6, "smallest std per step of x (m), y (m), theta (rad)");
+}
+
 void MecanumMotionParams::validate() const {
-  static const char* rows[] = {"x", "y", "theta"};
-  static const char* cols[] = {"dx", "dy", "dtheta", "dphi_e"};
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 4; ++c) {
-      if (!std::isfinite(alpha(r, c)) || alpha(r, c) < 0.0) {
-        throw std::invalid_argument(std::string("motion alpha[") + rows[r] + "][" + cols[c] +
-                                    "] must be finite and >= 0, got " + std::to_string(alpha(r, c)));
-      }
-    }
-    if (!std::isfinite(sigma_min(r)) || !(sigma_min(r) > 0.0)) {
-      throw std::invalid_argument(std::string("motion sigma_min[") + rows[r] + "] must be finite and > 0, got " +
-                                  std::to_string(sigma_min(r)));
-    }
-  }
+  MecanumMotionParams copy = *this;
+  rfid_core::ParameterTable t("mecanum motion");
+  copy.addParameters(t);
+  t.validate();
 }
 
 MecanumMotionModel::MecanumMotionModel(const MecanumMotionParams& params) : params_(params) {
   params_.validate();
 }
 
-Pose2 MecanumMotionModel::apply(const Pose2& x, const Increment& u, const Noise& w) {
+PoseVector MecanumMotionModel::apply(const PoseVector& x, const Increment& u, const Noise& w) {
   const double dx = u(0) + w(0), dy = u(1) + w(1), dth = u(2) + w(2);
   const double mid = x(2) + 0.5 * dth;
   const double c = std::cos(mid), s = std::sin(mid);
-  return Pose2(x(0) + dx * c - dy * s, x(1) + dx * s + dy * c, wrapAngle(x(2) + dth));
+  return PoseVector(x(0) + dx * c - dy * s, x(1) + dx * s + dy * c, wrapAngle(x(2) + dth));
 }
 
-void MecanumMotionModel::jacobians(const Pose2& x, const Increment& u, Matrix3& phi, Matrix3& w) {
+void MecanumMotionModel::jacobians(const PoseVector& x, const Increment& u, Matrix3& phi, Matrix3& w) {
   const double mid = x(2) + 0.5 * u(2);
   const double c = std::cos(mid), s = std::sin(mid);
   // ∂(x', y')/∂θ: the increment rotated by a further 90°.
@@ -49,13 +45,13 @@ void MecanumMotionModel::jacobians(const Pose2& x, const Increment& u, Matrix3& 
        0.0, 0.0, 1.0;
 }
 
-MecanumMotionModel::Matrix3 MecanumMotionModel::jacobianState(const Pose2& x, const Increment& u) {
+MecanumMotionModel::Matrix3 MecanumMotionModel::jacobianState(const PoseVector& x, const Increment& u) {
   Matrix3 phi, w;
   jacobians(x, u, phi, w);
   return phi;
 }
 
-MecanumMotionModel::Matrix3 MecanumMotionModel::jacobianNoise(const Pose2& x, const Increment& u) {
+MecanumMotionModel::Matrix3 MecanumMotionModel::jacobianNoise(const PoseVector& x, const Increment& u) {
   Matrix3 phi, w;
   jacobians(x, u, phi, w);
   return w;

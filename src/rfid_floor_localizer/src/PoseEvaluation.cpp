@@ -2,17 +2,23 @@
 
 #include <cmath>
 
-#include "rfid_floor_localizer/Pose2.h"
+#include "rfid_core/Pose2.h"
 
 namespace rfid_floor_localizer {
 
-PoseEvaluation evaluatePoses(const std::vector<rfid_sensor_model::StampedPose>& estimate,
-                             const std::vector<rfid_sensor_model::StampedPose>& truth) {
+using rfid_core::compose;
+using rfid_core::inverse;
+using rfid_core::PoseVector;
+using rfid_core::rotation2;
+using rfid_core::wrapAngle;
+
+PoseEvaluation evaluatePoses(const std::vector<rfid_core::StampedPose>& estimate,
+                             const std::vector<rfid_core::StampedPose>& truth) {
   PoseEvaluation out;
   out.samples.reserve(estimate.size());
-  rfid_sensor_model::StampedPose t;
+  rfid_core::StampedPose t;
   for (const auto& e : estimate) {
-    if (!rfid_sensor_model::interpolatePose(truth, e.stamp, t)) {
+    if (!rfid_core::interpolatePose(truth, e.stamp, t)) {
       ++out.outside_truth;
       continue;
     }

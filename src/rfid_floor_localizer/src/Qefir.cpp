@@ -6,13 +6,16 @@
 
 namespace rfid_floor_localizer {
 
+void QefirParams::addParameters(rfid_core::ParameterTable& t, const std::string& prefix) {
+  t.add(prefix + "horizon", horizon, 2, 100000, "N, steps of the EFIR horizon");
+  t.add(prefix + "length_unit", length_unit, 1e-6, 1000.0, "m in which G_s = I and R = I hold (the paper: 1 mm)");
+}
+
 void QefirParams::validate() const {
-  if (horizon < 2 || horizon > 100000) {
-    throw std::invalid_argument("qefir horizon must be in [2, 100000] steps, got " + std::to_string(horizon));
-  }
-  if (!(length_unit > 0.0 && length_unit <= 1000.0)) {
-    throw std::invalid_argument("qefir length_unit must be in (0, 1000] m, got " + std::to_string(length_unit));
-  }
+  QefirParams copy = *this;
+  rfid_core::ParameterTable t("qefir");
+  copy.addParameters(t, "");
+  t.validate();
 }
 
 Qefir::Qefir(const MecanumMotionModel& motion, const FloorMeasurementModel& measurement, const QefirParams& params)
@@ -26,7 +29,7 @@ Qefir::Qefir(const MecanumMotionModel& motion, const FloorMeasurementModel& meas
   gain_scale_ = 0.5 * measurement_.areaCovariance().trace() / unit_variance_;
 }
 
-void Qefir::initialize(const Pose2& pose, const Eigen::Matrix3d& covariance) {
+void Qefir::initialize(const PoseVector& pose, const Eigen::Matrix3d& covariance) {
   bootstrap_.initialize(pose, covariance);
   x_ = bootstrap_.pose();
   g_ = g_start_;
@@ -46,7 +49,7 @@ void Qefir::step(const FloorStep& step) {
   }
   // Horizon l = s+1 … k with s = k − N, started from this filter's own estimate at s.
   const std::size_t s = steps_seen_ - n;
-  Pose2 x = estimates_[s % (n + 1)];
+  PoseVector x = estimates_[s % (n + 1)];
   Eigen::Matrix3d g = g_start_;
   Eigen::Matrix3d phi, w;
   Eigen::Vector2d z_hat;

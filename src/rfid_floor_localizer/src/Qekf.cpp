@@ -7,7 +7,7 @@ namespace rfid_floor_localizer {
 Qekf::Qekf(const MecanumMotionModel& motion, const FloorMeasurementModel& measurement)
     : motion_(motion), measurement_(measurement) {}
 
-void Qekf::initialize(const Pose2& pose, const Eigen::Matrix3d& covariance) {
+void Qekf::initialize(const PoseVector& pose, const Eigen::Matrix3d& covariance) {
   x_ = pose;
   x_.z() = wrapAngle(x_.z());
   p_ = covariance;

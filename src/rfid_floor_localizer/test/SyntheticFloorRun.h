@@ -6,15 +6,21 @@
 #include <vector>
 
 #include "rfid_floor_localizer/FloorMap.h"
-#include "rfid_floor_localizer/Pose2.h"
+#include "rfid_core/Pose2.h"
 
 namespace rfid_floor_localizer {
+
+using rfid_core::compose;
+using rfid_core::inverse;
+using rfid_core::PoseVector;
+using rfid_core::rotation2;
+using rfid_core::wrapAngle;
 namespace test {
 
 struct SyntheticSample {
   double stamp;
-  Pose2 truth;           // map frame
-  Pose2 odom;            // odom frame
+  PoseVector truth;           // map frame
+  PoseVector odom;            // odom frame
   bool polled;
   std::vector<std::string> uids;
 };
@@ -33,8 +39,8 @@ struct SyntheticRunSpec {
 inline std::vector<SyntheticSample> syntheticRun(const FloorMap& map, const SyntheticRunSpec& spec) {
   std::vector<SyntheticSample> out;
   const double ds = spec.speed / spec.rate;
-  Pose2 truth(spec.waypoints.front().x(), spec.waypoints.front().y(), spec.heading);
-  Pose2 odom = Pose2::Zero();
+  PoseVector truth(spec.waypoints.front().x(), spec.waypoints.front().y(), spec.heading);
+  PoseVector odom = PoseVector::Zero();
   double t = 0.0;
   int k = 0;
   for (std::size_t w = 1; w < spec.waypoints.size(); ++w) {

@@ -7,8 +7,8 @@
 using namespace rfid_floor_localizer;
 
 namespace {
-rfid_sensor_model::StampedPose at(double t, double x, double y, double yaw) {
-  rfid_sensor_model::StampedPose p;
+rfid_core::StampedPose at(double t, double x, double y, double yaw) {
+  rfid_core::StampedPose p;
   p.stamp = t;
   p.position = Eigen::Vector3d(x, y, 0);
   p.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
@@ -16,24 +16,10 @@ rfid_sensor_model::StampedPose at(double t, double x, double y, double yaw) {
 }
 }  // namespace
 
-TEST(FloorLocalizerConfig, ShippedDefaultsLoadAndMatchTheStructs) {
-  const FloorLocalizerConfig c = loadFloorLocalizerConfig(TEST_CONFIG_FILE);
-  const FloorLocalizerConfig d;
-  EXPECT_EQ(c.localizer.estimators, d.localizer.estimators);
-  EXPECT_EQ(c.primary, d.primary);
-  EXPECT_EQ(c.localizer.qefir.horizon, 200);
-  EXPECT_DOUBLE_EQ(c.localizer.qefir.length_unit, d.localizer.qefir.length_unit);
-  EXPECT_DOUBLE_EQ(c.localizer.global.min_baseline, d.localizer.global.min_baseline);
-  EXPECT_EQ(c.localizer.mcpf.particles, 1000);
-  EXPECT_EQ(c.localizer.motion.alpha, d.localizer.motion.alpha);
-  EXPECT_DOUBLE_EQ(c.localizer.measurement.latency, d.localizer.measurement.latency);
-  EXPECT_DOUBLE_EQ(c.detection_radius, 0.1);
-}
-
 TEST(PoseEvaluation, ErrorsAgainstInterpolatedTruthWithoutAlignment) {
-  const std::vector<rfid_sensor_model::StampedPose> truth = {at(0.0, 0, 0, 0), at(1.0, 1, 0, 0.2)};
+  const std::vector<rfid_core::StampedPose> truth = {at(0.0, 0, 0, 0), at(1.0, 1, 0, 0.2)};
   // At t = 0.5 the truth is (0.5, 0, 0.1): the estimate is 3-4-5 off and 0.1 rad off in heading.
-  const std::vector<rfid_sensor_model::StampedPose> est = {at(0.5, 0.8, 0.4, 0.2), at(1.0, 1, 0, 0.2),
+  const std::vector<rfid_core::StampedPose> est = {at(0.5, 0.8, 0.4, 0.2), at(1.0, 1, 0, 0.2),
                                                            at(2.0, 1, 0, 0)};
   const PoseEvaluation ev = evaluatePoses(est, truth);
   ASSERT_EQ(ev.samples.size(), 2u);

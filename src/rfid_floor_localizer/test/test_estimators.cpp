@@ -30,10 +30,10 @@ TEST(Qekf, PredictedDetectionShrinksCovarianceWithoutMoving) {
   const MecanumMotionModel motion;
   const FloorMeasurementModel meas(DetectionArea::circle(0.1), quietReader());
   Qekf f(motion, meas);
-  f.initialize(Pose2(1.0, 2.0, 0.3), Eigen::Vector3d(0.01, 0.01, 0.01).asDiagonal());
+  f.initialize(PoseVector(1.0, 2.0, 0.3), Eigen::Vector3d(0.01, 0.01, 0.01).asDiagonal());
   f.step(standStill(ReaderObservation::kTag, {1.05, 2.0}));
   EXPECT_EQ(f.predictedDetections(), 1u);
-  EXPECT_NEAR((f.pose() - Pose2(1.0, 2.0, 0.3)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((f.pose() - PoseVector(1.0, 2.0, 0.3)).norm(), 0.0, 1e-12);
   // S = 0.01 + Σ (≈ 0.0025) + R (0.005² = 2.5e-5) per axis at this geometry's x; P_xx' = P (1 − P / S).
   const double s = 0.01 + meas.areaCovariance()(0, 0) + 2.5e-5;
   EXPECT_LT(f.covariance()(0, 0), 0.01 * (1.0 - 0.01 / (s + 0.001)));
@@ -44,7 +44,7 @@ TEST(Qekf, UnpredictedDetectionPullsTowardTheTag) {
   const MecanumMotionModel motion;
   const FloorMeasurementModel meas(DetectionArea::circle(0.1), quietReader());
   Qekf f(motion, meas);
-  f.initialize(Pose2(0, 0, 0), Eigen::Vector3d(0.01, 0.01, 0.01).asDiagonal());
+  f.initialize(PoseVector(0, 0, 0), Eigen::Vector3d(0.01, 0.01, 0.01).asDiagonal());
   // ẑ = (0.2, 0) lies outside R = 0.1: Δy = (−0.2, 0). H = [[-1, 0, 0], [0, -1, -0.2]] at θ = 0, so the
   // x row decouples: K_xx = 0.01 / (0.01 + Σ_xx + R_xx) and x moves by 0.2 K_xx; y and θ do not move.
   f.step(standStill(ReaderObservation::kTag, {0.2, 0.0}));
@@ -63,7 +63,7 @@ TEST(Qekf, PredictionFollowsOdometryAndGrowsCovariance) {
   const MecanumMotionModel motion(mp);
   const FloorMeasurementModel meas(DetectionArea::circle(0.1), quietReader());
   Qekf f(motion, meas);
-  f.initialize(Pose2(0, 0, M_PI / 2), Eigen::Matrix3d::Zero());
+  f.initialize(PoseVector(0, 0, M_PI / 2), Eigen::Matrix3d::Zero());
   FloorStep s = standStill();
   s.u << 0.1, 0.0, 0.0, 0.0;
   for (int i = 0; i < 10; ++i) f.step(s);
@@ -80,7 +80,7 @@ TEST(Qefir, HorizonRerunFromUnitGainHandCase) {
   QefirParams params;
   params.horizon = 3;
   Qefir f(motion, meas, params);
-  f.initialize(Pose2(0, 0, 0), Eigen::Vector3d(0.01, 0.01, 0.01).asDiagonal());
+  f.initialize(PoseVector(0, 0, 0), Eigen::Vector3d(0.01, 0.01, 0.01).asDiagonal());
   f.step(standStill());
   f.step(standStill());
   EXPECT_TRUE(f.bootstrapping());
@@ -114,7 +114,7 @@ TEST(Qefir, LengthUnitWeighsHeadingAgainstPosition) {
     params.horizon = 2;
     params.length_unit = unit;
     Qefir f(motion, meas, params);
-    f.initialize(Pose2(0, 0, 0), Eigen::Matrix3d::Identity() * 1e-4);
+    f.initialize(PoseVector(0, 0, 0), Eigen::Matrix3d::Identity() * 1e-4);
     f.step(standStill());
     f.step(standStill(ReaderObservation::kTag, {0.0, 0.2}));
     EXPECT_NEAR(f.pose().y(), 0.1, 1e-9) << unit;
@@ -129,7 +129,7 @@ TEST(Qefir, LengthUnitWeighsHeadingAgainstPosition) {
     params.horizon = 2;
     params.length_unit = unit;
     Qefir f(motion, meas, params);
-    f.initialize(Pose2(0, 0, 0), Eigen::Matrix3d::Identity() * 1e-4);
+    f.initialize(PoseVector(0, 0, 0), Eigen::Matrix3d::Identity() * 1e-4);
     FloorStep forward = standStill();
     forward.u << 1.0, 0.0, 0.0, 0.0;
     f.step(forward);
@@ -172,7 +172,7 @@ TEST(Mcpf, DetectionConcentratesParticlesOnTheTag) {
   McpfParams params;
   params.particles = 4000;
   Mcpf f(motion, meas, map, params);
-  f.initialize(Pose2(0.05, 0.0, 0.0), Eigen::Vector3d(0.01, 0.01, 0.0001).asDiagonal());
+  f.initialize(PoseVector(0.05, 0.0, 0.0), Eigen::Vector3d(0.01, 0.01, 0.0001).asDiagonal());
   EXPECT_NEAR(f.pose().x(), 0.05, 0.01);
   f.step(standStill(ReaderObservation::kTag, {0.0, 0.0}));
   // The posterior is the prior N((0.05, 0), 0.1² I) cut to the disc of radius 0.1 about the tag (softened by
@@ -193,7 +193,7 @@ TEST(Mcpf, NoTagPollPushesParticlesOffTheTag) {
   McpfParams params;
   params.particles = 4000;
   Mcpf f(motion, meas, map, params);
-  f.initialize(Pose2(0.0, 0.0, 0.0), Eigen::Vector3d(0.01, 0.01, 0.0001).asDiagonal());
+  f.initialize(PoseVector(0.0, 0.0, 0.0), Eigen::Vector3d(0.01, 0.01, 0.0001).asDiagonal());
   const double before = weightNear(f, {0, 0}, 0.08);
   f.step(standStill(ReaderObservation::kNoTag));
   // p(no tag) inside is 1 − 0.95 (+ floor): the weight there drops about twentyfold.
@@ -211,7 +211,7 @@ TEST(Mcpf, SameSeedSameParticlesOtherSeedOthers) {
   params.seed = 2;
   Mcpf c(motion, meas, map, params);
   for (Mcpf* f : {&a, &b, &c}) {
-    f->initialize(Pose2(0, 0, 0), Eigen::Vector3d(0.01, 0.01, 0.01).asDiagonal());
+    f->initialize(PoseVector(0, 0, 0), Eigen::Vector3d(0.01, 0.01, 0.01).asDiagonal());
     FloorStep s = standStill(ReaderObservation::kTag, {0.0, 0.0});
     s.u << 0.01, 0.0, 0.0, 0.0;
     f->step(s);
@@ -228,7 +228,7 @@ TEST(Mcpf, AllParticlesImpossibleLeavesWeightsAlone) {
   params.particles = 100;
   params.likelihood_floor = 0.0;
   Mcpf f(motion, meas, map, params);
-  f.initialize(Pose2(5, 5, 0), Eigen::Vector3d(1e-6, 1e-6, 1e-6).asDiagonal());
+  f.initialize(PoseVector(5, 5, 0), Eigen::Vector3d(1e-6, 1e-6, 1e-6).asDiagonal());
   f.step(standStill(ReaderObservation::kTag, {0.0, 0.0}));
   EXPECT_EQ(f.degenerateUpdates(), 1u);
   EXPECT_NEAR(f.pose().x(), 5.0, 0.01);

@@ -25,14 +25,14 @@ TEST(FloorLocalizer, CountsBadInputAndNeverStepsBeforeLocalization) {
   const FloorMap map = grid(4, 4);
   FloorLocalizer loc(map, DetectionArea::circle(0.1));
   loc.addRead(0.0, {"E00400000000"});  // before any odometry: counted, then dropped
-  EXPECT_FALSE(loc.addOdometry(0.01, Pose2(0, 0, 0)));
+  EXPECT_FALSE(loc.addOdometry(0.01, PoseVector(0, 0, 0)));
   loc.addRead(0.015, {"FFFF"});
   loc.addRead(0.016, {"E00400000000", "E00400000001"});
-  EXPECT_FALSE(loc.addOdometry(0.02, Pose2(0.01, 0, 0)));
-  EXPECT_FALSE(loc.addOdometry(0.02, Pose2(0.02, 0, 0)));    // same stamp
-  EXPECT_FALSE(loc.addOdometry(0.03, Pose2(3.0, 0, 0)));     // 3 m in 10 ms
+  EXPECT_FALSE(loc.addOdometry(0.02, PoseVector(0.01, 0, 0)));
+  EXPECT_FALSE(loc.addOdometry(0.02, PoseVector(0.02, 0, 0)));    // same stamp
+  EXPECT_FALSE(loc.addOdometry(0.03, PoseVector(3.0, 0, 0)));     // 3 m in 10 ms
   loc.addRead(0.035, {"E00400000000"});
-  EXPECT_FALSE(loc.addOdometry(0.04, Pose2(3.01, 0, 0)));
+  EXPECT_FALSE(loc.addOdometry(0.04, PoseVector(3.01, 0, 0)));
   const FloorLocalizerCounters& c = loc.counters();
   EXPECT_EQ(c.reads, 4u);
   EXPECT_EQ(c.unknown_uids, 1u);
@@ -45,12 +45,12 @@ TEST(FloorLocalizer, CountsBadInputAndNeverStepsBeforeLocalization) {
   EXPECT_FALSE(loc.localized());
   // A poll stamped far in the future waits at the back and does not hold up the polls after it.
   FloorLocalizer fresh(map, DetectionArea::circle(0.1));
-  fresh.addOdometry(1.0, Pose2(0, 0, 0));
+  fresh.addOdometry(1.0, PoseVector(0, 0, 0));
   fresh.addRead(1e9, {});
   fresh.addRead(1.005, {"E00400000000"});
-  fresh.addOdometry(1.01, Pose2(0.001, 0, 0));
+  fresh.addOdometry(1.01, PoseVector(0.001, 0, 0));
   fresh.addRead(1.015, {"E00400000001"});
-  fresh.addOdometry(1.02, Pose2(0.25, 0, 0));
+  fresh.addOdometry(1.02, PoseVector(0.25, 0, 0));
   EXPECT_EQ(fresh.counters().reads_before_localization, 2u);
   EXPECT_TRUE(fresh.localized());
   FloorLocalizerParams bad;
@@ -77,7 +77,7 @@ TEST(FloorLocalizer, AllThreeEstimatorsBeatOdometryOnASquare) {
   FloorLocalizer loc(map, DetectionArea::circle(0.1), params);
   std::vector<std::vector<double>> errors(3);
   std::vector<double> odom_errors;
-  Pose2 odom_map_from_odom = Pose2::Zero();
+  PoseVector odom_map_from_odom = PoseVector::Zero();
   bool anchored = false;
   for (const auto& s : run) {
     if (s.polled) loc.addRead(s.stamp, s.uids);

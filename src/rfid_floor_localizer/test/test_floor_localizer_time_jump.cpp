@@ -77,7 +77,7 @@ TEST(FloorLocalizerTimeJump, ClockZeroThenJumpBackResetsAndKeepsPublishing) {
     c.clock.fromSec(t);
     clock_pub.publish(c);
   };
-  auto publishSample = [&](double stamp, const Pose2& odom, bool polled, const std::vector<std::string>& uids) {
+  auto publishSample = [&](double stamp, const PoseVector& odom, bool polled, const std::vector<std::string>& uids) {
     ros::Time t;
     t.fromSec(stamp);
     if (polled) {
@@ -118,7 +118,7 @@ TEST(FloorLocalizerTimeJump, ClockZeroThenJumpBackResetsAndKeepsPublishing) {
   // Phase A: clock 0; drivers stamp what ros::Time::now() says, i.e. 0.
   publishClock(0.0);
   for (int i = 0; i < 20; ++i) {
-    publishSample(0.0, Pose2(0, 0, 0), i % 4 == 0, {});
+    publishSample(0.0, PoseVector(0, 0, 0), i % 4 == 0, {});
     spin(0.1);
   }
   spin(1.5);  // at least one diagnostics period (wall timer) at clock 0

@@ -11,27 +11,27 @@ TEST(FloorMeasurementModel, TagInAntennaFrameHandCases) {
   FloorMeasurementParams p;
   const FloorMeasurementModel centred(DetectionArea::circle(0.1), p);
   // Robot at (1, 1) facing +y; the tag 1 m ahead in the world is 1 m ahead (antenna x) in the antenna frame.
-  Eigen::Vector2d z = centred.predict(Pose2(1, 1, M_PI / 2), Eigen::Vector2d(1, 2));
+  Eigen::Vector2d z = centred.predict(PoseVector(1, 1, M_PI / 2), Eigen::Vector2d(1, 2));
   EXPECT_NEAR(z.x(), 1.0, 1e-12);
   EXPECT_NEAR(z.y(), 0.0, 1e-12);
   // Antenna 0.2 m ahead of the base, turned by 90°: at pose (0, 0, 0) it sits at (0.2, 0) looking +y.
-  p.antenna_offset = Pose2(0.2, 0.0, M_PI / 2);
+  p.antenna_offset = PoseVector(0.2, 0.0, M_PI / 2);
   const FloorMeasurementModel offset(DetectionArea::circle(0.1), p);
-  z = offset.predict(Pose2(0, 0, 0), Eigen::Vector2d(0.3, 0.0));
+  z = offset.predict(PoseVector(0, 0, 0), Eigen::Vector2d(0.3, 0.0));
   EXPECT_NEAR(z.x(), 0.0, 1e-12);
   EXPECT_NEAR(z.y(), -0.1, 1e-12);
   EXPECT_TRUE(offset.inArea(z));
-  EXPECT_FALSE(offset.inArea(offset.predict(Pose2(0, 0, 0), Eigen::Vector2d(0.0, 0.0))));
+  EXPECT_FALSE(offset.inArea(offset.predict(PoseVector(0, 0, 0), Eigen::Vector2d(0.0, 0.0))));
 }
 
 TEST(FloorMeasurementModel, JacobianMatchesNumericalDifferentiation) {
   FloorMeasurementParams p;
-  p.antenna_offset = Pose2(0.15, -0.05, 0.4);
+  p.antenna_offset = PoseVector(0.15, -0.05, 0.4);
   const FloorMeasurementModel m(DetectionArea::circle(0.1), p);
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> pos(-3, 3), ang(-M_PI, M_PI);
   for (int trial = 0; trial < 50; ++trial) {
-    const Pose2 x(pos(rng), pos(rng), ang(rng));
+    const PoseVector x(pos(rng), pos(rng), ang(rng));
     const Eigen::Vector2d t(pos(rng), pos(rng));
     const FloorMeasurementModel::Jacobian h = m.jacobian(x, t);
     for (int c = 0; c < 3; ++c) {
@@ -93,7 +93,7 @@ TEST(FloorMeasurementModel, AntennaOffsetFromDownwardOrFlatFrames) {
   Eigen::Isometry3d down = Eigen::Isometry3d::Identity();
   down.translation() = Eigen::Vector3d(0.2, -0.1, 0.015);
   down.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
-  Pose2 o = FloorMeasurementModel::antennaOffsetOnFloor(down);
+  PoseVector o = FloorMeasurementModel::antennaOffsetOnFloor(down);
   EXPECT_NEAR(o.x(), 0.2, 1e-12);
   EXPECT_NEAR(o.y(), -0.1, 1e-12);
   EXPECT_NEAR(o.z(), 0.0, 1e-12);

@@ -32,12 +32,12 @@ std::vector<test::SyntheticSample> straightRun(const FloorMap& map) {
 
 // Poses of every estimator by stamp, as the node publishes and the twin writes them.
 struct Recorder {
-  std::map<double, std::vector<Pose2>> poses;
+  std::map<double, std::vector<PoseVector>> poses;
   int global_localizations = 0;
   void attach(FloorPipeline& p) {
     p.onStep([this, &p](double stamp, bool first) {
       global_localizations += first ? 1 : 0;
-      std::vector<Pose2> x;
+      std::vector<PoseVector> x;
       for (const auto& e : p.localizer().estimators()) x.push_back(e->pose());
       poses[stamp] = x;
     });
@@ -112,19 +112,19 @@ TEST(FloorPipeline, RefusesLateAndBadInputByKind) {
   std::vector<std::string> kinds;
   p.onDrop([&](const std::string& kind, const std::string&) { kinds.push_back(kind); });
   p.addRead(0.5, {});               // before any odometry: reported when the first odometry is processed
-  p.addOdometry(1.0, Pose2(0, 0, 0));
-  p.addOdometry(1.2, Pose2(0.01, 0, 0));  // horizon 1.1: 0.5 and 1.0 processed
+  p.addOdometry(1.0, PoseVector(0, 0, 0));
+  p.addOdometry(1.2, PoseVector(0.01, 0, 0));  // horizon 1.1: 0.5 and 1.0 processed
   EXPECT_EQ(p.drops().count("before_localization"), 1u);
   p.addRead(0.95, {});                      // before the processed 1.0: late
   p.addCouplingError(1.0, 0.0);             // the coupling of 1.0 belongs before the odometry of 1.0: late
   p.addRead(1.05, {});                      // after 1.0: still in time
   EXPECT_EQ(p.drops().count("from_past"), 2u);
   EXPECT_EQ(p.queued(), 2u);                // the read of 1.05 and the odometry of 1.2
-  p.addOdometry(0.0, Pose2(0, 0, 0));
+  p.addOdometry(0.0, PoseVector(0, 0, 0));
   p.addRead(std::numeric_limits<double>::quiet_NaN(), {});
   p.addCouplingError(-1.0, 0.0);
   EXPECT_EQ(p.drops().count("bad_stamp"), 3u);
-  p.addOdometry(1.3, Pose2(std::nan(""), 0, 0));
+  p.addOdometry(1.3, PoseVector(std::nan(""), 0, 0));
   p.addCouplingError(1.3, std::numeric_limits<double>::infinity());
   EXPECT_EQ(p.drops().count("nan"), 2u);
   p.addRead(1.3, {"FFFF"});
@@ -132,10 +132,10 @@ TEST(FloorPipeline, RefusesLateAndBadInputByKind) {
   p.addRead(1.3, {"E00400000000", "AAAA"});
   EXPECT_EQ(p.drops().count("unknown_uid"), 2u);
   EXPECT_EQ(p.drops().count("multi_tag_read"), 2u);
-  p.addOdometry(1.5, Pose2(5.0, 0, 0));     // processed at 1.6 and later: a 5 m jump
-  p.addOdometry(1.7, Pose2(5.01, 0, 0));
+  p.addOdometry(1.5, PoseVector(5.0, 0, 0));     // processed at 1.6 and later: a 5 m jump
+  p.addOdometry(1.7, PoseVector(5.01, 0, 0));
   EXPECT_EQ(p.drops().count("odometry_jump"), 1u);
-  p.addOdometry(1.7, Pose2(5.02, 0, 0));    // the same stamp again
+  p.addOdometry(1.7, PoseVector(5.02, 0, 0));    // the same stamp again
   p.flush();
   EXPECT_EQ(p.drops().count("odometry_out_of_order"), 1u);
   EXPECT_EQ(p.drops().total(), kinds.size());
@@ -157,7 +157,7 @@ TEST(FloorPipeline, JumpBackInTimeResetsAndTheSecondPassRepeatsTheFirst) {
   Recorder* current = &first_pass;
   p.onStep([&](double stamp, bool first) {
     current->global_localizations += first ? 1 : 0;
-    std::vector<Pose2> x;
+    std::vector<PoseVector> x;
     for (const auto& e : p.localizer().estimators()) x.push_back(e->pose());
     current->poses[stamp] = x;
   });

@@ -8,13 +8,13 @@ using rfid_sensor_model::DetectionArea;
 namespace {
 
 struct TwoTagScene {
-  Pose2 map_from_odom = Pose2(1.0, 2.0, 0.3);
+  PoseVector map_from_odom = PoseVector(1.0, 2.0, 0.3);
   double heading = 0.5;  // true robot heading in the map
   FloorMeasurementParams params;
   // Odometry pose of the robot whose antenna is exactly over map point p.
-  Pose2 odomWithAntennaAt(const Eigen::Vector2d& p) const {
+  PoseVector odomWithAntennaAt(const Eigen::Vector2d& p) const {
     const Eigen::Vector2d base = p - rotation2(heading) * params.antenna_offset.head<2>();
-    return compose(inverse(map_from_odom), Pose2(base.x(), base.y(), heading));
+    return compose(inverse(map_from_odom), PoseVector(base.x(), base.y(), heading));
   }
 };
 
@@ -22,7 +22,7 @@ struct TwoTagScene {
 
 TEST(GlobalLocalization, TwoTagsGiveMapFromOdom) {
   TwoTagScene s;
-  s.params.antenna_offset = Pose2(0.1, 0.05, 0.0);
+  s.params.antenna_offset = PoseVector(0.1, 0.05, 0.0);
   const FloorMeasurementModel m(DetectionArea::circle(0.1), s.params);
   GlobalLocalization gl(m);
   const Eigen::Vector2d t1(2.0, 5.75), t2(2.5, 6.0);
@@ -35,12 +35,12 @@ TEST(GlobalLocalization, TwoTagsGiveMapFromOdom) {
   EXPECT_FALSE(gl.localized());
   // The second tag is detected on entering its area: π R / 4 before it on average.
   const double depth = M_PI / 4 * 0.1;
-  const Pose2 o2 = s.odomWithAntennaAt(t2 - depth * along);
+  const PoseVector o2 = s.odomWithAntennaAt(t2 - depth * along);
   EXPECT_TRUE(gl.addDetection("A2", t2, o2));
   ASSERT_TRUE(gl.localized());
   // (the area is integrated numerically: its radius is exact to ~1e-5)
   EXPECT_NEAR((gl.mapFromOdom() - s.map_from_odom).norm(), 0.0, 1e-4);
-  const Pose2 truth = compose(s.map_from_odom, o2);
+  const PoseVector truth = compose(s.map_from_odom, o2);
   EXPECT_NEAR((gl.pose() - truth).norm(), 0.0, 1e-4);
   EXPECT_NEAR(gl.baseline(), (t2 - t1).norm() - depth, 1e-9);
   // Position: Σ (R²/4) + placement²; heading: 2 σ² / baseline².

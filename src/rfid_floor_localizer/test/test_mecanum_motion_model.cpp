@@ -9,14 +9,14 @@ using namespace rfid_floor_localizer;
 namespace {
 
 // Central differences of f in x (what = 0) or w (what = 1), with the heading difference wrapped.
-Eigen::Matrix3d numericJacobian(const Pose2& x, const Eigen::Vector4d& u, int what) {
+Eigen::Matrix3d numericJacobian(const PoseVector& x, const Eigen::Vector4d& u, int what) {
   const double h = 1e-6;
   Eigen::Matrix3d j;
   for (int c = 0; c < 3; ++c) {
     Eigen::Vector3d d = Eigen::Vector3d::Zero();
     d(c) = h;
-    const Pose2 plus = what == 0 ? MecanumMotionModel::apply(x + d, u) : MecanumMotionModel::apply(x, u, d);
-    const Pose2 minus = what == 0 ? MecanumMotionModel::apply(x - d, u) : MecanumMotionModel::apply(x, u, -d);
+    const PoseVector plus = what == 0 ? MecanumMotionModel::apply(x + d, u) : MecanumMotionModel::apply(x, u, d);
+    const PoseVector minus = what == 0 ? MecanumMotionModel::apply(x - d, u) : MecanumMotionModel::apply(x, u, -d);
     Eigen::Vector3d diff = plus - minus;
     diff.z() = wrapAngle(diff.z());
     j.col(c) = diff / (2.0 * h);
@@ -28,25 +28,25 @@ Eigen::Matrix3d numericJacobian(const Pose2& x, const Eigen::Vector4d& u, int wh
 
 TEST(MecanumMotionModel, PoseUpdateEq7HandCases) {
   using M = MecanumMotionModel;
-  Pose2 x = M::apply(Pose2(0, 0, 0), Eigen::Vector4d(1, 0, 0, 0));
+  PoseVector x = M::apply(PoseVector(0, 0, 0), Eigen::Vector4d(1, 0, 0, 0));
   EXPECT_NEAR(x.x(), 1.0, 1e-12);
   EXPECT_NEAR(x.y(), 0.0, 1e-12);
-  x = M::apply(Pose2(0, 0, M_PI / 2), Eigen::Vector4d(1, 0, 0, 0));
+  x = M::apply(PoseVector(0, 0, M_PI / 2), Eigen::Vector4d(1, 0, 0, 0));
   EXPECT_NEAR(x.x(), 0.0, 1e-12);
   EXPECT_NEAR(x.y(), 1.0, 1e-12);
   // Sideways: +y in the robot frame at heading 0 is +y in the world.
-  x = M::apply(Pose2(2, 3, 0), Eigen::Vector4d(0, 1, 0, 0));
+  x = M::apply(PoseVector(2, 3, 0), Eigen::Vector4d(0, 1, 0, 0));
   EXPECT_NEAR(x.x(), 2.0, 1e-12);
   EXPECT_NEAR(x.y(), 4.0, 1e-12);
   // Midpoint heading: 1 m forward while turning 90° moves along 45°.
-  x = M::apply(Pose2(0, 0, 0), Eigen::Vector4d(1, 0, M_PI / 2, 0));
+  x = M::apply(PoseVector(0, 0, 0), Eigen::Vector4d(1, 0, M_PI / 2, 0));
   EXPECT_NEAR(x.x(), std::sqrt(0.5), 1e-12);
   EXPECT_NEAR(x.y(), std::sqrt(0.5), 1e-12);
   EXPECT_NEAR(x.z(), M_PI / 2, 1e-12);
   // Noise enters like the increment: ε_x = 0.1 adds 10 cm forward; heading wraps.
-  x = M::apply(Pose2(0, 0, 3.0), Eigen::Vector4d(0, 0, 0.5, 0), Eigen::Vector3d(0, 0, 0));
+  x = M::apply(PoseVector(0, 0, 3.0), Eigen::Vector4d(0, 0, 0.5, 0), Eigen::Vector3d(0, 0, 0));
   EXPECT_NEAR(x.z(), 3.5 - 2 * M_PI, 1e-12);
-  x = M::apply(Pose2(0, 0, 0), Eigen::Vector4d(1, 0, 0, 0), Eigen::Vector3d(0.1, 0, 0));
+  x = M::apply(PoseVector(0, 0, 0), Eigen::Vector4d(1, 0, 0, 0), Eigen::Vector3d(0.1, 0, 0));
   EXPECT_NEAR(x.x(), 1.1, 1e-12);
 }
 
@@ -54,7 +54,7 @@ TEST(MecanumMotionModel, JacobiansMatchNumericalDifferentiation) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> pos(-5, 5), ang(-M_PI, M_PI), inc(-0.3, 0.3), rot(-0.5, 0.5);
   for (int trial = 0; trial < 50; ++trial) {
-    const Pose2 x(pos(rng), pos(rng), ang(rng));
+    const PoseVector x(pos(rng), pos(rng), ang(rng));
     const Eigen::Vector4d u(inc(rng), inc(rng), rot(rng), rot(rng));
     const Eigen::Matrix3d phi = MecanumMotionModel::jacobianState(x, u);
     const Eigen::Matrix3d w = MecanumMotionModel::jacobianNoise(x, u);

@@ -2,30 +2,16 @@
 // parameter and what is allowed (the test starts the node itself against rostest's master).
 #include <gtest/gtest.h>
 #include <ros/ros.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include "rfid_core/TestNodeRun.h"
+
 namespace {
 
-struct NodeRun {
-  int exit_code = -1;
-  std::string output;
-};
-
-NodeRun runNode(const std::string& args) {
-  NodeRun r;
-  const std::string command = std::string(LLRP_READER) + " " + args + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buffer[512];
-  while (std::fgets(buffer, sizeof(buffer), pipe) != nullptr) r.output += buffer;
-  const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+rfid_core_test::NodeRun runNode(const std::string& args) { return rfid_core_test::runNode(LLRP_READER, args); }
 
 }  // namespace
 
@@ -40,15 +26,15 @@ TEST(LlrpReaderParams, RefusedAtStartUp) {
       {"__name:=twice _host:=127.0.0.1", "parameter /twice/antenna_ports: names port 1 twice"},
       {"__name:=port_zero _host:=127.0.0.1", "parameter /port_zero/antenna_ports: value 0 is outside the allowed range [1, 65535]"},
       {"__name:=frame_twice _host:=127.0.0.1", "parameter /frame_twice/antenna_frames: names 'a' twice"},
-      {"__name:=ports_text _host:=127.0.0.1", "parameter /ports_text/antenna_ports: has the wrong type"},
+      {"__name:=ports_text _host:=127.0.0.1", "parameter /ports_text/antenna_ports: must be a list of integers"},
       {"__name:=power _host:=127.0.0.1 _tx_power:=50.0", "parameter /power/tx_power: value 50 is outside the allowed range [0, 40]"},
       {"__name:=clock _host:=127.0.0.1 _clock:=ntp", "parameter /clock/clock: value 'ntp' is not one of: offset, reader"},
       {"__name:=impinj _host:=127.0.0.1 _impinj_extensions:=yes",
        "parameter /impinj/impinj_extensions: value 'yes' is not one of: auto, on, off"},
       {"__name:=backoff _host:=127.0.0.1 _reconnect_min:=2.0 _reconnect_max:=1.0",
-       "parameter /backoff/reconnect_max: value 1 is outside the allowed range [2, 3600]"},
+       "parameter /backoff/reconnect_max: must be >= reconnect_min"},
       {"__name:=session _host:=127.0.0.1 _session:=4", "parameter /session/session: value 4 is outside the allowed range [-1, 3]"},
-      {"__name:=type _host:=127.0.0.1 _round_duration:=long", "parameter /type/round_duration: has the wrong type"},
+      {"__name:=type _host:=127.0.0.1 _round_duration:=long", "parameter /type/round_duration: must be a number, got 'long'"},
   };
   // Lists cannot be given as _name:=[...] on the command line (roscpp reads them as strings).
   ros::param::set("/frames/antenna_ports", std::vector<int>{1, 2});

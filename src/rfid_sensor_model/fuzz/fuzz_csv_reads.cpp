@@ -3,12 +3,12 @@
 #include <cstdlib>
 
 #include "rfid_sensor_model/CsvReadLog.h"
-#include "rfid_sensor_model/FuzzInputFile.h"
+#include "rfid_core/FuzzInputFile.h"
 #include "rfid_sensor_model/InventoryGrouper.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace rfid_sensor_model;
-  fuzzLoader(".csv", data, size, [](const std::string& path) {
+  rfid_core::fuzzLoader(".csv", data, size, [](const std::string& path) {
                const CsvReadLog log = CsvReadLog::read(path);
                InventoryGrouperParams p;
                p.antennas = log.antennas();

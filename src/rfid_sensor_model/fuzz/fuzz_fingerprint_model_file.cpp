@@ -4,11 +4,11 @@
 #include <cstdlib>
 
 #include "rfid_sensor_model/FingerprintModelFile.h"
-#include "rfid_sensor_model/FuzzInputFile.h"
+#include "rfid_core/FuzzInputFile.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace rfid_sensor_model;
-  fuzzLoader(".yaml", data, size, [](const std::string& path) {
+  rfid_core::fuzzLoader(".yaml", data, size, [](const std::string& path) {
                std::vector<double> prior;
                const FingerprintModel model = loadFingerprintModel(path, &prior);
                const double p = model.likelihood(1, 0.3);

@@ -6,7 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "rfid_sensor_model/AtomicFile.h"
+#include "rfid_core/AtomicFile.h"
 #include "YamlChecks.h"
 
 namespace rfid_sensor_model {
@@ -87,7 +87,7 @@ void saveAntennaModel(const std::string& path, const AntennaModel& model, const 
   }
   out << YAML::EndMap;
   if (!out.good()) throw std::runtime_error(path + ": YAML emitter failed: " + out.GetLastError());
-  writeFileAtomically(path, std::string(out.c_str()) + "\n");
+  rfid_core::writeFileAtomically(path, std::string(out.c_str()) + "\n");
 }
 
 AntennaModel loadAntennaModel(const std::string& path, AntennaModelCounts* counts) {

@@ -6,7 +6,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "rfid_sensor_model/AtomicFile.h"
+#include "rfid_core/AtomicFile.h"
 #include "YamlChecks.h"
 
 namespace rfid_sensor_model {
@@ -74,7 +74,7 @@ void saveFingerprintModel(const std::string& path, const FingerprintModel& model
   }
   out << YAML::EndMap;
   if (!out.good()) throw std::runtime_error(path + ": YAML emitter failed: " + out.GetLastError());
-  writeFileAtomically(path, std::string(out.c_str()) + "\n");
+  rfid_core::writeFileAtomically(path, std::string(out.c_str()) + "\n");
 }
 
 FingerprintModel loadFingerprintModel(const std::string& path, std::vector<double>* prior) {

@@ -6,18 +6,21 @@
 
 namespace rfid_sensor_model {
 
+void InventoryGrouperParams::addParameters(rfid_core::ParameterTable& t) {
+  t.add("window", window, 0.001, 3600.0, "s; reads within one window form one inventory round");
+  t.addText("base_frame", base_frame, false, "frame of the published inventories (the antennas' parent)");
+  t.addText("reader", reader, false, "reader id in the inventories and on /diagnostics");
+  t.addTexts("antenna_frames", antennas, "tf frame of antenna port 1, 2, ... (every round queries all)");
+  t.add("emit_empty_rounds", emit_empty_rounds, "publish rounds without reads (negative information)");
+  t.add("max_empty_rounds", max_empty_rounds, 0, 1000000, "empty rounds per gap at most");
+}
+
 void InventoryGrouperParams::validate() const {
-  if (!(window >= 0.001 && window <= 3600.0)) {
-    throw std::invalid_argument("InventoryGrouper: window = " + std::to_string(window) + " must be in [0.001, 3600] s");
-  }
+  InventoryGrouperParams copy = *this;
+  rfid_core::ParameterTable t("InventoryGrouper");
+  copy.addParameters(t);
+  t.validate();
   if (antennas.empty()) throw std::invalid_argument("InventoryGrouper: antennas must name at least one frame");
-  for (const auto& a : antennas) {
-    if (a.empty()) throw std::invalid_argument("InventoryGrouper: antennas must not contain an empty name");
-  }
-  if (max_empty_rounds < 0 || max_empty_rounds > 1000000) {
-    throw std::invalid_argument("InventoryGrouper: max_empty_rounds = " + std::to_string(max_empty_rounds) +
-                                " must be in [0, 1000000]");
-  }
 }
 
 InventoryGrouper::InventoryGrouper(const InventoryGrouperParams& params) : params_(params) { params_.validate(); }

@@ -6,11 +6,11 @@
 
 #include <cmath>
 
-#include "TestTempDir.h"
+#include "rfid_core/TestTempDir.h"
 #include "rfid_sensor_model/ros/BagLearning.h"
 
 using namespace rfid_sensor_model;
-using rfid_sensor_model_test::tempPath;
+using rfid_core_test::tempPath;
 
 namespace {
 
@@ -41,7 +41,7 @@ struct TinyLog {
   std::string bag, world = tempPath("learning_world.yaml");
   // swapped: the first round reports BB before AA (a different order of first appearance).
   explicit TinyLog(bool swapped = false) : bag(tempPath(swapped ? "learning_swapped.bag" : "learning.bag")) {
-    rfid_sensor_model_test::writeText(world,
+    rfid_core_test::writeText(world,
                                       "frame: map\nname: tiny\ntags:\n"
                                       "  - {epc: AA, position: [5.1, 0.1, 1.1]}\n"
                                       "  - {epc: BB, position: [5.1, 2.1, 1.1]}\n"

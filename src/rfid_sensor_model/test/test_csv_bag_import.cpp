@@ -7,13 +7,13 @@
 #include <cmath>
 #include <fstream>
 
-#include "TestTempDir.h"
+#include "rfid_core/TestTempDir.h"
 #include "rfid_sensor_model/ros/BagTfBuffer.h"
 #include "rfid_sensor_model/ros/CsvBagImport.h"
 
 using namespace rfid_sensor_model;
-using rfid_sensor_model_test::tempPath;
-using rfid_sensor_model_test::writeText;
+using rfid_core_test::tempPath;
+using rfid_core_test::writeText;
 
 namespace {
 

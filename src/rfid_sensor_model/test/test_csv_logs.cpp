@@ -3,13 +3,13 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "TestTempDir.h"
+#include "rfid_core/TestTempDir.h"
 #include "rfid_sensor_model/CsvPoseLog.h"
 #include "rfid_sensor_model/CsvReadLog.h"
 
 using namespace rfid_sensor_model;
-using rfid_sensor_model_test::tempPath;
-using rfid_sensor_model_test::writeText;
+using rfid_core_test::tempPath;
+using rfid_core_test::writeText;
 
 namespace {
 

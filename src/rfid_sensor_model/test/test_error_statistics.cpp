@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "rfid_sensor_model/ErrorStatistics.h"
-#include "rfid_sensor_model/ProgressBar.h"
+#include "rfid_core/ProgressBar.h"
 
 using namespace rfid_sensor_model;
 
@@ -58,7 +58,7 @@ TEST(ProgressBar, SilentWhenNotATerminal) {
   std::FILE* f = std::tmpfile();
   ASSERT_NE(f, nullptr);
   {
-    ProgressBar bar("learning", 100, f);
+    rfid_core::ProgressBar bar("learning", 100, f);
     EXPECT_FALSE(bar.enabled());
     for (int i = 0; i <= 100; ++i) bar.update(i);
   }

@@ -2,14 +2,14 @@
 
 #include <cmath>
 
-#include "TestTempDir.h"
+#include "rfid_core/TestTempDir.h"
 #include "rfid_sensor_model/AntennaModelFile.h"
 #include "rfid_sensor_model/FingerprintModelFile.h"
 
 using namespace rfid_sensor_model;
-using rfid_sensor_model_test::readText;
-using rfid_sensor_model_test::tempPath;
-using rfid_sensor_model_test::writeText;
+using rfid_core_test::readText;
+using rfid_core_test::tempPath;
+using rfid_core_test::writeText;
 
 namespace {
 

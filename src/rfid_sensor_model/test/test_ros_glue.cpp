@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "TestTempDir.h"
+#include "rfid_core/TestTempDir.h"
 #include "rfid_sensor_model/ros/BagTfBuffer.h"
 #include "rfid_sensor_model/ros/InventoryConversion.h"
 
@@ -97,7 +97,7 @@ TEST(InventoryConversion, RefusesMalformedRounds) {
 }
 
 TEST(BagTfBuffer, LooksUpChainedDynamicAndStaticTransforms) {
-  const std::string path = rfid_sensor_model_test::tempPath("tf.bag");
+  const std::string path = rfid_core_test::tempPath("tf.bag");
   {
     rosbag::Bag bag(path, rosbag::bagmode::Write);
     tf2_msgs::TFMessage st;
@@ -126,7 +126,7 @@ TEST(BagTfBuffer, LooksUpChainedDynamicAndStaticTransforms) {
   EXPECT_FALSE(tf.lookup("map", "rfid_antenna_top", ros::Time(1100.0), pose, &error));
   EXPECT_NE(error.find("extrapolation"), std::string::npos) << error;
   EXPECT_FALSE(tf.lookup("map", "rfid_antenna_nowhere", ros::Time(1010.0), pose, &error));
-  EXPECT_THROW(BagTfBuffer(rfid_sensor_model_test::tempPath("missing.bag")), std::runtime_error);
+  EXPECT_THROW(BagTfBuffer(rfid_core_test::tempPath("missing.bag")), std::runtime_error);
 }
 
 #include <rosbag/view.h>
@@ -135,8 +135,8 @@ TEST(BagTfBuffer, LooksUpChainedDynamicAndStaticTransforms) {
 #include "rfid_sensor_model/ros/MercuryBagConversion.h"
 
 TEST(MercuryBagConversion, GroupsStringsAndCopiesOtherTopics) {
-  const std::string in = rfid_sensor_model_test::tempPath("mercury_in.bag");
-  const std::string out = rfid_sensor_model_test::tempPath("mercury_out.bag");
+  const std::string in = rfid_core_test::tempPath("mercury_in.bag");
+  const std::string out = rfid_core_test::tempPath("mercury_out.bag");
   {
     rosbag::Bag bag(in, rosbag::bagmode::Write);
     // Reader clock (ms) 100 s behind the bag time; the last three are refused as the node would.

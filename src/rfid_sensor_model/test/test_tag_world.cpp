@@ -1,11 +1,11 @@
 #include <gtest/gtest.h>
 
-#include "TestTempDir.h"
+#include "rfid_core/TestTempDir.h"
 #include "rfid_sensor_model/TagWorld.h"
 
 using namespace rfid_sensor_model;
-using rfid_sensor_model_test::tempPath;
-using rfid_sensor_model_test::writeText;
+using rfid_core_test::tempPath;
+using rfid_core_test::writeText;
 
 namespace {
 std::string errorOf(const std::string& text) {

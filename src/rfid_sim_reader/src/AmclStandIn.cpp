@@ -4,8 +4,8 @@
 
 namespace rfid_sim_reader {
 
-ParameterTable AmclParams::table() {
-  ParameterTable t("amcl stand-in");
+rfid_core::ParameterTable AmclParams::table() {
+  rfid_core::ParameterTable t("amcl stand-in");
   t.add("sigma_xy", sigma_xy, 0.0, 5.0, "m, std of the position error");
   t.add("sigma_yaw", sigma_yaw, 0.0, 1.0, "rad, std of the heading error");
   t.add("correlation_distance", correlation_distance, 0.01, 1000.0, "m travelled to decorrelate");
@@ -27,14 +27,14 @@ bool AmclStandIn::update(const Pose2& truth) {
     for (int i = 0; i < 3; ++i) error_[i] = sigma[i] * rng_.normal();
   } else {
     const double moved = std::hypot(truth.x - last_truth_.x, truth.y - last_truth_.y);
-    const double turned = std::fabs(wrapAngle(truth.yaw - last_truth_.yaw));
+    const double turned = std::fabs(wrapAngle(truth.theta - last_truth_.theta));
     if (moved < params_.update_min_d && turned < params_.update_min_a) return false;
     const double rho = std::exp(-(moved + params_.radians_to_metres * turned) / params_.correlation_distance);
     const double innovation = std::sqrt(1.0 - rho * rho);
     for (int i = 0; i < 3; ++i) error_[i] = rho * error_[i] + innovation * sigma[i] * rng_.normal();
     last_truth_ = truth;
   }
-  estimate_ = {truth.x + error_.x(), truth.y + error_.y(), wrapAngle(truth.yaw + error_.z())};
+  estimate_ = {truth.x + error_.x(), truth.y + error_.y(), wrapAngle(truth.theta + error_.z())};
   return true;
 }
 

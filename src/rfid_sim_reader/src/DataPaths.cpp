@@ -1,6 +1,6 @@
 #include "rfid_sim_reader/DataPaths.h"
 
-#include "rfid_sim_reader/ConfigError.h"
+#include "rfid_core/ConfigError.h"
 #include "rfid_sim_reader_paths.h"
 
 #include <cstdlib>
@@ -15,7 +15,7 @@ std::string resolve(const std::string& arg, const std::string& folder) {
   if (exists(arg)) return arg;
   const std::string candidate = packageDataDirectory() + "/" + folder + "/" + arg + ".yaml";
   if (exists(candidate)) return candidate;
-  throw ConfigError("'" + arg + "' is neither a file nor a shipped " + folder.substr(0, folder.size() - 1) +
+  throw rfid_core::ConfigError("'" + arg + "' is neither a file nor a shipped " + folder.substr(0, folder.size() - 1) +
                     " (looked for " + candidate + ")");
 }
 }  // namespace

@@ -4,8 +4,8 @@
 
 namespace rfid_sim_reader {
 
-ParameterTable DiffDriveNoise::table() {
-  ParameterTable t("differential-drive odometry");
+rfid_core::ParameterTable DiffDriveNoise::table() {
+  rfid_core::ParameterTable t("differential-drive odometry");
   t.add("distance_sigma", distance_sigma, 0.0, 1.0, "m/sqrt(m), random distance error");
   t.add("heading_per_distance", heading_per_distance, 0.0, 1.0, "rad/sqrt(m), random heading error per distance");
   t.add("heading_per_turn", heading_per_turn, 0.0, 1.0, "rad/sqrt(rad), random heading error per turn");

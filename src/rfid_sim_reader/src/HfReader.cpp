@@ -1,13 +1,23 @@
 #include "rfid_sim_reader/HfReader.h"
 
-#include "rfid_sim_reader/ConfigError.h"
+#include <stdexcept>
+
+#include "rfid_core/ConfigError.h"
 
 #include <algorithm>
 
 namespace rfid_sim_reader {
 
-ParameterTable HfReaderParams::table() {
-  ParameterTable t("hf reader '" + model + "'");
+void HfReaderParams::validate() {
+  try {
+    table().validate();
+  } catch (const std::invalid_argument& e) {  // the simulator refuses every bad configuration as ConfigError
+    throw rfid_core::ConfigError(e.what());
+  }
+}
+
+rfid_core::ParameterTable HfReaderParams::table() {
+  rfid_core::ParameterTable t("hf reader '" + model + "'");
   t.add("radius_m", radius_m, 0.001, 1.0, "m, detection circle radius; Heß & Röhrig: 0.100 at 15 mm height");
   t.add("poll_period_s", poll_period_s, 0.001, 10.0, "s, reader poll period");
   t.add("latency_s", latency_s, 0.0, 1.0, "s, mean delay sample -> host");
@@ -28,14 +38,14 @@ HfReaderParams hfReaderPreset(const std::string& name) {
   // Heß & Röhrig; read time: ISO 15693 single-slot inventory at 26.5 kbit/s (~10-20 ms, standard);
   // radius spread, mounting offset, tilt, duplicates, latency: chosen (no recording of this reader).
   if (name == "kts_srr1356") return HfReaderParams{};
-  throw ConfigError("unknown hf reader preset '" + name + "' (known: kts_srr1356)");
+  throw rfid_core::ConfigError("unknown hf reader preset '" + name + "' (known: kts_srr1356)");
 }
 
 HfReader::HfReader(HfReaderParams params, const World& world, std::uint64_t environment_seed, std::uint64_t run_seed)
     : params_(std::move(params)), world_(world), rng_(Random::mix(run_seed, Random::hash("hf_reader"))) {
   params_.validate();
   if (params_.latency_jitter_s > params_.latency_s)
-    throw ConfigError("hf reader: latency_jitter_s must not exceed latency_s");
+    throw rfid_core::ConfigError("hf reader: latency_jitter_s must not exceed latency_s");
   for (const Tag& tag : world_.tags) {
     Random r(Random::mix(environment_seed, Random::hash("placement:" + tag.epc)));
     Eigen::Vector3d p = tag.position;

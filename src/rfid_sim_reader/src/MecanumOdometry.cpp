@@ -4,8 +4,8 @@
 
 namespace rfid_sim_reader {
 
-ParameterTable MecanumNoise::table() {
-  ParameterTable t("mecanum odometry");
+rfid_core::ParameterTable MecanumNoise::table() {
+  rfid_core::ParameterTable t("mecanum odometry");
   const char* rows[3] = {"x", "y", "theta"};
   const char* cols[4] = {"x", "y", "theta", "phi"};
   for (int r = 0; r < 3; ++r)

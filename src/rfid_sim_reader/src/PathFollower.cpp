@@ -5,8 +5,8 @@
 
 namespace rfid_sim_reader {
 
-ParameterTable PathFollowerParams::table() {
-  ParameterTable t("path follower");
+rfid_core::ParameterTable PathFollowerParams::table() {
+  rfid_core::ParameterTable t("path follower");
   t.add("max_speed", max_speed, 0.01, 5.0, "m/s");
   t.add("max_yaw_rate", max_yaw_rate, 0.01, 10.0, "rad/s");
   t.add("max_accel", max_accel, 0.01, 10.0, "m/s^2");
@@ -50,14 +50,14 @@ Twist2 PathFollower::command(const Pose2& pose, double dt) {
     // Slow down so the robot can stop at the waypoint: v <= sqrt(2 a d).
     const double speed = std::min(params_.max_speed, std::sqrt(2.0 * params_.max_accel * dist));
     if (params_.holonomic > 0.5) {
-      const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+      const double c = std::cos(pose.theta), s = std::sin(pose.theta);
       const Eigen::Vector2d v = d / std::max(dist, 1e-9) * speed;
       goal.vx = c * v.x() + s * v.y();
       goal.vy = -s * v.x() + c * v.y();
-      goal.wz = std::clamp(params_.yaw_gain * wrapAngle(params_.heading - pose.yaw), -params_.max_yaw_rate,
+      goal.wz = std::clamp(params_.yaw_gain * wrapAngle(params_.heading - pose.theta), -params_.max_yaw_rate,
                            params_.max_yaw_rate);
     } else {
-      const double err = wrapAngle(std::atan2(d.y(), d.x()) - pose.yaw);
+      const double err = wrapAngle(std::atan2(d.y(), d.x()) - pose.theta);
       goal.wz = std::clamp(params_.yaw_gain * err * 2.0, -params_.max_yaw_rate, params_.max_yaw_rate);
       goal.vx = std::fabs(err) > params_.turn_in_place_above ? 0.0 : speed * std::cos(err);
     }

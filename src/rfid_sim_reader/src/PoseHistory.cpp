@@ -20,7 +20,7 @@ Pose2 PoseHistory::at(double t) const {
   const auto& a = *(it - 1);
   const double f = (t - a.first) / (b.first - a.first);
   return {a.second.x + f * (b.second.x - a.second.x), a.second.y + f * (b.second.y - a.second.y),
-          wrapAngle(a.second.yaw + f * wrapAngle(b.second.yaw - a.second.yaw))};
+          wrapAngle(a.second.theta + f * wrapAngle(b.second.theta - a.second.theta))};
 }
 
 }  // namespace rfid_sim_reader

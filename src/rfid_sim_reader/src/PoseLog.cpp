@@ -1,6 +1,6 @@
 #include "rfid_sim_reader/PoseLog.h"
 
-#include "rfid_sim_reader/ConfigError.h"
+#include "rfid_core/ConfigError.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -36,7 +36,7 @@ double number(const std::string& s, const std::string& where) {
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
   if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v))
-    throw ConfigError(where + ": '" + s + "' is not a finite number");
+    throw rfid_core::ConfigError(where + ": '" + s + "' is not a finite number");
   return v;
 }
 
@@ -44,7 +44,7 @@ double number(const std::string& s, const std::string& where) {
 
 PoseLog PoseLog::load(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open pose log");
+  if (!in) throw rfid_core::ConfigError(path + ": cannot open pose log");
   std::vector<TimedPose> poses;
   std::string line;
   int line_no = 0;
@@ -52,7 +52,7 @@ PoseLog PoseLog::load(const std::string& path) {
   while (std::getline(in, line)) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.find('\0') != std::string::npos) throw ConfigError(path + ":" + std::to_string(line_no) + ": NUL byte");
+    if (line.find('\0') != std::string::npos) throw rfid_core::ConfigError(path + ":" + std::to_string(line_no) + ": NUL byte");
     const auto first = line.find_first_not_of(" \t");
     if (first == std::string::npos || line[first] == '#') continue;
     const std::string where = path + ":" + std::to_string(line_no);
@@ -63,23 +63,23 @@ PoseLog PoseLog::load(const std::string& path) {
     const auto f = split(line, format == 2);
     TimedPose p;
     if (format == 1) {
-      if (f.size() != 4) throw ConfigError(where + ": expected 4 fields time,x,y,yaw, got " + std::to_string(f.size()));
+      if (f.size() != 4) throw rfid_core::ConfigError(where + ": expected 4 fields time,x,y,yaw, got " + std::to_string(f.size()));
       p.t = number(f[0], where);
       p.pose = {number(f[1], where), number(f[2], where), wrapAngle(number(f[3], where))};
     } else {
-      if (f.size() != 8) throw ConfigError(where + ": expected 8 TUM fields t x y z qx qy qz qw, got " + std::to_string(f.size()));
+      if (f.size() != 8) throw rfid_core::ConfigError(where + ": expected 8 TUM fields t x y z qx qy qz qw, got " + std::to_string(f.size()));
       double v[8];
       for (int i = 0; i < 8; ++i) v[i] = number(f[i], where);
       const double qx = v[4], qy = v[5], qz = v[6], qw = v[7];
-      if (std::hypot(std::hypot(qx, qy), std::hypot(qz, qw)) < 1e-9) throw ConfigError(where + ": zero quaternion");
+      if (std::hypot(std::hypot(qx, qy), std::hypot(qz, qw)) < 1e-9) throw rfid_core::ConfigError(where + ": zero quaternion");
       p.t = v[0];
-      p.pose = {v[1], v[2], std::atan2(2.0 * (qw * qz + qx * qy), 1.0 - 2.0 * (qy * qy + qz * qz))};
+      p.pose = {v[1], v[2], rfid_core::yawOfQuaternion(qw, qx, qy, qz)};
     }
-    if (!(p.t > 0.0 && p.t < 4e9)) throw ConfigError(where + ": time must be in (0, 4e9) s");
-    if (!poses.empty() && !(p.t > poses.back().t)) throw ConfigError(where + ": time must increase strictly");
+    if (!(p.t > 0.0 && p.t < 4e9)) throw rfid_core::ConfigError(where + ": time must be in (0, 4e9) s");
+    if (!poses.empty() && !(p.t > poses.back().t)) throw rfid_core::ConfigError(where + ": time must increase strictly");
     poses.push_back(p);
   }
-  if (poses.size() < 2) throw ConfigError(path + ": a pose log needs at least 2 poses");
+  if (poses.size() < 2) throw rfid_core::ConfigError(path + ": a pose log needs at least 2 poses");
   return PoseLog(std::move(poses));
 }
 
@@ -89,9 +89,9 @@ Pose2 PoseLog::at(double t) const {
   const auto hi = std::lower_bound(poses_.begin(), poses_.end(), t, [](const TimedPose& p, double x) { return p.t < x; });
   const auto lo = hi - 1;
   const double f = (t - lo->t) / (hi->t - lo->t);
-  const double dyaw = wrapAngle(hi->pose.yaw - lo->pose.yaw);
+  const double dyaw = wrapAngle(hi->pose.theta - lo->pose.theta);
   return {lo->pose.x + f * (hi->pose.x - lo->pose.x), lo->pose.y + f * (hi->pose.y - lo->pose.y),
-          wrapAngle(lo->pose.yaw + f * dyaw)};
+          wrapAngle(lo->pose.theta + f * dyaw)};
 }
 
 }  // namespace rfid_sim_reader

@@ -1,6 +1,6 @@
 #include "rfid_sim_reader/ReadStatistics.h"
 
-#include "rfid_sim_reader/ConfigError.h"
+#include "rfid_core/ConfigError.h"
 
 #include <algorithm>
 #include <complex>
@@ -133,7 +133,7 @@ const StatisticRow* ReadStatistics::row(const std::string& key) const {
 }
 
 Recording regroupRounds(const Recording& in, double window) {
-  if (!(window > 0.0)) throw ConfigError("regroupRounds: window must be > 0");
+  if (!(window > 0.0)) throw rfid_core::ConfigError("regroupRounds: window must be > 0");
   Recording out;
   out.tags = in.tags;
   std::set<std::string> antennas;
@@ -681,7 +681,7 @@ std::string markdownReport(const ReadStatistics& a, const std::string& na, const
 void writeStatisticsCsv(const ReadStatistics& s, const std::string& prefix) {
   auto open = [](const std::string& path) {
     std::ofstream out(path);
-    if (!out) throw ConfigError(path + ": cannot write");
+    if (!out) throw rfid_core::ConfigError(path + ": cannot write");
     out << std::setprecision(10);
     return out;
   };

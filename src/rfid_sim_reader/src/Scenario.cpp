@@ -1,7 +1,7 @@
 #include "rfid_sim_reader/Scenario.h"
 
-#include "rfid_sim_reader/ConfigError.h"
-#include "rfid_sim_reader/YamlMap.h"
+#include "rfid_core/ConfigError.h"
+#include "rfid_core/YamlMap.h"
 
 #include <cmath>
 
@@ -13,7 +13,7 @@ namespace {
 // instead of exhausting memory.
 constexpr int kMaxPathPoints = 1000000;
 
-AntennaMount readMount(YamlMap m) {
+AntennaMount readMount(rfid_core::YamlMap m) {
   AntennaMount mount;
   mount.frame = m.text("frame");
   if (mount.frame.empty()) m.fail(m.node()["frame"], "frame must not be empty");
@@ -28,9 +28,9 @@ AntennaMount readMount(YamlMap m) {
   return mount;
 }
 
-void readTable(YamlMap& parent, const std::string& key, ParameterTable table) {
+void readTable(rfid_core::YamlMap& parent, const std::string& key, rfid_core::ParameterTable table) {
   if (!parent.has(key)) return;
-  YamlMap m = parent.map(key);
+  rfid_core::YamlMap m = parent.map(key);
   table.read(m);
   m.finish();
 }
@@ -62,7 +62,7 @@ std::vector<Eigen::Vector2d> lawnmowerPath(const Eigen::Vector2d& min, const Eig
 }
 
 Scenario loadScenario(const std::string& path) {
-  YamlMap root = YamlMap::loadFile(path);
+  rfid_core::YamlMap root = rfid_core::YamlMap::loadFile(path);
   Scenario s;
   s.file = path;
   s.name = root.text("name");
@@ -85,7 +85,7 @@ Scenario loadScenario(const std::string& path) {
 
   bool has_start = false;
   {
-    YamlMap robot = root.map("robot");
+    rfid_core::YamlMap robot = root.map("robot");
     const std::string drive = robot.text("drive");
     if (drive != "differential" && drive != "mecanum")
       robot.fail(robot.node()["drive"], "drive must be 'differential' or 'mecanum', got '" + drive + "'");
@@ -98,7 +98,7 @@ Scenario loadScenario(const std::string& path) {
       s.start = {start[0], start[1], start[2]};
     }
     s.follower.holonomic = s.mecanum ? 1.0 : 0.0;
-    s.follower.heading = s.start.yaw;
+    s.follower.heading = s.start.theta;
     readTable(robot, "follower", s.follower.table());
     if (s.mecanum)
       readTable(robot, "odometry", s.mecanum_noise.table());
@@ -107,7 +107,7 @@ Scenario loadScenario(const std::string& path) {
     robot.finish();
   }
   {
-    YamlMap p = root.map("path");
+    rfid_core::YamlMap p = root.map("path");
     int kinds = 0;
     if (p.has("waypoints")) {
       ++kinds;
@@ -120,7 +120,7 @@ Scenario loadScenario(const std::string& path) {
     }
     if (p.has("square")) {
       ++kinds;
-      YamlMap q = p.map("square");
+      rfid_core::YamlMap q = p.map("square");
       const auto o = q.numbers("origin", 2);
       const double side = q.number("side");
       if (side <= 0.0) q.fail(q.node()["side"], "side must be > 0");
@@ -133,7 +133,7 @@ Scenario loadScenario(const std::string& path) {
     }
     if (p.has("lawnmower")) {
       ++kinds;
-      YamlMap q = p.map("lawnmower");
+      rfid_core::YamlMap q = p.map("lawnmower");
       const auto lo = q.numbers("min", 2), hi = q.numbers("max", 2);
       const double spacing = q.number("spacing");
       if (spacing <= 0.0) q.fail(q.node()["spacing"], "spacing must be > 0");
@@ -154,7 +154,7 @@ Scenario loadScenario(const std::string& path) {
       s.pose_log_file = file;
       try {
         s.pose_log = PoseLog::load(file);
-      } catch (const ConfigError& e) {
+      } catch (const rfid_core::ConfigError& e) {
         p.fail(p.node()["pose_log"], e.what());
       }
     }
@@ -166,29 +166,29 @@ Scenario loadScenario(const std::string& path) {
     // A recorded route starts where and when it was recorded (start_time may shift it).
     if (has_start) root.fail(root.node()["robot"], "robot.start must be omitted with path.pose_log (the log's first pose is the start)");
     s.start = s.pose_log.poses().front().pose;
-    s.follower.heading = s.start.yaw;
+    s.follower.heading = s.start.theta;
     if (!start_time_given) s.start_time = s.pose_log.startTime();
     s.pose_log_offset = s.pose_log.startTime() - s.start_time;
   } else if (!has_start) {
     root.fail(root.node()["robot"], "robot.start is required (unless path.pose_log gives the route)");
   }
   if (root.has("amcl")) {
-    YamlMap a = root.map("amcl");
+    rfid_core::YamlMap a = root.map("amcl");
     s.amcl_enabled = a.boolean("enabled", true);
     s.amcl.table().read(a);
     a.finish();
   }
   if (root.has("uhf_reader")) {
     s.has_uhf = true;
-    YamlMap r = root.map("uhf_reader");
+    rfid_core::YamlMap r = root.map("uhf_reader");
     const std::string preset = r.text("preset");
     try {
       s.uhf = uhfReaderPreset(preset);
-    } catch (const ConfigError& e) {
+    } catch (const rfid_core::ConfigError& e) {
       r.fail(r.node()["preset"], e.what());
     }
     if (r.has("parameters")) {
-      YamlMap pm = r.map("parameters");
+      rfid_core::YamlMap pm = r.map("parameters");
       s.uhf.table().read(pm);
       if (pm.has("channels_hz")) s.uhf.channels_hz = pm.numbers("channels_hz", -1);
       pm.finish();
@@ -206,17 +206,17 @@ Scenario loadScenario(const std::string& path) {
     r.finish();
     try {
       s.uhf.validate();
-    } catch (const ConfigError& e) {
-      throw ConfigError(path + ": uhf_reader: " + e.what());
+    } catch (const rfid_core::ConfigError& e) {
+      throw rfid_core::ConfigError(path + ": uhf_reader: " + e.what());
     }
   }
   if (root.has("hf_reader")) {
     s.has_hf = true;
-    YamlMap r = root.map("hf_reader");
+    rfid_core::YamlMap r = root.map("hf_reader");
     const std::string preset = r.text("preset");
     try {
       s.hf = hfReaderPreset(preset);
-    } catch (const ConfigError& e) {
+    } catch (const rfid_core::ConfigError& e) {
       r.fail(r.node()["preset"], e.what());
     }
     readTable(r, "parameters", s.hf.table());

@@ -17,7 +17,7 @@ void SimulatedRobot::updateAmcl(double t, RobotStep& s) {
   if (!scenario_.amcl_enabled || !amcl_.update(truth_)) return;
   s.amcl_updated = true;
   s.amcl = {t, amcl_.estimate(), {scenario_.amcl.sigma_xy, scenario_.amcl.sigma_xy, scenario_.amcl.sigma_yaw}};
-  map_to_odom_ = amcl_.estimate().compose(odom_.inverse());
+  map_to_odom_ = rfid_core::compose(amcl_.estimate(), rfid_core::inverse(odom_));
   has_map_to_odom_ = true;
 }
 
@@ -47,8 +47,8 @@ RobotStep SimulatedRobot::step(double t, double dt, const Twist2* command) {
     const double log_t = t + scenario_.pose_log_offset;
     log_finished_ = log_t >= scenario_.pose_log.endTime();
     const Pose2 next = scenario_.pose_log.at(log_t);
-    inc.dyaw = wrapAngle(next.yaw - truth_.yaw);
-    const double mid = truth_.yaw + 0.5 * inc.dyaw, c = std::cos(mid), sn = std::sin(mid);
+    inc.dyaw = wrapAngle(next.theta - truth_.theta);
+    const double mid = truth_.theta + 0.5 * inc.dyaw, c = std::cos(mid), sn = std::sin(mid);
     const double wx = next.x - truth_.x, wy = next.y - truth_.y;
     inc.dx = c * wx + sn * wy;
     inc.dy = -sn * wx + c * wy;

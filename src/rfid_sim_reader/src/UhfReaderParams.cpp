@@ -1,11 +1,13 @@
 #include "rfid_sim_reader/UhfReaderParams.h"
 
-#include "rfid_sim_reader/ConfigError.h"
+#include "rfid_core/ConfigError.h"
+
+#include <stdexcept>
 
 namespace rfid_sim_reader {
 
-ParameterTable UhfReaderParams::table() {
-  ParameterTable t("uhf reader '" + model + "'");
+rfid_core::ParameterTable UhfReaderParams::table() {
+  rfid_core::ParameterTable t("uhf reader '" + model + "'");
   t.add("ports", ports, 1.0, 64.0, "antenna ports (Speedway R1000: 4, ALR-8780: 4)");
   t.add("tx_power_dbm", tx_power_dbm, 0.0, 33.0, "dBm conducted at the port; R1000 max 30 dBm, ALR-8780 2 W EIRP");
   t.add("cable_loss_db", cable_loss_db, 0.0, 10.0, "dB, coax to the antenna, typical 1 dB");
@@ -55,21 +57,27 @@ ParameterTable UhfReaderParams::table() {
 }
 
 void UhfReaderParams::validate() {
-  table().validate();
-  if (rssi_min_dbm >= rssi_max_dbm) throw ConfigError("uhf reader: rssi_min_dbm must be below rssi_max_dbm");
-  if (channels_hz.empty()) throw ConfigError("uhf reader: channels_hz must not be empty");
+  try {
+    table().validate();
+  } catch (const std::invalid_argument& e) {  // the simulator refuses every bad configuration as ConfigError
+    throw rfid_core::ConfigError(e.what());
+  }
+  if (rssi_min_dbm >= rssi_max_dbm) throw rfid_core::ConfigError("uhf reader: rssi_min_dbm must be below rssi_max_dbm");
+  if (channels_hz.empty()) throw rfid_core::ConfigError("uhf reader: channels_hz must not be empty");
   for (double f : channels_hz)
-    if (!(f >= 100e6 && f <= 6e9)) throw ConfigError("uhf reader: channels_hz entries must be in [100 MHz, 6 GHz]");
+    if (!(f >= 100e6 && f <= 6e9)) throw rfid_core::ConfigError("uhf reader: channels_hz entries must be in [100 MHz, 6 GHz]");
 }
 
 namespace {
 
 // Sets a preset's value and says where it comes from.
 void set(UhfReaderParams& p, const std::string& key, double value, const std::string& source) {
-  ParameterTable t = p.table();
-  ParameterEntry* e = t.find(key);
-  if (!e) throw ConfigError("uhfReaderPreset: no parameter '" + key + "'");
-  *e->value = value;
+  const rfid_core::ParameterTable t = p.table();
+  const rfid_core::ParameterEntry* e = t.find(key);
+  if (!e) throw rfid_core::ConfigError("uhfReaderPreset: no parameter '" + key + "'");
+  e->set(YAML::Node(value), [&key](const std::string& problem) {
+    throw rfid_core::ConfigError("uhfReaderPreset: '" + key + "' " + problem);
+  });
   p.sources[key] = source;
 }
 
@@ -206,7 +214,7 @@ UhfReaderParams uhfReaderPreset(const std::string& name) {
     p.sources["channels_hz"] = "Vorst: Tübingen, ETSI EN 302 208";
     return p;
   }
-  throw ConfigError("unknown uhf reader preset '" + name +
+  throw rfid_core::ConfigError("unknown uhf reader preset '" + name +
                     "' (known: impinj_speedway_r1000, alien_alr8780, thingmagic_m6e, thingmagic_m5e)");
 }
 

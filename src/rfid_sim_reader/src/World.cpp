@@ -1,6 +1,6 @@
 #include "rfid_sim_reader/World.h"
 
-#include "rfid_sim_reader/YamlMap.h"
+#include "rfid_core/YamlMap.h"
 
 #include <algorithm>
 #include <cctype>
@@ -13,7 +13,7 @@ const Tag* World::find(const std::string& epc) const {
 }
 
 World loadWorld(const std::string& path) {
-  YamlMap root = YamlMap::loadFile(path);
+  rfid_core::YamlMap root = rfid_core::YamlMap::loadFile(path);
   World world;
   world.file = path;
   const std::string frame = root.text("frame");
@@ -22,7 +22,7 @@ World loadWorld(const std::string& path) {
   root.text("description", "");
   root.text("source", "");
   if (root.has("bounds")) {
-    YamlMap bounds = root.map("bounds");
+    rfid_core::YamlMap bounds = root.map("bounds");
     const auto lo = bounds.numbers("min", 2);
     const auto hi = bounds.numbers("max", 2);
     world.bounds_min = {lo[0], lo[1]};
@@ -33,7 +33,7 @@ World loadWorld(const std::string& path) {
   const YAML::Node tags = root.sequence("tags");
   world.tags.reserve(tags.size());
   for (std::size_t i = 0; i < tags.size(); ++i) {
-    YamlMap t = root.element(tags[i], i, "tags");
+    rfid_core::YamlMap t = root.element(tags[i], i, "tags");
     Tag tag;
     tag.epc = t.text("epc");
     if (tag.epc.empty() || !std::all_of(tag.epc.begin(), tag.epc.end(), [](unsigned char c) { return std::isxdigit(c); }))
@@ -65,7 +65,7 @@ World loadWorld(const std::string& path) {
   if (root.has("obstacles")) {
     const YAML::Node obstacles = root.sequence("obstacles");
     for (std::size_t i = 0; i < obstacles.size(); ++i) {
-      YamlMap o = root.element(obstacles[i], i, "obstacles");
+      rfid_core::YamlMap o = root.element(obstacles[i], i, "obstacles");
       Obstacle box;
       box.name = o.text("name", "");
       box.min = o.vector3("min");

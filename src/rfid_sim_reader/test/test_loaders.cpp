@@ -1,4 +1,4 @@
-#include "rfid_sim_reader/ConfigError.h"
+#include "rfid_core/ConfigError.h"
 #include "rfid_sim_reader/World.h"
 
 #include <gtest/gtest.h>
@@ -18,7 +18,7 @@ std::string refusal(const std::string& text) {
   const std::string path = writeTemp("world_under_test.yaml", text);
   try {
     loadWorld(path);
-  } catch (const ConfigError& e) {
+  } catch (const rfid_core::ConfigError& e) {
     return e.what();
   }
   return "";
@@ -85,7 +85,7 @@ std::string scenarioRefusal(const std::string& from, const std::string& to) {
   const std::string path = writeTemp("scenario_under_test.yaml", text);
   try {
     loadScenario(path);
-  } catch (const ConfigError& e) {
+  } catch (const rfid_core::ConfigError& e) {
     return e.what();
   }
   return "";
@@ -136,7 +136,7 @@ TEST(ShippedData, EveryShippedWorldAndScenarioLoads) {
   // Liu stereo baseline: top - bottom = 1.1 m.
   const Scenario liu = loadScenario(resolveScenario("liu_b110"));
   EXPECT_NEAR(liu.uhf_antennas[1].pose.translation().z() - liu.uhf_antennas[0].pose.translation().z(), 1.1, 1e-12);
-  EXPECT_THROW(resolveWorld("no_such_world"), ConfigError);
+  EXPECT_THROW(resolveWorld("no_such_world"), rfid_core::ConfigError);
 }
 
 TEST(WorldLoader, RefusesWrongTypesDuplicateKeysBadEpcAndTruncation) {

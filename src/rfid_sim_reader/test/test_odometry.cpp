@@ -48,7 +48,7 @@ TEST(DiffDriveOdometry, RandomDistanceErrorGrowsWithTheSquareRootOfDistance) {
 TEST(DiffDriveOdometry, HeadingErrorPerDistanceAndPerTurn) {
   const DiffDriveNoise n = only(&DiffDriveNoise::heading_per_distance, 0.02);
   std::vector<double> yaw;
-  for (int s = 0; s < 600; ++s) yaw.push_back(driveStraight(n, 9.0, s).yaw);
+  for (int s = 0; s < 600; ++s) yaw.push_back(driveStraight(n, 9.0, s).theta);
   EXPECT_NEAR(stdOf(yaw), 0.02 * 3.0, 0.006);  // 0.02 rad/sqrt(m) * sqrt(9 m)
   const DiffDriveNoise t = only(&DiffDriveNoise::heading_per_turn, 0.05);
   std::vector<double> turned;
@@ -135,7 +135,7 @@ TEST(PathFollower, HolonomicHoldsItsHeading) {
   Pose2 pose{0, 0, 0.3};
   for (int i = 0; i < 5000 && !f.finished(); ++i) {
     pose = integrate(pose, incrementOf(f.command(pose, 0.01), 0.01));
-    EXPECT_NEAR(pose.yaw, 0.3, 1e-6);
+    EXPECT_NEAR(pose.theta, 0.3, 1e-6);
   }
   EXPECT_TRUE(f.finished());
   EXPECT_NEAR(pose.x, 1.0, 0.06);
@@ -156,7 +156,7 @@ TEST(AmclStandIn, UpdatesOnlyAfterMovingAndHasTheConfiguredError) {
     x += 0.25;
     ASSERT_TRUE(amcl.update({x, 0, 0.53}));
     ex.push_back(amcl.estimate().x - x);
-    eyaw.push_back(amcl.estimate().yaw - 0.53);
+    eyaw.push_back(amcl.estimate().theta - 0.53);
   }
   EXPECT_NEAR(stdOf(ex), p.sigma_xy, 0.1 * p.sigma_xy);
   EXPECT_NEAR(stdOf(eyaw), p.sigma_yaw, 0.1 * p.sigma_yaw);

@@ -1,5 +1,5 @@
 // PoseLog: the two file formats, interpolation and refusals, and a scenario that drives a recorded route.
-#include "rfid_sim_reader/ConfigError.h"
+#include "rfid_core/ConfigError.h"
 #include "rfid_sim_reader/PoseLog.h"
 #include "rfid_sim_reader/Scenario.h"
 #include "rfid_sim_reader/Simulation.h"
@@ -22,7 +22,7 @@ std::string writeTemp(const std::string& name, const std::string& text) {
 std::string refusal(const std::string& text) {
   try {
     PoseLog::load(writeTemp("poses_under_test.csv", text));
-  } catch (const ConfigError& e) {
+  } catch (const rfid_core::ConfigError& e) {
     return e.what();
   }
   return "accepted";
@@ -37,12 +37,12 @@ TEST(PoseLog, ReadsCsvAndTumAndInterpolates) {
   EXPECT_NEAR(mid.x, 1.0, 1e-12);
   EXPECT_NEAR(mid.y, 2.0, 1e-12);
   // 3.0 -> -3.0 the short way round (through pi): halfway is pi.
-  EXPECT_NEAR(std::fabs(mid.yaw), M_PI, 1e-12);
+  EXPECT_NEAR(std::fabs(mid.theta), M_PI, 1e-12);
   EXPECT_NEAR(csv.at(5.0).x, 0.0, 1e-12);   // held before the first pose
   EXPECT_NEAR(csv.at(99.0).y, 4.0, 1e-12);  // and after the last
   // TUM: yaw from the quaternion (90 deg about z).
   const PoseLog tum = PoseLog::load(writeTemp("p.tum", "# t x y z qx qy qz qw\n1 0 0 0 0 0 0 1\n2 1 0 0 0 0 0.70710678 0.70710678\n"));
-  EXPECT_NEAR(tum.poses()[1].pose.yaw, M_PI / 2, 1e-6);
+  EXPECT_NEAR(tum.poses()[1].pose.theta, M_PI / 2, 1e-6);
 }
 
 TEST(PoseLog, RefusesBadFilesNamingTheLine) {
@@ -84,5 +84,5 @@ TEST(PoseLog, ScenarioDrivesTheRecordedRoute) {
                                      "name: route\nrobot:\n  drive: differential\n  start: [0, 0, 0]\n"
                                      "path:\n  pose_log: " + log + "\nuhf_reader:\n  preset: thingmagic_m6e\n"
                                      "  antennas:\n    - {frame: a, xyz: [0, 0, 0], rpy: [0, 0, 0]}\n");
-  EXPECT_THROW(loadScenario(both), ConfigError);
+  EXPECT_THROW(loadScenario(both), rfid_core::ConfigError);
 }

@@ -1,37 +1,17 @@
-// The sim nodes' parameter checks: nodeParam on the parameter server, and each node started with a bad
+// The sim nodes' parameter checks: rfid_core::readParam on the parameter server, and each node started with a bad
 // parameter stops with exit code 2 and a message naming the parameter and the allowed range.
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
 #include <cstdio>
 #include <string>
-#include <sys/wait.h>
 
-#include "NodeParams.h"
+#include "rfid_core/TestNodeRun.h"
+#include "rfid_core/ros/ParamCheck.h"
 
 using namespace rfid_sim_reader;
 
-namespace {
-
-struct NodeRun {
-  int exit_code = -1;
-  std::string output;
-};
-
-// Runs a node binary against this test's master (ROS_MASTER_URI is inherited), stderr included.
-NodeRun runNode(const std::string& binary, const std::string& args) {
-  NodeRun r;
-  const std::string command = binary + " " + args + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buffer[512];
-  while (std::fgets(buffer, sizeof(buffer), pipe) != nullptr) r.output += buffer;
-  const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-}  // namespace
+using rfid_core_test::runNode;
 
 TEST(NodeParams, TypesRangesAndRequiredNames) {
   ros::NodeHandle pnh("~");
@@ -39,20 +19,20 @@ TEST(NodeParams, TypesRangesAndRequiredNames) {
   pnh.setParam("bad_seed", -1);
   pnh.setParam("seed_as_text", std::string("seven"));
   pnh.setParam("empty_world", std::string(""));
-  EXPECT_EQ(nodeParam<int>(pnh, "seed", 0, 0, 100), 7);
-  EXPECT_EQ(nodeParam<int>(pnh, "unset", 3, 0, 100), 3);
+  EXPECT_EQ(rfid_core::readParam<int>(pnh, "seed", 0, 0, 100), 7);
+  EXPECT_EQ(rfid_core::readParam<int>(pnh, "unset", 3, 0, 100), 3);
   try {
-    nodeParam<int>(pnh, "bad_seed", 0, 0, 100);
+    rfid_core::readParam<int>(pnh, "bad_seed", 0, 0, 100);
     FAIL() << "no exception";
-  } catch (const NodeParamError& e) {
+  } catch (const rfid_core::ParamError& e) {
     EXPECT_EQ(std::string(e.what()), "parameter " + pnh.resolveName("bad_seed") +
                                          ": value -1 is outside the allowed range [0, 100]");
   }
-  EXPECT_THROW(nodeParam<int>(pnh, "seed_as_text", 0, 0, 100), NodeParamError);
-  EXPECT_THROW(nodeParam<bool>(pnh, "seed_as_text", false), NodeParamError);
-  EXPECT_THROW(nodeParamName(pnh, "missing", true, "", "a scenario"), NodeParamError);
-  EXPECT_THROW(nodeParamName(pnh, "empty_world", false, "liu_lab", "a world"), NodeParamError);
-  EXPECT_EQ(nodeParamName(pnh, "missing", false, "liu_lab", "a world"), "liu_lab");
+  EXPECT_THROW(rfid_core::readParam<int>(pnh, "seed_as_text", 0, 0, 100), rfid_core::ParamError);
+  EXPECT_THROW(rfid_core::readParam<bool>(pnh, "seed_as_text", false), rfid_core::ParamError);
+  EXPECT_THROW(rfid_core::readParamName(pnh, "missing", true, "", "a scenario"), rfid_core::ParamError);
+  EXPECT_THROW(rfid_core::readParamName(pnh, "empty_world", false, "liu_lab", "a world"), rfid_core::ParamError);
+  EXPECT_EQ(rfid_core::readParamName(pnh, "missing", false, "liu_lab", "a world"), "liu_lab");
 }
 
 TEST(SimNodes, RefuseBadParametersAtStartUp) {

@@ -53,7 +53,7 @@ TEST(Simulation, DeterministicForASeedAndDifferentForAnother) {
   // The true path does not depend on the seed (the run's end does: it stops after 150 rounds).
   ASSERT_GT(c.samples.size(), 3000u);
   EXPECT_EQ(a.samples[3000].truth.x, c.samples[3000].truth.x);
-  EXPECT_EQ(a.samples[3000].truth.yaw, c.samples[3000].truth.yaw);
+  EXPECT_EQ(a.samples[3000].truth.theta, c.samples[3000].truth.theta);
 }
 
 TEST(Simulation, SamplesAreReleasedInTimeOrderAndRespectTheSpeedLimit) {

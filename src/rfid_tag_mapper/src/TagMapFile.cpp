@@ -1,6 +1,6 @@
 #include "rfid_tag_mapper/TagMapFile.h"
 
-#include <rfid_sensor_model/AtomicFile.h>
+#include <rfid_core/AtomicFile.h>
 #include <rfid_sensor_model/TagWorld.h>
 
 #include <yaml-cpp/yaml.h>
@@ -135,7 +135,7 @@ std::string tagMapToYaml(const std::vector<TagEstimate>& tags, const std::string
 }
 
 void saveTagMap(const std::string& path, const std::vector<TagEstimate>& tags, const std::string& frame) {
-  rfid_sensor_model::writeFileAtomically(path, tagMapToYaml(tags, frame));
+  rfid_core::writeFileAtomically(path, tagMapToYaml(tags, frame));
 }
 
 std::vector<TagEstimate> loadTagMap(const std::string& path, std::string* frame) {

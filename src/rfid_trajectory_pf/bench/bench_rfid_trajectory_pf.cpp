@@ -53,7 +53,7 @@ class SyntheticHistory {
     return period_ > 0 ? p % period_ : p;
   }
   // Increment from place(t - 1) to place(t) in the robot frame (heading +x out, -x back).
-  Pose2D increment(long t) const {
+  Pose2 increment(long t) const {
     if (t % 200 == 100) return {0.0, 0.0, M_PI};   // end of the outbound leg: turn on the spot
     if (t % 200 == 0 && t > 0) {                    // on to the next pair of legs
       const double dx = 0.3 * static_cast<double>(place(t) - place(t - 1));

@@ -20,7 +20,7 @@ AncestryTree::NodeId AncestryTree::allocate() {
   return id;
 }
 
-AncestryTree::NodeId AncestryTree::createRoot(const Pose2D& pose) {
+AncestryTree::NodeId AncestryTree::createRoot(const Pose2& pose) {
   const NodeId id = allocate();
   Node& n = nodes_[id];
   n.pose = pose;
@@ -30,7 +30,7 @@ AncestryTree::NodeId AncestryTree::createRoot(const Pose2D& pose) {
   return id;
 }
 
-AncestryTree::NodeId AncestryTree::createChild(NodeId parent, const Pose2D& pose) {
+AncestryTree::NodeId AncestryTree::createChild(NodeId parent, const Pose2& pose) {
   const NodeId id = allocate();  // may reallocate nodes_: take references afterwards
   Node& p = nodes_[parent];
   ++p.refs;
@@ -91,8 +91,8 @@ void AncestryTree::ancestorsAt(const std::vector<NodeId>& leaves, std::uint32_t 
   }
 }
 
-std::vector<Pose2D> AncestryTree::path(NodeId node) const {
-  std::vector<Pose2D> poses(nodes_[node].depth + 1);
+std::vector<Pose2> AncestryTree::path(NodeId node) const {
+  std::vector<Pose2> poses(nodes_[node].depth + 1);
   for (std::size_t i = poses.size(); i-- > 0;) {
     poses[i] = nodes_[node].pose;
     node = nodes_[node].parent;

@@ -1,47 +1,48 @@
 #include "rfid_trajectory_pf/OdometryMotionModel.h"
 
+#include "rfid_core/ParameterTable.h"
+
 #include <cmath>
 #include <stdexcept>
 
 namespace rfid_trajectory_pf {
 
-namespace {
-void requireRange(const std::string& name, double value, double lo, double hi) {
-  if (!(std::isfinite(value) && value >= lo && value <= hi))
-    throw std::invalid_argument("parameter " + name + " = " + std::to_string(value) + " out of range [" +
-                                std::to_string(lo) + ", " + std::to_string(hi) + "]");
+void OdometryMotionParams::addParameters(rfid_core::ParameterTable& t, const std::string& prefix) {
+  t.add(prefix + "rot_per_rot", rot_per_rot, 0.0, 10.0, "rad of heading std per rad turned (paper: 0.05)");
+  t.add(prefix + "rot_per_trans", rot_per_trans, 0.0, 10.0, "rad of heading std per m driven");
+  t.add(prefix + "trans_per_trans", trans_per_trans, 0.0, 10.0, "m of position std (each axis) per m driven");
+  t.add(prefix + "trans_per_rot", trans_per_rot, 0.0, 10.0, "m of position std per rad turned");
+  t.add(prefix + "min_rot_std", min_rot_std, 0.0, 1.0, "rad per step, added always (slip while standing)");
+  t.add(prefix + "min_trans_std", min_trans_std, 0.0, 1.0, "m per step, added always");
 }
-}  // namespace
 
-void OdometryMotionParams::validate(const std::string& prefix) const {
-  requireRange(prefix + "rot_per_rot", rot_per_rot, 0.0, 10.0);
-  requireRange(prefix + "rot_per_trans", rot_per_trans, 0.0, 10.0);
-  requireRange(prefix + "trans_per_trans", trans_per_trans, 0.0, 10.0);
-  requireRange(prefix + "trans_per_rot", trans_per_rot, 0.0, 10.0);
-  requireRange(prefix + "min_rot_std", min_rot_std, 0.0, 1.0);
-  requireRange(prefix + "min_trans_std", min_trans_std, 0.0, 1.0);
+void OdometryMotionParams::validate() const {
+  OdometryMotionParams copy = *this;
+  rfid_core::ParameterTable t("trajectory motion model");
+  copy.addParameters(t);
+  t.validate();
 }
 
 OdometryMotionModel::OdometryMotionModel(const OdometryMotionParams& params) : params_(params) {
   params_.validate();
 }
 
-double OdometryMotionModel::rotationStd(const Pose2D& u) const {
+double OdometryMotionModel::rotationStd(const Pose2& u) const {
   return params_.rot_per_rot * std::abs(u.theta) + params_.rot_per_trans * std::hypot(u.x, u.y) +
          params_.min_rot_std;
 }
 
-double OdometryMotionModel::translationStd(const Pose2D& u) const {
+double OdometryMotionModel::translationStd(const Pose2& u) const {
   return params_.trans_per_trans * std::hypot(u.x, u.y) + params_.trans_per_rot * std::abs(u.theta) +
          params_.min_trans_std;
 }
 
-Pose2D OdometryMotionModel::sample(const Pose2D& pose, const Pose2D& u, std::mt19937_64& rng) const {
+Pose2 OdometryMotionModel::sample(const Pose2& pose, const Pose2& u, std::mt19937_64& rng) const {
   std::normal_distribution<double> unit(0.0, 1.0);
   const double rot_std = rotationStd(u);
   const double trans_std = translationStd(u);
   const double dtheta = rot_std * unit(rng);
-  Pose2D noisy = u;
+  Pose2 noisy = u;
   noisy.x += trans_std * unit(rng);
   noisy.y += trans_std * unit(rng);
   noisy.theta = u.theta + dtheta;

@@ -53,12 +53,12 @@ AlignmentResult TrajectoryAlignment::align(const std::vector<Eigen::Vector2d>& e
   return r;
 }
 
-AlignmentResult TrajectoryAlignment::alignByStamp(const std::vector<rfid_sensor_model::StampedPose>& estimate,
-                                                  const std::vector<rfid_sensor_model::StampedPose>& reference) {
+AlignmentResult TrajectoryAlignment::alignByStamp(const std::vector<rfid_core::StampedPose>& estimate,
+                                                  const std::vector<rfid_core::StampedPose>& reference) {
   std::vector<Eigen::Vector2d> est, ref;
   for (const auto& p : estimate) {
-    rfid_sensor_model::StampedPose r;
-    if (!rfid_sensor_model::interpolatePose(reference, p.stamp, r)) continue;
+    rfid_core::StampedPose r;
+    if (!rfid_core::interpolatePose(reference, p.stamp, r)) continue;
     est.push_back(p.position.head<2>());
     ref.push_back(r.position.head<2>());
   }

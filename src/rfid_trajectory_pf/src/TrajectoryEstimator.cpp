@@ -48,22 +48,29 @@ std::vector<StampedPose2D> TrajectoryEstimator::trajectory(TrajectoryEstimate ki
   return filter_.bestTrajectory();
 }
 
+void TrajectoryEstimatorParams::addParameters(rfid_core::ParameterTable& t) {
+  filter.addParameters(t);
+  t.add("motion/from_model", motion_from_model,
+        "take the motion noise from the fingerprint model's odometry_noise when it has one");
+  t.addChoice<TrajectoryEstimate>("estimate", estimate,
+                                  {{"best", TrajectoryEstimate::kBest}, {"mean", TrajectoryEstimate::kMean},
+                                   {"smoothed", TrajectoryEstimate::kSmoothed}},
+                                  "published trajectory (best: the paper)");
+  odometry.addParameters(t, "odometry/");
+  t.addTexts("antennas", antennas, "accepted antenna frames; empty = all queried ones");
+  t.add("odometry_wait", odometry_wait, 0.0, 1e6,
+        "s; a round odometry has not reached is processed once a later round is this much newer");
+  t.add("rot_noise_scale", rot_noise_scale, 0.0, 10.0, "lambda of Vorst & Zell Fig. 7: added rotation noise");
+  t.add("max_pending", max_pending, 1, 1000000, "rounds waiting for odometry at most (then the oldest is dropped)");
+  t.addRealOrOff("density_tolerance", density_tolerance, 1.0, 100.0,
+                 "factor by which tag/antenna pairs per round may differ from the model's training rounds");
+}
+
 void TrajectoryEstimatorParams::validate() const {
-  filter.validate();
-  odometry.validate("odometry.");
-  if (!(std::isfinite(odometry_wait) && odometry_wait >= 0.0 && odometry_wait <= 1e6))
-    throw std::invalid_argument("parameter odometry_wait = " + std::to_string(odometry_wait) +
-                                " out of range [0, 1e6]");
-  if (!(std::isfinite(rot_noise_scale) && rot_noise_scale >= 0.0 && rot_noise_scale <= 10.0))
-    throw std::invalid_argument("parameter rot_noise_scale = " + std::to_string(rot_noise_scale) +
-                                " out of range [0, 10]");
-  if (!(max_pending >= 1 && max_pending <= 1000000))
-    throw std::invalid_argument("parameter max_pending = " + std::to_string(max_pending) +
-                                " out of range [1, 1000000]");
-  if (!(std::isfinite(density_tolerance) && (density_tolerance == 0.0 ||
-                                             (density_tolerance >= 1.0 && density_tolerance <= 100.0))))
-    throw std::invalid_argument("parameter density_tolerance = " + std::to_string(density_tolerance) +
-                                " out of range: 0 (off) or [1, 100]");
+  TrajectoryEstimatorParams copy = *this;
+  rfid_core::ParameterTable t("trajectory estimator");
+  copy.addParameters(t);
+  t.validate();
 }
 
 TrajectoryEstimator::TrajectoryEstimator(std::shared_ptr<const rfid_sensor_model::FingerprintModel> model,
@@ -75,11 +82,11 @@ TrajectoryEstimator::TrajectoryEstimator(std::shared_ptr<const rfid_sensor_model
       builder_(params.antennas),
       corruption_rng_(params.filter.seed ^ 0x9E3779B97F4A7C15ull) {}
 
-void TrajectoryEstimator::addOdometry(double stamp, const Pose2D& pose) {
+void TrajectoryEstimator::addOdometry(double stamp, const Pose2& pose) {
   odometry_.add(stamp, pose);
   if (!started_ && !odometry_.empty()) {
     // The trajectory starts in the odometry frame at the first odometry pose (the paper's x_0).
-    Pose2D first;
+    Pose2 first;
     odometry_.poseAt(odometry_.oldestStamp(), first);
     filter_.reset(first, odometry_.oldestStamp());
     last_step_stamp_ = odometry_.oldestStamp();
@@ -122,11 +129,11 @@ void TrajectoryEstimator::restart() {
   ++counters_.restarts;
   pending_.clear();
   odometry_ = OdometryTracker(params_.odometry);
-  filter_.reset(Pose2D{}, 0.0);  // frees the old trajectories and fingerprints now, not at the next odometry
+  filter_.reset(Pose2{}, 0.0);  // frees the old trajectories and fingerprints now, not at the next odometry
   corruption_rng_.seed(params_.filter.seed ^ 0x9E3779B97F4A7C15ull);
   started_ = false;
   last_step_stamp_ = 0.0;
-  last_odom_pose_ = Pose2D{};
+  last_odom_pose_ = Pose2{};
   odometry_trajectory_.clear();
   mean_trajectory_.clear();
 }
@@ -145,7 +152,7 @@ std::vector<StepReport> TrajectoryEstimator::process(bool flush) {
   std::vector<StepReport> reports;
   while (!pending_.empty()) {
     const auto& round = pending_.front();
-    Pose2D odom_pose;
+    Pose2 odom_pose;
     if (odometry_.poseAt(round.stamp, odom_pose)) {
       stepWith(round, odom_pose, reports);
     } else if (round.stamp < odometry_.oldestStamp()) {
@@ -162,9 +169,9 @@ std::vector<StepReport> TrajectoryEstimator::process(bool flush) {
   return reports;
 }
 
-void TrajectoryEstimator::stepWith(const rfid_sensor_model::InventoryRound& round, const Pose2D& odom_pose,
+void TrajectoryEstimator::stepWith(const rfid_sensor_model::InventoryRound& round, const Pose2& odom_pose,
                                    std::vector<StepReport>& reports) {
-  Pose2D increment = between(last_odom_pose_, odom_pose);
+  Pose2 increment = between(last_odom_pose_, odom_pose);
   if (params_.rot_noise_scale > 0.0) {
     std::normal_distribution<double> unit(0.0, 1.0);
     increment.theta += params_.rot_noise_scale * std::abs(increment.theta) * unit(corruption_rng_);
@@ -179,7 +186,7 @@ void TrajectoryEstimator::stepWith(const rfid_sensor_model::InventoryRound& roun
   reports.push_back(filter_.step(round.stamp, increment, &fingerprint));
   // The baseline integrates the same (possibly corrupted) increments the filter sees.
   odometry_trajectory_.push_back({round.stamp, compose(odometry_trajectory_.back().pose, increment)});
-  Pose2D mean;
+  Pose2 mean;
   double covariance[9];
   filter_.meanAndCovariance(mean, covariance);
   mean_trajectory_.push_back({round.stamp, mean});

@@ -1,5 +1,7 @@
 #include "rfid_trajectory_pf/TrajectoryFilter.h"
 
+#include "rfid_core/ParameterTable.h"
+
 #include <algorithm>
 #include <ctime>
 #include <cmath>
@@ -8,17 +10,10 @@
 #include <utility>
 #include <stdexcept>
 
-#include "rfid_trajectory_pf/SystematicResampler.h"
+#include "rfid_core/SystematicResampler.h"
 
 namespace rfid_trajectory_pf {
 
-namespace {
-void requireRange(const std::string& name, double value, double lo, double hi) {
-  if (!(std::isfinite(value) && value >= lo && value <= hi))
-    throw std::invalid_argument("parameter " + name + " = " + std::to_string(value) + " out of range [" +
-                                std::to_string(lo) + ", " + std::to_string(hi) + "]");
-}
-}  // namespace
 
 Similarity parseSimilarity(const std::string& name) {
   if (name == "equ") return Similarity::kEqu;
@@ -36,17 +31,32 @@ std::string similarityName(Similarity s) {
   return "equ";
 }
 
+void TrajectoryFilterParams::addParameters(rfid_core::ParameterTable& t) {
+  t.add("particles", particles, 1, 10000000, "N, particles (paper: 1000)");
+  t.add("e_min", e_min, 1, 10000, "minimal shared keys of a similarity candidate (paper: 5 tag/antenna pairs)");
+  t.add("s_max", s_max, 1, 10000, "candidates used per correction (paper: 1)");
+  t.add("resample_threshold", resample_threshold, 0.0, 1.0, "resample when N_eff < threshold x N (paper: 0.05)");
+  t.add("candidate_min_age", candidate_min_age, 0.0, 1e9, "s; younger fingerprints are no candidates");
+  t.add("candidate_axis_tolerance", candidate_axis_tolerance, 1e-6, M_PI / 2,
+        "rad; a candidate is used if the heading change since it lies within this of 0 or pi (pi/2: all)");
+  t.add("oblivion_age", oblivion_age, 0.0, 1e12, "s; > 0 forgets older fingerprints (0: keep all)");
+  t.add("seed", seed, 2147483647, "random seed of the filter");
+  t.addChoice<Similarity>("similarity", similarity,
+                          {{"equ", Similarity::kEqu}, {"jaccard", Similarity::kJaccard},
+                           {"tag_jaccard", Similarity::kTagJaccard}},
+                          "fingerprint similarity (equ: the paper)");
+  t.add("min_ess_ratio", min_ess_ratio, 0.0, 0.999,
+        "tempers a correction so that N_eff stays >= this x N_eff before (0: off, the paper)");
+  t.add("min_evidence_ratio", min_evidence_ratio, 0.0, 0.999,
+        "skips a candidate no particle supports, relative to the model's peak (0: off, the paper)");
+  motion.addParameters(t, "motion/");
+}
+
 void TrajectoryFilterParams::validate() const {
-  requireRange("particles", particles, 1, 1e7);
-  requireRange("e_min", e_min, 1, 10000);
-  requireRange("s_max", s_max, 1, 10000);
-  requireRange("resample_threshold", resample_threshold, 0.0, 1.0);
-  requireRange("candidate_min_age", candidate_min_age, 0.0, 1e9);
-  requireRange("oblivion_age", oblivion_age, 0.0, 1e12);
-  requireRange("candidate_axis_tolerance", candidate_axis_tolerance, 1e-6, M_PI / 2);
-  requireRange("min_ess_ratio", min_ess_ratio, 0.0, 0.999);
-  requireRange("min_evidence_ratio", min_evidence_ratio, 0.0, 0.999);
-  motion.validate("motion.");
+  TrajectoryFilterParams copy = *this;
+  rfid_core::ParameterTable t("trajectory filter");
+  copy.addParameters(t);
+  t.validate();
 }
 
 TrajectoryFilter::TrajectoryFilter(std::shared_ptr<const rfid_sensor_model::FingerprintModel> model,
@@ -66,10 +76,10 @@ TrajectoryFilter::TrajectoryFilter(std::shared_ptr<const rfid_sensor_model::Fing
   for (int k = 0; k <= table_->kMax(); ++k)
     for (int c = 0; c < table_->distanceBins(); ++c)
       row_max_[k] = std::max(row_max_[k], table_->table()[static_cast<std::size_t>(k) * table_->distanceBins() + c]);
-  reset(Pose2D{}, 0.0);
+  reset(Pose2{}, 0.0);
 }
 
-void TrajectoryFilter::reset(const Pose2D& initial, double stamp) {
+void TrajectoryFilter::reset(const Pose2& initial, double stamp) {
   tree_.clear();
   index_ = FingerprintIndex{};
   rng_.seed(params_.seed);
@@ -83,7 +93,7 @@ void TrajectoryFilter::reset(const Pose2D& initial, double stamp) {
   resamplings_ = corrections_ = 0;
 }
 
-StepReport TrajectoryFilter::step(double stamp, const Pose2D& u,
+StepReport TrajectoryFilter::step(double stamp, const Pose2& u,
                                   const rfid_sensor_model::Fingerprint* fingerprint) {
   if (!(stamp > stamps_.back()))
     throw std::invalid_argument("TrajectoryFilter::step: stamp " + std::to_string(stamp) +
@@ -272,12 +282,12 @@ double TrajectoryFilter::guardExponent(double sum1, double sum_sq1) const {
 
 std::vector<StampedPose2D> TrajectoryFilter::smoothedTrajectory() const {
   const std::size_t steps = stamps_.size();
-  std::vector<Pose2D> increments(steps);  // weighted mean increment from step j - 1 to j
+  std::vector<Pose2> increments(steps);  // weighted mean increment from step j - 1 to j
   // One entry per distinct node of the current depth with the summed weight of the particles below it.
   std::vector<AncestryTree::NodeId> nodes(leaves_.begin(), leaves_.end()), next;
   std::vector<double> mass(weights_.begin(), weights_.end()), next_mass;
   std::vector<int> slot(tree_.poolSize(), -1);
-  Pose2D root;
+  Pose2 root;
   for (std::size_t depth = steps; depth-- > 0;) {
     next.clear();
     next_mass.clear();
@@ -299,7 +309,7 @@ std::vector<StampedPose2D> TrajectoryFilter::smoothedTrajectory() const {
     }
     double dx = 0, dy = 0, dth = 0, total = 0;
     for (std::size_t k = 0; k < nodes.size(); ++k) {
-      const Pose2D u = between(tree_.pose(tree_.parent(nodes[k])), tree_.pose(nodes[k]));
+      const Pose2 u = between(tree_.pose(tree_.parent(nodes[k])), tree_.pose(nodes[k]));
       dx += mass[k] * u.x;
       dy += mass[k] * u.y;
       dth += mass[k] * u.theta;  // increments are small turns: no wrap-around to average across
@@ -335,11 +345,7 @@ void TrajectoryFilter::dropTurnedCandidates(StepReport& report) {
   candidates_.erase(keep, candidates_.end());
 }
 
-double TrajectoryFilter::effectiveSampleSize() const {
-  double sum_sq = 0.0;
-  for (const double w : weights_) sum_sq += w * w;
-  return sum_sq > 0.0 ? 1.0 / sum_sq : 0.0;
-}
+double TrajectoryFilter::effectiveSampleSize() const { return rfid_core::effectiveSampleSize(weights_); }
 
 void TrajectoryFilter::updateBest() {
   best_ = static_cast<int>(std::max_element(weights_.begin(), weights_.end()) - weights_.begin());
@@ -348,7 +354,7 @@ void TrajectoryFilter::updateBest() {
 void TrajectoryFilter::resample() {
   const int n = particleCount();
   std::uniform_real_distribution<double> uniform(0.0, 1.0 / n);
-  SystematicResampler::resample(weights_, uniform(rng_), sources_);
+  rfid_core::SystematicResampler::resample(weights_, uniform(rng_), sources_);
   resampled_.resize(n);
   int new_best = -1;
   for (int i = 0; i < n; ++i) {
@@ -371,11 +377,11 @@ std::vector<StampedPose2D> TrajectoryFilter::particleTrajectory(int i) const {
   return out;
 }
 
-void TrajectoryFilter::meanAndCovariance(Pose2D& mean, double cov[9]) const {
+void TrajectoryFilter::meanAndCovariance(Pose2& mean, double cov[9]) const {
   double mx = 0, my = 0, mc = 0, ms = 0;
   const int n = particleCount();
   for (int i = 0; i < n; ++i) {
-    const Pose2D& p = tree_.pose(leaves_[i]);
+    const Pose2& p = tree_.pose(leaves_[i]);
     mx += weights_[i] * p.x;
     my += weights_[i] * p.y;
     mc += weights_[i] * std::cos(p.theta);
@@ -384,8 +390,8 @@ void TrajectoryFilter::meanAndCovariance(Pose2D& mean, double cov[9]) const {
   mean = {mx, my, std::atan2(ms, mc)};
   std::fill(cov, cov + 9, 0.0);
   for (int i = 0; i < n; ++i) {
-    const Pose2D& p = tree_.pose(leaves_[i]);
-    const double e[3] = {p.x - mean.x, p.y - mean.y, normalizeAngle(p.theta - mean.theta)};
+    const Pose2& p = tree_.pose(leaves_[i]);
+    const double e[3] = {p.x - mean.x, p.y - mean.y, wrapAngle(p.theta - mean.theta)};
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) cov[3 * r + c] += weights_[i] * e[r] * e[c];
   }

@@ -11,9 +11,11 @@
 
 #include "rfid_sensor_model/FingerprintModel.h"
 #include "rfid_sensor_model/InventoryRound.h"
-#include "rfid_trajectory_pf/Pose2D.h"
+#include "rfid_core/Pose2.h"
 
 namespace rfid_trajectory_pf::test {
+
+using rfid_core::Pose2;
 
 // p(Z = k | d) = exp(-d² / 2σ²) + floor for every k: sharing tags means "close", whatever k.
 inline std::shared_ptr<const rfid_sensor_model::FingerprintModel> proximityModel(double sigma, int k_max = 30) {
@@ -31,8 +33,8 @@ inline std::shared_ptr<const rfid_sensor_model::FingerprintModel> proximityModel
 
 struct SyntheticRun {
   std::vector<double> stamps;
-  std::vector<Pose2D> truth;     // at every inventory
-  std::vector<Pose2D> odometry;  // drifting odometry at the same stamps
+  std::vector<Pose2> truth;     // at every inventory
+  std::vector<Pose2> odometry;  // drifting odometry at the same stamps
   std::vector<rfid_sensor_model::InventoryRound> rounds;
 };
 
@@ -46,17 +48,17 @@ inline SyntheticRun makeRectangleRun(int loops, double drift, unsigned seed = 5)
   const double w = 16.0, h = 6.0, v = 0.5, dt = 0.5;
   const double perimeter = 2 * (w + h);
   const int steps = static_cast<int>(loops * perimeter / (v * dt));
-  Pose2D odom;
-  Pose2D prev_truth;
+  Pose2 odom;
+  Pose2 prev_truth;
   for (int s = 0; s <= steps; ++s) {
     const double along = std::fmod(s * v * dt, perimeter);
-    Pose2D t;
+    Pose2 t;
     if (along < w) t = {along, 0, 0};
     else if (along < w + h) t = {w, along - w, M_PI / 2};
     else if (along < 2 * w + h) t = {w - (along - w - h), h, M_PI};
     else t = {0, h - (along - 2 * w - h), -M_PI / 2};
     if (s > 0) {
-      Pose2D u = between(prev_truth, t);
+      Pose2 u = between(prev_truth, t);
       u.theta += drift * std::hypot(u.x, u.y);
       odom = compose(odom, u);
     }

@@ -6,11 +6,13 @@
 
 #include <cmath>
 
-#include "rfid_trajectory_pf/Pose2D.h"
+#include "rfid_core/Pose2.h"
 
 namespace rfid_trajectory_pf::test {
 
-inline nav_msgs::Odometry odometryMessage(double stamp, const Pose2D& p) {
+using rfid_core::Pose2;
+
+inline nav_msgs::Odometry odometryMessage(double stamp, const Pose2& p) {
   nav_msgs::Odometry o;
   o.header.stamp = ros::Time(stamp);
   o.header.frame_id = "odom";

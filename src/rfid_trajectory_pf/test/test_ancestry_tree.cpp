@@ -5,7 +5,8 @@
 #include "rfid_trajectory_pf/AncestryTree.h"
 
 using rfid_trajectory_pf::AncestryTree;
-using rfid_trajectory_pf::Pose2D;
+using rfid_core::Pose2;
+using rfid_core::wrapAngle;
 
 namespace {
 AncestryTree::NodeId naiveAncestor(const AncestryTree& tree, AncestryTree::NodeId n, std::uint32_t depth) {

@@ -11,7 +11,7 @@ TEST(OdometryMotionModel, NoNoiseIsExactComposition) {
   p.rot_per_rot = p.rot_per_trans = p.trans_per_trans = p.trans_per_rot = 0.0;
   OdometryMotionModel m(p);
   std::mt19937_64 rng(1);
-  const Pose2D out = m.sample({1.0, 2.0, M_PI / 2}, {1.0, 0.0, 0.5}, rng);
+  const Pose2 out = m.sample({1.0, 2.0, M_PI / 2}, {1.0, 0.0, 0.5}, rng);
   EXPECT_NEAR(out.x, 1.0, 1e-12);
   EXPECT_NEAR(out.y, 3.0, 1e-12);
   EXPECT_NEAR(out.theta, M_PI / 2 + 0.5, 1e-12);
@@ -44,7 +44,7 @@ TEST(OdometryMotionModel, TranslationNoiseScalesWithDistance) {
   const int n = 20000;
   double sum_sq = 0;
   for (int i = 0; i < n; ++i) {
-    const Pose2D out = m.sample({}, {2.0, 0, 0}, rng);
+    const Pose2 out = m.sample({}, {2.0, 0, 0}, rng);
     sum_sq += (out.x - 2.0) * (out.x - 2.0);
   }
   EXPECT_NEAR(std::sqrt(sum_sq / n), 0.2, 0.006);  // 0.1 m per m × 2 m

@@ -60,15 +60,15 @@ TEST(TrajectoryAlignment, RejectsMismatchedInput) {
 
 TEST(TrajectoryAlignment, ByStampInterpolatesTheReference) {
   // Reference: straight line x = t at 1 Hz; estimate at half-seconds, rotated by 90°, one outside the span.
-  std::vector<rfid_sensor_model::StampedPose> ref, est;
+  std::vector<rfid_core::StampedPose> ref, est;
   for (int i = 0; i <= 10; ++i) {
-    rfid_sensor_model::StampedPose p;
+    rfid_core::StampedPose p;
     p.stamp = i;
     p.position = {double(i), 0, 0};
     ref.push_back(p);
   }
   for (double t : {0.5, 2.5, 4.5, 9.5, 11.5}) {
-    rfid_sensor_model::StampedPose p;
+    rfid_core::StampedPose p;
     p.stamp = t;
     p.position = {0, t, 0};
     est.push_back(p);

@@ -1,8 +1,12 @@
 #include <gtest/gtest.h>
 
+#include "rfid_core/TestParameterTable.h"
+
 #include <cstdio>
 #include <fstream>
 #include <string>
+
+#include <yaml-cpp/yaml.h>
 
 #include "rfid_trajectory_pf/TrajectoryConfigFile.h"
 
@@ -24,44 +28,30 @@ std::string errorOf(const std::string& text) {
 }
 }  // namespace
 
-TEST(TrajectoryConfigFile, ShippedConfigEqualsTheCodeDefaults) {
-  // Node (rosparam load) and offline twin (--config) must start from the same values as the code.
-  const auto c = loadTrajectoryConfig(RFID_TRAJECTORY_PF_CONFIG_DIR "/trajectory_pf.yaml");
-  const TrajectoryEstimatorParams d;
-  const auto& f = c.estimator.filter;
-  EXPECT_EQ(f.particles, d.filter.particles);
-  EXPECT_EQ(f.e_min, d.filter.e_min);
-  EXPECT_EQ(f.s_max, d.filter.s_max);
-  EXPECT_EQ(f.resample_threshold, d.filter.resample_threshold);
-  EXPECT_EQ(f.candidate_min_age, d.filter.candidate_min_age);
-  EXPECT_EQ(f.oblivion_age, d.filter.oblivion_age);
-  EXPECT_NEAR(f.candidate_axis_tolerance, d.filter.candidate_axis_tolerance, 1e-9);  // written with 9 digits
-  EXPECT_EQ(f.seed, d.filter.seed);
-  EXPECT_EQ(f.motion.rot_per_rot, d.filter.motion.rot_per_rot);
-  EXPECT_EQ(f.motion.rot_per_trans, d.filter.motion.rot_per_trans);
-  EXPECT_EQ(f.motion.trans_per_trans, d.filter.motion.trans_per_trans);
-  EXPECT_EQ(f.motion.trans_per_rot, d.filter.motion.trans_per_rot);
-  EXPECT_EQ(f.motion.min_rot_std, d.filter.motion.min_rot_std);
-  EXPECT_EQ(f.motion.min_trans_std, d.filter.motion.min_trans_std);
-  EXPECT_EQ(c.estimator.odometry.max_gap, d.odometry.max_gap);
-  EXPECT_EQ(c.estimator.odometry.max_speed, d.odometry.max_speed);
-  EXPECT_EQ(c.estimator.odometry.max_turn_rate, d.odometry.max_turn_rate);
-  EXPECT_EQ(c.estimator.odometry.horizon, d.odometry.horizon);
-  EXPECT_EQ(c.estimator.odometry_wait, d.odometry_wait);
-  EXPECT_EQ(c.estimator.rot_noise_scale, d.rot_noise_scale);
-  EXPECT_EQ(c.estimator.max_pending, d.max_pending);
-  EXPECT_EQ(c.estimator.density_tolerance, d.density_tolerance);
-  EXPECT_EQ(f.similarity, d.filter.similarity);
-  EXPECT_EQ(f.min_ess_ratio, d.filter.min_ess_ratio);
-  EXPECT_EQ(c.estimator.estimate, d.estimate);
-  EXPECT_EQ(c.estimator.motion_from_model, d.motion_from_model);
-  EXPECT_TRUE(c.estimator.antennas.empty());
+TEST(TrajectoryConfigFile, ShippedConfigEqualsTheTable) {
+  // Node (rosparam load) and offline twin (--config) start from the table's defaults: the shipped file may
+  // not hold another value, and every parameter of the table is in it (scripts/param_tables.py writes it).
+  TrajectoryConfig c = loadTrajectoryConfig(RFID_TRAJECTORY_PF_CONFIG_DIR "/trajectory_pf.yaml");
+  TrajectoryConfig d;
+  const rfid_core::ParameterTable defaults = d.table();
+  rfid_core_test::expectValuesAreDefaults(c.table(), defaults);
   EXPECT_TRUE(c.model.empty());  // the model is per robot, not a default
+  const YAML::Node file = YAML::LoadFile(RFID_TRAJECTORY_PF_CONFIG_DIR "/trajectory_pf.yaml");
+  for (const auto& e : defaults.entries()) {
+    if (e.name == "model") continue;  // commented out: per robot
+    YAML::Node n = file;
+    std::string rest = e.name;
+    for (auto slash = rest.find('/'); slash != std::string::npos; slash = rest.find('/')) {
+      n.reset(n[rest.substr(0, slash)]);
+      rest = rest.substr(slash + 1);
+    }
+    EXPECT_TRUE(n[rest].IsDefined()) << e.name << " is missing from config/trajectory_pf.yaml";
+  }
 }
 
 TEST(TrajectoryConfigFile, ValuesOverrideTheBase) {
-  TrajectoryEstimatorParams base;
-  base.filter.particles = 77;
+  TrajectoryConfig base;
+  base.estimator.filter.particles = 77;
   const auto c = loadTrajectoryConfig(
       writeFile("e_min: 8\nmotion:\n  rot_per_trans: 0.03\nodometry:\n  max_gap: 2.5\nantennas: [a, b]\n"
                 "model: m.yaml\nmap_frame: world\npublish_tf: true\n"),
@@ -87,18 +77,18 @@ TEST(TrajectoryConfigFile, BadFilesAreRefusedWithFileKeyAndProblem) {
   e = errorOf("s_max: 0\n");
   EXPECT_NE(e.find("[1, 10000]"), std::string::npos) << e;
   e = errorOf("motion:\n  rot_per_rotation: 0.1\n");  // typo
-  EXPECT_NE(e.find("'motion/rot_per_rotation': unknown key"), std::string::npos) << e;
+  EXPECT_NE(e.find("motion: unknown key 'rot_per_rotation'"), std::string::npos) << e;
   e = errorOf("resample_threshold: 1.5\n");  // range checked by the parameters themselves
   EXPECT_NE(e.find("resample_threshold"), std::string::npos) << e;
   EXPECT_NE(e.find(file), std::string::npos) << e;
   e = errorOf("odometry: 3\n");
-  EXPECT_NE(e.find("'odometry': expected a mapping"), std::string::npos) << e;
+  EXPECT_NE(e.find("odometry: expected a mapping"), std::string::npos) << e;
   e = errorOf("publish_tf: maybe\n");
   EXPECT_NE(e.find("true or false"), std::string::npos) << e;
   e = errorOf("oblivion_age: .nan\n");
   EXPECT_NE(e.find("finite"), std::string::npos) << e;
   e = errorOf("particles: [1\n");
-  EXPECT_NE(e.find("not YAML"), std::string::npos) << e;
+  EXPECT_NE(e.find("malformed YAML"), std::string::npos) << e;
   EXPECT_THROW(loadTrajectoryConfig("/nonexistent/trajectory.yaml"), std::runtime_error);
   e = errorOf("similarity: cosine\n");
   EXPECT_NE(e.find("'similarity'"), std::string::npos) << e;

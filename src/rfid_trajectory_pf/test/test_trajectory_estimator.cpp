@@ -196,7 +196,7 @@ std::vector<StampedPose2D> runEstimator(const test::SyntheticRun& run, double ju
   const std::size_t n = run.stamps.size();
   est.addOdometry(run.stamps[0] - 0.5, run.odometry[0]);
   for (std::size_t s = 0; s < n; ++s) {
-    Pose2D odo = run.odometry[s];
+    Pose2 odo = run.odometry[s];
     if (s >= n / 2 + 10) odo.x += jump_x;  // mid-edge: the bridged step is a straight one
     est.addOdometry(run.stamps[s], odo);
     est.addInventory(run.rounds[s]);

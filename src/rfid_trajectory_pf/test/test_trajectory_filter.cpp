@@ -30,7 +30,7 @@ RunResult runFilter(const test::SyntheticRun& run, const TrajectoryFilterParams&
   TrajectoryFilter filter(test::proximityModel(0.7), params);
   filter.reset(run.odometry[0], run.stamps[0] - 0.5);
   FingerprintBuilder builder;
-  Pose2D prev = run.odometry[0];
+  Pose2 prev = run.odometry[0];
   for (std::size_t s = 0; s < run.stamps.size(); ++s) {
     const auto fp = builder.build(run.rounds[s]);
     filter.step(run.stamps[s], between(prev, run.odometry[s]), &fp);
@@ -39,7 +39,7 @@ RunResult runFilter(const test::SyntheticRun& run, const TrajectoryFilterParams&
   return {filter.bestTrajectory(), filter.resamplings(), filter.corrections(), filter.tree().liveNodes()};
 }
 
-double residual(const std::vector<Eigen::Vector2d>& est, const std::vector<Pose2D>& truth) {
+double residual(const std::vector<Eigen::Vector2d>& est, const std::vector<Pose2>& truth) {
   std::vector<Eigen::Vector2d> ref;
   for (const auto& p : truth) ref.emplace_back(p.x, p.y);
   return TrajectoryAlignment::align(est, ref).mean_error;
@@ -130,7 +130,7 @@ std::pair<int, int> revisitAfterTurn(double turn, double axis_tolerance) {
   p.motion = OdometryMotionParams{};
   p.motion.rot_per_rot = p.motion.rot_per_trans = p.motion.trans_per_trans = 0.0;
   TrajectoryFilter filter(test::proximityModel(0.7), p);
-  filter.reset(Pose2D{}, 0.0);
+  filter.reset(Pose2{}, 0.0);
   FingerprintBuilder builder;
   rfid_sensor_model::InventoryRound round;
   round.antennas = {"a"};
@@ -142,11 +142,11 @@ std::pair<int, int> revisitAfterTurn(double turn, double axis_tolerance) {
   }
   round.stamp = 1.0;
   const auto first = builder.build(round);
-  filter.step(1.0, Pose2D{}, &first);
-  filter.step(20.0, Pose2D{0, 0, turn}, nullptr);
+  filter.step(1.0, Pose2{}, &first);
+  filter.step(20.0, Pose2{0, 0, turn}, nullptr);
   round.stamp = 21.0;
   const auto again = builder.build(round);
-  const auto report = filter.step(21.0, Pose2D{}, &again);
+  const auto report = filter.step(21.0, Pose2{}, &again);
   return {report.candidates, report.candidates_skipped_turn};
 }
 }  // namespace
@@ -191,7 +191,7 @@ TEST(TrajectoryFilter, SmoothedTrajectoryComposesTheWeightedMeanIncrements) {
   TrajectoryFilter f(test::proximityModel(0.7), smallParams(100));
   f.reset(run.odometry[0], run.stamps[0] - 0.5);
   FingerprintBuilder builder;
-  Pose2D prev = run.odometry[0];
+  Pose2 prev = run.odometry[0];
   for (std::size_t s = 0; s < run.stamps.size(); ++s) {
     const auto fp = builder.build(run.rounds[s]);
     f.step(run.stamps[s], between(prev, run.odometry[s]), &fp);
@@ -201,13 +201,13 @@ TEST(TrajectoryFilter, SmoothedTrajectoryComposesTheWeightedMeanIncrements) {
   ASSERT_GT(f.resamplings(), 0u);
   std::vector<std::vector<StampedPose2D>> paths;
   for (int i = 0; i < f.particleCount(); ++i) paths.push_back(f.particleTrajectory(i));
-  Pose2D slow = paths[0][0].pose;
+  Pose2 slow = paths[0][0].pose;
   const auto smoothed = f.smoothedTrajectory();
   ASSERT_EQ(smoothed.size(), f.stepCount());
   for (std::size_t j = 1; j < smoothed.size(); ++j) {
-    Pose2D u{0, 0, 0};
+    Pose2 u{0, 0, 0};
     for (int i = 0; i < f.particleCount(); ++i) {
-      const Pose2D d = between(paths[i][j - 1].pose, paths[i][j].pose);
+      const Pose2 d = between(paths[i][j - 1].pose, paths[i][j].pose);
       u.x += f.weights()[i] * d.x;
       u.y += f.weights()[i] * d.y;
       u.theta += f.weights()[i] * d.theta;
@@ -229,7 +229,7 @@ TEST(TrajectoryFilter, EssGuardLimitsWhatOneCorrectionThrowsAway) {
     TrajectoryFilter f(test::proximityModel(0.3), p);
     f.reset(run.odometry[0], run.stamps[0] - 0.5);
     FingerprintBuilder builder;
-    Pose2D prev = run.odometry[0];
+    Pose2 prev = run.odometry[0];
     double ess = f.effectiveSampleSize();
     int tempered = 0, broke = 0;
     for (std::size_t s = 0; s < run.stamps.size(); ++s) {

@@ -21,7 +21,7 @@ namespace {
 nav_msgs::Path::ConstPtr latest;
 void onPath(const nav_msgs::Path::ConstPtr& msg) { latest = msg; }
 
-double residual(const std::vector<Eigen::Vector2d>& est, const std::vector<Pose2D>& truth) {
+double residual(const std::vector<Eigen::Vector2d>& est, const std::vector<Pose2>& truth) {
   std::vector<Eigen::Vector2d> ref;
   for (const auto& p : truth) ref.emplace_back(p.x, p.y);
   return TrajectoryAlignment::align(est, ref).mean_error;
@@ -46,7 +46,7 @@ TEST(TrajectoryPfNode, PublishesCorrectedPathDespiteBadInput) {
   odom_pub.publish(test::odometryMessage(run.stamps[0] - 0.5, run.odometry[0]));
   std::size_t valid_rounds = 0;
   for (std::size_t s = 0; s < n; ++s) {
-    Pose2D odo = run.odometry[s];
+    Pose2 odo = run.odometry[s];
     if (s >= n / 2 + 10) odo.x += 20.0;  // odometry jump mid-edge: bridged, must add no motion
     odom_pub.publish(test::odometryMessage(run.stamps[s], odo));
     auto round = run.rounds[s];
@@ -65,7 +65,7 @@ TEST(TrajectoryPfNode, PublishesCorrectedPathDespiteBadInput) {
     ros::WallDuration(0.002).sleep();
   }
   // Odometry past the last round, so that it is covered and processed.
-  Pose2D last = run.odometry.back();
+  Pose2 last = run.odometry.back();
   last.x += 20.0;
   odom_pub.publish(test::odometryMessage(run.stamps.back() + 0.5, last));
 

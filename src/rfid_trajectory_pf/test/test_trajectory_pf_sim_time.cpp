@@ -73,7 +73,7 @@ TEST(TrajectoryPfSimTime, StartsAtClockZeroAndRestartsAfterAJumpBack) {
 
   // Clock at 0 (sim time before any bag): the node is alive and reports, and a message stamped 0 is refused.
   setClock(0.0);
-  odom_pub.publish(test::odometryMessage(0.0, Pose2D{}));
+  odom_pub.publish(test::odometryMessage(0.0, Pose2{}));
   ASSERT_TRUE(waitFor([] { return statusValue("dropped_stamp_not_set") == 1; }, 10.0))
       << "no /diagnostics with the refused stamp-0 message while the clock is 0";
   EXPECT_EQ(statusValue("steps"), 0);

@@ -29,8 +29,9 @@ struct FloorLocalizerParams {
   QefirParams qefir;
   GlobalLocalizationParams global;
   // Odometry increments larger than this in one message are jumps (m, rad), not motion.
-  double max_translation_step = 0.5;  // (0, 100]
-  double max_rotation_step = 1.0;     // (0, π]
+  double max_translation_step = 0.5;  // m
+  double max_rotation_step = 1.0;     // rad
+  void addParameters(rfid_core::ParameterTable& table);
   void validate() const;
 };
 
@@ -68,16 +69,16 @@ class FloorLocalizer {
   // One reader poll that ended at `stamp` with these UIDs (0 or 1 expected).
   void addRead(double stamp, const std::vector<std::string>& uids);
   // Robot pose in the odom frame at `stamp`. Returns true when the estimators stepped (or started).
-  bool addOdometry(double stamp, const Pose2& odom_pose);
+  bool addOdometry(double stamp, const PoseVector& odom_pose);
 
   bool localized() const { return global_.localized(); }
   const std::vector<std::unique_ptr<FloorEstimator>>& estimators() const { return estimators_; }
   // nullptr if not running.
   const FloorEstimator* estimator(const std::string& name) const;
   // map -> odom implied by an estimator's pose at the last odometry message.
-  Pose2 mapFromOdom(const FloorEstimator& estimator) const;
+  PoseVector mapFromOdom(const FloorEstimator& estimator) const;
   double lastStamp() const { return last_stamp_; }
-  const Pose2& lastOdometryPose() const { return last_odom_; }
+  const PoseVector& lastOdometryPose() const { return last_odom_; }
   const FloorLocalizerCounters& counters() const { return counters_; }
   const GlobalLocalization& globalLocalization() const { return global_; }
   const FloorMeasurementModel& measurementModel() const { return measurement_; }
@@ -103,7 +104,7 @@ class FloorLocalizer {
   double last_coupling_ = 0.0;
   bool have_odom_ = false;
   double last_stamp_ = 0.0;
-  Pose2 last_odom_ = Pose2::Zero();
+  PoseVector last_odom_ = PoseVector::Zero();
   FloorLocalizerCounters counters_;
 };
 

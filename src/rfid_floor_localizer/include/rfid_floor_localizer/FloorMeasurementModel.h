@@ -7,14 +7,21 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "rfid_floor_localizer/Pose2.h"
+#include "rfid_core/ParameterTable.h"
+#include "rfid_core/Pose2.h"
 #include "rfid_sensor_model/DetectionArea.h"
 
 namespace rfid_floor_localizer {
 
+using rfid_core::compose;
+using rfid_core::inverse;
+using rfid_core::PoseVector;
+using rfid_core::rotation2;
+using rfid_core::wrapAngle;
+
 struct FloorMeasurementParams {
   // Antenna pose in the robot frame (x, y, yaw; m, m, rad): tf base_link -> rfid_antenna_floor.
-  Pose2 antenna_offset = Pose2::Zero();
+  PoseVector antenna_offset = PoseVector::Zero();
   // Time between the tag entering the field and the read being stamped (s); its product with the speed
   // is how far the robot has moved on.
   double latency = 0.02;
@@ -25,6 +32,7 @@ struct FloorMeasurementParams {
   // Lower bound of the width of the coverage edge (m): keeps the particle likelihood smooth even when R
   // is tiny.
   double edge_sigma_min = 0.005;
+  void addParameters(rfid_core::ParameterTable& table);
   void validate() const;
 };
 
@@ -37,16 +45,16 @@ class FloorMeasurementModel {
   // antenna_offset from the tf base_link -> antenna. The floor antenna frame looks down (x = boresight,
   // doc/CONTRACTS.md) or lies flat; its y axis is horizontal either way, so the detection area's floor frame
   // is (y turned by −90°, y) at the antenna's projection on the floor.
-  static Pose2 antennaOffsetOnFloor(const Eigen::Isometry3d& base_from_antenna);
+  static PoseVector antennaOffsetOnFloor(const Eigen::Isometry3d& base_from_antenna);
 
   // Antenna pose in the map frame for robot pose x.
-  Pose2 antennaPose(const Pose2& x) const { return compose(x, params_.antenna_offset); }
+  PoseVector antennaPose(const PoseVector& x) const { return compose(x, params_.antenna_offset); }
   // Eq. 1: the tag at map position t in the antenna frame.
-  Eigen::Vector2d predict(const Pose2& x, const Eigen::Vector2d& t) const;
+  Eigen::Vector2d predict(const PoseVector& x, const Eigen::Vector2d& t) const;
   // H = ∂h/∂x at (x, t). V = ∂h/∂v = I: v is additive in the antenna frame.
-  Jacobian jacobian(const Pose2& x, const Eigen::Vector2d& t) const;
+  Jacobian jacobian(const PoseVector& x, const Eigen::Vector2d& t) const;
   // Prediction and Jacobian together (one evaluation of the trigonometry).
-  void predictWithJacobian(const Pose2& x, const Eigen::Vector2d& t, Eigen::Vector2d& z, Jacobian& h) const;
+  void predictWithJacobian(const PoseVector& x, const Eigen::Vector2d& t, Eigen::Vector2d& z, Jacobian& h) const;
 
   // R = (σ_placement² + (latency · speed)²) I (m²).
   Eigen::Matrix2d noiseCovariance(double speed) const;

@@ -22,21 +22,23 @@
 #include <string>
 #include <vector>
 
+#include "rfid_core/ParameterTable.h"
 #include "rfid_floor_localizer/FloorLocalizer.h"
 #include "rfid_sensor_model/DetectionArea.h"
-#include "rfid_sensor_model/DropCounters.h"
-#include "rfid_sensor_model/TimeJumpDetector.h"
+#include "rfid_core/DropCounters.h"
+#include "rfid_core/TimeJumpDetector.h"
 
 namespace rfid_floor_localizer {
 
 struct FloorPipelineParams {
   // How long (s of stamp time, behind the newest odometry) an input waits for inputs stamped before it.
   // Poses come out this much later; 0 processes in arrival order.
-  double reorder_delay = 0.1;         // [0, 10]
+  double reorder_delay = 0.1;
   // An odometry stamp this far (s) before the newest one is a jump back in time: reset.
-  double time_jump_tolerance = 1.0;   // (0, 3600]
+  double time_jump_tolerance = 1.0;
   // Inputs waiting at most; beyond, the oldest is dropped ("queue_overflow").
-  std::size_t max_queued = 10000;     // [1, 10^7]
+  int max_queued = 10000;
+  void addParameters(rfid_core::ParameterTable& table);
   void validate() const;
 };
 
@@ -63,14 +65,14 @@ class FloorPipeline {
 
   void addCouplingError(double stamp, double phi_e);
   void addRead(double stamp, const std::vector<std::string>& uids);
-  void addOdometry(double stamp, const Pose2& odom_pose);
+  void addOdometry(double stamp, const PoseVector& odom_pose);
   // End of the input (offline twin): processes everything still waiting, in order.
   void flush();
   // Counts (and reports) an input the caller refused itself, e.g. a malformed message.
   void drop(const std::string& kind, const std::string& detail = "", std::uint64_t n = 1);
 
   const FloorLocalizer& localizer() const { return *localizer_; }
-  const rfid_sensor_model::DropCounters& drops() const { return drops_; }
+  const rfid_core::DropCounters& drops() const { return drops_; }
   std::size_t queued() const { return queue_.size(); }
   std::uint64_t timeJumps() const { return time_jumps_; }
   const FloorPipelineParams& params() const { return params_; }
@@ -80,7 +82,7 @@ class FloorPipeline {
   struct Input {
     double stamp;
     Kind kind;
-    Pose2 pose;
+    PoseVector pose;
     double value;
     std::vector<std::string> uids;
   };
@@ -97,14 +99,14 @@ class FloorPipeline {
   FloorPipelineParams params_;
   std::unique_ptr<FloorLocalizer> localizer_;
   std::deque<Input> queue_;  // sorted by (stamp, kind), arrival order among equals
-  rfid_sensor_model::TimeJumpDetector odometry_time_;
+  rfid_core::TimeJumpDetector odometry_time_;
   bool released_any_ = false;
   double released_stamp_ = 0.0;  // key of the last processed input
   Kind released_kind_ = kCoupling;
   bool have_odometry_ = false;
   double newest_odometry_ = 0.0;
   std::uint64_t time_jumps_ = 0;
-  rfid_sensor_model::DropCounters drops_;
+  rfid_core::DropCounters drops_;
   DropCallback on_drop_;
   StepCallback on_step_;
   ResetCallback on_reset_;

@@ -13,16 +13,24 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "rfid_core/ParameterTable.h"
 #include "rfid_floor_localizer/FloorMeasurementModel.h"
-#include "rfid_floor_localizer/Pose2.h"
+#include "rfid_core/Pose2.h"
 
 namespace rfid_floor_localizer {
+
+using rfid_core::compose;
+using rfid_core::inverse;
+using rfid_core::PoseVector;
+using rfid_core::rotation2;
+using rfid_core::wrapAngle;
 
 struct GlobalLocalizationParams {
   // Shortest odometry baseline between the two detections (m) that fixes the heading; a shorter one
   // starts over with the second tag as the first. Along a grid line the baseline from one tag's centre to
   // the next tag's first detection is only pitch − R = 0.15 m.
-  double min_baseline = 0.1;  // (0, 100]
+  double min_baseline = 0.1;
+  void addParameters(rfid_core::ParameterTable& table);
   void validate() const;
 };
 
@@ -32,15 +40,15 @@ class GlobalLocalization {
 
   // One poll with a known tag, with the robot's odometry pose (odom frame) at the poll. Returns true when
   // this detection completed the localization.
-  bool addDetection(const std::string& uid, const Eigen::Vector2d& tag_position, const Pose2& odom_pose);
+  bool addDetection(const std::string& uid, const Eigen::Vector2d& tag_position, const PoseVector& odom_pose);
   // A poll without a tag: ends the current run of detections of the first tag.
   void addNoTag();
   void reset();
 
   bool localized() const { return localized_; }
   // Valid once localized(): map -> odom, and the robot pose in the map at the completing detection.
-  const Pose2& mapFromOdom() const { return map_from_odom_; }
-  const Pose2& pose() const { return pose_; }
+  const PoseVector& mapFromOdom() const { return map_from_odom_; }
+  const PoseVector& pose() const { return pose_; }
   // Covariance of pose(): the area's Σ + R on the position, the resulting heading uncertainty.
   const Eigen::Matrix3d& covariance() const { return covariance_; }
   // Baseline (m) the heading came from.
@@ -55,8 +63,8 @@ class GlobalLocalization {
   int first_count_ = 0;
   bool first_run_open_ = false;
   bool localized_ = false;
-  Pose2 map_from_odom_ = Pose2::Zero();
-  Pose2 pose_ = Pose2::Zero();
+  PoseVector map_from_odom_ = PoseVector::Zero();
+  PoseVector pose_ = PoseVector::Zero();
   Eigen::Matrix3d covariance_ = Eigen::Matrix3d::Identity();
   double baseline_ = 0.0;
 };

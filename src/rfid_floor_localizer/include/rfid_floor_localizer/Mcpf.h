@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "rfid_core/ParameterTable.h"
 #include "rfid_floor_localizer/FloorEstimator.h"
 #include "rfid_floor_localizer/FloorMap.h"
 #include "rfid_floor_localizer/FloorMeasurementModel.h"
@@ -25,6 +26,7 @@ struct McpfParams {
   // than the model allows) cannot wipe out the whole particle set.
   double likelihood_floor = 1e-3;   // [0, 1)
   bool use_no_tag = true;           // weight polls without a tag (Algorithm 1, line 12)
+  void addParameters(rfid_core::ParameterTable& table, const std::string& prefix);
   void validate() const;
 };
 
@@ -35,13 +37,13 @@ class Mcpf : public FloorEstimator {
        const McpfParams& params = {});
 
   const char* name() const override { return "mcpf"; }
-  void initialize(const Pose2& pose, const Eigen::Matrix3d& covariance) override;
+  void initialize(const PoseVector& pose, const Eigen::Matrix3d& covariance) override;
   void step(const FloorStep& step) override;
   // Weighted mean (circular mean of the heading).
-  Pose2 pose() const override;
+  PoseVector pose() const override;
   Eigen::Matrix3d covariance() const override;
 
-  const std::vector<Pose2>& particles() const { return particles_; }
+  const std::vector<PoseVector>& particles() const { return particles_; }
   const std::vector<double>& weights() const { return weights_; }  // normalized
   double effectiveSampleSize() const;
   std::size_t resamplings() const { return resamplings_; }
@@ -56,8 +58,9 @@ class Mcpf : public FloorEstimator {
   const FloorMap& map_;
   McpfParams params_;
   std::mt19937_64 rng_;
-  std::vector<Pose2> particles_;
-  std::vector<Pose2> scratch_;
+  std::vector<PoseVector> particles_;
+  std::vector<PoseVector> scratch_;
+  std::vector<int> sources_;  // resampling's source index per new particle
   std::vector<double> weights_;
   std::vector<double> likelihood_;
   std::size_t resamplings_ = 0;

@@ -6,9 +6,16 @@
 #include <Eigen/Core>
 #include <random>
 
-#include "rfid_floor_localizer/Pose2.h"
+#include "rfid_core/ParameterTable.h"
+#include "rfid_core/Pose2.h"
 
 namespace rfid_floor_localizer {
+
+using rfid_core::compose;
+using rfid_core::inverse;
+using rfid_core::PoseVector;
+using rfid_core::rotation2;
+using rfid_core::wrapAngle;
 
 struct MecanumMotionParams {
   // Rows σ_x, σ_y, σ_θ; columns |Δx_R| (m), |Δy_R| (m), |Δθ_R| (rad), |Δφ_e| (rad); units follow the
@@ -22,7 +29,8 @@ struct MecanumMotionParams {
       0.3, 0.3, 0.1, 0.05).finished();
   // Floor on each σ (m, m, rad) so that a standing robot's covariance stays positive definite.
   Eigen::Vector3d sigma_min = Eigen::Vector3d(1e-5, 1e-5, 1e-5);
-  // Throws std::invalid_argument naming the bad entry (every entry must be finite and >= 0).
+  void addParameters(rfid_core::ParameterTable& table);
+  // Throws std::invalid_argument naming the bad entry (alpha finite and >= 0, sigma_min > 0).
   void validate() const;
 };
 
@@ -35,12 +43,12 @@ class MecanumMotionModel {
   explicit MecanumMotionModel(const MecanumMotionParams& params = {});
 
   // Eq. 7: f(x, u, w); the heading of the result is wrapped to (−π, π].
-  static Pose2 apply(const Pose2& x, const Increment& u, const Noise& w = Noise::Zero());
+  static PoseVector apply(const PoseVector& x, const Increment& u, const Noise& w = Noise::Zero());
   // Eq. 10: Φ = ∂f/∂x and W = ∂f/∂w at (x, u, w = 0).
-  static Matrix3 jacobianState(const Pose2& x, const Increment& u);
-  static Matrix3 jacobianNoise(const Pose2& x, const Increment& u);
+  static Matrix3 jacobianState(const PoseVector& x, const Increment& u);
+  static Matrix3 jacobianNoise(const PoseVector& x, const Increment& u);
   // Both Jacobians with one evaluation of the trigonometry (the filters' hot path).
-  static void jacobians(const Pose2& x, const Increment& u, Matrix3& phi, Matrix3& w);
+  static void jacobians(const PoseVector& x, const Increment& u, Matrix3& phi, Matrix3& w);
 
   // Eq. 5 (with the floor sigma_min).
   Eigen::Vector3d sigma(const Increment& u) const;

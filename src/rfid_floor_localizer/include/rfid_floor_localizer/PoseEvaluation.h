@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "rfid_sensor_model/ErrorStatistics.h"
-#include "rfid_sensor_model/TumTrajectory.h"
+#include "rfid_core/TumTrajectory.h"
 
 namespace rfid_floor_localizer {
 
@@ -23,7 +23,7 @@ struct PoseEvaluation {
   std::size_t outside_truth = 0;                // estimates outside the truth's time span (skipped)
 };
 
-PoseEvaluation evaluatePoses(const std::vector<rfid_sensor_model::StampedPose>& estimate,
-                             const std::vector<rfid_sensor_model::StampedPose>& truth);
+PoseEvaluation evaluatePoses(const std::vector<rfid_core::StampedPose>& estimate,
+                             const std::vector<rfid_core::StampedPose>& truth);
 
 }  // namespace rfid_floor_localizer

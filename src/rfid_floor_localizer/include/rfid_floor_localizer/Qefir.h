@@ -10,17 +10,19 @@
 
 #include <vector>
 
+#include "rfid_core/ParameterTable.h"
 #include "rfid_floor_localizer/FloorEstimator.h"
 #include "rfid_floor_localizer/Qekf.h"
 
 namespace rfid_floor_localizer {
 
 struct QefirParams {
-  int horizon = 200;  // N, steps; [2, 100000]
+  int horizon = 200;  // N, steps
   // The length unit (m) in which G_s = I and R = I hold. The EFIR ignores noise statistics, but G = I
   // still weighs position against heading by the units: in metres 1 m against 1 rad, in millimetres (the
   // paper's figures) 1 mm against 1 rad. In SI: G_s = diag(u², u², 1), R = u² I.
-  double length_unit = 1.0;  // (0, 1000]
+  double length_unit = 1.0;
+  void addParameters(rfid_core::ParameterTable& table, const std::string& prefix);
   void validate() const;
 };
 
@@ -29,9 +31,9 @@ class Qefir : public FloorEstimator {
   Qefir(const MecanumMotionModel& motion, const FloorMeasurementModel& measurement, const QefirParams& params = {});
 
   const char* name() const override { return "qefir"; }
-  void initialize(const Pose2& pose, const Eigen::Matrix3d& covariance) override;
+  void initialize(const PoseVector& pose, const Eigen::Matrix3d& covariance) override;
   void step(const FloorStep& step) override;
-  Pose2 pose() const override { return x_; }
+  PoseVector pose() const override { return x_; }
   // G of the last run scaled by the measurement variance (Σ of 𝒜): G is the covariance for R = I, Q = 0.
   // While bootstrapping, the QEKF's covariance.
   Eigen::Matrix3d covariance() const override;
@@ -47,9 +49,9 @@ class Qefir : public FloorEstimator {
   // steps_[i % N] is step i (1-based count of steps since initialize); estimates_[i % (N + 1)] the
   // estimate after step i, estimates_[0] the initial pose.
   std::vector<FloorStep> steps_;
-  std::vector<Pose2> estimates_;
+  std::vector<PoseVector> estimates_;
   std::size_t steps_seen_ = 0;
-  Pose2 x_ = Pose2::Zero();
+  PoseVector x_ = PoseVector::Zero();
   Eigen::Matrix3d g_ = Eigen::Matrix3d::Identity();
   double gain_scale_ = 1.0;
   Eigen::Matrix3d g_start_ = Eigen::Matrix3d::Identity();

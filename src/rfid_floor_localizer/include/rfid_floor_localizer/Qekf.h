@@ -15,9 +15,9 @@ class Qekf : public FloorEstimator {
   Qekf(const MecanumMotionModel& motion, const FloorMeasurementModel& measurement);
 
   const char* name() const override { return "qekf"; }
-  void initialize(const Pose2& pose, const Eigen::Matrix3d& covariance) override;
+  void initialize(const PoseVector& pose, const Eigen::Matrix3d& covariance) override;
   void step(const FloorStep& step) override;
-  Pose2 pose() const override { return x_; }
+  PoseVector pose() const override { return x_; }
   Eigen::Matrix3d covariance() const override { return p_; }
 
   // Detections whose predicted tag position was already inside 𝒜 (Algorithm 2, line 9).
@@ -26,7 +26,7 @@ class Qekf : public FloorEstimator {
  private:
   MecanumMotionModel motion_;
   FloorMeasurementModel measurement_;
-  Pose2 x_ = Pose2::Zero();
+  PoseVector x_ = PoseVector::Zero();
   Eigen::Matrix3d p_ = Eigen::Matrix3d::Identity();
   std::size_t predicted_detections_ = 0;
 };

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "rfid_floor_localizer/PoseEvaluation.h"
-#include "rfid_sensor_model/CommandLine.h"
+#include "rfid_core/CommandLine.h"
 
 using namespace rfid_floor_localizer;
 
@@ -32,7 +32,7 @@ void printSummary(const char* name, const rfid_sensor_model::ErrorStatistics& s,
 }  // namespace
 
 int main(int argc, char** argv) {
-  rfid_sensor_model::CommandLine cl("evaluate_poses",
+  rfid_core::CommandLine cl("evaluate_poses",
                                     "position and heading errors of an estimate against the truth (no alignment)");
   cl.option("estimate", "estimated trajectory (TUM)", "", true);
   cl.option("truth", "true trajectory (TUM, e.g. <bag>.truth.tum)", "", true);
@@ -59,11 +59,11 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    auto estimate = rfid_sensor_model::readTum(estimate_path);
-    const auto truth = rfid_sensor_model::readTum(truth_path);
+    auto estimate = rfid_core::readTum(estimate_path);
+    const auto truth = rfid_core::readTum(truth_path);
     if (!estimate.empty() && skip > 0.0) {
       const double t0 = estimate.front().stamp + skip;
-      std::vector<rfid_sensor_model::StampedPose> kept;
+      std::vector<rfid_core::StampedPose> kept;
       for (const auto& p : estimate) {
         if (p.stamp >= t0) kept.push_back(p);
       }

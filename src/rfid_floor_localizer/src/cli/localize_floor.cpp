@@ -19,33 +19,31 @@
 
 #include "rfid_floor_localizer/FloorLocalizerConfig.h"
 #include "rfid_floor_localizer/FloorPipeline.h"
-#include "rfid_sensor_model/CommandLine.h"
-#include "rfid_sensor_model/ProgressBar.h"
-#include "rfid_sensor_model/TumTrajectory.h"
+#include "rfid_core/CommandLine.h"
+#include "rfid_core/ProgressBar.h"
+#include "rfid_core/TumTrajectory.h"
 #include "rfid_sensor_model/ros/BagTfBuffer.h"
 #include "rfid_sensor_model/ros/InventoryConversion.h"
+#include "rfid_core/ros/PoseConversion.h"
 
 using namespace rfid_floor_localizer;
 
 int main(int argc, char** argv) {
-  rfid_sensor_model::CommandLine cl(
+  rfid_core::CommandLine cl(
       "localize_floor",
       "MCPF, QEKF and QEFIR on a bag (offline twin of the rfid_floor_localizer node); writes\n"
       "<prefix>.<estimator>.tum, one pose per odometry step after the global localization.");
   cl.option("bag", "input bag (odometry, floor reads, coupling error, tf)", "", true);
-  cl.option("floor", "floor map YAML (default: floor_map of --config)");
   cl.option("out", "output prefix", "", true);
-  cl.option("config", "parameters YAML with the node's keys (config/floor_localizer.yaml)");
-  cl.option("estimators", "comma list of mcpf, qekf, qefir (default: the config's)");
-  cl.option("seed", "MCPF seed (default: the config's)");
-  cl.option("horizon", "QEFIR horizon N (default: the config's)");
-  cl.option("particles", "MCPF particles (default: the config's)");
+  cl.option("config", "the node's parameter file (config/floor_localizer.yaml); flags override it");
   cl.option("odom-topic", "odometry topic", "/odom");
   cl.option("reads-topic", "floor reads topic", "/rfid/floor_reads");
   cl.option("coupling-topic", "Mecanum coupling error topic", "/odom_coupling_error");
-  cl.flag("no-coupling", "ignore the coupling error (dphi_e = 0)");
   cl.flag("quiet", "no progress bar and no summary");
+  // Defaults, then the node's parameter file (--config), then single flags: the node's table throughout.
   FloorLocalizerConfig config;
+  const rfid_core::ParameterTable table = config.table();
+  table.declareFlags(cl);
   std::string bag_path, out_prefix, odom_topic, reads_topic, coupling_topic;
   bool quiet = false;
   try {
@@ -59,18 +57,14 @@ int main(int argc, char** argv) {
     reads_topic = cl.get("reads-topic");
     coupling_topic = cl.get("coupling-topic");
     quiet = cl.given("quiet");
-    if (cl.given("config")) config = loadFloorLocalizerConfig(cl.get("config"));
-    if (cl.given("estimators")) {
-      config.localizer.estimators = cl.getList("estimators");
-      const auto& e = config.localizer.estimators;
-      if (!e.empty() && std::find(e.begin(), e.end(), config.primary) == e.end()) config.primary = e.front();
+    if (cl.given("config")) config = loadFloorLocalizerConfig(cl.get("config"), config);
+    table.applyFlags(cl);
+    // Running a subset without its primary (--estimators qefir): the first one runs tf, as the node would be told.
+    const auto& e = config.localizer.estimators;
+    if (!cl.given("primary") && !e.empty() && std::find(e.begin(), e.end(), config.primary) == e.end()) {
+      config.primary = e.front();
     }
-    if (cl.given("seed")) config.localizer.mcpf.seed = static_cast<std::uint64_t>(cl.getInt("seed", 0, 2147483647));
-    if (cl.given("horizon")) config.localizer.qefir.horizon = static_cast<int>(cl.getInt("horizon", 2, 100000));
-    if (cl.given("particles")) config.localizer.mcpf.particles = static_cast<int>(cl.getInt("particles", 10, 1000000));
-    if (cl.given("no-coupling")) config.use_coupling_error = false;
-    if (cl.given("floor")) config.floor_map = cl.get("floor");
-    if (config.floor_map.empty()) throw std::invalid_argument("localize_floor: --floor (or floor_map in --config) is required");
+    if (config.floor_map.empty()) throw std::invalid_argument("localize_floor: --floor-map (or floor_map in --config) is required");
     config.validate();
   } catch (const std::exception& e) {
     std::cerr << e.what() << "\n" << cl.help();
@@ -96,12 +90,12 @@ int main(int argc, char** argv) {
     }
 
     FloorPipeline pipeline(map, config.detectionArea(), config.localizer, config.pipeline);
-    std::vector<std::vector<rfid_sensor_model::StampedPose>> out(pipeline.localizer().estimators().size());
+    std::vector<std::vector<rfid_core::StampedPose>> out(pipeline.localizer().estimators().size());
     pipeline.onStep([&](double stamp, bool) {
       const auto& estimators = pipeline.localizer().estimators();
       for (std::size_t k = 0; k < out.size(); ++k) {
-        const Pose2 x = estimators[k]->pose();
-        rfid_sensor_model::StampedPose s;
+        const PoseVector x = estimators[k]->pose();
+        rfid_core::StampedPose s;
         s.stamp = stamp;
         s.position = Eigen::Vector3d(x.x(), x.y(), 0.0);
         s.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(x.z(), Eigen::Vector3d::UnitZ()));
@@ -116,14 +110,14 @@ int main(int argc, char** argv) {
     std::vector<std::string> topics = {odom_topic, reads_topic};
     if (config.use_coupling_error) topics.push_back(coupling_topic);
     rosbag::View view(bag, rosbag::TopicQuery(topics));
-    rfid_sensor_model::ProgressBar progress("localize_floor", static_cast<long long>(view.size()));
+    rfid_core::ProgressBar progress("localize_floor", static_cast<long long>(view.size()));
     const auto start = std::chrono::steady_clock::now();
     long long i = 0;
     for (const rosbag::MessageInstance& m : view) {
       if (m.getTopic() == odom_topic) {
         if (auto o = m.instantiate<nav_msgs::Odometry>()) {
           const auto& p = o->pose.pose;
-          pipeline.addOdometry(o->header.stamp.toSec(), Pose2(p.position.x, p.position.y, tf2::getYaw(p.orientation)));
+          pipeline.addOdometry(o->header.stamp.toSec(), PoseVector(p.position.x, p.position.y, rfid_core::yawOf(p.orientation)));
         }
       } else if (m.getTopic() == reads_topic) {
         if (auto inv = m.instantiate<rfid_msgs::Inventory>()) {
@@ -147,7 +141,7 @@ int main(int argc, char** argv) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const auto& estimators = pipeline.localizer().estimators();
     for (std::size_t k = 0; k < out.size(); ++k) {
-      rfid_sensor_model::writeTum(out_prefix + "." + estimators[k]->name() + ".tum", out[k]);
+      rfid_core::writeTum(out_prefix + "." + estimators[k]->name() + ".tum", out[k]);
     }
     if (!quiet) {
       const FloorLocalizerCounters& c = pipeline.localizer().counters();
@@ -157,7 +151,7 @@ int main(int argc, char** argv) {
                   static_cast<unsigned long long>(pipeline.timeJumps()));
       const FloorLocalizer& loc = pipeline.localizer();
       if (loc.localized()) {
-        const Pose2 g = loc.globalLocalization().pose();
+        const PoseVector g = loc.globalLocalization().pose();
         std::printf("  global localization at (%.3f, %.3f, %.1f deg), baseline %.3f m\n", g.x(), g.y(),
                     g.z() * 180.0 / M_PI, loc.globalLocalization().baseline());
       } else {

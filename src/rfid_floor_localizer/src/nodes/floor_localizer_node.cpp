@@ -1,6 +1,6 @@
 // ROS node around the core FloorLocalizer: /odom (+ /odom_coupling_error) and /rfid/floor_reads in,
 // /rfid_floor/<estimator>/pose, the MCPF particles, tf map -> odom (primary estimator), the floor tags as
-// markers and what was dropped (rfid_sensor_model::NodeDiagnostics) as diagnostics out. Parameters:
+// markers and what was dropped (rfid_core::NodeDiagnostics) as diagnostics out. Parameters:
 // config/floor_localizer.yaml. The inputs go through FloorPipeline, the same processing order as the offline
 // twin (localize_floor), so that a replayed bag gives the twin's poses; a jump back in time (rosbag play
 // --loop) resets the estimators there.
@@ -25,101 +25,21 @@
 #include "rfid_floor_localizer/FloorLocalizerConfig.h"
 #include "rfid_floor_localizer/FloorPipeline.h"
 #include "rfid_sensor_model/ros/InventoryConversion.h"
-#include "rfid_sensor_model/ros/NodeDiagnostics.h"
-#include "rfid_sensor_model/ros/ParamCheck.h"
+#include "rfid_core/ros/NodeDiagnostics.h"
+#include "rfid_core/ros/ParameterReading.h"
+#include "rfid_core/ros/PoseConversion.h"
 
 namespace rfid_floor_localizer {
 namespace {
 
-using rfid_sensor_model::readParam;
 
-geometry_msgs::Quaternion yawQuaternion(double yaw) {
-  geometry_msgs::Quaternion q;
-  q.z = std::sin(0.5 * yaw);
-  q.w = std::cos(0.5 * yaw);
-  return q;
-}
+using rfid_core::yawQuaternion;
 
-// Reads every key of config/floor_localizer.yaml from the private namespace (defaults: the core structs).
+// Reads every parameter of the table (config/floor_localizer.yaml documents each) from the private namespace.
 FloorLocalizerConfig readConfig(const ros::NodeHandle& pnh) {
   FloorLocalizerConfig c;
-  FloorLocalizerParams& p = c.localizer;
-  std::string list;
-  if (pnh.getParam("estimators", list)) {
-    p.estimators = splitEstimatorList(list);
-  } else {
-    p.estimators = readParam<std::vector<std::string>>(pnh, "estimators", p.estimators);
-  }
-  c.primary = rfid_sensor_model::readParamChoice(pnh, "primary", c.primary, {"mcpf", "qekf", "qefir"});
-  p.mcpf.seed = static_cast<std::uint64_t>(readParam<int>(pnh, "seed", static_cast<int>(p.mcpf.seed), 0, 2147483647));
-  c.floor_map = readParam<std::string>(pnh, "floor_map", c.floor_map);
-  c.antenna_frame = readParam<std::string>(pnh, "antenna_frame", c.antenna_frame);
-  c.base_frame = readParam<std::string>(pnh, "base_frame", c.base_frame);
-  c.odom_frame = readParam<std::string>(pnh, "odom_frame", c.odom_frame);
-  c.map_frame = readParam<std::string>(pnh, "map_frame", c.map_frame);
-  c.detection_radius = readParam<double>(pnh, "detection_radius", c.detection_radius, 1e-3, 1.0);
-  XmlRpc::XmlRpcValue polygon;
-  if (pnh.getParam("detection_polygon", polygon)) {
-    auto number = [](XmlRpc::XmlRpcValue& v, bool& ok) {
-      if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) return static_cast<double>(v);
-      if (v.getType() == XmlRpc::XmlRpcValue::TypeInt) return static_cast<double>(static_cast<int>(v));
-      ok = false;
-      return 0.0;
-    };
-    bool ok = polygon.getType() == XmlRpc::XmlRpcValue::TypeArray;
-    for (int i = 0; ok && i < polygon.size(); ++i) {
-      ok = polygon[i].getType() == XmlRpc::XmlRpcValue::TypeArray && polygon[i].size() == 2;
-      if (ok) c.detection_polygon.emplace_back(number(polygon[i][0], ok), number(polygon[i][1], ok));
-    }
-    if (!ok || (!c.detection_polygon.empty() && c.detection_polygon.size() < 3)) {
-      rfid_sensor_model::failParam(pnh, "detection_polygon", "must be [] or a list of >= 3 [x, y] vertices (m)");
-    }
-  }
-  p.measurement.latency = readParam<double>(pnh, "latency", p.measurement.latency, 0.0, 1.0);
-  p.measurement.tag_placement_sigma = readParam<double>(pnh, "tag_placement_sigma", p.measurement.tag_placement_sigma, 0.0, 0.1);
-  p.measurement.detection_probability =
-      readParam<double>(pnh, "detection_probability", p.measurement.detection_probability, 1e-6, 1.0);
-  p.measurement.edge_sigma_min = readParam<double>(pnh, "edge_sigma_min", p.measurement.edge_sigma_min, 1e-6, 0.1);
-  std::vector<double> alpha(p.motion.alpha.data(), p.motion.alpha.data() + 12);
-  for (int i = 0; i < 12; ++i) alpha[static_cast<std::size_t>(i)] = p.motion.alpha(i / 4, i % 4);
-  alpha = readParam<std::vector<double>>(pnh, "motion_alpha", alpha);
-  if (alpha.size() != 12) rfid_sensor_model::failParam(pnh, "motion_alpha", "needs 12 numbers (3 x 4, row-major)");
-  for (int i = 0; i < 12; ++i) {
-    if (!(alpha[static_cast<std::size_t>(i)] >= 0.0)) rfid_sensor_model::failParam(pnh, "motion_alpha", "entries must be >= 0");
-    p.motion.alpha(i / 4, i % 4) = alpha[static_cast<std::size_t>(i)];
-  }
-  std::vector<double> smin = readParam<std::vector<double>>(
-      pnh, "motion_sigma_min", {p.motion.sigma_min.x(), p.motion.sigma_min.y(), p.motion.sigma_min.z()});
-  if (smin.size() != 3 || !(smin[0] > 0 && smin[1] > 0 && smin[2] > 0)) {
-    rfid_sensor_model::failParam(pnh, "motion_sigma_min", "needs 3 numbers > 0");
-  }
-  p.motion.sigma_min = Eigen::Vector3d(smin[0], smin[1], smin[2]);
-  c.use_coupling_error = readParam<bool>(pnh, "use_coupling_error", c.use_coupling_error);
-  p.mcpf.particles = readParam<int>(pnh, "mcpf_particles", p.mcpf.particles, 10, 1000000);
-  p.mcpf.resample_threshold = readParam<double>(pnh, "mcpf_resample_threshold", p.mcpf.resample_threshold, 1e-6, 1.0);
-  p.mcpf.likelihood_floor = readParam<double>(pnh, "mcpf_likelihood_floor", p.mcpf.likelihood_floor, 0.0, 0.999999);
-  p.mcpf.use_no_tag = readParam<bool>(pnh, "mcpf_use_no_tag", p.mcpf.use_no_tag);
-  p.qefir.horizon = readParam<int>(pnh, "qefir_horizon", p.qefir.horizon, 2, 100000);
-  p.qefir.length_unit = readParam<double>(pnh, "qefir_length_unit", p.qefir.length_unit, 1e-6, 1000.0);
-  p.global.min_baseline = readParam<double>(pnh, "min_baseline", p.global.min_baseline, 1e-3, 100.0);
-  p.max_translation_step = readParam<double>(pnh, "max_translation_step", p.max_translation_step, 1e-3, 100.0);
-  p.max_rotation_step = readParam<double>(pnh, "max_rotation_step", p.max_rotation_step, 1e-3, M_PI);
-  c.pipeline.reorder_delay = readParam<double>(pnh, "reorder_delay", c.pipeline.reorder_delay, 0.0, 10.0);
-  c.pipeline.time_jump_tolerance =
-      readParam<double>(pnh, "time_jump_tolerance", c.pipeline.time_jump_tolerance, 1e-3, 3600.0);
-  c.publish_particles = readParam<bool>(pnh, "publish_particles", c.publish_particles);
-  c.publish_tf = readParam<bool>(pnh, "publish_tf", c.publish_tf);
-  c.particles_period = readParam<double>(pnh, "particles_period", c.particles_period, 0.0, 60.0);
-  c.marker_period = readParam<double>(pnh, "marker_period", c.marker_period, 0.0, 3600.0);
-  c.antenna_tf_timeout = readParam<double>(pnh, "antenna_tf_timeout", c.antenna_tf_timeout, 0.0, 600.0);
-  c.transform_tolerance = readParam<double>(pnh, "transform_tolerance", c.transform_tolerance, 0.0, 10.0);
-  c.future_tolerance = readParam<double>(pnh, "future_tolerance", c.future_tolerance, 0.0, 3600.0);
-  if (c.floor_map.empty()) rfid_sensor_model::failParam(pnh, "floor_map", "is required (path of the floor map YAML)");
-  try {
-    c.validate();
-  } catch (const std::invalid_argument& e) {
-    rfid_sensor_model::failParam(pnh, "", e.what());
-  }
+  rfid_core::readConfig(pnh, c);
+  if (c.floor_map.empty()) rfid_core::failParam(pnh, "floor_map", "is required (path of the floor map YAML)");
   return c;
 }
 
@@ -134,7 +54,7 @@ class FloorLocalizerNode {
     try {
       map_ = std::make_unique<FloorMap>(FloorMap::loadYaml(config_.floor_map));
     } catch (const std::exception& e) {
-      rfid_sensor_model::failParam(pnh, "floor_map", e.what());
+      rfid_core::failParam(pnh, "floor_map", e.what());
     }
     for (const std::string& e : config_.localizer.estimators) {
       // 1 s of poses at 100 Hz odometry: a slow subscriber (rospy) loses none while it catches up.
@@ -194,7 +114,7 @@ class FloorLocalizerNode {
     pipeline_->onDrop([this](const std::string& kind, const std::string& detail) { diagnostics_.drop(kind, detail); });
     pipeline_->onStep([this](double stamp, bool first) { onStep(stamp, first); });
     pipeline_->onReset([this](double from, double to) { onReset(from, to); });
-    const Pose2& o = params.measurement.antenna_offset;
+    const PoseVector& o = params.measurement.antenna_offset;
     ROS_INFO("rfid_floor_localizer: antenna at (%.3f, %.3f, %.1f deg) in %s", o.x(), o.y(), o.z() * 180 / M_PI,
              config_.base_frame.c_str());
     return true;
@@ -237,7 +157,7 @@ class FloorLocalizerNode {
     // The exact stamp to publish the poses of this step with (the pipeline works in seconds).
     stamps_.emplace_back(msg->header.stamp.toSec(), msg->header.stamp);
     while (stamps_.size() > 10000) stamps_.pop_front();
-    pipeline_->addOdometry(msg->header.stamp.toSec(), Pose2(p.position.x, p.position.y, tf2::getYaw(p.orientation)));
+    pipeline_->addOdometry(msg->header.stamp.toSec(), PoseVector(p.position.x, p.position.y, rfid_core::yawOf(p.orientation)));
   }
 
   ros::Time stampOf(double seconds) {
@@ -251,7 +171,7 @@ class FloorLocalizerNode {
   void onStep(double seconds, bool first) {
     const FloorLocalizer& loc = pipeline_->localizer();
     if (first) {
-      const Pose2 g = loc.globalLocalization().pose();
+      const PoseVector g = loc.globalLocalization().pose();
       ROS_INFO("rfid_floor_localizer: global localization at (%.3f, %.3f, %.1f deg)", g.x(), g.y(), g.z() * 180 / M_PI);
     }
     const ros::Time stamp = stampOf(seconds);
@@ -275,7 +195,7 @@ class FloorLocalizerNode {
     geometry_msgs::PoseWithCovarianceStamped m;
     m.header.stamp = stamp;
     m.header.frame_id = config_.map_frame;
-    const Pose2 x = e.pose();
+    const PoseVector x = e.pose();
     m.pose.pose.position.x = x.x();
     m.pose.pose.position.y = x.y();
     m.pose.pose.orientation = yawQuaternion(x.z());
@@ -291,7 +211,7 @@ class FloorLocalizerNode {
     const FloorLocalizer& loc = pipeline_->localizer();
     const FloorEstimator* primary = loc.estimator(config_.primary);
     if (primary == nullptr) return;
-    const Pose2 t = loc.mapFromOdom(*primary);
+    const PoseVector t = loc.mapFromOdom(*primary);
     geometry_msgs::TransformStamped m;
     // Valid a little beyond the newest odometry, as amcl does, so that map -> base_link resolves there: the
     // step is reorder_delay behind the newest odometry.
@@ -316,7 +236,7 @@ class FloorLocalizerNode {
     a.header.frame_id = config_.map_frame;
     a.poses.resize(mcpf->particles().size());
     for (std::size_t i = 0; i < a.poses.size(); ++i) {
-      const Pose2& x = mcpf->particles()[i];
+      const PoseVector& x = mcpf->particles()[i];
       a.poses[i].position.x = x.x();
       a.poses[i].position.y = x.y();
       a.poses[i].orientation = yawQuaternion(x.z());
@@ -359,7 +279,7 @@ class FloorLocalizerNode {
     return s.str();
   }
 
-  // The node's own values; the dropped_<kind> counters are added by NodeDiagnostics.
+  // The node's own values; the dropped_<kind> counters are added by rfid_core::NodeDiagnostics.
   void status(diagnostic_updater::DiagnosticStatusWrapper& stat) {
     if (!pipeline_) {
       stat.mergeSummary(diagnostic_msgs::DiagnosticStatus::WARN,
@@ -387,7 +307,7 @@ class FloorLocalizerNode {
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
-  rfid_sensor_model::NodeDiagnostics diagnostics_;
+  rfid_core::NodeDiagnostics diagnostics_;
   std::map<std::string, ros::Publisher> pose_pubs_;
   ros::Publisher particles_pub_, markers_pub_;
   ros::Subscriber odom_sub_, reads_sub_, coupling_sub_;
@@ -402,16 +322,11 @@ class FloorLocalizerNode {
 }  // namespace rfid_floor_localizer
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "rfid_floor_localizer");
-  ros::NodeHandle nh, pnh("~");
-  try {
+  rfid_floor_localizer::FloorLocalizerConfig defaults;
+  if (rfid_core::printParametersIfAsked(argc, argv, defaults.table())) return 0;
+  return rfid_core::runNode(argc, argv, "rfid_floor_localizer", [](ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     rfid_floor_localizer::FloorLocalizerNode node(nh, pnh);
     ros::spin();
-  } catch (const rfid_sensor_model::ParamError&) {
-    return 1;  // already reported with ROS_FATAL
-  } catch (const std::exception& e) {
-    ROS_FATAL_STREAM("rfid_floor_localizer: " << e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

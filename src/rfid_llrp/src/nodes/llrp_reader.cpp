@@ -7,8 +7,9 @@
 #include "rfid_llrp/LlrpClient.h"
 #include "rfid_llrp/LlrpTypes.h"
 #include "rfid_sensor_model/ReaderClockCheck.h"
-#include "rfid_sensor_model/ros/NodeDiagnostics.h"
-#include "rfid_sensor_model/ros/ParamCheck.h"
+#include "rfid_core/ros/NodeDiagnostics.h"
+#include "rfid_core/ros/ParameterReading.h"
+#include "rfid_llrp/LlrpReaderConfig.h"
 
 #include <ros/ros.h>
 #include <rfid_msgs/Inventory.h>
@@ -21,74 +22,32 @@
 #include <thread>
 
 using namespace rfid_llrp;
-using rfid_sensor_model::failParam;
-using rfid_sensor_model::NodeDiagnostics;
-using rfid_sensor_model::ParamError;
+using rfid_core::NodeDiagnostics;
+using rfid_core::ParamError;
 using rfid_sensor_model::ReaderClockCheck;
-using rfid_sensor_model::readParam;
-using rfid_sensor_model::readParamChoice;
 
 namespace {
-
-std::string nonEmpty(const ros::NodeHandle& pnh, const std::string& name, const std::string& default_value) {
-  const std::string value = readParam<std::string>(pnh, name, default_value);
-  if (value.empty()) failParam(pnh, name, "must not be empty");
-  return value;
-}
 
 class LlrpReaderNode {
  public:
   LlrpReaderNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
-    LlrpClientConfig c;
-    c.host = readParam<std::string>(pnh, "host", "");
-    if (c.host.empty()) failParam(pnh, "host", "is required: the reader's host name or IP address");
-    c.port = static_cast<std::uint16_t>(readParam<int>(pnh, "port", kDefaultPort, 1, 65535));
-    const auto ports = readParam<std::vector<int>>(pnh, "antenna_ports", {1});
-    const auto frames = readParam<std::vector<std::string>>(pnh, "antenna_frames", {"rfid_antenna"});
-    if (ports.empty()) failParam(pnh, "antenna_ports", "must name at least one port");
-    if (ports.size() != frames.size()) {
-      failParam(pnh, "antenna_frames", "has " + std::to_string(frames.size()) + " entries, antenna_ports " +
-                                           std::to_string(ports.size()) + ": one frame per port");
+    LlrpReaderConfig settings;
+    rfid_core::readConfig(pnh, settings);
+    const LlrpClientConfig c = settings.clientConfig();
+    for (std::size_t i = 0; i < settings.antenna_ports.size(); ++i) {
+      antennas_.push_back({static_cast<std::uint16_t>(settings.antenna_ports[i]), settings.antenna_frames[i]});
     }
-    c.antennas.clear();
-    for (std::size_t i = 0; i < ports.size(); ++i) {
-      if (ports[i] < 1 || ports[i] > 65535) {
-        failParam(pnh, "antenna_ports", "value " + std::to_string(ports[i]) + " is outside the allowed range [1, 65535]");
-      }
-      if (frames[i].empty()) failParam(pnh, "antenna_frames", "must not contain an empty frame name");
-      for (std::size_t j = 0; j < i; ++j) {
-        if (ports[j] == ports[i]) failParam(pnh, "antenna_ports", "names port " + std::to_string(ports[i]) + " twice");
-        if (frames[j] == frames[i]) failParam(pnh, "antenna_frames", "names '" + frames[i] + "' twice");
-      }
-      c.antennas.push_back(static_cast<std::uint16_t>(ports[i]));
-      antennas_.push_back({static_cast<std::uint16_t>(ports[i]), frames[i]});
-    }
-    const double tx = readParam<double>(pnh, "tx_power", 0.0, 0.0, 40.0);
-    c.tx_power_dbm = tx == 0.0 ? std::nan("") : tx;
-    c.round_duration_s = readParam<double>(pnh, "round_duration", 0.5, 0.01, 60.0);
-    c.session = readParam<int>(pnh, "session", 1, -1, 3);
-    c.tag_population = readParam<int>(pnh, "tag_population", 32, 1, 65535);
-    c.impinj_extensions = readParamChoice(pnh, "impinj_extensions", "auto", {"auto", "on", "off"});
-    c.impinj_search_mode = readParam<int>(pnh, "impinj_search_mode", 2, 0, 3);
-    c.reset_to_factory_default = readParam<bool>(pnh, "reset_to_factory_default", true);
-    c.keepalive_s = readParam<double>(pnh, "keepalive", 5.0, 0.0, 3600.0);
-    c.connect_timeout_s = readParam<double>(pnh, "connect_timeout", 5.0, 0.1, 600.0);
-    c.response_timeout_s = readParam<double>(pnh, "response_timeout", 5.0, 0.1, 600.0);
-    c.reconnect_min_s = readParam<double>(pnh, "reconnect_min", 0.5, 0.01, 600.0);
-    c.reconnect_max_s = readParam<double>(pnh, "reconnect_max", 8.0, c.reconnect_min_s, 3600.0);
-    c.round_grace_s = readParam<double>(pnh, "round_grace", 0.3, 0.0, 60.0);
-    c.rospec_id = static_cast<std::uint32_t>(readParam<int>(pnh, "rospec_id", 1, 1, 2147483647));
-    reader_clock_ = readParamChoice(pnh, "clock", "offset", {"offset", "reader"}) == "reader";
-    const double skew = readParam<double>(pnh, "max_clock_skew", 5.0, 0.001, 1e6);
-    const int reanchor = readParam<int>(pnh, "clock_reanchor_rounds", 20, 1, 1000000);
-    base_frame_ = nonEmpty(pnh, "base_frame", "base_link");
-    reader_ = nonEmpty(pnh, "reader", "llrp_reader");
-    const std::string output = nonEmpty(pnh, "output_topic", "/rfid/inventory");
-    const double diagnostics_period = readParam<double>(pnh, "diagnostics_period", 1.0, 0.1, 60.0);
+    reader_clock_ = settings.clock == "reader";
+    const double skew = settings.max_clock_skew;
+    const int reanchor = settings.clock_reanchor_rounds;
+    base_frame_ = settings.base_frame;
+    reader_ = settings.reader;
+    const std::string output = settings.output_topic;
+    const double diagnostics_period = settings.diagnostics_period;
     config_ = c;
 
     clock_check_ = std::make_unique<ReaderClockCheck>(skew, reanchor);
-    diagnostics_ = std::make_unique<NodeDiagnostics>(
+    diagnostics_ = std::make_unique<rfid_core::NodeDiagnostics>(
         nh, pnh, reader_, "llrp reader", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { status(s); },
         diagnostics_period);
     for (const char* kind : {"round_from_past", "round_from_future", "no_clock", "unknown_antenna_port", "empty_epc",
@@ -224,7 +183,7 @@ class LlrpReaderNode {
   std::atomic<float> tx_power_{std::nanf("")};
   std::atomic<bool> impinj_{false};
   std::unique_ptr<ReaderClockCheck> clock_check_;
-  std::unique_ptr<NodeDiagnostics> diagnostics_;
+  std::unique_ptr<rfid_core::NodeDiagnostics> diagnostics_;
   ros::Publisher pub_;
   std::unique_ptr<LlrpClient> client_;
   std::atomic<bool> stop_{false};
@@ -240,16 +199,11 @@ class LlrpReaderNode {
 }  // namespace
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "llrp_reader");
-  ros::NodeHandle nh, pnh("~");
-  try {
+  LlrpReaderConfig defaults;
+  if (rfid_core::printParametersIfAsked(argc, argv, defaults.table())) return 0;
+  return rfid_core::runNode(argc, argv, "llrp_reader", [](ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     LlrpReaderNode node(nh, pnh);
     ros::spin();
-  } catch (const ParamError&) {
-    return 2;
-  } catch (const std::exception& e) {
-    ROS_FATAL_STREAM("llrp_reader: " << e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "rfid_core/ParameterTable.h"
 #include "rfid_sensor_model/InventoryRound.h"
 
 namespace rfid_sensor_model {
@@ -19,7 +20,9 @@ struct InventoryGrouperParams {
   std::string reader = "unknown";
   std::vector<std::string> antennas{"rfid_antenna"};  // queried in every round; reads must name one
   bool emit_empty_rounds = false;
-  int max_empty_rounds = 1000;            // per gap, in [0, 1e6]: a long pause does not flood the output
+  int max_empty_rounds = 1000;            // per gap: a long pause does not flood the output
+  // The grouping parameters (with the node's names: antennas is antenna_frames) and their ranges.
+  void addParameters(rfid_core::ParameterTable& table);
   // Throws std::invalid_argument naming the parameter and its allowed range.
   void validate() const;
 };

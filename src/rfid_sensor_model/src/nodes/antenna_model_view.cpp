@@ -14,7 +14,8 @@
 #include <cstring>
 
 #include "rfid_sensor_model/AntennaModelFile.h"
-#include "rfid_sensor_model/ros/ParamCheck.h"
+#include "rfid_core/ros/ParameterReading.h"
+#include "rfid_sensor_model/AntennaModelViewConfig.h"
 
 using namespace rfid_sensor_model;
 
@@ -70,27 +71,19 @@ sensor_msgs::PointCloud2 toCloud(const AntennaModel& model, const std::string& f
 }  // namespace
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "antenna_model_view");
-  ros::NodeHandle nh, pnh("~");
-  try {
-    const std::string path = readParam<std::string>(pnh, "model", "");
-    if (path.empty()) failParam(pnh, "model", "is required (path of an antenna model file)");
-    const std::string frame = readParam<std::string>(pnh, "frame_id", "rfid_antenna_top");
-    const double min_probability = readParam<double>(pnh, "min_probability", 0.05, 0.0, 1.0);
-    const std::string topic = readParam<std::string>(pnh, "topic", "antenna_model");
-    const AntennaModel model = loadAntennaModel(path);
-    ros::Publisher pub = nh.advertise<sensor_msgs::PointCloud2>(topic, 1, true);
-    const sensor_msgs::PointCloud2 cloud = toCloud(model, frame, min_probability);
+  AntennaModelViewConfig config;
+  if (rfid_core::printParametersIfAsked(argc, argv, config.table())) return 0;
+  return rfid_core::runNode(argc, argv, "antenna_model_view", [&config](ros::NodeHandle& nh, ros::NodeHandle& pnh) {
+    rfid_core::readParameters(pnh, config.table());
+    if (config.model.empty()) rfid_core::failParam(pnh, "model", "is required (path of an antenna model file)");
+    const AntennaModel model = loadAntennaModel(config.model);
+    ros::Publisher pub = nh.advertise<sensor_msgs::PointCloud2>(config.topic, 1, true);
+    const sensor_msgs::PointCloud2 cloud = toCloud(model, config.frame_id, config.min_probability);
     pub.publish(cloud);
-    ROS_INFO_STREAM("antenna_model_view: " << path << ": " << cloud.width << " of " << model.cellCount()
-                                           << " cells with p(d) >= " << min_probability << " on "
-                                           << pub.getTopic() << " in " << frame);
+    ROS_INFO_STREAM("antenna_model_view: " << config.model << ": " << cloud.width << " of " << model.cellCount()
+                                           << " cells with p(d) >= " << config.min_probability << " on "
+                                           << pub.getTopic() << " in " << config.frame_id);
     ros::spin();
-  } catch (const ParamError&) {
-    return 2;
-  } catch (const std::exception& e) {
-    ROS_FATAL_STREAM("antenna_model_view: " << e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

@@ -2,13 +2,13 @@
 // one with rfid_msgs/Inventory rounds (other topics copied), e.g. to feed a real recording to map_tags.
 #include <iostream>
 
-#include "rfid_sensor_model/CommandLine.h"
+#include "rfid_core/CommandLine.h"
 #include "rfid_sensor_model/ros/MercuryBagConversion.h"
 
 using namespace rfid_sensor_model;
 
 int main(int argc, char** argv) {
-  CommandLine cl("convert_mercury_bag",
+  rfid_core::CommandLine cl("convert_mercury_bag",
                  "Groups single Mercury API reads (std_msgs/String) into rfid_msgs/Inventory rounds by a time\n"
                  "window, exactly as the inventory_adapter node does live, and writes a new bag.");
   cl.option("in", "input bag", "", true);
@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
     o.grouper.emit_empty_rounds = cl.given("emit-empty-rounds");
     o.min_rssi = cl.getDouble("min-rssi", -300.0, 100.0);
     o.max_rssi = cl.getDouble("max-rssi", -300.0, 100.0);
-    if (!(o.max_rssi > o.min_rssi)) throw CommandLineError("convert_mercury_bag: --max-rssi must exceed --min-rssi");
+    if (!(o.max_rssi > o.min_rssi)) throw rfid_core::CommandLineError("convert_mercury_bag: --max-rssi must exceed --min-rssi");
     o.check_reader_clock = !cl.given("no-clock-check");
     o.max_clock_skew = cl.getDouble("max-clock-skew", 0.001, 1e6);
     o.clock_reanchor_reads = static_cast<int>(cl.getInt("clock-reanchor-reads", 1, 1000000));
@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
     std::cout << "convert_mercury_bag: " << o.out << ": " << r.strings << " reads (" << r.bad_strings
               << " dropped: " << r.drops.summary() << "; " << r.late_reads << " late) -> " << r.rounds
               << " rounds; " << r.copied << " other messages copied\n";
-  } catch (const CommandLineError& e) {
+  } catch (const rfid_core::CommandLineError& e) {
     std::cerr << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

@@ -5,13 +5,13 @@
 
 #include "rfid_sensor_model/AntennaModelFile.h"
 #include "rfid_sensor_model/AntennaModelScore.h"
-#include "rfid_sensor_model/CommandLine.h"
+#include "rfid_core/CommandLine.h"
 #include "rfid_sensor_model/ros/BagLearning.h"
 
 using namespace rfid_sensor_model;
 
 int main(int argc, char** argv) {
-  CommandLine cl("evaluate_antenna_model",
+  rfid_core::CommandLine cl("evaluate_antenna_model",
                  "Mean log-likelihood per observation and Brier score of an antenna model on held-out bags.");
   cl.option("model", "antenna model file", "", true);
   cl.option("bag", "test bag(s), comma-separated", "", true);
@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
                 "mean log-lik detection/miss %.4f, mean log-lik of detections with RSS %.4f, Brier %.4f\n",
                 cl.get("model").c_str(), score.observations(), score.detections(), score.outsideGrid(),
                 score.meanDetectionLogLikelihood(), score.meanCombinedLogLikelihoodOfDetections(), score.brierScore());
-  } catch (const CommandLineError& e) {
+  } catch (const rfid_core::CommandLineError& e) {
     std::cerr << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

@@ -5,14 +5,14 @@
 #include <cstdio>
 #include <iostream>
 
-#include "rfid_sensor_model/CommandLine.h"
+#include "rfid_core/CommandLine.h"
 #include "rfid_sensor_model/FingerprintModelFile.h"
 #include "rfid_sensor_model/ros/BagLearning.h"
 
 using namespace rfid_sensor_model;
 
 int main(int argc, char** argv) {
-  CommandLine cl("evaluate_fingerprint_model", "Mean log-likelihood of held-out fingerprint pairs under a model.");
+  rfid_core::CommandLine cl("evaluate_fingerprint_model", "Mean log-likelihood of held-out fingerprint pairs under a model.");
   cl.option("model", "fingerprint model file", "", true);
   cl.option("bag", "test bag(s) with /rfid/inventory and true poses, comma-separated", "", true);
   cl.option("pose-topic", "nav_msgs/Odometry topic with the true pose", "/ground_truth/odom");
@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
                 "%lld pairs with k >= %d: %.4f\n",
                 cl.get("model").c_str(), fs.size(), n_all, n_all ? sum_all / n_all : 0.0, n_min, e_min,
                 n_min ? sum_min / n_min : 0.0);
-  } catch (const CommandLineError& e) {
+  } catch (const rfid_core::CommandLineError& e) {
     std::cerr << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

@@ -5,13 +5,13 @@
 #include <string>
 #include <vector>
 
-#include "rfid_sensor_model/CommandLine.h"
+#include "rfid_core/CommandLine.h"
 #include "rfid_sensor_model/ros/CsvBagImport.h"
 
 using namespace rfid_sensor_model;
 
 int main(int argc, char** argv) {
-  CommandLine cl("import_csv",
+  rfid_core::CommandLine cl("import_csv",
                  "Converts a read log 'time,epc,antenna,rssi[,phase,frequency]' and a pose log 'time,x,y,yaw'\n"
                  "(map -> base) into a bag: /rfid/inventory rounds cut by a time window (as inventory_adapter),\n"
                  "/tf map -> base at every pose, /tf_static base -> every antenna.");
@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
   cl.option("inventory-topic", "rfid_msgs/Inventory topic to write", "/rfid/inventory");
   cl.flag("emit-empty-rounds", "also write rounds without reads (only if the reader read continuously)");
   try {
-    // CommandLine keeps one value per option; --antenna-tf may be repeated, so it is collected here.
+    // rfid_core::CommandLine keeps one value per option; --antenna-tf may be repeated, so it is collected here.
     std::vector<const char*> args{argv[0]};
     std::string mounts;
     for (int i = 1; i < argc; ++i) {
@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
       if (a == "--antenna-tf" || a.rfind("--antenna-tf=", 0) == 0) {
         std::string value;
         if (a == "--antenna-tf") {
-          if (i + 1 >= argc) throw CommandLineError("import_csv: --antenna-tf needs a value");
+          if (i + 1 >= argc) throw rfid_core::CommandLineError("import_csv: --antenna-tf needs a value");
           value = argv[++i];
         } else {
           value = a.substr(std::string("--antenna-tf=").size());
@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
       o.antenna_frames = parseAntennaFrameMap(cl.get("antenna-frames"));
       o.antenna_tfs = parseAntennaMounts(mounts);
     } catch (const std::invalid_argument& e) {
-      throw CommandLineError(std::string("import_csv: ") + e.what());
+      throw rfid_core::CommandLineError(std::string("import_csv: ") + e.what());
     }
     const CsvBagImportReport r = importCsvBag(o);
     std::cout << "import_csv: " << o.out << ": " << r.reads << " reads -> " << r.rounds << " rounds ("
@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
       std::cerr << "import_csv: warning: " << r.reads_outside_poses
                 << " reads lie before the first or after the last pose (no tf for them)\n";
     }
-  } catch (const CommandLineError& e) {
+  } catch (const rfid_core::CommandLineError& e) {
     std::cerr << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

@@ -3,7 +3,7 @@
 // (LibMercuryRFID and other Mercury API drivers). Reads are stamped with the ROS time of arrival (the
 // strings carry no header; with `rosbag play --clock` that is the recording's time).
 //
-// Every refused read is counted per kind on /diagnostics (NodeDiagnostics): malformed_string, bad_rssi
+// Every refused read is counted per kind on /diagnostics (rfid_core::NodeDiagnostics): malformed_string, bad_rssi
 // (NaN or outside [min_rssi, max_rssi]), unknown_antenna_port, read_from_past / read_from_future (the
 // read's reader clock disagrees with its arrival time, ReaderClockCheck), no_clock (ROS time 0 and the
 // buffer of max_reads_before_clock full). Under `rosbag play --clock` a read can reach the adapter before
@@ -24,56 +24,37 @@
 #include "rfid_sensor_model/InventoryGrouper.h"
 #include "rfid_sensor_model/MercuryReadParser.h"
 #include "rfid_sensor_model/ReaderClockCheck.h"
-#include "rfid_sensor_model/TimeJumpDetector.h"
+#include "rfid_core/TimeJumpDetector.h"
 #include "rfid_sensor_model/ros/InventoryConversion.h"
-#include "rfid_sensor_model/ros/NodeDiagnostics.h"
-#include "rfid_sensor_model/ros/ParamCheck.h"
+#include "rfid_core/ros/NodeDiagnostics.h"
+#include "rfid_core/ros/ParameterReading.h"
+#include "rfid_sensor_model/InventoryAdapterConfig.h"
 
 using namespace rfid_sensor_model;
 
 namespace {
 
-std::string nonEmpty(const ros::NodeHandle& pnh, const std::string& name, const std::string& default_value) {
-  const std::string value = readParam<std::string>(pnh, name, default_value);
-  if (value.empty()) failParam(pnh, name, "must not be empty");
-  return value;
-}
-
 class InventoryAdapter {
  public:
   InventoryAdapter(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
-    readParamChoice(pnh, "format", "mercury", {"mercury"});
-    params_.window = readParam<double>(pnh, "window", 0.5, 0.001, 3600.0);
-    params_.base_frame = nonEmpty(pnh, "base_frame", "base_link");
-    params_.reader = nonEmpty(pnh, "reader", "thingmagic_mercury");
-    params_.antennas = readParam<std::vector<std::string>>(pnh, "antenna_frames", {"rfid_antenna"});
-    if (params_.antennas.empty()) failParam(pnh, "antenna_frames", "must name at least one antenna frame");
-    for (std::size_t i = 0; i < params_.antennas.size(); ++i) {
-      const std::string& a = params_.antennas[i];
-      if (a.empty()) failParam(pnh, "antenna_frames", "must not contain an empty frame name");
-      if (std::find(params_.antennas.begin(), params_.antennas.begin() + i, a) != params_.antennas.begin() + i) {
-        failParam(pnh, "antenna_frames", "names '" + a + "' twice");
-      }
-    }
-    params_.emit_empty_rounds = readParam<bool>(pnh, "emit_empty_rounds", false);
-    params_.max_empty_rounds = readParam<int>(pnh, "max_empty_rounds", 1000, 0, 1000000);
-    min_rssi_ = readParam<double>(pnh, "min_rssi", -150.0, -300.0, 100.0);
-    max_rssi_ = readParam<double>(pnh, "max_rssi", 30.0, -300.0, 100.0);
-    if (!(max_rssi_ > min_rssi_)) failParam(pnh, "max_rssi", "must be greater than min_rssi");
-    check_reader_clock_ = readParam<bool>(pnh, "check_reader_clock", true);
-    const double skew = readParam<double>(pnh, "max_clock_skew", 5.0, 0.001, 1e6);
-    const int reanchor = readParam<int>(pnh, "clock_reanchor_reads", 20, 1, 1000000);
-    const double jump = readParam<double>(pnh, "time_jump_tolerance", 1.0, 0.0, 3600.0);
-    max_reads_before_clock_ = static_cast<std::size_t>(
-        readParam<int>(pnh, "max_reads_before_clock", 1000, 0, 1000000));
-    const double diagnostics_period = readParam<double>(pnh, "diagnostics_period", 1.0, 0.1, 60.0);
-    const std::string input = nonEmpty(pnh, "input_topic", "/rfid/rfid_detect");
-    const std::string output = nonEmpty(pnh, "output_topic", "/rfid/inventory");
+    InventoryAdapterConfig config;
+    rfid_core::readConfig(pnh, config);
+    params_ = config.grouper;
+    min_rssi_ = config.min_rssi;
+    max_rssi_ = config.max_rssi;
+    check_reader_clock_ = config.check_reader_clock;
+    const double skew = config.max_clock_skew;
+    const int reanchor = config.clock_reanchor_reads;
+    const double jump = config.time_jump_tolerance;
+    max_reads_before_clock_ = static_cast<std::size_t>(config.max_reads_before_clock);
+    const double diagnostics_period = config.diagnostics_period;
+    const std::string input = config.input_topic;
+    const std::string output = config.output_topic;
 
     clock_ = std::make_unique<ReaderClockCheck>(skew, reanchor);
-    jumps_ = std::make_unique<TimeJumpDetector>(jump);
+    jumps_ = std::make_unique<rfid_core::TimeJumpDetector>(jump);
     grouper_ = std::make_unique<InventoryGrouper>(params_);
-    diagnostics_ = std::make_unique<NodeDiagnostics>(
+    diagnostics_ = std::make_unique<rfid_core::NodeDiagnostics>(
         nh, pnh, params_.reader, "inventory adapter",
         [this](diagnostic_updater::DiagnosticStatusWrapper& s) { status(s); }, diagnostics_period);
     for (const char* kind : {"malformed_string", "bad_rssi", "unknown_antenna_port", "read_from_past",
@@ -159,9 +140,9 @@ class InventoryAdapter {
   // False while ROS time is invalid. On a jump back the open round is published and the windows restart
   // at the next read, and the reader clock is anchored anew.
   bool followClock(double now) {
-    const TimeJumpDetector::Result j = jumps_->observe(now);
-    if (j == TimeJumpDetector::Result::kInvalid) return false;
-    if (j == TimeJumpDetector::Result::kJumpBack) {
+    const rfid_core::TimeJumpDetector::Result j = jumps_->observe(now);
+    if (j == rfid_core::TimeJumpDetector::Result::kInvalid) return false;
+    if (j == rfid_core::TimeJumpDetector::Result::kJumpBack) {
       ROS_WARN_STREAM("inventory_adapter: ROS time jumped back to " << now << " s; starting new rounds");
       std::vector<InventoryRound> rounds;
       grouper_->flush(rounds);
@@ -195,9 +176,9 @@ class InventoryAdapter {
   std::vector<MercuryRead> before_clock_;
   long long held_before_clock_ = 0;
   std::unique_ptr<ReaderClockCheck> clock_;
-  std::unique_ptr<TimeJumpDetector> jumps_;
+  std::unique_ptr<rfid_core::TimeJumpDetector> jumps_;
   std::unique_ptr<InventoryGrouper> grouper_;
-  std::unique_ptr<NodeDiagnostics> diagnostics_;
+  std::unique_ptr<rfid_core::NodeDiagnostics> diagnostics_;
   ros::Publisher pub_;
   ros::Subscriber sub_;
   ros::Timer timer_;
@@ -207,16 +188,11 @@ class InventoryAdapter {
 }  // namespace
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "inventory_adapter");
-  ros::NodeHandle nh, pnh("~");
-  try {
+  InventoryAdapterConfig defaults;
+  if (rfid_core::printParametersIfAsked(argc, argv, defaults.table())) return 0;
+  return rfid_core::runNode(argc, argv, "inventory_adapter", [](ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     InventoryAdapter adapter(nh, pnh);
     ros::spin();
-  } catch (const ParamError&) {
-    return 2;
-  } catch (const std::exception& e) {
-    ROS_FATAL_STREAM("inventory_adapter: " << e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

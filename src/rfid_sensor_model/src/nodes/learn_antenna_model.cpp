@@ -5,13 +5,13 @@
 #include <set>
 
 #include "rfid_sensor_model/AntennaModelFile.h"
-#include "rfid_sensor_model/CommandLine.h"
+#include "rfid_core/CommandLine.h"
 #include "rfid_sensor_model/ros/BagLearning.h"
 
 using namespace rfid_sensor_model;
 
 int main(int argc, char** argv) {
-  CommandLine cl("learn_antenna_model",
+  rfid_core::CommandLine cl("learn_antenna_model",
                  "Counts detections and non-detections of the world's reference tags per grid cell of each\n"
                  "antenna's frame (and the RSS per cell) over all inventories of a bag; writes the model file.");
   cl.option("bag", "training bag(s) with /rfid/inventory, /tf, /tf_static; comma-separated bags are pooled", "", true);
@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
     const long long dims = cl.getInt("dims", 2, 3);
     const std::string type = cl.get("type");
     if (type != "detection" && type != "combined") {
-      throw CommandLineError("learn_antenna_model: --type must be detection or combined, got '" + type + "'");
+      throw rfid_core::CommandLineError("learn_antenna_model: --type must be detection or combined, got '" + type + "'");
     }
     AntennaBagLearningOptions options;
     options.bag = cl.get("bag");
@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
     const std::vector<double> e = cl.getDoubles("extent", 6);
     for (int a = 0; a < 3; ++a) {
       const double lo = e[2 * a], hi = e[2 * a + 1];
-      if (!(hi > lo)) throw CommandLineError("learn_antenna_model: --extent: max must exceed min on every axis");
+      if (!(hi > lo)) throw rfid_core::CommandLineError("learn_antenna_model: --extent: max must exceed min on every axis");
       if (dims == 2 && a == 2) continue;
       const int n = static_cast<int>(std::ceil((hi - lo) / cell - 1e-9));
       p.grid.min_corner[a] = lo;
@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
     }
     if (report.reads_unknown_tag > 0) std::cout << "; " << report.reads_unknown_tag << " reads of unknown tags";
     std::cout << "\n";
-  } catch (const CommandLineError& e) {
+  } catch (const rfid_core::CommandLineError& e) {
     std::cerr << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

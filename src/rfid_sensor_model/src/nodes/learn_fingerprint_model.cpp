@@ -4,14 +4,14 @@
 #include <chrono>
 #include <iostream>
 
-#include "rfid_sensor_model/CommandLine.h"
+#include "rfid_core/CommandLine.h"
 #include "rfid_sensor_model/FingerprintModelFile.h"
 #include "rfid_sensor_model/ros/BagLearning.h"
 
 using namespace rfid_sensor_model;
 
 int main(int argc, char** argv) {
-  CommandLine cl("learn_fingerprint_model",
+  rfid_core::CommandLine cl("learn_fingerprint_model",
                  "Compares every pair of training fingerprints (inventories) by EQU and the distance between\n"
                  "their true positions, and writes p(Z = k | d) as a table (KDE + Bayes, Vorst & Zell Sect. V).");
   cl.option("bag", "training bag(s) with /rfid/inventory and a true pose topic; comma-separated bags are pooled", "", true);
@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
     FingerprintModelLearner learner(p);
     const std::vector<std::string> bags = cl.getList("bag"), truths = cl.getList("truth");
     if (!truths.empty() && truths.size() != bags.size()) {
-      throw CommandLineError("learn_fingerprint_model: --truth needs one TUM file per bag");
+      throw rfid_core::CommandLineError("learn_fingerprint_model: --truth needs one TUM file per bag");
     }
     FingerprintBagLearningReport report;
     IdDictionary tags, antennas;
@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
     } else {
       std::cout << "learn_fingerprint_model: no odometry noise (no odometry on '" << options.odom_topic << "')\n";
     }
-  } catch (const CommandLineError& e) {
+  } catch (const rfid_core::CommandLineError& e) {
     std::cerr << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

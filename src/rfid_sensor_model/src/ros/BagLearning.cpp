@@ -13,7 +13,7 @@
 #include <stdexcept>
 #include <unordered_set>
 
-#include "rfid_sensor_model/ProgressBar.h"
+#include "rfid_core/ProgressBar.h"
 #include "rfid_sensor_model/TagWorld.h"
 #include "rfid_sensor_model/ros/BagTfBuffer.h"
 #include "rfid_sensor_model/ros/InventoryConversion.h"
@@ -35,7 +35,7 @@ std::vector<InventoryRound> readInventories(const std::string& path, const std::
   openBag(bag, path);
   rosbag::View view(bag, rosbag::TopicQuery(topic));
   std::vector<InventoryRound> rounds;
-  ProgressBar progress("reading " + topic, static_cast<long long>(view.size()));
+  rfid_core::ProgressBar progress("reading " + topic, static_cast<long long>(view.size()));
   long long seen = 0;
   for (const rosbag::MessageInstance& m : view) {
     progress.update(++seen);
@@ -50,7 +50,7 @@ std::vector<InventoryRound> readInventories(const std::string& path, const std::
   return rounds;
 }
 
-Eigen::Isometry3d toIsometry(const StampedPose& p) {
+Eigen::Isometry3d toIsometry(const rfid_core::StampedPose& p) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.linear() = p.orientation.toRotationMatrix();
   t.translation() = p.position;
@@ -68,17 +68,17 @@ std::string isoTimestampNow() {
   return buffer;
 }
 
-std::vector<StampedPose> readOdometryTrajectory(const std::string& path, const std::string& topic,
+std::vector<rfid_core::StampedPose> readOdometryTrajectory(const std::string& path, const std::string& topic,
                                                 std::string* frame_id) {
   rosbag::Bag bag;
   openBag(bag, path);
   rosbag::View view(bag, rosbag::TopicQuery(topic));
-  std::vector<StampedPose> poses;
+  std::vector<rfid_core::StampedPose> poses;
   for (const rosbag::MessageInstance& m : view) {
     const auto msg = m.instantiate<nav_msgs::Odometry>();
     if (!msg) throw std::runtime_error(path + ": " + topic + " is not nav_msgs/Odometry");
     if (frame_id != nullptr && poses.empty()) *frame_id = msg->header.frame_id;
-    StampedPose p;
+    rfid_core::StampedPose p;
     p.stamp = msg->header.stamp.toSec();
     const auto& q = msg->pose.pose.orientation;
     p.position = Eigen::Vector3d(msg->pose.pose.position.x, msg->pose.pose.position.y, msg->pose.pose.position.z);
@@ -118,7 +118,7 @@ AntennaBagLearningReport forEachAntennaObservation(const AntennaBagLearningOptio
   }
   const std::vector<InventoryRound> rounds = readInventories(options.bag, options.inventory_topic);
   const BagTfBuffer tf(options.bag);
-  std::vector<StampedPose> base_poses;
+  std::vector<rfid_core::StampedPose> base_poses;
   if (!options.pose_topic.empty()) {
     std::string frame;
     base_poses = readOdometryTrajectory(options.bag, options.pose_topic, &frame);
@@ -130,7 +130,7 @@ AntennaBagLearningReport forEachAntennaObservation(const AntennaBagLearningOptio
 
   AntennaBagLearningReport report;
   std::set<std::string> used_antennas;
-  ProgressBar progress("antenna observations", static_cast<long long>(rounds.size()));
+  rfid_core::ProgressBar progress("antenna observations", static_cast<long long>(rounds.size()));
   AntennaObservation observation;
   for (const InventoryRound& round : rounds) {
     progress.update(++report.inventories);
@@ -145,8 +145,8 @@ AntennaBagLearningReport forEachAntennaObservation(const AntennaBagLearningOptio
     const ros::Time stamp(round.stamp);
     Eigen::Isometry3d map_from_base = Eigen::Isometry3d::Identity();
     if (!base_poses.empty()) {
-      StampedPose p;
-      if (!interpolatePose(base_poses, round.stamp, p)) {
+      rfid_core::StampedPose p;
+      if (!rfid_core::interpolatePose(base_poses, round.stamp, p)) {
         report.antenna_rounds_without_pose += static_cast<long long>(round.antennas.size());
         continue;
       }
@@ -227,11 +227,11 @@ FingerprintBagLearningReport learnFingerprintModelFromBag(const FingerprintBagLe
                                                           FingerprintModelLearner& learner, IdDictionary& tags,
                                                           IdDictionary& antennas) {
   const std::vector<InventoryRound> rounds = readInventories(options.bag, options.inventory_topic);
-  const std::vector<StampedPose> poses =
-      options.truth_tum.empty() ? readOdometryTrajectory(options.bag, options.pose_topic) : readTum(options.truth_tum);
+  const std::vector<rfid_core::StampedPose> poses =
+      options.truth_tum.empty() ? readOdometryTrajectory(options.bag, options.pose_topic) : rfid_core::readTum(options.truth_tum);
   if (poses.empty()) throw std::runtime_error(options.truth_tum + ": no poses");
   FingerprintBagLearningReport report;
-  std::vector<StampedPose> odometry;
+  std::vector<rfid_core::StampedPose> odometry;
   if (options.odometry_noise != nullptr) {
     try {
       odometry = readOdometryTrajectory(options.bag, options.odom_topic);
@@ -240,19 +240,19 @@ FingerprintBagLearningReport learnFingerprintModelFromBag(const FingerprintBagLe
     }
     options.odometry_noise->startSequence();
   }
-  const auto yaw = [](const StampedPose& s) {
+  const auto yaw = [](const rfid_core::StampedPose& s) {
     const Eigen::Matrix3d r = s.orientation.toRotationMatrix();
     return std::atan2(r(1, 0), r(0, 0));
   };
   for (const InventoryRound& round : rounds) {
     ++report.inventories;
-    StampedPose p;
-    if (!interpolatePose(poses, round.stamp, p)) {
+    rfid_core::StampedPose p;
+    if (!rfid_core::interpolatePose(poses, round.stamp, p)) {
       ++report.without_pose;
       continue;
     }
-    StampedPose o;
-    if (!odometry.empty() && interpolatePose(odometry, round.stamp, o)) {
+    rfid_core::StampedPose o;
+    if (!odometry.empty() && rfid_core::interpolatePose(odometry, round.stamp, o)) {
       options.odometry_noise->add({p.position.x(), p.position.y(), yaw(p)}, {o.position.x(), o.position.y(), yaw(o)});
       ++report.odometry_steps;
     }

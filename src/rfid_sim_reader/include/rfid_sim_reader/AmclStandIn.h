@@ -4,8 +4,8 @@
 // defaults 0.2 m / π/6), published with the covariance AMCL would report.
 #pragma once
 
-#include "rfid_sim_reader/ParameterTable.h"
-#include "rfid_sim_reader/Pose2.h"
+#include "rfid_core/ParameterTable.h"
+#include "rfid_sim_reader/BodyIncrement.h"
 #include "rfid_sim_reader/Random.h"
 
 #include <Eigen/Core>
@@ -21,7 +21,7 @@ struct AmclParams {
   double update_min_a = 0.5236;        // rad (amcl default π/6)
   double tf_rate = 10.0;               // Hz, map->odom re-published at the laser rate
 
-  ParameterTable table();
+  rfid_core::ParameterTable table();
 };
 
 class AmclStandIn {

@@ -8,7 +8,7 @@
 namespace rfid_sim_reader {
 
 std::string packageDataDirectory();
-// Throws ConfigError listing where it looked.
+// Throws rfid_core::ConfigError listing where it looked.
 std::string resolveWorld(const std::string& name_or_path);
 std::string resolveScenario(const std::string& name_or_path);
 

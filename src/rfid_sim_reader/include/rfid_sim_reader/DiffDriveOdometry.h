@@ -5,8 +5,8 @@
 // dominate dead-reckoning drift (Borenstein & Feng 1996, UMBmark).
 #pragma once
 
-#include "rfid_sim_reader/ParameterTable.h"
-#include "rfid_sim_reader/Pose2.h"
+#include "rfid_core/ParameterTable.h"
+#include "rfid_sim_reader/BodyIncrement.h"
 #include "rfid_sim_reader/Random.h"
 
 namespace rfid_sim_reader {
@@ -19,7 +19,7 @@ struct DiffDriveNoise {
   double rotation_scale_sigma = 0.01;   // fraction, per-run systematic rotation scale error
   double curvature_bias_sigma = 0.002;  // rad/m, per-run systematic drift to one side
 
-  ParameterTable table();
+  rfid_core::ParameterTable table();
 };
 
 class DiffDriveOdometry {

@@ -9,7 +9,7 @@
 // twice (duplicate reads). No RSS, no false positives (HF range is too short for them).
 #pragma once
 
-#include "rfid_sim_reader/ParameterTable.h"
+#include "rfid_core/ParameterTable.h"
 #include "rfid_sim_reader/Random.h"
 #include "rfid_sim_reader/TagGrid.h"
 #include "rfid_sim_reader/World.h"
@@ -37,8 +37,8 @@ struct HfReaderParams {
   double read_time_s = 0.015;           // ISO 15693 transaction: the tag must stay in the field this long
   double duplicate_probability = 0.01;  // a result delivered twice
 
-  ParameterTable table();
-  void validate() { table().validate(); }
+  rfid_core::ParameterTable table();
+  void validate();  // throws rfid_core::ConfigError
 };
 
 HfReaderParams hfReaderPreset(const std::string& name);

@@ -6,8 +6,8 @@
 // pure Eq. 4-7 model).
 #pragma once
 
-#include "rfid_sim_reader/ParameterTable.h"
-#include "rfid_sim_reader/Pose2.h"
+#include "rfid_core/ParameterTable.h"
+#include "rfid_sim_reader/BodyIncrement.h"
 #include "rfid_sim_reader/Random.h"
 
 #include <Eigen/Core>
@@ -28,7 +28,7 @@ struct MecanumNoise {
   double scale_y_sigma = 0.03;
   double scale_yaw_sigma = 0.02;
 
-  ParameterTable table();  // alpha_<row>_<col> with row in {x, y, theta}, col in {x, y, theta, phi}
+  rfid_core::ParameterTable table();  // alpha_<row>_<col> with row in {x, y, theta}, col in {x, y, theta, phi}
 };
 
 struct MecanumMeasurement {

@@ -4,8 +4,8 @@
 // heading. Speeds and accelerations are limited.
 #pragma once
 
-#include "rfid_sim_reader/ParameterTable.h"
-#include "rfid_sim_reader/Pose2.h"
+#include "rfid_core/ParameterTable.h"
+#include "rfid_sim_reader/BodyIncrement.h"
 
 #include <Eigen/Core>
 #include <vector>
@@ -24,7 +24,7 @@ struct PathFollowerParams {
   double heading = 0.0;            // rad, held heading of a holonomic robot
   double repeat = 0.0;             // 1: start the waypoint list again at the end
 
-  ParameterTable table();
+  rfid_core::ParameterTable table();
 };
 
 struct Twist2 {

@@ -2,7 +2,7 @@
 // pose at the middle of each dwell (UHF) or at the poll instant (HF), between odometry samples.
 #pragma once
 
-#include "rfid_sim_reader/Pose2.h"
+#include "rfid_sim_reader/BodyIncrement.h"
 
 #include <deque>
 #include <utility>

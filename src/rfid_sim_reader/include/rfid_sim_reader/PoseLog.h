@@ -4,7 +4,7 @@
 // recording's own route past its own tags can be simulated and compared read for read.
 #pragma once
 
-#include "rfid_sim_reader/Pose2.h"
+#include "rfid_sim_reader/BodyIncrement.h"
 
 #include <string>
 #include <vector>
@@ -22,7 +22,7 @@ class PoseLog {
   explicit PoseLog(std::vector<TimedPose> poses) : poses_(std::move(poses)) {}
   // Reads a CSV (comma-separated; optional header `time,x,y,yaw`) or, if the file's first data line has
   // 8 space-separated fields, a TUM file. Times strictly increasing, every number finite, >= 2 poses;
-  // refusals are ConfigError "<file>:<line>: <problem>".
+  // refusals are rfid_core::ConfigError "<file>:<line>: <problem>".
   static PoseLog load(const std::string& path);
 
   bool empty() const { return poses_.empty(); }

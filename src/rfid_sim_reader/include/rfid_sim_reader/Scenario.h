@@ -8,7 +8,7 @@
 #include "rfid_sim_reader/MecanumOdometry.h"
 #include "rfid_sim_reader/PathFollower.h"
 #include "rfid_sim_reader/PoseLog.h"
-#include "rfid_sim_reader/Pose2.h"
+#include "rfid_sim_reader/BodyIncrement.h"
 #include "rfid_sim_reader/UhfReaderParams.h"
 
 #include <Eigen/Geometry>
@@ -58,7 +58,7 @@ struct Scenario {
   AntennaMount hf_antenna;
 };
 
-// Reads and validates a scenario file (ConfigError with file:line: problem).
+// Reads and validates a scenario file (rfid_core::ConfigError with file:line: problem).
 Scenario loadScenario(const std::string& path);
 
 // Waypoints of a square path with one corner at `origin`, rotated by `angle` (rad), clockwise or not.

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "rfid_sim_reader/HfReader.h"
-#include "rfid_sim_reader/Pose2.h"
+#include "rfid_sim_reader/BodyIncrement.h"
 #include "rfid_sim_reader/PathFollower.h"
 #include "rfid_sim_reader/Scenario.h"
 #include "rfid_sim_reader/SimulatedRobot.h"

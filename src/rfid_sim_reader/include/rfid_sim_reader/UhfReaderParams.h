@@ -2,7 +2,7 @@
 // Every number's source is in the table built by table() and in config/readers.yaml.
 #pragma once
 
-#include "rfid_sim_reader/ParameterTable.h"
+#include "rfid_core/ParameterTable.h"
 
 #include <cmath>
 #include <map>
@@ -69,7 +69,7 @@ struct UhfReaderParams {
   // Where each value of the preset comes from (paper, datasheet, "fitted to <recording>: <statistic>").
   std::map<std::string, std::string> sources;
 
-  ParameterTable table();
+  rfid_core::ParameterTable table();
   void validate();
   // Duration of one round over `antennas` antennas without jitter.
   double nominalRoundDuration(int antennas) const {
@@ -77,7 +77,7 @@ struct UhfReaderParams {
   }
 };
 
-// Presets by name: impinj_speedway_r1000, alien_alr8780, thingmagic_m6e, thingmagic_m5e. Throws ConfigError for unknown names.
+// Presets by name: impinj_speedway_r1000, alien_alr8780, thingmagic_m6e, thingmagic_m5e. Throws rfid_core::ConfigError for unknown names.
 UhfReaderParams uhfReaderPreset(const std::string& name);
 const std::vector<std::string>& uhfReaderPresetNames();
 

@@ -44,7 +44,7 @@ struct World {
 };
 
 // Reads a world file; refuses unknown keys, missing fields, duplicate EPCs, non-hex EPCs and
-// non-finite numbers with file:line: problem (ConfigError).
+// non-finite numbers with file:line: problem (rfid_core::ConfigError).
 World loadWorld(const std::string& path);
 
 }  // namespace rfid_sim_reader

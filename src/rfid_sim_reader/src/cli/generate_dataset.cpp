@@ -3,7 +3,8 @@
 // bag, the true trajectory into <out>.truth.tum and a summary into <out>.info.yaml. Files are written
 // under temporary names and renamed when complete.
 #include "MessageConversion.h"
-#include "rfid_sim_reader/ConfigError.h"
+#include "rfid_core/ConfigError.h"
+#include "rfid_core/TumTrajectory.h"
 #include "rfid_sim_reader/DataPaths.h"
 #include "rfid_sim_reader/Simulation.h"
 
@@ -21,11 +22,11 @@ using namespace rfid_sim_reader;
 
 namespace {
 
-void printTable(const std::string& title, ParameterTable table, const std::string& indent,
+void printTable(const std::string& title, rfid_core::ParameterTable table, const std::string& indent,
                 const std::map<std::string, std::string>& sources = {}) {
   std::cout << indent << title << ":\n";
   for (const auto& e : table.entries()) {
-    std::cout << indent << "  " << e.name << ": " << *e.value << "   # [" << e.min << ", " << e.max << "] " << e.doc;
+    std::cout << indent << "  " << e.name << ": " << rfid_core::yamlText(e.get()) << "   # " << e.range << " " << e.doc;
     const auto src = sources.find(e.name);
     if (src != sources.end()) std::cout << "; source: " << src->second;
     std::cout << "\n";
@@ -101,18 +102,18 @@ class BagSink : public SimulationSink {
   std::vector<OdometrySample> truth_;
 };
 
-void writeTum(const std::string& path, const std::vector<OdometrySample>& samples, const std::string& header) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw ConfigError(tmp + ": cannot write");
-    out << "# " << header << "\n# t x y z qx qy qz qw (map -> base_link, true pose)\n" << std::fixed;
-    for (const auto& s : samples)
-      out << std::setprecision(6) << s.stamp << ' ' << std::setprecision(6) << s.truth.x << ' ' << s.truth.y << " 0 0 0 "
-          << std::setprecision(9) << std::sin(0.5 * s.truth.yaw) << ' ' << std::cos(0.5 * s.truth.yaw) << '\n';
-    if (!out) throw ConfigError(tmp + ": write failed");
+// The true poses as a TUM trajectory (map -> base_link).
+void writeTruth(const std::string& path, const std::vector<OdometrySample>& samples) {
+  std::vector<rfid_core::StampedPose> poses;
+  poses.reserve(samples.size());
+  for (const auto& s : samples) {
+    rfid_core::StampedPose p;
+    p.stamp = s.stamp;
+    p.position = {s.truth.x, s.truth.y, 0.0};
+    p.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(s.truth.theta, Eigen::Vector3d::UnitZ()));
+    poses.push_back(p);
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw ConfigError(path + ": cannot rename from " + tmp);
+  rfid_core::writeTum(path, poses);
 }
 
 }  // namespace
@@ -166,7 +167,7 @@ int main(int argc, char** argv) {
     const auto wall_start = std::chrono::steady_clock::now();
     const Scenario scenario = loadScenario(resolveScenario(scenario_arg));
     if (world_arg.empty()) world_arg = scenario.world;
-    if (world_arg.empty()) throw ConfigError(scenario.file + ": scenario names no world; pass --world");
+    if (world_arg.empty()) throw rfid_core::ConfigError(scenario.file + ": scenario names no world; pass --world");
     const World world = loadWorld(resolveWorld(world_arg));
     const std::string tmp = out + ".tmp";
     rosbag::Bag bag(tmp, rosbag::bagmode::Write);
@@ -176,9 +177,7 @@ int main(int argc, char** argv) {
     Simulation sim(world, scenario, static_cast<std::uint64_t>(seed));
     const SimulationSummary sum = sim.run(sink);
     bag.close();
-    const std::string header = "generate_dataset world=" + world.file + " scenario=" + scenario.file +
-                               " seed=" + std::to_string(seed);
-    writeTum(out + ".truth.tum", sink.truth(), header);
+    writeTruth(out + ".truth.tum", sink.truth());
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     {
       std::ofstream info(out + ".info.yaml.tmp");
@@ -188,12 +187,12 @@ int main(int argc, char** argv) {
            << "\nreads: " << sum.reads << "\nghost_reads: " << sum.ghost_reads << "\nfloor_polls: " << sum.floor_polls
            << "\nfloor_detections: " << sum.floor_detections << "\namcl_updates: " << sum.amcl_updates
            << "\nodometry_samples: " << sum.odometry_samples << "\nfinal_truth: [" << sum.final_truth.x << ", "
-           << sum.final_truth.y << ", " << sum.final_truth.yaw << "]\nfinal_odom_in_map: ["
-           << scenario.start.compose(sum.final_odom).x << ", " << scenario.start.compose(sum.final_odom).y << ", "
-           << scenario.start.compose(sum.final_odom).yaw << "]\nwall_time_s: " << wall << "\n";
+           << sum.final_truth.y << ", " << sum.final_truth.theta << "]\nfinal_odom_in_map: ["
+           << rfid_core::compose(scenario.start, sum.final_odom).x << ", " << rfid_core::compose(scenario.start, sum.final_odom).y << ", "
+           << rfid_core::compose(scenario.start, sum.final_odom).theta << "]\nwall_time_s: " << wall << "\n";
     }
     std::rename((out + ".info.yaml.tmp").c_str(), (out + ".info.yaml").c_str());
-    if (std::rename(tmp.c_str(), out.c_str()) != 0) throw ConfigError(out + ": cannot rename from " + tmp);
+    if (std::rename(tmp.c_str(), out.c_str()) != 0) throw rfid_core::ConfigError(out + ": cannot rename from " + tmp);
     if (!quiet)
       std::cout << "generate_dataset: " << out << ": " << sum.inventories << " inventories, " << sum.reads
                 << " reads, " << sum.floor_polls << " floor polls (" << sum.floor_detections << " detections), "

@@ -4,7 +4,7 @@
 // /tf_static), identical for a real bag (e.g. made by rfid_sensor_model's import_csv) and a simulated one
 // (generate_dataset): a Markdown table, and CSV files for scripts/plot_read_statistics.py. No estimator is
 // involved. With --compare the two recordings are shown side by side with each statistic's tolerance.
-#include "rfid_sim_reader/ConfigError.h"
+#include "rfid_core/ConfigError.h"
 #include "rfid_sim_reader/DataPaths.h"
 #include "rfid_sim_reader/ReadStatistics.h"
 #include "rfid_sim_reader/World.h"
@@ -121,14 +121,14 @@ Loaded loadBag(const std::string& path, const std::string& topic) {
   try {
     bag.open(path, rosbag::bagmode::Read);
   } catch (const std::exception& e) {
-    throw ConfigError(path + ": cannot open bag: " + e.what());
+    throw rfid_core::ConfigError(path + ": cannot open bag: " + e.what());
   }
   rosbag::View view(bag);
   long inventories = 0;
   for (const rosbag::MessageInstance& m : view) {
     if (m.getTopic() == topic) {
       const auto inv = m.instantiate<rfid_msgs::Inventory>();
-      if (!inv) throw ConfigError(path + ": " + topic + " is not rfid_msgs/Inventory");
+      if (!inv) throw rfid_core::ConfigError(path + ": " + topic + " is not rfid_msgs/Inventory");
       ++inventories;
       RecordedRound r;
       r.stamp = inv->header.stamp.toSec();
@@ -152,7 +152,7 @@ Loaded loadBag(const std::string& path, const std::string& topic) {
       for (const auto& t : tf->transforms) l.tf.add(t, m.getTopic() == "/tf_static");
     }
   }
-  if (inventories == 0) throw ConfigError(path + ": no rfid_msgs/Inventory on " + topic);
+  if (inventories == 0) throw rfid_core::ConfigError(path + ": no rfid_msgs/Inventory on " + topic);
   l.tf.finish();
   std::stable_sort(l.recording.rounds.begin(), l.recording.rounds.end(),
                    [](const RecordedRound& a, const RecordedRound& b) { return a.stamp < b.stamp; });
@@ -277,7 +277,7 @@ int main(int argc, char** argv) {
     std::cout << report;
     if (!out.empty()) {
       std::ofstream f(out);
-      if (!f) throw ConfigError(out + ": cannot write");
+      if (!f) throw rfid_core::ConfigError(out + ": cannot write");
       f << report;
     }
     if (!csv_dir.empty()) {

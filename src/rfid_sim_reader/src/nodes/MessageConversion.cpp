@@ -1,17 +1,11 @@
 #include "MessageConversion.h"
+#include "rfid_core/ros/PoseConversion.h"
 
 #include <cmath>
 
 namespace rfid_sim_reader {
 
-namespace {
-geometry_msgs::Quaternion yawQuaternion(double yaw) {
-  geometry_msgs::Quaternion q;
-  q.z = std::sin(0.5 * yaw);
-  q.w = std::cos(0.5 * yaw);
-  return q;
-}
-}  // namespace
+using rfid_core::yawQuaternion;
 
 geometry_msgs::TransformStamped toTransform(const Pose2& p, const std::string& parent, const std::string& child,
                                             double stamp) {
@@ -21,7 +15,7 @@ geometry_msgs::TransformStamped toTransform(const Pose2& p, const std::string& p
   t.child_frame_id = child;
   t.transform.translation.x = p.x;
   t.transform.translation.y = p.y;
-  t.transform.rotation = yawQuaternion(p.yaw);
+  t.transform.rotation = yawQuaternion(p.theta);
   return t;
 }
 
@@ -49,7 +43,7 @@ nav_msgs::Odometry toOdometry(const OdometrySample& s, const std::string& odom_f
   m.child_frame_id = base_frame;
   m.pose.pose.position.x = s.odom.x;
   m.pose.pose.position.y = s.odom.y;
-  m.pose.pose.orientation = yawQuaternion(s.odom.yaw);
+  m.pose.pose.orientation = yawQuaternion(s.odom.theta);
   m.twist.twist.linear.x = s.odom_twist.vx;
   m.twist.twist.linear.y = s.odom_twist.vy;
   m.twist.twist.angular.z = s.odom_twist.wz;
@@ -63,7 +57,7 @@ nav_msgs::Odometry toGroundTruth(const OdometrySample& s, const std::string& map
   m.child_frame_id = base_frame;
   m.pose.pose.position.x = s.truth.x;
   m.pose.pose.position.y = s.truth.y;
-  m.pose.pose.orientation = yawQuaternion(s.truth.yaw);
+  m.pose.pose.orientation = yawQuaternion(s.truth.theta);
   m.twist.twist.linear.x = s.true_twist.vx;
   m.twist.twist.linear.y = s.true_twist.vy;
   m.twist.twist.angular.z = s.true_twist.wz;
@@ -76,7 +70,7 @@ geometry_msgs::PoseWithCovarianceStamped toAmclPose(const AmclSample& s, const s
   m.header.frame_id = map_frame;
   m.pose.pose.position.x = s.estimate.x;
   m.pose.pose.position.y = s.estimate.y;
-  m.pose.pose.orientation = yawQuaternion(s.estimate.yaw);
+  m.pose.pose.orientation = yawQuaternion(s.estimate.theta);
   m.pose.covariance[0] = s.sigma.x() * s.sigma.x();
   m.pose.covariance[7] = s.sigma.y() * s.sigma.y();
   m.pose.covariance[35] = s.sigma.z() * s.sigma.z();

@@ -1,40 +1,39 @@
 #include "NodeSetup.h"
 
-#include "NodeParams.h"
-#include "rfid_sim_reader/ConfigError.h"
+#include "rfid_core/ros/ParamCheck.h"
+#include "rfid_core/ConfigError.h"
 #include "rfid_sim_reader/DataPaths.h"
+#include "rfid_core/ros/PoseConversion.h"
 
 #include <cmath>
 
 namespace rfid_sim_reader {
 
 Scenario loadScenarioParam(ros::NodeHandle& pnh, std::uint64_t& seed) {
-  const std::string name = nodeParamName(pnh, "scenario", true, "", "a scenario name or file");
-  seed = static_cast<std::uint64_t>(nodeParam<int>(pnh, "seed", 0, 0, 2147483647));
+  const std::string name = rfid_core::readParamName(pnh, "scenario", true, "", "a scenario name or file");
+  seed = static_cast<std::uint64_t>(rfid_core::readParam<int>(pnh, "seed", 0, 0, 2147483647));
   try {
     return loadScenario(resolveScenario(name));
-  } catch (const ConfigError& e) {
-    failNodeParam(pnh, "scenario", e.what());
+  } catch (const rfid_core::ConfigError& e) {
+    rfid_core::failParam(pnh, "scenario", e.what());
   }
 }
 
 World loadWorldParam(ros::NodeHandle& pnh, const Scenario& scenario) {
-  const std::string name = nodeParamName(pnh, "world", false, scenario.world, "a world name or file");
-  if (name.empty()) failNodeParam(pnh, "world", "is required: scenario '" + scenario.name + "' names no world");
+  const std::string name = rfid_core::readParamName(pnh, "world", false, scenario.world, "a world name or file");
+  if (name.empty()) rfid_core::failParam(pnh, "world", "is required: scenario '" + scenario.name + "' names no world");
   try {
     return loadWorld(resolveWorld(name));
-  } catch (const ConfigError& e) {
-    failNodeParam(pnh, "world", e.what());
+  } catch (const rfid_core::ConfigError& e) {
+    rfid_core::failParam(pnh, "world", e.what());
   }
 }
 
 GroundTruthListener::GroundTruthListener(ros::NodeHandle& nh)
-    : sub_(nh.subscribe("/ground_truth/odom", 200, &GroundTruthListener::callback, this)) {}
+    : sub_(nh.subscribe("ground_truth/odom", 200, &GroundTruthListener::callback, this)) {}
 
 void GroundTruthListener::callback(const nav_msgs::Odometry& m) {
-  const auto& q = m.pose.pose.orientation;
-  const double yaw = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
-  history_.push(m.header.stamp.toSec(), {m.pose.pose.position.x, m.pose.pose.position.y, yaw});
+  history_.push(m.header.stamp.toSec(), rfid_core::toPose2(m.pose.pose));
 }
 
 bool lookupMount(const tf2_ros::Buffer& tf, const std::string& base, const std::string& frame, Eigen::Isometry3d& out) {

@@ -4,7 +4,7 @@
 // Parameters: ~scenario (name|file, required), ~world (name|file, default: the scenario's), ~seed (0,
 // [0, 2^31 - 1]); a wrong type, range or refused file stops the node naming the parameter (exit code 2).
 #include "MessageConversion.h"
-#include "NodeParams.h"
+#include "rfid_core/ros/ParamCheck.h"
 #include "NodeSetup.h"
 #include "rfid_sim_reader/HfReader.h"
 #include "rfid_sim_reader/Simulation.h"
@@ -20,10 +20,10 @@ namespace {
 int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   std::uint64_t seed = 0;
   const Scenario scenario = loadScenarioParam(pnh, seed);
-  if (!scenario.has_hf) failNodeParam(pnh, "scenario", "scenario '" + scenario.name + "' has no hf_reader");
+  if (!scenario.has_hf) rfid_core::failParam(pnh, "scenario", "scenario '" + scenario.name + "' has no hf_reader");
   const World world = loadWorldParam(pnh, scenario);
   HfReader reader(scenario.hf, world, environmentSeed(world, scenario), seed);
-  ros::Publisher pub = nh.advertise<rfid_msgs::Inventory>("/rfid/floor_reads", 50);
+  ros::Publisher pub = nh.advertise<rfid_msgs::Inventory>("rfid/floor_reads", 50);
   tf2_ros::Buffer tf;
   tf2_ros::TransformListener listener(tf);
   GroundTruthListener truth(nh);
@@ -65,5 +65,5 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return rfid_sim_reader::runSimNode(argc, argv, "sim_hf_reader", run);
+  return rfid_core::runNode(argc, argv, "sim_hf_reader", run);
 }

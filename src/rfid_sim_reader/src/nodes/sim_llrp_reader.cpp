@@ -7,7 +7,7 @@
 // (127.0.0.1); ~impinj (true: manufacturer 25882 with its extensions); ~inventory_topic ("": off; else
 // the rounds are also published there as sim_uhf_reader would publish them, for comparisons).
 #include "MessageConversion.h"
-#include "NodeParams.h"
+#include "rfid_core/ros/ParamCheck.h"
 #include "NodeSetup.h"
 #include "UhfRoundLoop.h"
 #include "rfid_sim_reader/SimLlrpReader.h"
@@ -25,13 +25,13 @@ namespace {
 int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   std::uint64_t seed = 0;
   const Scenario scenario = loadScenarioParam(pnh, seed);
-  if (!scenario.has_uhf) failNodeParam(pnh, "scenario", "scenario '" + scenario.name + "' has no uhf_reader");
+  if (!scenario.has_uhf) rfid_core::failParam(pnh, "scenario", "scenario '" + scenario.name + "' has no uhf_reader");
   const World world = loadWorldParam(pnh, scenario);
   SimLlrpReaderConfig config;
-  config.port = static_cast<std::uint16_t>(nodeParam<int>(pnh, "port", 5084, 1, 65535));
-  config.bind_address = nodeParamName(pnh, "bind_address", false, "127.0.0.1", "an IPv4 address");
-  config.impinj = nodeParam<bool>(pnh, "impinj", true);
-  const std::string topic = nodeParamName(pnh, "inventory_topic", false, "", "a topic name or empty");
+  config.port = static_cast<std::uint16_t>(rfid_core::readParam<int>(pnh, "port", 5084, 1, 65535));
+  config.bind_address = rfid_core::readParamName(pnh, "bind_address", false, "127.0.0.1", "an IPv4 address");
+  config.impinj = rfid_core::readParam<bool>(pnh, "impinj", true);
+  const std::string topic = rfid_core::readParamName(pnh, "inventory_topic", false, "", "a topic name or empty");
   config.antennas = static_cast<std::uint16_t>(scenario.uhf_antennas.size());
   config.channels_hz = scenario.uhf.channels_hz;
   config.max_tx_dbm = std::max(config.min_tx_dbm, scenario.uhf.tx_power_dbm);
@@ -43,7 +43,7 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   try {
     server.listen();
   } catch (const std::runtime_error& e) {
-    failNodeParam(pnh, "port", e.what());
+    rfid_core::failParam(pnh, "port", e.what());
   }
   ros::Publisher pub;
   if (!topic.empty()) pub = nh.advertise<rfid_msgs::Inventory>(topic, 20);
@@ -84,5 +84,5 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return rfid_sim_reader::runSimNode(argc, argv, "sim_llrp_reader", run);
+  return rfid_core::runNode(argc, argv, "sim_llrp_reader", run);
 }

@@ -5,7 +5,7 @@
 // Parameters: ~scenario (name|file, required), ~seed (0, [0, 2^31 - 1]), ~use_cmd_vel (false),
 // ~publish_antenna_tfs (true); a wrong type or range stops the node naming the parameter (exit code 2).
 #include "MessageConversion.h"
-#include "NodeParams.h"
+#include "rfid_core/ros/ParamCheck.h"
 #include "NodeSetup.h"
 #include "rfid_sim_reader/SimulatedRobot.h"
 
@@ -20,21 +20,21 @@ namespace {
 int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   std::uint64_t seed = 0;
   const Scenario scenario = loadScenarioParam(pnh, seed);
-  const bool use_cmd_vel = nodeParam<bool>(pnh, "use_cmd_vel", false);
-  const bool publish_antenna_tfs = nodeParam<bool>(pnh, "publish_antenna_tfs", true);
+  const bool use_cmd_vel = rfid_core::readParam<bool>(pnh, "use_cmd_vel", false);
+  const bool publish_antenna_tfs = rfid_core::readParam<bool>(pnh, "publish_antenna_tfs", true);
 
-  ros::Publisher odom_pub = nh.advertise<nav_msgs::Odometry>("/odom", 50);
-  ros::Publisher truth_pub = nh.advertise<nav_msgs::Odometry>("/ground_truth/odom", 50);
-  ros::Publisher amcl_pub = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("/amcl_pose", 10, true);
+  ros::Publisher odom_pub = nh.advertise<nav_msgs::Odometry>("odom", 50);
+  ros::Publisher truth_pub = nh.advertise<nav_msgs::Odometry>("ground_truth/odom", 50);
+  ros::Publisher amcl_pub = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("amcl_pose", 10, true);
   ros::Publisher coupling_pub;
-  if (scenario.mecanum) coupling_pub = nh.advertise<geometry_msgs::Vector3Stamped>("/odom_coupling_error", 50);
+  if (scenario.mecanum) coupling_pub = nh.advertise<geometry_msgs::Vector3Stamped>("odom_coupling_error", 50);
   tf2_ros::TransformBroadcaster tf;
   tf2_ros::StaticTransformBroadcaster static_tf;
 
   Twist2 command;
   ros::Subscriber cmd_sub;
   if (use_cmd_vel)
-    cmd_sub = nh.subscribe<geometry_msgs::Twist>("/cmd_vel", 10, [&](const geometry_msgs::Twist::ConstPtr& m) {
+    cmd_sub = nh.subscribe<geometry_msgs::Twist>("cmd_vel", 10, [&](const geometry_msgs::Twist::ConstPtr& m) {
       command = {m->linear.x, m->linear.y, m->angular.z};
     });
 
@@ -82,5 +82,5 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return rfid_sim_reader::runSimNode(argc, argv, "sim_robot", run);
+  return rfid_core::runNode(argc, argv, "sim_robot", run);
 }

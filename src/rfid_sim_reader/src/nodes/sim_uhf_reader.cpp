@@ -4,7 +4,7 @@
 // Parameters: ~scenario (name|file, required), ~world (name|file, default: the scenario's), ~seed (0,
 // [0, 2^31 - 1]); a wrong type, range or refused file stops the node naming the parameter (exit code 2).
 #include "MessageConversion.h"
-#include "NodeParams.h"
+#include "rfid_core/ros/ParamCheck.h"
 #include "NodeSetup.h"
 #include "UhfRoundLoop.h"
 #include "rfid_sim_reader/Simulation.h"
@@ -19,10 +19,10 @@ namespace {
 int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   std::uint64_t seed = 0;
   const Scenario scenario = loadScenarioParam(pnh, seed);
-  if (!scenario.has_uhf) failNodeParam(pnh, "scenario", "scenario '" + scenario.name + "' has no uhf_reader");
+  if (!scenario.has_uhf) rfid_core::failParam(pnh, "scenario", "scenario '" + scenario.name + "' has no uhf_reader");
   const World world = loadWorldParam(pnh, scenario);
   UhfReader reader(scenario.uhf, world, environmentSeed(world, scenario), seed);
-  ros::Publisher pub = nh.advertise<rfid_msgs::Inventory>("/rfid/inventory", 20);
+  ros::Publisher pub = nh.advertise<rfid_msgs::Inventory>("rfid/inventory", 20);
   tf2_ros::Buffer tf;
   tf2_ros::TransformListener listener(tf);
   GroundTruthListener truth(nh);
@@ -48,5 +48,5 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return rfid_sim_reader::runSimNode(argc, argv, "sim_uhf_reader", run);
+  return rfid_core::runNode(argc, argv, "sim_uhf_reader", run);
 }

@@ -8,7 +8,7 @@
 #include <iostream>
 #include <string>
 
-#include <rfid_sensor_model/CommandLine.h>
+#include <rfid_core/CommandLine.h>
 #include <rfid_sensor_model/ErrorStatistics.h>
 #include <rfid_sensor_model/TagWorld.h>
 
@@ -16,7 +16,7 @@
 #include "rfid_tag_mapper/TagMapFile.h"
 
 int main(int argc, char** argv) {
-  rfid_sensor_model::CommandLine cl("evaluate_map", "errors of a tag map against the world's tag positions");
+  rfid_core::CommandLine cl("evaluate_map", "errors of a tag map against the world's tag positions");
   cl.option("map", "tag map YAML (map_tags, the node)", "", true);
   cl.option("world", "world YAML with the true tag positions", "", true);
   cl.flag("json", "print JSON instead of a table");

@@ -16,9 +16,9 @@
 
 #include <rfid_msgs/Inventory.h>
 #include <rfid_sensor_model/AntennaModelFile.h>
-#include <rfid_sensor_model/CommandLine.h>
-#include <rfid_sensor_model/ProgressBar.h>
-#include <rfid_sensor_model/TumTrajectory.h>
+#include <rfid_core/CommandLine.h>
+#include <rfid_core/ProgressBar.h>
+#include <rfid_core/TumTrajectory.h>
 #include <rfid_sensor_model/ros/BagTfBuffer.h>
 #include <rfid_sensor_model/ros/InventoryConversion.h>
 
@@ -36,17 +36,17 @@ double cpuSeconds() {
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
-bool onOff(const rfid_sensor_model::CommandLine& cl, const std::string& name) {
+bool onOff(const rfid_core::CommandLine& cl, const std::string& name) {
   const std::string v = cl.get(name);
   if (v == "on") return true;
   if (v == "off") return false;
-  throw rfid_sensor_model::CommandLineError("--" + name + " must be on or off, got '" + v + "'");
+  throw rfid_core::CommandLineError("--" + name + " must be on or off, got '" + v + "'");
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  rfid_sensor_model::CommandLine cl("map_tags", "maps the tags of a bag with the rfid_tag_mapper core (offline twin)");
+  rfid_core::CommandLine cl("map_tags", "maps the tags of a bag with the rfid_tag_mapper core (offline twin)");
   cl.option("bag", "bag with /rfid/inventory, /tf, /tf_static", "", true);
   cl.option("model", "antenna model YAML (learn_antenna_model)", "", true);
   cl.option("out", "tag map YAML to write", "", true);
@@ -114,7 +114,7 @@ int main(int argc, char** argv) {
     p.min_update_distance = cl.getDouble("min-update-distance", 0.0, 100.0);
     const std::string update = cl.get("update");
     if (update != "paper" && update != "decorrelated") {
-      throw rfid_sensor_model::CommandLineError("--update must be paper or decorrelated, got '" + update + "'");
+      throw rfid_core::CommandLineError("--update must be paper or decorrelated, got '" + update + "'");
     }
     p.update = update == "paper" ? UpdateRule::kPaper : UpdateRule::kDecorrelated;
     p.decorrelation_length = cl.getDouble("decorrelation-length", 1e-3, 100.0);
@@ -131,15 +131,15 @@ int main(int argc, char** argv) {
     TagMapper mapper(p);
     mapper.setModel(model);
 
-    std::vector<rfid_sensor_model::StampedPose> truth;
-    if (!get("truth").empty()) truth = rfid_sensor_model::readTum(get("truth"));
+    std::vector<rfid_core::StampedPose> truth;
+    if (!get("truth").empty()) truth = rfid_core::readTum(get("truth"));
     const std::string base_frame = get("base-frame");
 
     const auto wall_start = std::chrono::steady_clock::now();
     rfid_sensor_model::BagTfBuffer tf(get("bag"));
     rosbag::Bag bag(get("bag"), rosbag::bagmode::Read);
     rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{topic}));
-    rfid_sensor_model::ProgressBar bar("map_tags", static_cast<long long>(view.size()));
+    rfid_core::ProgressBar bar("map_tags", static_cast<long long>(view.size()));
     long long messages = 0, malformed = 0;
     double mapping_seconds = 0.0, mapping_cpu = 0.0;
     std::map<std::pair<std::string, double>, std::optional<Eigen::Isometry3d>> cache;
@@ -152,8 +152,8 @@ int main(int argc, char** argv) {
       if (truth.empty()) {
         if (tf.lookup(map_frame, frame, ros::Time(stamp), t)) out = t;
       } else {
-        rfid_sensor_model::StampedPose base;
-        if (rfid_sensor_model::interpolatePose(truth, stamp, base) &&
+        rfid_core::StampedPose base;
+        if (rfid_core::interpolatePose(truth, stamp, base) &&
             tf.lookup(base_frame, frame, ros::Time(stamp), t)) {
           Eigen::Isometry3d map_base = Eigen::Isometry3d::Identity();
           map_base.linear() = base.orientation.normalized().toRotationMatrix();
@@ -210,7 +210,7 @@ int main(int argc, char** argv) {
                   mapping_cpu, s.detections_applied / std::max(mapping_cpu, 1e-9), mapper.particleMemoryBytes(),
                   usage.ru_maxrss, s.reads_no_pose, malformed, s.detections_too_close, s.misses_too_close, s.moves);
     }
-  } catch (const rfid_sensor_model::CommandLineError& e) {
+  } catch (const rfid_core::CommandLineError& e) {
     std::cerr << e.what() << "\n" << cl.help();
     return 2;
   } catch (const std::exception& e) {

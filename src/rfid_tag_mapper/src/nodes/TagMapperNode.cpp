@@ -19,7 +19,7 @@
 
 #include <rfid_sensor_model/AntennaModelFile.h>
 #include <rfid_sensor_model/ros/InventoryConversion.h>
-#include <rfid_sensor_model/ros/ParamCheck.h>
+#include <rfid_core/ros/ParamCheck.h>
 
 #include "rfid_tag_mapper/TagMapFile.h"
 
@@ -60,75 +60,75 @@ std::optional<Eigen::Isometry3d> interpolate(const std::deque<std::pair<double, 
 
 TagMapperNode::TagMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh)
     : nh_(nh), pnh_(pnh), tf_buffer_(ros::Duration(120.0)), tf_listener_(tf_buffer_) {
-  using rfid_sensor_model::readParam;
-  using rfid_sensor_model::readParamChoice;
+  using rfid_core::readParam;
+  using rfid_core::readParamChoice;
   TagMapperParams p;
-  const std::string dims = readParamChoice(pnh_, "dims", "3", {"2", "3"});
+  const std::string dims = rfid_core::readParamChoice(pnh_, "dims", "3", {"2", "3"});
   p.filter.dims = dims == "2" ? FilterDims::k2D : FilterDims::k3D;
-  p.filter.particles = readParam(pnh_, "particles", dims == "2" ? 1000 : 13000, 1, 10000000);
-  p.filter.z_min = readParam(pnh_, "z_min", 0.0, -100.0, 100.0);
-  p.filter.z_max = readParam(pnh_, "z_max", 3.0, p.filter.z_min, 100.0);
-  p.filter.z_levels = readParam(pnh_, "z_levels", 0, 0, 1000);
-  p.filter.fixed_height = readParam(pnh_, "fixed_height", 1.0, -100.0, 100.0);
-  p.filter.init_range = readParam(pnh_, "init_range", 0.0, 0.0, 1000.0);
-  p.filter.collapse_detections = readParam(pnh_, "collapse_detections", 3, 1, 1000);
-  p.filter.compact_enabled = readParam(pnh_, "compact/enabled", true);
-  p.filter.converge_std = readParam(pnh_, "compact/converge_std", 0.15, 1e-3, 10.0);
-  p.filter.converge_min_detections = readParam(pnh_, "compact/min_detections", 30, 1, 1000000);
-  p.filter.disagree_p_detect = readParam(pnh_, "compact/disagree_p_detect", 0.05, 0.0, 0.99);
-  p.filter.expand_after = readParam(pnh_, "compact/expand_after", 2, 1, 1000);
-  p.filter.expand_particles = readParam(pnh_, "compact/expand_particles", 3000, 1, 10000000);
-  p.filter.expand_inflation = readParam(pnh_, "compact/expand_inflation", 3.0, 1.0, 100.0);
-  p.kld.enabled = readParam(pnh_, "kld/enabled", true);
-  p.kld.delta = readParam(pnh_, "kld/delta", 0.01, 1e-9, 0.5);
-  p.kld.epsilon = readParam(pnh_, "kld/epsilon", 0.01, 1e-6, 1.0);
-  p.kld.bin_size = readParam(pnh_, "kld/bin_size", 0.5, 0.01, 100.0);
-  p.kld.k_min = readParam(pnh_, "kld/k_min", 1000, 1, 10000000);
-  p.kld.n_max = readParam(pnh_, "kld/n_max", 300000, 1, 100000000);
-  p.negative_information = readParam(pnh_, "negative_information", true);
-  p.likelihood_exponent = readParam(pnh_, "likelihood_exponent", 1.0, 1e-3, 1.0);
-  p.min_update_distance = readParam(pnh_, "min_update_distance", 0.0, 0.0, 100.0);
-  const std::string update = readParamChoice(pnh_, "update", "decorrelated", {"decorrelated", "paper"});
+  p.filter.particles = rfid_core::readParam(pnh_, "particles", dims == "2" ? 1000 : 13000, 1, 10000000);
+  p.filter.z_min = rfid_core::readParam(pnh_, "z_min", 0.0, -100.0, 100.0);
+  p.filter.z_max = rfid_core::readParam(pnh_, "z_max", 3.0, p.filter.z_min, 100.0);
+  p.filter.z_levels = rfid_core::readParam(pnh_, "z_levels", 0, 0, 1000);
+  p.filter.fixed_height = rfid_core::readParam(pnh_, "fixed_height", 1.0, -100.0, 100.0);
+  p.filter.init_range = rfid_core::readParam(pnh_, "init_range", 0.0, 0.0, 1000.0);
+  p.filter.collapse_detections = rfid_core::readParam(pnh_, "collapse_detections", 3, 1, 1000);
+  p.filter.compact_enabled = rfid_core::readParam(pnh_, "compact/enabled", true);
+  p.filter.converge_std = rfid_core::readParam(pnh_, "compact/converge_std", 0.15, 1e-3, 10.0);
+  p.filter.converge_min_detections = rfid_core::readParam(pnh_, "compact/min_detections", 30, 1, 1000000);
+  p.filter.disagree_p_detect = rfid_core::readParam(pnh_, "compact/disagree_p_detect", 0.05, 0.0, 0.99);
+  p.filter.expand_after = rfid_core::readParam(pnh_, "compact/expand_after", 2, 1, 1000);
+  p.filter.expand_particles = rfid_core::readParam(pnh_, "compact/expand_particles", 3000, 1, 10000000);
+  p.filter.expand_inflation = rfid_core::readParam(pnh_, "compact/expand_inflation", 3.0, 1.0, 100.0);
+  p.kld.enabled = rfid_core::readParam(pnh_, "kld/enabled", true);
+  p.kld.delta = rfid_core::readParam(pnh_, "kld/delta", 0.01, 1e-9, 0.5);
+  p.kld.epsilon = rfid_core::readParam(pnh_, "kld/epsilon", 0.01, 1e-6, 1.0);
+  p.kld.bin_size = rfid_core::readParam(pnh_, "kld/bin_size", 0.5, 0.01, 100.0);
+  p.kld.k_min = rfid_core::readParam(pnh_, "kld/k_min", 1000, 1, 10000000);
+  p.kld.n_max = rfid_core::readParam(pnh_, "kld/n_max", 300000, 1, 100000000);
+  p.negative_information = rfid_core::readParam(pnh_, "negative_information", true);
+  p.likelihood_exponent = rfid_core::readParam(pnh_, "likelihood_exponent", 1.0, 1e-3, 1.0);
+  p.min_update_distance = rfid_core::readParam(pnh_, "min_update_distance", 0.0, 0.0, 100.0);
+  const std::string update = rfid_core::readParamChoice(pnh_, "update", "decorrelated", {"decorrelated", "paper"});
   p.update = update == "paper" ? UpdateRule::kPaper : UpdateRule::kDecorrelated;
-  p.decorrelation_length = readParam(pnh_, "decorrelation_length", 2.0, 1e-3, 100.0);
-  p.decorrelation_angle = readParam(pnh_, "decorrelation_angle", 0.5, 1e-3, 10.0);
-  p.spread_floor_cells = readParam(pnh_, "spread_floor", 6.0, 0.0, 10.0);
-  p.filter.moved_after = readParam(pnh_, "moved/after", 3.0, 0.0, 1e6);
-  p.filter.moved_p_detect = readParam(pnh_, "moved/p_detect", 0.01, 0.0, 0.99);
-  p.filter.moved_min_detections = readParam(pnh_, "moved/min_detections", 30, 1, 1000000);
-  p.filter.moved_max_std = readParam(pnh_, "moved/max_std", 1.0, 1e-3, 100.0);
-  p.shard_count = readParam(pnh_, "shard_count", 1, 1, 100000);
-  p.shard_index = readParam(pnh_, "shard_index", 0, 0, p.shard_count - 1);
-  p.threads = readParam(pnh_, "threads", 1, 1, 64);
+  p.decorrelation_length = rfid_core::readParam(pnh_, "decorrelation_length", 2.0, 1e-3, 100.0);
+  p.decorrelation_angle = rfid_core::readParam(pnh_, "decorrelation_angle", 0.5, 1e-3, 10.0);
+  p.spread_floor_cells = rfid_core::readParam(pnh_, "spread_floor", 6.0, 0.0, 10.0);
+  p.filter.moved_after = rfid_core::readParam(pnh_, "moved/after", 3.0, 0.0, 1e6);
+  p.filter.moved_p_detect = rfid_core::readParam(pnh_, "moved/p_detect", 0.01, 0.0, 0.99);
+  p.filter.moved_min_detections = rfid_core::readParam(pnh_, "moved/min_detections", 30, 1, 1000000);
+  p.filter.moved_max_std = rfid_core::readParam(pnh_, "moved/max_std", 1.0, 1e-3, 100.0);
+  p.shard_count = rfid_core::readParam(pnh_, "shard_count", 1, 1, 100000);
+  p.shard_index = rfid_core::readParam(pnh_, "shard_index", 0, 0, p.shard_count - 1);
+  p.threads = rfid_core::readParam(pnh_, "threads", 1, 1, 64);
   p.batch_rounds = 1;
-  p.seed = static_cast<std::uint64_t>(readParam(pnh_, "seed", 0, 0, 2147483647));
-  p.rss_min = readParam(pnh_, "rss_min", -100.0, -200.0, 50.0);
-  p.rss_max = readParam(pnh_, "rss_max", 0.0, p.rss_min, 50.0);
-  p.antennas = readParam(pnh_, "antennas", std::vector<std::string>{});
-  map_frame_ = readParam<std::string>(pnh_, "map_frame", "map");
-  if (map_frame_.empty()) rfid_sensor_model::failParam(pnh_, "map_frame", "must not be empty");
-  base_frame_ = readParam<std::string>(pnh_, "base_frame", "base_link");
-  if (base_frame_.empty()) rfid_sensor_model::failParam(pnh_, "base_frame", "must not be empty");
-  pose_source_ = readParamChoice(pnh_, "pose_source", "tf", {"tf", "amcl"});
-  tf_wait_ = readParam(pnh_, "tf_wait", 0.5, 0.0, 10.0);
-  queue_size_ = static_cast<std::size_t>(readParam(pnh_, "queue_size", 200, 1, 1000000));
-  max_future_ = readParam(pnh_, "max_future", 5.0, 0.0, 3600.0);
+  p.seed = static_cast<std::uint64_t>(rfid_core::readParam(pnh_, "seed", 0, 0, 2147483647));
+  p.rss_min = rfid_core::readParam(pnh_, "rss_min", -100.0, -200.0, 50.0);
+  p.rss_max = rfid_core::readParam(pnh_, "rss_max", 0.0, p.rss_min, 50.0);
+  p.antennas = rfid_core::readParam(pnh_, "antennas", std::vector<std::string>{});
+  map_frame_ = rfid_core::readParam<std::string>(pnh_, "map_frame", "map");
+  if (map_frame_.empty()) rfid_core::failParam(pnh_, "map_frame", "must not be empty");
+  base_frame_ = rfid_core::readParam<std::string>(pnh_, "base_frame", "base_link");
+  if (base_frame_.empty()) rfid_core::failParam(pnh_, "base_frame", "must not be empty");
+  pose_source_ = rfid_core::readParamChoice(pnh_, "pose_source", "tf", {"tf", "amcl"});
+  tf_wait_ = rfid_core::readParam(pnh_, "tf_wait", 0.5, 0.0, 10.0);
+  queue_size_ = static_cast<std::size_t>(rfid_core::readParam(pnh_, "queue_size", 200, 1, 1000000));
+  max_future_ = rfid_core::readParam(pnh_, "max_future", 5.0, 0.0, 3600.0);
   // The tf buffer keeps 120 s: a round older than that can never get a pose, so max_age stays below it.
-  max_age_ = readParam(pnh_, "max_age", 60.0, 0.0, 110.0);
-  const double jump_tolerance = readParam(pnh_, "time_jump_tolerance", 1.0, 0.0, 3600.0);
-  stalled_clock_wait_ = readParam(pnh_, "stalled_clock_wait", 1.0, 0.05, 60.0);
-  map_file_ = readParam<std::string>(pnh_, "map_file", "");
-  particle_tags_ = readParam(pnh_, "particle_tags", std::vector<std::string>{"*"});
-  particles_max_points_ = readParam(pnh_, "particles_max_points", 50000, 0, 10000000);
-  marker_scale_sigma_ = readParam(pnh_, "marker_sigma", 2.0, 0.1, 10.0);
-  const double publish_rate = readParam(pnh_, "publish_rate", 1.0, 0.01, 100.0);
-  autosave_period_ = readParam(pnh_, "autosave_period", 30.0, 0.0, 86400.0);
-  const bool resume = readParam(pnh_, "resume", true);
-  const double diagnostics_period = readParam(pnh_, "diagnostics_period", 1.0, 0.05, 60.0);
-  const std::string model_file = readParam<std::string>(pnh_, "model_file", "");
-  if (model_file.empty()) rfid_sensor_model::failParam(pnh_, "model_file", "is required (an antenna model YAML)");
-  stamp_jumps_ = rfid_sensor_model::TimeJumpDetector(jump_tolerance);
-  clock_jumps_ = rfid_sensor_model::TimeJumpDetector(jump_tolerance);
+  max_age_ = rfid_core::readParam(pnh_, "max_age", 60.0, 0.0, 110.0);
+  const double jump_tolerance = rfid_core::readParam(pnh_, "time_jump_tolerance", 1.0, 0.0, 3600.0);
+  stalled_clock_wait_ = rfid_core::readParam(pnh_, "stalled_clock_wait", 1.0, 0.05, 60.0);
+  map_file_ = rfid_core::readParam<std::string>(pnh_, "map_file", "");
+  particle_tags_ = rfid_core::readParam(pnh_, "particle_tags", std::vector<std::string>{"*"});
+  particles_max_points_ = rfid_core::readParam(pnh_, "particles_max_points", 50000, 0, 10000000);
+  marker_scale_sigma_ = rfid_core::readParam(pnh_, "marker_sigma", 2.0, 0.1, 10.0);
+  const double publish_rate = rfid_core::readParam(pnh_, "publish_rate", 1.0, 0.01, 100.0);
+  autosave_period_ = rfid_core::readParam(pnh_, "autosave_period", 30.0, 0.0, 86400.0);
+  const bool resume = rfid_core::readParam(pnh_, "resume", true);
+  const double diagnostics_period = rfid_core::readParam(pnh_, "diagnostics_period", 1.0, 0.05, 60.0);
+  const std::string model_file = rfid_core::readParam<std::string>(pnh_, "model_file", "");
+  if (model_file.empty()) rfid_core::failParam(pnh_, "model_file", "is required (an antenna model YAML)");
+  stamp_jumps_ = rfid_core::TimeJumpDetector(jump_tolerance);
+  clock_jumps_ = rfid_core::TimeJumpDetector(jump_tolerance);
 
   try {
     mapper_ = std::make_unique<TagMapper>(p);
@@ -159,7 +159,7 @@ TagMapperNode::TagMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   snapshot_.tags = mapper_->tagCount();
   last_clock_change_ = ros::WallTime::now();
 
-  diagnostics_ = std::make_unique<rfid_sensor_model::NodeDiagnostics>(
+  diagnostics_ = std::make_unique<rfid_core::NodeDiagnostics>(
       nh_, pnh_, "rfid_tag_mapper", "tag mapper",
       [this](diagnostic_updater::DiagnosticStatusWrapper& stat) { fillDiagnostics(stat); }, diagnostics_period);
   for (const char* kind : {"malformed_inventory", "queue_overflow", "future_round", "stale_round", "future_read",
@@ -253,7 +253,7 @@ void TagMapperNode::inventoryCallback(const rfid_msgs::Inventory::ConstPtr& msg)
   // Stamps going back while the clock does not (readers with unsynchronised clocks, a delayed reader) are
   // reported but reset nothing: tf still holds the poses of those stamps, and clearing it would cost the
   // poses of every following round. A clock going back resets (watchClock); rounds too old are stale above.
-  if (stamp > 0.0 && stamp_jumps_.observe(stamp) == rfid_sensor_model::TimeJumpDetector::Result::kJumpBack) {
+  if (stamp > 0.0 && stamp_jumps_.observe(stamp) == rfid_core::TimeJumpDetector::Result::kJumpBack) {
     ++stamp_jump_count_;
     ROS_WARN_STREAM_THROTTLE(10.0, "rfid_tag_mapper: inventory stamps jumped back to " << std::to_string(stamp)
                                        << " (" << stamp_jump_count_ << " so far); a reset follows only if the clock jumps too");
@@ -288,8 +288,8 @@ void TagMapperNode::watchClock() {
     last_clock_change_ = ros::WallTime::now();
   }
   const auto r = clock_jumps_.observe(now);
-  clock_valid_ = r != rfid_sensor_model::TimeJumpDetector::Result::kInvalid;
-  if (r == rfid_sensor_model::TimeJumpDetector::Result::kJumpBack) {
+  clock_valid_ = r != rfid_core::TimeJumpDetector::Result::kInvalid;
+  if (r == rfid_core::TimeJumpDetector::Result::kJumpBack) {
     ++clock_jump_count_;
     std::lock_guard<std::mutex> lock(queue_mutex_);
     Item marker;
@@ -637,7 +637,7 @@ void TagMapperNode::autosave() {
 }
 
 void TagMapperNode::removeTornTemporaryFiles() {
-  // writeFileAtomically writes <map_file>.tmp.<pid>; one left behind was being written when its process died,
+  // rfid_core::writeFileAtomically writes <map_file>.tmp.<pid>; one left behind was being written when its process died,
   // so it is never loaded. Those of dead processes are removed, anything else with that prefix is only named.
   namespace fs = std::filesystem;
   const fs::path map_path(map_file_);

@@ -30,8 +30,8 @@
 #include <rfid_msgs/LoadMap.h>
 #include <rfid_msgs/ResetTag.h>
 #include <rfid_msgs/SaveMap.h>
-#include <rfid_sensor_model/TimeJumpDetector.h>
-#include <rfid_sensor_model/ros/NodeDiagnostics.h>
+#include <rfid_core/TimeJumpDetector.h>
+#include <rfid_core/ros/NodeDiagnostics.h>
 
 #include "rfid_tag_mapper/TagMapper.h"
 
@@ -109,7 +109,7 @@ class TagMapperNode {
   std::size_t rounds_queued_ = 0, markers_queued_ = 0;
   bool stop_ = false;
   bool worker_busy_ = false;  // the worker holds a round taken from the queue
-  rfid_sensor_model::TimeJumpDetector stamp_jumps_;  // on the rounds' header stamps (subscriber thread only)
+  rfid_core::TimeJumpDetector stamp_jumps_;  // on the rounds' header stamps (subscriber thread only)
 
   // Poses for pose_source amcl (callbacks on the main spinner, read by the worker).
   std::mutex pose_mutex_;
@@ -117,7 +117,7 @@ class TagMapperNode {
   std::deque<StampedIso> amcl_;  // map -> base
 
   // Clock watch (worker thread only, except the counters).
-  rfid_sensor_model::TimeJumpDetector clock_jumps_;
+  rfid_core::TimeJumpDetector clock_jumps_;
   double last_clock_ = -1.0;
   ros::WallTime last_clock_change_;
   std::atomic<bool> clock_valid_{false};
@@ -131,7 +131,7 @@ class TagMapperNode {
   long long saves_ = 0, save_failures_ = 0;
   std::string last_save_error_, resume_status_;
 
-  std::unique_ptr<rfid_sensor_model::NodeDiagnostics> diagnostics_;
+  std::unique_ptr<rfid_core::NodeDiagnostics> diagnostics_;
   ros::CallbackQueue inventory_queue_;
   std::unique_ptr<ros::AsyncSpinner> inventory_spinner_;
   std::thread worker_;

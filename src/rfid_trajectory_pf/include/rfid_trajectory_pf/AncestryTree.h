@@ -15,9 +15,12 @@
 #include <cstdint>
 #include <vector>
 
-#include "rfid_trajectory_pf/Pose2D.h"
+#include "rfid_core/Pose2.h"
 
 namespace rfid_trajectory_pf {
+
+using rfid_core::Pose2;
+using rfid_core::wrapAngle;
 
 class AncestryTree {
  public:
@@ -25,15 +28,15 @@ class AncestryTree {
   static constexpr NodeId kNoNode = 0xFFFFFFFFu;
 
   // A root (depth 0) holding one reference for the caller.
-  NodeId createRoot(const Pose2D& pose);
+  NodeId createRoot(const Pose2& pose);
   // A child of `parent` holding one reference for the caller; the child references its parent.
-  NodeId createChild(NodeId parent, const Pose2D& pose);
+  NodeId createChild(NodeId parent, const Pose2& pose);
   void retain(NodeId node);
   // Drops one reference; a node without references is freed, and so, in turn, are its ancestors that
   // no longer have descendants.
   void release(NodeId node);
 
-  const Pose2D& pose(NodeId node) const { return nodes_[node].pose; }
+  const Pose2& pose(NodeId node) const { return nodes_[node].pose; }
   std::uint32_t depth(NodeId node) const { return nodes_[node].depth; }
   NodeId parent(NodeId node) const { return nodes_[node].parent; }
   std::uint32_t references(NodeId node) const { return nodes_[node].refs; }
@@ -43,7 +46,7 @@ class AncestryTree {
   // ancestorAt(leaves[i], depth) for every i into `out`.
   void ancestorsAt(const std::vector<NodeId>& leaves, std::uint32_t depth, std::vector<NodeId>& out) const;
   // The poses from the root down to `node` (depth(node) + 1 entries).
-  std::vector<Pose2D> path(NodeId node) const;
+  std::vector<Pose2> path(NodeId node) const;
 
   std::size_t liveNodes() const { return live_; }
   // Nodes allocated in the pool (live + free), i.e. the peak of liveNodes().
@@ -53,7 +56,7 @@ class AncestryTree {
 
  private:
   struct Node {
-    Pose2D pose;
+    Pose2 pose;
     NodeId parent = kNoNode;
     NodeId jump = kNoNode;
     std::uint32_t depth = 0;

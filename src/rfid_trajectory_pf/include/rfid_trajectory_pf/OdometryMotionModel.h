@@ -7,9 +7,13 @@
 #include <random>
 #include <string>
 
-#include "rfid_trajectory_pf/Pose2D.h"
+#include "rfid_core/ParameterTable.h"
+#include "rfid_core/Pose2.h"
 
 namespace rfid_trajectory_pf {
+
+using rfid_core::Pose2;
+using rfid_core::wrapAngle;
 
 struct OdometryMotionParams {
   double rot_per_rot = 0.05;      // rad of heading std per rad turned (paper: 0.05)
@@ -18,8 +22,10 @@ struct OdometryMotionParams {
   double trans_per_rot = 0.0;     // m of position std per rad turned
   double min_rot_std = 0.0;       // rad per step, added always (models a robot that slips while standing)
   double min_trans_std = 0.0;     // m per step
-  // Throws std::invalid_argument naming the offending parameter (prefix + name) and the allowed range.
-  void validate(const std::string& prefix = "") const;
+  // Adds these parameters (names prefixed) to `table`: their one range and documentation.
+  void addParameters(rfid_core::ParameterTable& table, const std::string& prefix = "");
+  // Throws std::invalid_argument naming the offending parameter and the allowed range.
+  void validate() const;
 };
 
 class OdometryMotionModel {
@@ -27,10 +33,10 @@ class OdometryMotionModel {
   explicit OdometryMotionModel(const OdometryMotionParams& params = {});
   const OdometryMotionParams& params() const { return params_; }
 
-  double rotationStd(const Pose2D& increment) const;
-  double translationStd(const Pose2D& increment) const;
+  double rotationStd(const Pose2& increment) const;
+  double translationStd(const Pose2& increment) const;
   // One draw of the pose after `increment` from `pose`.
-  Pose2D sample(const Pose2D& pose, const Pose2D& increment, std::mt19937_64& rng) const;
+  Pose2 sample(const Pose2& pose, const Pose2& increment, std::mt19937_64& rng) const;
 
  private:
   OdometryMotionParams params_;

@@ -8,16 +8,21 @@
 #include <deque>
 #include <string>
 
-#include "rfid_trajectory_pf/Pose2D.h"
+#include "rfid_core/ParameterTable.h"
+#include "rfid_core/Pose2.h"
 
 namespace rfid_trajectory_pf {
+
+using rfid_core::Pose2;
+using rfid_core::wrapAngle;
 
 struct OdometryTrackerParams {
   double max_gap = 1.0;        // s between consecutive messages before it counts as a gap
   double max_speed = 3.0;      // m/s; faster apparent motion between two messages is a jump
   double max_turn_rate = 6.0;  // rad/s; likewise for heading
   double horizon = 60.0;       // s of history kept for interpolation
-  void validate(const std::string& prefix = "") const;
+  void addParameters(rfid_core::ParameterTable& table, const std::string& prefix = "");
+  void validate() const;
 };
 
 struct OdometryCounters {
@@ -32,9 +37,9 @@ class OdometryTracker {
  public:
   explicit OdometryTracker(const OdometryTrackerParams& params = {});
   // Returns false if the message was dropped.
-  bool add(double stamp, const Pose2D& pose);
+  bool add(double stamp, const Pose2& pose);
   // Pose (jump-corrected) at `stamp`; false if `stamp` lies outside the kept history.
-  bool poseAt(double stamp, Pose2D& out) const;
+  bool poseAt(double stamp, Pose2& out) const;
   bool empty() const { return poses_.empty(); }
   double newestStamp() const { return poses_.back().stamp; }
   double oldestStamp() const { return poses_.front().stamp; }
@@ -43,12 +48,12 @@ class OdometryTracker {
  private:
   struct Stamped {
     double stamp;
-    Pose2D pose;  // corrected
+    Pose2 pose;  // corrected
   };
   OdometryTrackerParams params_;
   std::deque<Stamped> poses_;
-  Pose2D offset_;          // corrected = offset ⊕ raw
-  Pose2D last_raw_;
+  Pose2 offset_;          // corrected = offset ⊕ raw
+  Pose2 last_raw_;
   OdometryCounters counters_;
 };
 

@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "rfid_sensor_model/TumTrajectory.h"
+#include "rfid_core/TumTrajectory.h"
 
 namespace rfid_trajectory_pf {
 
@@ -37,8 +37,8 @@ class TrajectoryAlignment {
                                const std::vector<Eigen::Vector2d>& reference);
   // Matches every estimate pose to the reference at its stamp (interpolated; estimate poses outside the
   // reference's time span are skipped) and aligns. Throws std::invalid_argument if < 2 poses match.
-  static AlignmentResult alignByStamp(const std::vector<rfid_sensor_model::StampedPose>& estimate,
-                                      const std::vector<rfid_sensor_model::StampedPose>& reference);
+  static AlignmentResult alignByStamp(const std::vector<rfid_core::StampedPose>& estimate,
+                                      const std::vector<rfid_core::StampedPose>& reference);
 };
 
 }  // namespace rfid_trajectory_pf

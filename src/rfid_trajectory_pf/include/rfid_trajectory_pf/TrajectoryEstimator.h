@@ -54,6 +54,7 @@ struct TrajectoryEstimatorParams {
   // mismatch. The model maps absolute EQU to distance: with rounds 1.6× smaller than in training, close
   // revisits read as ~0.8 m instead of ~0.25 m apart (doc/RESULTS.md, "Tag density").
   double density_tolerance = 1.5;
+  void addParameters(rfid_core::ParameterTable& table);
   // Throws std::invalid_argument naming the parameter, its value and the allowed range.
   void validate() const;
 };
@@ -94,7 +95,7 @@ class TrajectoryEstimator {
   TrajectoryEstimator(std::shared_ptr<const rfid_sensor_model::FingerprintModel> model,
                       const TrajectoryEstimatorParams& params);
 
-  void addOdometry(double stamp, const Pose2D& pose);
+  void addOdometry(double stamp, const Pose2& pose);
   void addInventory(const rfid_sensor_model::InventoryRound& round);
   // Runs the filter over every round that can be processed now (all of them if `flush`); returns the
   // reports of the steps taken, in order.
@@ -112,7 +113,7 @@ class TrajectoryEstimator {
   // The odometry tracker's counters summed over every restart.
   OdometryCounters odometryCounters() const;
   // Odometry pose (jump-corrected) at the last step: map→odom = best pose ⊕ inverse(this).
-  const Pose2D& lastOdometryPose() const { return last_odom_pose_; }
+  const Pose2& lastOdometryPose() const { return last_odom_pose_; }
   // The trajectory of params.estimate (kMean: as recorded after each step; kSmoothed: computed now, cost
   // the distinct tree nodes alive).
   std::vector<StampedPose2D> trajectory() const { return trajectory(params_.estimate); }
@@ -125,7 +126,7 @@ class TrajectoryEstimator {
   FingerprintDensity fingerprintDensity() const;
 
  private:
-  void stepWith(const rfid_sensor_model::InventoryRound& round, const Pose2D& odom_pose,
+  void stepWith(const rfid_sensor_model::InventoryRound& round, const Pose2& odom_pose,
                 std::vector<StepReport>& reports);
 
   TrajectoryEstimatorParams params_;
@@ -137,7 +138,7 @@ class TrajectoryEstimator {
   std::mt19937_64 corruption_rng_;
   bool started_ = false;
   double last_step_stamp_ = 0.0;
-  Pose2D last_odom_pose_;
+  Pose2 last_odom_pose_;
   std::vector<StampedPose2D> odometry_trajectory_;
   std::vector<StampedPose2D> mean_trajectory_;
   EstimatorCounters counters_;

@@ -17,9 +17,12 @@
 #include "rfid_trajectory_pf/AncestryTree.h"
 #include "rfid_trajectory_pf/FingerprintIndex.h"
 #include "rfid_trajectory_pf/OdometryMotionModel.h"
-#include "rfid_trajectory_pf/Pose2D.h"
+#include "rfid_core/Pose2.h"
 
 namespace rfid_trajectory_pf {
+
+using rfid_core::Pose2;
+using rfid_core::wrapAngle;
 
 // Which similarity of two fingerprints the correction uses, and so which table of the model.
 enum class Similarity {
@@ -68,13 +71,14 @@ struct TrajectoryFilterParams {
   double min_evidence_ratio = 0.0;
   std::uint64_t seed = 1;
   OdometryMotionParams motion;
+  void addParameters(rfid_core::ParameterTable& table);
   // Throws std::invalid_argument naming the parameter and its allowed range.
   void validate() const;
 };
 
 struct StampedPose2D {
   double stamp = 0.0;
-  Pose2D pose;
+  Pose2 pose;
 };
 
 struct StepReport {
@@ -97,11 +101,11 @@ class TrajectoryFilter {
                    const TrajectoryFilterParams& params);
 
   // Starts over: every particle at `initial` (the paper: x_0 = 0) at time `stamp`.
-  void reset(const Pose2D& initial, double stamp);
+  void reset(const Pose2& initial, double stamp);
   // One step at time `stamp` (must be later than the previous one; earlier steps throw): prediction with
   // `odometry_increment` (robot frame), then correction with `fingerprint` if it is non-null and not
   // empty. The fingerprint must be normalized.
-  StepReport step(double stamp, const Pose2D& odometry_increment,
+  StepReport step(double stamp, const Pose2& odometry_increment,
                   const rfid_sensor_model::Fingerprint* fingerprint);
 
   int particleCount() const { return static_cast<int>(leaves_.size()); }
@@ -111,7 +115,7 @@ class TrajectoryFilter {
   double effectiveSampleSize() const;
   // Index of the most likely particle (largest weight; after resampling, a copy of the previous best).
   int bestParticle() const { return best_; }
-  Pose2D particlePose(int i) const { return tree_.pose(leaves_[i]); }
+  Pose2 particlePose(int i) const { return tree_.pose(leaves_[i]); }
   std::vector<StampedPose2D> particleTrajectory(int i) const;
   std::vector<StampedPose2D> bestTrajectory() const { return particleTrajectory(best_); }
   // The smoothed trajectory, one pose per step: each step's increment (robot frame) averaged over the
@@ -121,7 +125,7 @@ class TrajectoryFilter {
   // corrections it is the odometry itself. Cost: the distinct tree nodes alive.
   std::vector<StampedPose2D> smoothedTrajectory() const;
   // Weighted mean pose (circular mean of heading) and the 3×3 covariance of (x, y, θ), row-major.
-  void meanAndCovariance(Pose2D& mean, double covariance[9]) const;
+  void meanAndCovariance(Pose2& mean, double covariance[9]) const;
 
   const AncestryTree& tree() const { return tree_; }
   const FingerprintIndex& index() const { return index_; }

@@ -17,135 +17,70 @@
 #include <vector>
 
 #include "rfid_sensor_model/FingerprintModelFile.h"
-#include "rfid_sensor_model/ProgressBar.h"
-#include "rfid_sensor_model/TumTrajectory.h"
+#include "rfid_core/CommandLine.h"
+#include "rfid_core/ProgressBar.h"
+#include "rfid_core/TumTrajectory.h"
 #include "rfid_trajectory_pf/TrajectoryConfigFile.h"
 #include "rfid_trajectory_pf/TrajectoryEstimator.h"
 #include "rfid_trajectory_pf/ros/InventoryIntake.h"
+#include "rfid_core/ros/PoseConversion.h"
 
 namespace {
 
-const char* kUsage =
-    "usage: estimate_trajectory --bag <run.bag> --model <fingerprint_model.yaml> --out <traj.tum>\n"
-    "         [--config <trajectory_pf.yaml>]  (the node's parameter file; the options below override it)\n"
-    "         [--particles N=1000] [--e-min k=5] [--s-max s=1] [--seed n=1] [--rot-noise-scale λ=0]\n"
-    "         [--candidate-min-age s=10] [--oblivion-age s=0] [--resample-threshold f=0.05]\n"
-    "         [--candidate-axis-tolerance rad=pi/2 (every candidate)]\n"
-    "         [--rot-per-rot a=0.05] [--rot-per-trans a=0.02] [--trans-per-trans a=0.02]\n"
-    "         [--odometry-wait s=2] [--density-tolerance factor=1.5 (0 = off)]\n"
-    "         [--similarity equ|jaccard|tag_jaccard] [--min-ess-ratio r] [--min-evidence-ratio r]\n"
-    "         [--estimate best|mean|smoothed]\n"
-    "         [--motion-from-model 0|1] [--estimates-out <prefix> (writes <prefix>.{best,mean,smoothed}.tum)]\n"
-    "         [--odom-topic /odom] [--inventory-topic /rfid/inventory]\n"
-    "         [--odometry-out <odom.tum>] [--stats-out <stats.json>] [--trace-out <steps.csv>] [--quiet]\n";
-
-double yawOf(const geometry_msgs::Quaternion& q) {
-  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
-}
-
-rfid_sensor_model::StampedPose toTum(const rfid_trajectory_pf::StampedPose2D& p) {
-  rfid_sensor_model::StampedPose out;
+rfid_core::StampedPose toTum(const rfid_trajectory_pf::StampedPose2D& p) {
+  rfid_core::StampedPose out;
   out.stamp = p.stamp;
   out.position = {p.pose.x, p.pose.y, 0.0};
   out.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(p.pose.theta, Eigen::Vector3d::UnitZ()));
   return out;
 }
 
-double number(const std::map<std::string, std::string>& args, const std::string& key, double fallback) {
-  const auto it = args.find(key);
-  if (it == args.end()) return fallback;
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(it->second, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != it->second.size()) throw std::invalid_argument(key + ": not a number: '" + it->second + "'");
-  return v;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::map<std::string, std::string> args;
-  bool quiet = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
-      std::cout << kUsage;
+  // Defaults, then the node's parameter file (--config), then single flags: the node's table throughout.
+  rfid_trajectory_pf::TrajectoryConfig config;
+  const rfid_core::ParameterTable table = config.table();
+  rfid_core::CommandLine cl("estimate_trajectory",
+                            "Offline twin of the rfid_trajectory_pf node: runs the same TrajectoryEstimator over a "
+                            "bag's odometry and inventories in bag order, as fast as the CPU allows, and writes the "
+                            "estimated trajectory (TUM). Deterministic for a seed. Every parameter of the node "
+                            "(config/trajectory_pf.yaml) is also a flag; --config reads that file first.");
+  cl.option("bag", "input bag", "", true);
+  cl.option("out", "estimated trajectory (TUM)", "", true);
+  cl.option("config", "the node's parameter file (config/trajectory_pf.yaml); flags override it");
+  cl.option("odom-topic", "odometry topic", "/odom");
+  cl.option("inventory-topic", "inventory topic", "/rfid/inventory");
+  cl.option("odometry-out", "odometry trajectory at the rounds' stamps (TUM)");
+  cl.option("estimates-out", "prefix: writes <prefix>.{best,mean,smoothed}.tum");
+  cl.option("stats-out", "run statistics (JSON)");
+  cl.option("trace-out", "one CSV row per step");
+  cl.flag("quiet", "no progress bar");
+  table.declareFlags(cl);
+  try {
+    if (!cl.parse(argc, argv)) {
+      std::cout << cl.help();
       return 0;
     }
-    if (a == "--quiet") {
-      quiet = true;
-      continue;
-    }
-    if (a.rfind("--", 0) != 0 || i + 1 >= argc) {
-      std::cerr << "estimate_trajectory: bad argument '" << a << "'\n" << kUsage;
-      return 2;
-    }
-    args[a] = argv[++i];
-  }
-  static const char* known[] = {"--bag", "--config", "--model", "--odometry-wait", "--density-tolerance", "--candidate-axis-tolerance", "--out", "--particles", "--e-min", "--s-max", "--seed",
-                                "--rot-noise-scale", "--candidate-min-age", "--oblivion-age",
-                                "--resample-threshold", "--rot-per-rot", "--rot-per-trans",
-                                "--trans-per-trans", "--odom-topic", "--inventory-topic", "--odometry-out",
-                                "--stats-out", "--trace-out", "--similarity", "--min-ess-ratio", "--min-evidence-ratio", "--estimate",
-                                "--motion-from-model", "--estimates-out"};
-  for (const auto& [k, v] : args) {
-    bool ok = false;
-    for (const char* n : known) ok |= k == n;
-    if (!ok) {
-      std::cerr << "estimate_trajectory: unknown option " << k << "\n" << kUsage;
-      return 2;
-    }
-  }
-  if (!args.count("--bag") || !args.count("--out")) {
-    std::cerr << kUsage;
+  } catch (const rfid_core::CommandLineError& e) {
+    std::cerr << e.what() << "\n";
     return 2;
   }
+  const bool quiet = cl.given("quiet");
+  std::map<std::string, std::string> args;  // the file options as given
+  for (const char* name : {"bag", "out", "odometry-out", "estimates-out", "stats-out", "trace-out"}) {
+    if (cl.given(name)) args[std::string("--") + name] = cl.get(name);
+  }
   try {
-    rfid_trajectory_pf::TrajectoryEstimatorParams p;
-    if (args.count("--config")) {
-      const auto config = rfid_trajectory_pf::loadTrajectoryConfig(args["--config"]);
-      p = config.estimator;
-      if (!args.count("--model") && !config.model.empty()) args["--model"] = config.model;
-    }
-    if (!args.count("--model"))
-      throw std::invalid_argument("--model is required (or a `model` key in the --config file)");
-    auto& f = p.filter;
-    const double particles = number(args, "--particles", f.particles);
-    const double e_min = number(args, "--e-min", f.e_min);
-    const double s_max = number(args, "--s-max", f.s_max);
-    const double seed = number(args, "--seed", double(f.seed));
-    if (particles != std::floor(particles) || e_min != std::floor(e_min) || s_max != std::floor(s_max) ||
-        seed != std::floor(seed) || seed < 0)
-      throw std::invalid_argument("--particles, --e-min, --s-max and --seed take non-negative integers");
-    f.particles = static_cast<int>(particles);
-    f.e_min = static_cast<int>(e_min);
-    f.s_max = static_cast<int>(s_max);
-    f.seed = static_cast<std::uint64_t>(seed);
-    f.candidate_min_age = number(args, "--candidate-min-age", f.candidate_min_age);
-    f.oblivion_age = number(args, "--oblivion-age", f.oblivion_age);
-    f.candidate_axis_tolerance = number(args, "--candidate-axis-tolerance", f.candidate_axis_tolerance);
-    f.resample_threshold = number(args, "--resample-threshold", f.resample_threshold);
-    f.motion.rot_per_rot = number(args, "--rot-per-rot", f.motion.rot_per_rot);
-    f.motion.rot_per_trans = number(args, "--rot-per-trans", f.motion.rot_per_trans);
-    f.motion.trans_per_trans = number(args, "--trans-per-trans", f.motion.trans_per_trans);
-    p.rot_noise_scale = number(args, "--rot-noise-scale", p.rot_noise_scale);
-    p.odometry_wait = number(args, "--odometry-wait", p.odometry_wait);
-    p.density_tolerance = number(args, "--density-tolerance", p.density_tolerance);
-    f.min_ess_ratio = number(args, "--min-ess-ratio", f.min_ess_ratio);
-    f.min_evidence_ratio = number(args, "--min-evidence-ratio", f.min_evidence_ratio);
-    if (args.count("--similarity")) f.similarity = rfid_trajectory_pf::parseSimilarity(args["--similarity"]);
-    if (args.count("--estimate")) p.estimate = rfid_trajectory_pf::parseTrajectoryEstimate(args["--estimate"]);
-    if (args.count("--motion-from-model")) {
-      const double v = number(args, "--motion-from-model", 1.0);
-      if (v != 0.0 && v != 1.0) throw std::invalid_argument("--motion-from-model takes 0 or 1");
-      p.motion_from_model = v == 1.0;
-    }
-    const std::string odom_topic = args.count("--odom-topic") ? args["--odom-topic"] : "/odom";
-    const std::string inv_topic = args.count("--inventory-topic") ? args["--inventory-topic"] : "/rfid/inventory";
+    if (cl.given("config")) config = rfid_trajectory_pf::loadTrajectoryConfig(cl.get("config"), config);
+    table.applyFlags(cl);
+    config.validate();
+    if (config.model.empty()) throw std::invalid_argument("--model is required (or a `model` key in the --config file)");
+    const rfid_trajectory_pf::TrajectoryEstimatorParams& p = config.estimator;
+    const rfid_trajectory_pf::TrajectoryFilterParams& f = p.filter;
+    const std::string odom_topic = cl.get("odom-topic");
+    const std::string inv_topic = cl.get("inventory-topic");
+    args["--model"] = config.model;
 
     auto model = std::make_shared<rfid_sensor_model::FingerprintModel>(
         rfid_sensor_model::loadFingerprintModel(args["--model"]));
@@ -153,7 +88,7 @@ int main(int argc, char** argv) {
 
     rosbag::Bag bag(args["--bag"], rosbag::bagmode::Read);
     rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{odom_topic, inv_topic}));
-    rfid_sensor_model::ProgressBar progress("estimate_trajectory", static_cast<long long>(view.size()),
+    rfid_core::ProgressBar progress("estimate_trajectory", static_cast<long long>(view.size()),
                                             quiet ? nullptr : stderr);
     std::vector<double> correction_ms;  // steps whose fingerprint had similarity candidates
     rfid_trajectory_pf::InventoryIntakeCounters intake;
@@ -180,7 +115,7 @@ int main(int argc, char** argv) {
         ++odom_messages;
         const auto& pose = odom->pose.pose;
         estimator.addOdometry(odom->header.stamp.toSec(),
-                              {pose.position.x, pose.position.y, yawOf(pose.orientation)});
+                              rfid_core::toPose2(pose));
       } else if (auto inv = m.instantiate<rfid_msgs::Inventory>()) {
         rfid_sensor_model::InventoryRound round;
         if (rfid_trajectory_pf::intakeInventory(*inv, round, intake)) estimator.addInventory(round);
@@ -192,21 +127,21 @@ int main(int argc, char** argv) {
     progress.finish();
     if (!estimator.started()) throw std::runtime_error("no odometry on " + odom_topic + " in the bag");
 
-    std::vector<rfid_sensor_model::StampedPose> out, odo;
+    std::vector<rfid_core::StampedPose> out, odo;
     for (const auto& s : estimator.trajectory()) out.push_back(toTum(s));
-    rfid_sensor_model::writeTum(args["--out"], out);
+    rfid_core::writeTum(args["--out"], out);
     if (args.count("--estimates-out")) {
       for (const auto kind : {rfid_trajectory_pf::TrajectoryEstimate::kBest, rfid_trajectory_pf::TrajectoryEstimate::kMean,
                               rfid_trajectory_pf::TrajectoryEstimate::kSmoothed}) {
-        std::vector<rfid_sensor_model::StampedPose> poses;
+        std::vector<rfid_core::StampedPose> poses;
         for (const auto& s : estimator.trajectory(kind)) poses.push_back(toTum(s));
-        rfid_sensor_model::writeTum(args["--estimates-out"] + "." + rfid_trajectory_pf::trajectoryEstimateName(kind) + ".tum",
+        rfid_core::writeTum(args["--estimates-out"] + "." + rfid_trajectory_pf::trajectoryEstimateName(kind) + ".tum",
                                     poses);
       }
     }
     if (args.count("--odometry-out")) {
       for (const auto& s : estimator.odometryTrajectory()) odo.push_back(toTum(s));
-      rfid_sensor_model::writeTum(args["--odometry-out"], odo);
+      rfid_core::writeTum(args["--odometry-out"], odo);
     }
 
     const auto c = estimator.counters();

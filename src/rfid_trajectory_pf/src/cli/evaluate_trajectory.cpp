@@ -5,7 +5,7 @@
 #include <map>
 #include <string>
 
-#include "rfid_sensor_model/TumTrajectory.h"
+#include "rfid_core/TumTrajectory.h"
 #include "rfid_trajectory_pf/TrajectoryAlignment.h"
 
 int main(int argc, char** argv) {
@@ -28,8 +28,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const auto estimate = rfid_sensor_model::readTum(args["--estimate"]);
-    const auto truth = rfid_sensor_model::readTum(args["--truth"]);
+    const auto estimate = rfid_core::readTum(args["--estimate"]);
+    const auto truth = rfid_core::readTum(args["--truth"]);
     const auto r = rfid_trajectory_pf::TrajectoryAlignment::alignByStamp(estimate, truth);
     if (json) {
       std::cout << "{\"points\": " << r.points << ", \"mean_error\": " << r.mean_error

@@ -2,7 +2,7 @@
 // (nav_msgs/Path), the particles (PoseArray), the current pose with covariance and optionally tf map→odom
 // out. Time comes from message headers only, so rosbag play --clock and the offline twin agree; the clock
 // (ros::Time::now()) is only watched: time running backwards restarts the filter, messages stamped far from
-// it are dropped. Every refused input is counted on /diagnostics (rfid_sensor_model::NodeDiagnostics).
+// it are dropped. Every refused input is counted on /diagnostics (rfid_core::NodeDiagnostics).
 #include <ros/ros.h>
 #include <geometry_msgs/PoseArray.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
@@ -20,35 +20,22 @@
 #include <vector>
 
 #include "rfid_sensor_model/FingerprintModelFile.h"
-#include "rfid_sensor_model/TimeJumpDetector.h"
-#include "rfid_sensor_model/ros/NodeDiagnostics.h"
-#include "rfid_sensor_model/ros/ParamCheck.h"
+#include "rfid_core/TimeJumpDetector.h"
+#include "rfid_core/ros/NodeDiagnostics.h"
+#include "rfid_core/ros/ParameterReading.h"
+#include "rfid_trajectory_pf/TrajectoryConfigFile.h"
 #include "rfid_trajectory_pf/TrajectoryEstimator.h"
 #include "rfid_trajectory_pf/ros/InventoryIntake.h"
+#include "rfid_core/ros/PoseConversion.h"
 
 namespace {
 
-using rfid_sensor_model::readParam;
-using rfid_trajectory_pf::Pose2D;
+using rfid_core::Pose2;
+using rfid_core::wrapAngle;
 
-geometry_msgs::Quaternion yawQuaternion(double yaw) {
-  geometry_msgs::Quaternion q;
-  q.z = std::sin(0.5 * yaw);
-  q.w = std::cos(0.5 * yaw);
-  return q;
-}
-
-geometry_msgs::Pose toPose(const Pose2D& p) {
-  geometry_msgs::Pose out;
-  out.position.x = p.x;
-  out.position.y = p.y;
-  out.orientation = yawQuaternion(p.theta);
-  return out;
-}
-
-double yawOf(const geometry_msgs::Quaternion& q) {
-  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
-}
+using rfid_core::toPoseMsg;
+using rfid_core::yawOf;
+using rfid_core::yawQuaternion;
 
 // Drop kinds on /diagnostics (dropped_<kind>); the README's diagnostics table explains each.
 const char* const kDropKinds[] = {
@@ -60,61 +47,26 @@ const char* const kDropKinds[] = {
 class TrajectoryPfNode {
  public:
   TrajectoryPfNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
-    rfid_trajectory_pf::TrajectoryEstimatorParams p;
-    auto& f = p.filter;
-    f.particles = readParam(pnh, "particles", f.particles, 1, 10000000);
-    f.e_min = readParam(pnh, "e_min", f.e_min, 1, 10000);
-    f.s_max = readParam(pnh, "s_max", f.s_max, 1, 10000);
-    f.resample_threshold = readParam(pnh, "resample_threshold", f.resample_threshold, 0.0, 1.0);
-    f.candidate_min_age = readParam(pnh, "candidate_min_age", f.candidate_min_age, 0.0, 1e9);
-    f.candidate_axis_tolerance = readParam(pnh, "candidate_axis_tolerance", f.candidate_axis_tolerance, 1e-6, M_PI / 2);
-    f.oblivion_age = readParam(pnh, "oblivion_age", f.oblivion_age, 0.0, 1e12);
-    f.seed = static_cast<std::uint64_t>(readParam(pnh, "seed", 1, 0, 2147483647));
-    auto& m = f.motion;
-    m.rot_per_rot = readParam(pnh, "motion/rot_per_rot", m.rot_per_rot, 0.0, 10.0);
-    m.rot_per_trans = readParam(pnh, "motion/rot_per_trans", m.rot_per_trans, 0.0, 10.0);
-    m.trans_per_trans = readParam(pnh, "motion/trans_per_trans", m.trans_per_trans, 0.0, 10.0);
-    m.trans_per_rot = readParam(pnh, "motion/trans_per_rot", m.trans_per_rot, 0.0, 10.0);
-    m.min_rot_std = readParam(pnh, "motion/min_rot_std", m.min_rot_std, 0.0, 1.0);
-    m.min_trans_std = readParam(pnh, "motion/min_trans_std", m.min_trans_std, 0.0, 1.0);
-    auto& o = p.odometry;
-    o.max_gap = readParam(pnh, "odometry/max_gap", o.max_gap, 1e-3, 1e6);
-    o.max_speed = readParam(pnh, "odometry/max_speed", o.max_speed, 1e-3, 1e3);
-    o.max_turn_rate = readParam(pnh, "odometry/max_turn_rate", o.max_turn_rate, 1e-3, 1e3);
-    o.horizon = readParam(pnh, "odometry/horizon", o.horizon, 1.0, 1e9);
-    p.odometry_wait = readParam(pnh, "odometry_wait", p.odometry_wait, 0.0, 1e6);
-    p.rot_noise_scale = readParam(pnh, "rot_noise_scale", p.rot_noise_scale, 0.0, 10.0);
-    p.max_pending = readParam(pnh, "max_pending", p.max_pending, 1, 1000000);
-    p.density_tolerance = readParam(pnh, "density_tolerance", p.density_tolerance, 0.0, 100.0);
-    f.min_ess_ratio = readParam(pnh, "min_ess_ratio", f.min_ess_ratio, 0.0, 0.999);
-    f.min_evidence_ratio = readParam(pnh, "min_evidence_ratio", f.min_evidence_ratio, 0.0, 0.999);
-    f.similarity = rfid_trajectory_pf::parseSimilarity(rfid_sensor_model::readParamChoice(
-        pnh, "similarity", rfid_trajectory_pf::similarityName(f.similarity), {"equ", "jaccard", "tag_jaccard"}));
-    p.estimate = rfid_trajectory_pf::parseTrajectoryEstimate(rfid_sensor_model::readParamChoice(
-        pnh, "estimate", rfid_trajectory_pf::trajectoryEstimateName(p.estimate), {"best", "mean", "smoothed"}));
-    p.motion_from_model = readParam(pnh, "motion/from_model", p.motion_from_model);
-    p.antennas = readParam(pnh, "antennas", std::vector<std::string>{});
-    for (const auto& a : p.antennas)
-      if (a.empty()) rfid_sensor_model::failParam(pnh, "antennas", "contains an empty frame name");
-    map_frame_ = readParam<std::string>(pnh, "map_frame", "map");
-    odom_frame_ = readParam<std::string>(pnh, "odom_frame", "odom");
-    if (map_frame_.empty()) rfid_sensor_model::failParam(pnh, "map_frame", "must not be empty");
-    if (odom_frame_.empty()) rfid_sensor_model::failParam(pnh, "odom_frame", "must not be empty");
-    publish_tf_ = readParam(pnh, "publish_tf", false);
-    publish_particles_ = readParam(pnh, "publish_particles", true);
-    path_every_ = readParam(pnh, "path_every", 1, 1, 1000000);
-    const double jump_tolerance = readParam(pnh, "time_jump_tolerance", 1.0, 0.0, 1e6);
-    future_tolerance_ = readParam(pnh, "future_tolerance", 5.0, 0.0, 1e9);
-    max_message_age_ = readParam(pnh, "max_message_age", 0.0, 0.0, 1e12);
-    odom_time_ = rfid_sensor_model::TimeJumpDetector(jump_tolerance);
-    clock_time_ = rfid_sensor_model::TimeJumpDetector(jump_tolerance);
-    const std::string model_path = readParam<std::string>(pnh, "model", "");
-    if (model_path.empty()) rfid_sensor_model::failParam(pnh, "model", "is required (a fingerprint model file)");
+    rfid_trajectory_pf::TrajectoryConfig config;
+    rfid_core::readConfig(pnh, config);
+    const auto& p = config.estimator;
+    const auto& f = p.filter;
+    map_frame_ = config.node.map_frame;
+    odom_frame_ = config.node.odom_frame;
+    publish_tf_ = config.node.publish_tf;
+    publish_particles_ = config.node.publish_particles;
+    path_every_ = config.node.path_every;
+    future_tolerance_ = config.node.future_tolerance;
+    max_message_age_ = config.node.max_message_age;
+    odom_time_ = rfid_core::TimeJumpDetector(config.node.time_jump_tolerance);
+    clock_time_ = rfid_core::TimeJumpDetector(config.node.time_jump_tolerance);
+    const std::string model_path = config.model;
+    if (model_path.empty()) rfid_core::failParam(pnh, "model", "is required (a fingerprint model file)");
     std::shared_ptr<rfid_sensor_model::FingerprintModel> model;
     try {
       model = std::make_shared<rfid_sensor_model::FingerprintModel>(rfid_sensor_model::loadFingerprintModel(model_path));
     } catch (const std::exception& e) {
-      rfid_sensor_model::failParam(pnh, "model", e.what());
+      rfid_core::failParam(pnh, "model", e.what());
     }
     try {
       estimator_ = std::make_unique<rfid_trajectory_pf::TrajectoryEstimator>(model, p);
@@ -122,7 +74,7 @@ class TrajectoryPfNode {
       ROS_FATAL_STREAM(e.what());
       throw;
     }
-    diagnostics_ = std::make_unique<rfid_sensor_model::NodeDiagnostics>(
+    diagnostics_ = std::make_unique<rfid_core::NodeDiagnostics>(
         nh, pnh, "rfid_trajectory_pf", "trajectory filter",
         [this](diagnostic_updater::DiagnosticStatusWrapper& stat) { fillStatus(stat); });
     for (const char* kind : kDropKinds) diagnostics_->declare(kind);
@@ -168,7 +120,7 @@ class TrajectoryPfNode {
   // from after the new clock (it would refuse every new message as out of order).
   void checkClock() {
     const double now = ros::Time::now().toSec();
-    if (clock_time_.observe(now) != rfid_sensor_model::TimeJumpDetector::Result::kJumpBack) return;
+    if (clock_time_.observe(now) != rfid_core::TimeJumpDetector::Result::kJumpBack) return;
     const double newest = estimator_->started() ? estimator_->odometry().newestStamp() : 0.0;
     if (newest > now + clock_time_.tolerance()) {
       held_odometry_.clear();
@@ -197,11 +149,11 @@ class TrajectoryPfNode {
     const double t = msg->header.stamp.toSec();
     if (!usableStamp(t, "odometry")) return;
     const auto& q = msg->pose.pose;
-    const Pose2D pose{q.position.x, q.position.y, yawOf(q.orientation)};
+    const Pose2 pose = rfid_core::toPose2(q);
     if (base_frame_.empty() && !msg->child_frame_id.empty()) base_frame_ = msg->child_frame_id;
     const auto seen = odom_time_.observe(t);
     const bool behind = estimator_->started() && t < estimator_->odometry().newestStamp() - odom_time_.tolerance();
-    if (behind && (seen == rfid_sensor_model::TimeJumpDetector::Result::kJumpBack || !held_odometry_.empty())) {
+    if (behind && (seen == rfid_core::TimeJumpDetector::Result::kJumpBack || !held_odometry_.empty())) {
       // Odometry from well before the filter's: one stray message is refused as out of order, but
       // kJumpConfirm in a row are time having gone back (rosbag play --loop without --clock).
       held_odometry_.push_back({t, pose});
@@ -303,7 +255,7 @@ class TrajectoryPfNode {
     steps_ += reports.size();
     const auto& filter = estimator_->filter();
     const ros::Time stamp(filter.lastStamp());
-    const Pose2D best = filter.particlePose(filter.bestParticle());
+    const Pose2 best = filter.particlePose(filter.bestParticle());
 
     if (steps_ - last_path_step_ >= static_cast<std::size_t>(path_every_) || last_path_step_ == 0) {
       nav_msgs::Path path;
@@ -313,7 +265,7 @@ class TrajectoryPfNode {
         geometry_msgs::PoseStamped ps;
         ps.header.stamp = ros::Time(s.stamp);
         ps.header.frame_id = map_frame_;
-        ps.pose = toPose(s.pose);
+        ps.pose = toPoseMsg(s.pose);
         path.poses.push_back(ps);
       }
       path_pub_.publish(path);
@@ -323,16 +275,16 @@ class TrajectoryPfNode {
       geometry_msgs::PoseArray array;
       array.header.stamp = stamp;
       array.header.frame_id = map_frame_;
-      for (int i = 0; i < filter.particleCount(); ++i) array.poses.push_back(toPose(filter.particlePose(i)));
+      for (int i = 0; i < filter.particleCount(); ++i) array.poses.push_back(toPoseMsg(filter.particlePose(i)));
       particles_pub_.publish(array);
     }
     geometry_msgs::PoseWithCovarianceStamped pose;
     pose.header.stamp = stamp;
     pose.header.frame_id = map_frame_;
-    Pose2D mean;
+    Pose2 mean;
     double cov[9];
     filter.meanAndCovariance(mean, cov);
-    pose.pose.pose = toPose(best);
+    pose.pose.pose = toPoseMsg(best);
     // (x, y, θ) covariance into the 6×6 (x, y, z, roll, pitch, yaw) layout.
     const int idx[3] = {0, 1, 5};
     for (int r = 0; r < 3; ++r)
@@ -340,8 +292,8 @@ class TrajectoryPfNode {
     pose_pub_.publish(pose);
     if (publish_tf_) {
       // map→odom = map→base (best particle) ⊕ (odom→base)⁻¹ at the same stamp.
-      const Pose2D map_to_odom =
-          rfid_trajectory_pf::compose(best, rfid_trajectory_pf::between(estimator_->lastOdometryPose(), Pose2D{}));
+      const Pose2 map_to_odom =
+          rfid_core::compose(best, rfid_core::between(estimator_->lastOdometryPose(), Pose2{}));
       geometry_msgs::TransformStamped t;
       t.header.stamp = stamp;
       t.header.frame_id = map_frame_;
@@ -354,7 +306,7 @@ class TrajectoryPfNode {
   }
 
   std::unique_ptr<rfid_trajectory_pf::TrajectoryEstimator> estimator_;
-  std::unique_ptr<rfid_sensor_model::NodeDiagnostics> diagnostics_;
+  std::unique_ptr<rfid_core::NodeDiagnostics> diagnostics_;
   bool density_warned_ = false;
   ros::Publisher path_pub_, particles_pub_, pose_pub_;
   ros::Subscriber odom_sub_, inventory_sub_;
@@ -366,7 +318,7 @@ class TrajectoryPfNode {
   double future_tolerance_ = 5.0, max_message_age_ = 0.0;
   std::size_t steps_ = 0, last_path_step_ = 0;
   rfid_trajectory_pf::InventoryIntakeCounters intake_;
-  rfid_sensor_model::TimeJumpDetector odom_time_, clock_time_;
+  rfid_core::TimeJumpDetector odom_time_, clock_time_;
   std::uint64_t time_jumps_ = 0;
   std::string last_jump_;
   ros::WallTime last_jump_wall_;
@@ -378,14 +330,11 @@ class TrajectoryPfNode {
 }  // namespace
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "rfid_trajectory_pf");
-  ros::NodeHandle nh, pnh("~");
-  try {
+  rfid_trajectory_pf::TrajectoryConfig defaults;
+  if (rfid_core::printParametersIfAsked(argc, argv, defaults.table())) return 0;
+  return rfid_core::runNode(argc, argv, "rfid_trajectory_pf", [](ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     TrajectoryPfNode node(nh, pnh);
     ros::spin();
-  } catch (const std::exception& e) {
-    ROS_FATAL("rfid_trajectory_pf: %s", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

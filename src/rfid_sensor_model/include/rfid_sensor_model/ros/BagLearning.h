@@ -11,7 +11,7 @@
 #include "rfid_sensor_model/AntennaModelLearner.h"
 #include "rfid_sensor_model/FingerprintModelLearner.h"
 #include "rfid_sensor_model/OdometryNoiseLearner.h"
-#include "rfid_sensor_model/TumTrajectory.h"
+#include "rfid_core/TumTrajectory.h"
 
 namespace rfid_sensor_model {
 
@@ -88,7 +88,7 @@ FingerprintBagLearningReport learnFingerprintModelFromBag(const FingerprintBagLe
                                                           IdDictionary& antennas);
 
 // All nav_msgs/Odometry poses of `topic` as a trajectory; throws if the topic is empty or unsorted.
-std::vector<StampedPose> readOdometryTrajectory(const std::string& bag, const std::string& topic,
+std::vector<rfid_core::StampedPose> readOdometryTrajectory(const std::string& bag, const std::string& topic,
                                                 std::string* frame_id = nullptr);
 
 // "2026-12-13T08:00:00Z" (UTC, now): the `created` field of model files.

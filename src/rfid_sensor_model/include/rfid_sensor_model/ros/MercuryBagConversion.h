@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "rfid_sensor_model/DropCounters.h"
+#include "rfid_core/DropCounters.h"
 #include "rfid_sensor_model/InventoryGrouper.h"
 
 namespace rfid_sensor_model {
@@ -27,7 +27,7 @@ struct MercuryBagConversionOptions {
 struct MercuryBagConversionReport {
   long long strings = 0, bad_strings = 0, rounds = 0, late_reads = 0, copied = 0;
   // bad_strings by kind: malformed_string, bad_rssi, unknown_antenna_port, read_from_past, read_from_future.
-  DropCounters drops;
+  rfid_core::DropCounters drops;
 };
 
 // Throws std::runtime_error naming the bag on unreadable input or an input topic without messages.

@@ -6,9 +6,9 @@
   <maintainer email="rfid@example.org">RFID package set maintainers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>rfid_core</depend>
   <depend>rfid_msgs</depend>
   <depend>rfid_sensor_model</depend>
-  <depend>rfid_sim_reader</depend>  <!-- its YamlMap reads config/tag_mapper.yaml -->
   <depend>roscpp</depend>
   <depend>rosbag</depend>
   <depend>tf2</depend>

@@ -1,7 +1,7 @@
 #include "rfid_tag_mapper/TagMapperParameters.h"
 
-#include <rfid_sim_reader/ConfigError.h>
-#include <rfid_sim_reader/YamlMap.h>
+#include <rfid_core/ConfigError.h>
+#include <rfid_core/YamlMap.h>
 
 #include <algorithm>
 #include <cmath>
@@ -383,10 +383,10 @@ void setTagMapperParameter(TagMapperParameters& p, const ParameterEntry& e, cons
 }
 
 void loadTagMapperParameters(const std::string& path, TagMapperParameters& p, std::set<std::string>* given) {
-  rfid_sim_reader::YamlMap root = rfid_sim_reader::YamlMap::loadFile(path);
+  rfid_core::YamlMap root = rfid_core::YamlMap::loadFile(path);
   // Nested maps (kld, compact, moved) by prefix.
-  std::map<std::string, rfid_sim_reader::YamlMap> maps;
-  const auto mapOf = [&](const std::string& prefix) -> rfid_sim_reader::YamlMap& {
+  std::map<std::string, rfid_core::YamlMap> maps;
+  const auto mapOf = [&](const std::string& prefix) -> rfid_core::YamlMap& {
     if (prefix.empty()) return root;
     auto it = maps.find(prefix);
     if (it == maps.end()) it = maps.emplace(prefix, root.map(prefix)).first;
@@ -398,7 +398,7 @@ void loadTagMapperParameters(const std::string& path, TagMapperParameters& p, st
       const std::string prefix = dot == std::string::npos ? "" : e.name.substr(0, dot);
       const std::string key = dot == std::string::npos ? e.name : e.name.substr(dot + 1);
       if (!prefix.empty() && !root.has(prefix)) continue;
-      rfid_sim_reader::YamlMap& m = mapOf(prefix);
+      rfid_core::YamlMap& m = mapOf(prefix);
       if (!m.has(key)) continue;
       ParameterValue v;
       switch (e.type) {
@@ -433,7 +433,7 @@ void loadTagMapperParameters(const std::string& path, TagMapperParameters& p, st
     }
     for (auto& kv : maps) kv.second.finish();
     root.finish();
-  } catch (const rfid_sim_reader::ConfigError& e) {
+  } catch (const rfid_core::ConfigError& e) {
     throw std::runtime_error(e.what());
   }
 }

@@ -63,7 +63,7 @@ bool TagMapperPipeline::addRound(rfid_sensor_model::InventoryRound round, double
   // Stamps going back while the clock does not (readers with unsynchronised clocks, a delayed reader) are
   // counted but reset nothing: tf still holds the poses of those stamps, and clearing it would cost the
   // poses of every following round. A clock going back resets (observeClock); rounds too old are stale above.
-  if (stamp > 0.0 && stamp_jumps_.observe(stamp) == rfid_sensor_model::TimeJumpDetector::Result::kJumpBack) {
+  if (stamp > 0.0 && stamp_jumps_.observe(stamp) == rfid_core::TimeJumpDetector::Result::kJumpBack) {
     ++stamp_jumps_count_;
   }
   const std::uint64_t overflow = queue_.push(std::move(round));
@@ -78,8 +78,8 @@ void TagMapperPipeline::observeClock(double now, double wall_now) {
     last_clock_change_wall_ = wall_now;
   }
   const auto r = clock_jumps_.observe(now);
-  clock_valid_ = r != rfid_sensor_model::TimeJumpDetector::Result::kInvalid;
-  if (r == rfid_sensor_model::TimeJumpDetector::Result::kJumpBack) {
+  clock_valid_ = r != rfid_core::TimeJumpDetector::Result::kInvalid;
+  if (r == rfid_core::TimeJumpDetector::Result::kJumpBack) {
     ++clock_jumps_count_;
     queue_.pushReset("the clock jumped back to " + std::to_string(now));
   }

@@ -29,7 +29,7 @@
 
 #include <rfid_sensor_model/AntennaModel.h>
 #include <rfid_sensor_model/InventoryRound.h>
-#include <rfid_sensor_model/TimeJumpDetector.h>
+#include <rfid_core/TimeJumpDetector.h>
 
 #include "rfid_tag_mapper/AmclOdometryPoses.h"
 #include "rfid_tag_mapper/RoundQueue.h"
@@ -116,7 +116,7 @@ class TagMapperPipeline {
   DropCallback on_drop_;
   // intake
   RoundQueue queue_;
-  rfid_sensor_model::TimeJumpDetector stamp_jumps_, clock_jumps_;
+  rfid_core::TimeJumpDetector stamp_jumps_, clock_jumps_;
   long long stamp_jumps_count_ = 0, clock_jumps_count_ = 0;
   double last_clock_ = -1.0, last_clock_change_wall_ = 0.0;
   bool clock_valid_ = false;

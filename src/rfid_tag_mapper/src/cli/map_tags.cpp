@@ -25,10 +25,10 @@
 
 #include <rfid_msgs/Inventory.h>
 #include <rfid_sensor_model/AntennaModelFile.h>
-#include <rfid_sensor_model/CommandLine.h>
-#include <rfid_sensor_model/DropCounters.h>
-#include <rfid_sensor_model/ProgressBar.h>
-#include <rfid_sensor_model/TumTrajectory.h>
+#include <rfid_core/CommandLine.h>
+#include <rfid_core/DropCounters.h>
+#include <rfid_core/ProgressBar.h>
+#include <rfid_core/TumTrajectory.h>
 #include <rfid_sensor_model/ros/BagTfBuffer.h>
 #include <rfid_sensor_model/ros/InventoryConversion.h>
 
@@ -64,7 +64,7 @@ const std::map<std::string, std::string>& oldFlagNames() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  rfid_sensor_model::CommandLine cl("map_tags", "maps the tags of a bag with the rfid_tag_mapper pipeline (offline twin)");
+  rfid_core::CommandLine cl("map_tags", "maps the tags of a bag with the rfid_tag_mapper pipeline (offline twin)");
   cl.option("bag", "bag with /rfid/inventory, /tf, /tf_static (and /amcl_pose, /odom for pose_source amcl)", "", true);
   cl.option("out", "tag map YAML to write", "", true);
   cl.option("config", "parameters YAML with the node's keys (config/tag_mapper.yaml); flags override it");
@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
       try {
         setTagMapperParameter(params, *findTagMapperParameter(name), cl.get(flag));
       } catch (const ParameterError& e) {
-        throw rfid_sensor_model::CommandLineError("--" + flag + ": " + e.detail());
+        throw rfid_core::CommandLineError("--" + flag + ": " + e.detail());
       }
       given.insert(name);
     };
@@ -106,9 +106,9 @@ int main(int argc, char** argv) {
     try {
       params.validate();
     } catch (const ParameterError& e) {
-      throw rfid_sensor_model::CommandLineError("--" + e.name() + ": " + e.detail());
+      throw rfid_core::CommandLineError("--" + e.name() + ": " + e.detail());
     }
-    if (params.outputs.model_file.empty()) throw rfid_sensor_model::CommandLineError("--model (model_file) is required");
+    if (params.outputs.model_file.empty()) throw rfid_core::CommandLineError("--model (model_file) is required");
     const bool stats_line = cl.given("stats");
     const auto get = [&](const std::string& k) { return cl.get(k); };
     const std::string topic = get("topic"), amcl_topic = get("amcl-topic"), odom_topic = get("odom-topic");
@@ -116,15 +116,15 @@ int main(int argc, char** argv) {
 
     auto model = std::make_shared<rfid_sensor_model::AntennaModel>(rfid_sensor_model::loadAntennaModel(params.outputs.model_file));
     TagMapperPipeline pipeline(params.mapper, pp, model);
-    rfid_sensor_model::DropCounters drops;
+    rfid_core::DropCounters drops;
     for (const auto& kind : TagMapperPipeline::dropKinds()) drops.declare(kind);
     pipeline.onDrop([&](const std::string& kind, const std::string& detail, std::uint64_t n) {
       if (drops.add(kind, n) && !detail.empty()) std::cerr << "map_tags: dropped (" << kind << "): " << detail << "\n";
     });
     TagMapper& mapper = pipeline.mapper();
 
-    std::vector<rfid_sensor_model::StampedPose> truth;
-    if (!get("truth").empty()) truth = rfid_sensor_model::readTum(get("truth"));
+    std::vector<rfid_core::StampedPose> truth;
+    if (!get("truth").empty()) truth = rfid_core::readTum(get("truth"));
 
     const auto wall_start = std::chrono::steady_clock::now();
     rfid_sensor_model::BagTfBuffer tf(get("bag"));
@@ -141,7 +141,7 @@ int main(int argc, char** argv) {
       topics.push_back(odom_topic);
     }
     rosbag::View view(bag, rosbag::TopicQuery(topics));
-    rfid_sensor_model::ProgressBar bar("map_tags", static_cast<long long>(view.size()));
+    rfid_core::ProgressBar bar("map_tags", static_cast<long long>(view.size()));
     long long messages = 0, malformed = 0, pose_resets = 0;
     double mapping_seconds = 0.0, mapping_cpu = 0.0;
     std::map<std::pair<std::string, double>, std::optional<Eigen::Isometry3d>> cache;
@@ -153,9 +153,9 @@ int main(int argc, char** argv) {
       if (truth.empty()) {
         out = pipeline.antennaPose(frame, stamp, bag_tf);
       } else {
-        rfid_sensor_model::StampedPose base;
+        rfid_core::StampedPose base;
         Eigen::Isometry3d t;
-        if (rfid_sensor_model::interpolatePose(truth, stamp, base) && tf.lookup(pp.base_frame, frame, ros::Time(stamp), t)) {
+        if (rfid_core::interpolatePose(truth, stamp, base) && tf.lookup(pp.base_frame, frame, ros::Time(stamp), t)) {
           Eigen::Isometry3d map_base = Eigen::Isometry3d::Identity();
           map_base.linear() = base.orientation.normalized().toRotationMatrix();
           map_base.translation() = base.position;
@@ -258,7 +258,7 @@ int main(int argc, char** argv) {
                   mapping_cpu, s.detections_applied / std::max(mapping_cpu, 1e-9), mapper.particleMemoryBytes(),
                   usage.ru_maxrss, s.reads_no_pose, malformed, s.detections_too_close, s.misses_too_close, s.moves);
     }
-  } catch (const rfid_sensor_model::CommandLineError& e) {
+  } catch (const rfid_core::CommandLineError& e) {
     std::cerr << e.what() << "\n" << cl.help();
     return 2;
   } catch (const std::exception& e) {

@@ -14,7 +14,7 @@
 
 #include <rfid_sensor_model/AntennaModelFile.h>
 #include <rfid_sensor_model/ros/InventoryConversion.h>
-#include <rfid_sensor_model/ros/ParamCheck.h>
+#include <rfid_core/ros/ParamCheck.h>
 
 #include "IsometryFromMsg.h"
 #include "rfid_tag_mapper/TagMapFile.h"
@@ -26,7 +26,7 @@ namespace {
 // Every parameter of the table from the private namespace ('/' for the table's '.'), typed as the table
 // says; a missing one keeps its default, a bad one stops the node naming it and its allowed range.
 TagMapperParameters readParameters(const ros::NodeHandle& pnh) {
-  using rfid_sensor_model::readParam;
+  using rfid_core::readParam;
   TagMapperParameters p;
   std::set<std::string> given;
   for (const auto& e : tagMapperParameterTable()) {
@@ -45,7 +45,7 @@ TagMapperParameters readParameters(const ros::NodeHandle& pnh) {
     try {
       checkTagMapperParameter(e, v);
     } catch (const ParameterError& err) {
-      rfid_sensor_model::failParam(pnh, name, err.detail());
+      rfid_core::failParam(pnh, name, err.detail());
     }
     e.set(p, v);
   }
@@ -54,9 +54,9 @@ TagMapperParameters readParameters(const ros::NodeHandle& pnh) {
     p.validate();
   } catch (const ParameterError& err) {
     const ParameterEntry* e = findTagMapperParameter(err.name());
-    rfid_sensor_model::failParam(pnh, e != nullptr ? e->rosName() : err.name(), err.detail());
+    rfid_core::failParam(pnh, e != nullptr ? e->rosName() : err.name(), err.detail());
   }
-  if (p.outputs.model_file.empty()) rfid_sensor_model::failParam(pnh, "model_file", "is required (an antenna model YAML)");
+  if (p.outputs.model_file.empty()) rfid_core::failParam(pnh, "model_file", "is required (an antenna model YAML)");
   return p;
 }
 
@@ -107,7 +107,7 @@ TagMapperNode::TagMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   snapshot_.tags = mapper_->tagCount();
   pipeline_->observeClock(ros::Time::now().toSec(), ros::WallTime::now().toSec());
 
-  diagnostics_ = std::make_unique<rfid_sensor_model::NodeDiagnostics>(
+  diagnostics_ = std::make_unique<rfid_core::NodeDiagnostics>(
       nh_, pnh_, "rfid_tag_mapper", "tag mapper",
       [this](diagnostic_updater::DiagnosticStatusWrapper& stat) { fillDiagnostics(stat); }, out.diagnostics_period);
   for (const auto& kind : TagMapperPipeline::dropKinds()) diagnostics_->declare(kind);

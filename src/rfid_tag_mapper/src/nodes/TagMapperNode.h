@@ -32,7 +32,7 @@
 #include <rfid_msgs/LoadMap.h>
 #include <rfid_msgs/ResetTag.h>
 #include <rfid_msgs/SaveMap.h>
-#include <rfid_sensor_model/ros/NodeDiagnostics.h>
+#include <rfid_core/ros/NodeDiagnostics.h>
 
 #include "rfid_tag_mapper/MapFileKeeper.h"
 #include "rfid_tag_mapper/TagMapperParameters.h"
@@ -105,7 +105,7 @@ class TagMapperNode {
   std::mutex save_mutex_;
   std::unique_ptr<MapFileKeeper> map_file_keeper_;  // under save_mutex_
 
-  std::unique_ptr<rfid_sensor_model::NodeDiagnostics> diagnostics_;
+  std::unique_ptr<rfid_core::NodeDiagnostics> diagnostics_;
   ros::CallbackQueue inventory_queue_;
   std::unique_ptr<ros::AsyncSpinner> inventory_spinner_;
   std::thread worker_;

@@ -6,6 +6,7 @@
   <maintainer email="rfid@example.org">RFID package set maintainers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>rfid_core</depend>
   <depend>rfid_msgs</depend>
   <depend>rfid_sensor_model</depend>
   <depend>roscpp</depend>
@@ -24,6 +25,5 @@
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <test_depend>rostest</test_depend>
-  <test_depend>rfid_sim_reader</test_depend>
   <test_depend>gtest</test_depend>
 </package>

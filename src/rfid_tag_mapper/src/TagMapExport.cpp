@@ -1,6 +1,6 @@
 #include "rfid_tag_mapper/TagMapExport.h"
 
-#include <rfid_sensor_model/AtomicFile.h>
+#include <rfid_core/AtomicFile.h>
 #include <rfid_sensor_model/TagWorld.h>
 
 #include <Eigen/Eigenvalues>
@@ -35,7 +35,7 @@ std::string tagMapToCsv(const std::vector<TagEstimate>& tags) {
 }
 
 void saveTagMapCsv(const std::string& path, const std::vector<TagEstimate>& tags) {
-  rfid_sensor_model::writeFileAtomically(path, tagMapToCsv(tags));
+  rfid_core::writeFileAtomically(path, tagMapToCsv(tags));
 }
 
 const TagEstimate* findTag(const std::vector<TagEstimate>& tags, const std::string& epc) {

@@ -6,7 +6,7 @@
 #include <iostream>
 #include <string>
 
-#include <rfid_sensor_model/CommandLine.h>
+#include <rfid_core/CommandLine.h>
 
 #include "rfid_tag_mapper/SiteZones.h"
 #include "rfid_tag_mapper/TagMapExport.h"
@@ -16,7 +16,7 @@
 using namespace rfid_tag_mapper;
 
 int main(int argc, char** argv) {
-  rfid_sensor_model::CommandLine cl("tag_map_tool", "merges, exports and queries tag map files");
+  rfid_core::CommandLine cl("tag_map_tool", "merges, exports and queries tag map files");
   cl.option("map", "comma-separated tag map YAMLs (several: shard maps, merged)", "", true);
   cl.option("out", "write the merged map YAML here", "");
   cl.option("csv", "write the map as CSV: epc,x,y,z,sd_xy,sd_z,detections,first_seen,last_seen ('-': stdout)", "");
@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     const auto files = cl.getList("map");
-    if (files.empty()) throw rfid_sensor_model::CommandLineError("--map needs at least one file");
+    if (files.empty()) throw rfid_core::CommandLineError("--map needs at least one file");
     TagMapMerger merger(static_cast<int>(files.size()));
     std::string frame = "map";
     double newest = -1.0;
@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
       for (const auto& [name, n] : s.per_zone) std::cout << "zone " << name << ": " << n << "\n";
       if (!zones.zones().empty()) std::cout << "outside_zones: " << s.outside_zones << "\n";
     }
-  } catch (const rfid_sensor_model::CommandLineError& e) {
+  } catch (const rfid_core::CommandLineError& e) {
     std::cerr << e.what() << "\n" << cl.help();
     return 2;
   } catch (const std::exception& e) {

@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include <rfid_sensor_model/ros/ParamCheck.h>
+#include <rfid_core/ros/ParamCheck.h>
 
 #include "rfid_tag_mapper/TagMapExport.h"
 #include "TagMapMessages.h"
@@ -26,14 +26,14 @@ std::string shardTopic(std::string format, int index) {
 
 TagMapMergerNode::TagMapMergerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
     : nh_(nh), pnh_(pnh), tf_listener_(tf_buffer_) {
-  using rfid_sensor_model::readParam;
+  using rfid_core::readParam;
   const int shards = readParam(pnh_, "shards", 1, 1, 1000);
   const std::string topic_format = readParam<std::string>(pnh_, "shard_topic", "rfid/shard_{i}/tag_map");
   if (shards > 1 && topic_format.find("{i}") == std::string::npos) {
-    rfid_sensor_model::failParam(pnh_, "shard_topic", "must contain {i} (the shard index) when shards > 1");
+    rfid_core::failParam(pnh_, "shard_topic", "must contain {i} (the shard index) when shards > 1");
   }
   map_frame_ = readParam<std::string>(pnh_, "map_frame", "map");
-  if (map_frame_.empty()) rfid_sensor_model::failParam(pnh_, "map_frame", "must not be empty");
+  if (map_frame_.empty()) rfid_core::failParam(pnh_, "map_frame", "must not be empty");
   const double publish_rate = readParam(pnh_, "publish_rate", 1.0, 0.01, 100.0);
   const std::string zones_file = readParam<std::string>(pnh_, "zones_file", "");
   stale_after_ = readParam(pnh_, "stale_after", 600.0, 0.0, 1e9);
@@ -48,7 +48,7 @@ TagMapMergerNode::TagMapMergerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
     try {
       zones_ = SiteZones::load(zones_file);
     } catch (const std::exception& e) {
-      rfid_sensor_model::failParam(pnh_, "zones_file", e.what());
+      rfid_core::failParam(pnh_, "zones_file", e.what());
     }
   }
   merger_ = std::make_unique<TagMapMerger>(shards);
@@ -61,7 +61,7 @@ TagMapMergerNode::TagMapMergerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("rfid/tag_cloud", 1, true);
   marker_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("rfid/tag_markers", 1, true);
   query_srv_ = pnh_.advertiseService("query_tags", &TagMapMergerNode::query, this);
-  diagnostics_ = std::make_unique<rfid_sensor_model::NodeDiagnostics>(
+  diagnostics_ = std::make_unique<rfid_core::NodeDiagnostics>(
       nh_, pnh_, "tag_map_merger", "site map", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { status(s); },
       diagnostics_period);
   publish_timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / publish_rate), [this](const ros::WallTimerEvent&) { publish(); });

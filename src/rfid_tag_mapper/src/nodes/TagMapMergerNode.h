@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include <rfid_sensor_model/ros/NodeDiagnostics.h>
+#include <rfid_core/ros/NodeDiagnostics.h>
 
 #include "rfid_tag_mapper/SiteZones.h"
 #include "rfid_tag_mapper/TagMapMerger.h"
@@ -50,7 +50,7 @@ class TagMapMergerNode {
   ros::WallTimer publish_timer_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
-  std::unique_ptr<rfid_sensor_model::NodeDiagnostics> diagnostics_;
+  std::unique_ptr<rfid_core::NodeDiagnostics> diagnostics_;
   long long maps_received_ = 0, maps_published_ = 0, frame_mismatches_ = 0;
 };
 

@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.10)
 project(rfid_tag_mapper)
 
-find_package(catkin REQUIRED COMPONENTS rfid_msgs rfid_sensor_model roscpp rosbag tf2 tf2_ros tf2_msgs
+find_package(catkin REQUIRED COMPONENTS rfid_msgs rfid_sensor_model rfid_trajectory_pf roscpp rosbag tf2 tf2_ros tf2_msgs
   tf2_geometry_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs std_msgs std_srvs diagnostic_updater)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -9,7 +9,7 @@ find_package(yaml-cpp REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rfid_tag_mapper
-  CATKIN_DEPENDS rfid_msgs rfid_sensor_model
+  CATKIN_DEPENDS rfid_msgs rfid_sensor_model rfid_trajectory_pf
 )
 
 # ROS-free core: per-tag particle filters, KLD-sampling, the multi-tag mapper and its map file.
@@ -18,6 +18,8 @@ add_library(rfid_tag_mapper
   src/ChiSquareQuantile.cpp
   src/MapCalibration.cpp
   src/KldSampler.cpp
+  src/PhaseLikelihood.cpp
+  src/PhaseTrack.cpp
   src/TagFilter.cpp
   src/TagMapFile.cpp
   src/TagMapper.cpp
@@ -25,7 +27,8 @@ add_library(rfid_tag_mapper
 target_include_directories(rfid_tag_mapper PUBLIC include)
 target_include_directories(rfid_tag_mapper SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(rfid_tag_mapper PUBLIC rfid_sensor_model yaml-cpp Threads::Threads)
+# rfid_trajectory_pf: its SystematicResampler (the regularised resampling after phase pairs).
+target_link_libraries(rfid_tag_mapper PUBLIC rfid_sensor_model rfid_trajectory_pf yaml-cpp Threads::Threads)
 
 if(RFID_BUILD_NODES)
   add_executable(map_tags src/cli/map_tags.cpp)
@@ -55,6 +58,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_chi_square.cpp
     test/test_kld_sampler.cpp
     test/test_map_calibration.cpp
+    test/test_phase.cpp
     test/test_read_rate.cpp
     test/test_tag_filter.cpp
     test/test_tag_map_file.cpp

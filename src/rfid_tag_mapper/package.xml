@@ -8,6 +8,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>rfid_msgs</depend>
   <depend>rfid_sensor_model</depend>
+  <depend>rfid_trajectory_pf</depend>
   <depend>roscpp</depend>
   <depend>rosbag</depend>
   <depend>tf2</depend>

@@ -9,11 +9,16 @@
 //                       (negative information); the counter detections_per_s and the time / 2 give the cost
 //                       per detection (the miss included)
 //   BM_Round2D/1000     the same for a 2D tag with 1000 particles
+//   BM_PhaseRound3D/48000  BM_Round3D's round with observation rss+phase: also each read's phase pair (pairing,
+//                       kappa, the wrapped von Mises over every particle), the effective sample size and,
+//                       when below half, the regularised resampling; time / 2 = per detection, full path
+//   BM_PhasePair3D/48000   one phase pair applied to 48000 3D particles, nothing else
 //   BM_PlainPass3D/N, BM_PlainPass2D/N  one plain pass over the same particle arrays (read every particle,
 //                       sum the weights): the memory-bound floor the update costs are compared with
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
+#include <cmath>
 #include <memory>
 #include <random>
 
@@ -125,8 +130,9 @@ void BM_Memory2D(benchmark::State& state) {
 
 // A mapper with one tag of N particles (KLD and compact Gaussians off, so that the cloud keeps N) fed
 // rounds along the same 97-pose path; each round: 2 detections by "a" with RSS from 46 values, a miss by "b".
-void runRound(benchmark::State& state, bool three_d) {
+void runRound(benchmark::State& state, bool three_d, ObservationModel observation = ObservationModel::kRss) {
   TagMapperParams p;
+  p.observation = observation;
   p.filter.dims = three_d ? FilterDims::k3D : FilterDims::k2D;
   p.filter.particles = static_cast<int>(state.range(0));
   p.filter.init_range = 4.0;
@@ -152,11 +158,14 @@ void runRound(benchmark::State& state, bool three_d) {
   for (auto& r : round.reads) {
     r.epc = "E200000000000001";
     r.antenna = "a";
+    r.frequency = 866.9e6;  // one channel: every read pairs with the read 1.2 s (12 rounds) back
   }
   for (auto _ : state) {
     round.stamp = 1.0 + 0.1 * k;
     round.reads[0].rssi = -80.0 + static_cast<double>((7 * k) % 46);
     round.reads[1].rssi = -80.0 + static_cast<double>((7 * k + 3) % 46);
+    round.reads[0].phase = std::fmod(0.7 * k, 2.0 * M_PI);
+    round.reads[1].phase = std::fmod(0.7 * k + 0.1, 2.0 * M_PI);
     mapper.processRound(round, poses);
     ++k;
   }
@@ -164,6 +173,33 @@ void runRound(benchmark::State& state, bool three_d) {
   state.counters["detections_per_s"] = benchmark::Counter(2.0 * state.iterations(), benchmark::Counter::kIsRate);
   state.counters["particles"] = mapper.filter("E200000000000001")->size();
   state.counters["reinitialisations"] = static_cast<double>(mapper.stats().reinitializations);
+  state.counters["phase_pairs_per_round"] = static_cast<double>(mapper.stats().phase_pairs) / state.iterations();
+  state.counters["resamplings_per_round"] = static_cast<double>(mapper.stats().resamplings) / state.iterations();
+}
+
+// The whole round as BM_Round3D with observation rss+phase: the same 2 detections (RSS tables) and the miss,
+// plus each read's phase pair (pairing in PhaseTrack, kappa, the wrapped von Mises over every particle), the
+// effective sample size (an exp per particle) and, when it is below half, the regularised resampling.
+void BM_PhaseRound3D(benchmark::State& state) { runRound(state, true, ObservationModel::kRssPhase); }
+
+// One phase pair applied to N 3D particles (TagFilter::applyPhasePair: kappa, the 1024-bin table of the
+// mixture, two distances, a floor and a table load per particle), nothing else.
+void BM_PhasePair3D(benchmark::State& state) {
+  TagFilterParams p;
+  p.particles = static_cast<int>(state.range(0));
+  TagFilter f(p, 1);
+  f.initializeUniform(Eigen::Vector3d(0.0, 0.0, 0.9), 4.0);
+  PhasePairInput pair;
+  pair.wavenumber = 4.0 * M_PI * 866.9e6 / kSpeedOfLight;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    pair.antenna_new = Eigen::Vector3d(0.01 * (k % 100), 0.0, 0.9);
+    pair.antenna_old = pair.antenna_new - Eigen::Vector3d(0.2, 0.0, 0.0);
+    pair.dphi = 0.37 * k;
+    benchmark::DoNotOptimize(f.applyPhasePair(pair, 2.0));
+    ++k;
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 
 void BM_Round3D(benchmark::State& state) { runRound(state, true); }
@@ -185,6 +221,8 @@ void BM_PlainPass2D(benchmark::State& state) { runPlainPass(state, false); }
 }  // namespace
 
 BENCHMARK(BM_Round3D)->Arg(48000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PhaseRound3D)->Arg(48000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PhasePair3D)->Arg(48000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Round2D)->Arg(1000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PlainPass3D)->Arg(13000)->Arg(48000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PlainPass2D)->Arg(1000)->Unit(benchmark::kMicrosecond);

@@ -38,6 +38,23 @@ decorrelation_angle: 0.5  # rad, (0, 10]: antenna turn per independent observati
 spread_floor: 6.0         # [0, 10]: published sd floor per axis, times the model's cell edge / sqrt(12) (decorrelated;
                           # 6 x 0.25 m cells = 0.43 m); decorrelation_length and spread_floor: doc/CALIBRATION.md
 
+# --- phase (issue 16; README "Phase") ------------------------------------------------------------------
+observation: rss          # rss: the antenna model (detection rate, RSS, non-detections); phase: phase differences
+                          # of read pairs only; rss+phase: both (RSS coarse, phase fine)
+odom_frame: odom          # phase baselines from the odometry motion between two reads ("" = the map poses)
+phase:
+  period: "2pi"           # "2pi", "pi": the reported phase is modulo this ("pi": readers with the pi ambiguity, ThingMagic)
+  max_baseline_time: 1.2  # s, (0, 60]: reads of one tag, antenna and channel further apart are not paired
+  min_baseline: 0.05      # m, [0, 10]: antenna travel a pair needs (shorter ones tell little, mostly jitter)
+  noise: 0.1              # rad, [0, 3]: phase noise per read (sd)
+  position_sd: 0.05       # m, [0, 10]: absolute antenna position error (sd): a common shift of both reads
+  baseline_sd: 0.02       # m per m, [0, 1]: error of the old antenna position relative to the new (odometry)
+  outlier_probability: 0.05  # [0, 0.99]: uniform share of the robust von Mises mixture
+  weight: 1.0             # (0, 1]: the pairs of one (antenna, channel) in one round share this (tempering)
+  spread_floor: 0.02      # m, [0, 10]: published sd floor per axis in the phase modes (replaces spread_floor)
+  resample_ess: 0.5       # [0, 1]: resample when the effective sample size falls below this share (0 = never)
+  roughening: 1.0         # [0, 10]: jitter of the resampled copies, times the cloud's sd * N^(-1/d)
+
 # --- moved tags ---------------------------------------------------------------------------------------
 moved:
   after: 3.0              # observations in a row (stretches; paper: reads) with p(d | estimate) < p_detect -> moved; 0 = off

@@ -12,6 +12,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <rfid_trajectory_pf/SystematicResampler.h>
+
 namespace rfid_tag_mapper {
 
 namespace {
@@ -45,6 +47,14 @@ void TagFilterParams::validate() const {
   if (!(moved_p_detect >= 0.0 && moved_p_detect < 1.0)) fail("moved_p_detect must be in [0, 1)");
   if (moved_min_detections < 1) fail("moved_min_detections must be >= 1");
   if (!(moved_max_std > 0.0)) fail("moved_max_std must be > 0");
+  const auto& pn = phase_noise;
+  if (!(pn.phase_sd >= 0.0 && pn.phase_sd <= 3.0)) fail("phase/noise must be in [0, 3] rad, got " + std::to_string(pn.phase_sd));
+  if (!(pn.position_sd >= 0.0 && pn.position_sd <= 10.0)) fail("phase/position_sd must be in [0, 10] m, got " + std::to_string(pn.position_sd));
+  if (!(pn.baseline_sd_per_m >= 0.0 && pn.baseline_sd_per_m <= 1.0)) fail("phase/baseline_sd_per_m must be in [0, 1], got " + std::to_string(pn.baseline_sd_per_m));
+  if (!(pn.baseline_sd_min >= 0.0 && pn.baseline_sd_min <= 1.0)) fail("phase/baseline_sd_min must be in [0, 1] m, got " + std::to_string(pn.baseline_sd_min));
+  if (!(phase_outlier_probability >= 0.0 && phase_outlier_probability < 1.0)) fail("phase/outlier_probability must be in [0, 1)");
+  if (!(resample_ess >= 0.0 && resample_ess <= 1.0)) fail("phase/resample_ess must be in [0, 1], got " + std::to_string(resample_ess));
+  if (!(roughening >= 0.0 && roughening <= 10.0)) fail("phase/roughening must be in [0, 10], got " + std::to_string(roughening));
 }
 
 TagFilter::TagFilter(const TagFilterParams& params, std::uint64_t seed)
@@ -479,7 +489,8 @@ KldSelection TagFilter::reduce(KldSampler& kld) {
 }
 
 TagRoundReport TagFilter::processRound(const std::vector<DetectionInput>& detections,
-                                       const std::vector<MissInput>& misses, KldSampler* kld) {
+                                       const std::vector<MissInput>& misses, KldSampler* kld,
+                                       const std::vector<PhasePairInput>& phase_pairs) {
   TagRoundReport report;
   if (detections.empty()) return report;
   const auto initRange = [&](const DetectionInput& d) {
@@ -519,6 +530,11 @@ TagRoundReport TagFilter::processRound(const std::vector<DetectionInput>& detect
   }
 
   for (const auto& d : detections) {
+    if (!params_->rss_likelihood) {  // observation: phase: the detection placed the cloud, phase weighs it
+      ++detections_;
+      ++report.detections;
+      continue;
+    }
     const auto table = d.table->detection(d.rssi);
     float max_ll = applyLogLikelihood(d.table->model(), d.antenna_in_map, table->data(), d.weight);
     // Slot 0 (outside the grid) is the floor: no particle lies where the model expects detections.
@@ -544,8 +560,19 @@ TagRoundReport TagFilter::processRound(const std::vector<DetectionInput>& detect
     ++report.detections;
   }
   for (const auto& m : misses) {
+    if (!params_->rss_likelihood) break;
     applyLogLikelihood(m.table->model(), m.antenna_in_map, m.table->miss().data(), m.weight);
     ++report.misses;
+  }
+  if (!phase_pairs.empty()) {
+    // The tag's range enters kappa (the common pose shift); the cloud's mean before this round's pairs is
+    // close enough for it.
+    const Eigen::Vector3d reference = mean();
+    for (const auto& pair : phase_pairs) {
+      applyPhasePair(pair, (reference - pair.antenna_new).norm());
+      ++report.phase_pairs;
+    }
+    report.resampled = resampleIfDepleted();
   }
   if (kld != nullptr && kld->params().enabled && size() > kld->params().k_min) reduce(*kld);
 
@@ -599,6 +626,80 @@ bool TagFilter::checkMoved(const std::vector<DetectionInput>& detections) {
   compact_ = false;
   disagreement_streak_ = 0;
   contradiction_streak_ = 0;
+  return true;
+}
+
+float TagFilter::applyPhasePair(const PhasePairInput& pair, double range) {
+  const int n = size();
+  if (n == 0) return max_log_weight_;
+  const double baseline = (pair.antenna_new - pair.antenna_old).norm();
+  // Residual sd on the pair's circle (period P) scaled to the 2 pi circle of the von Mises.
+  const double sd = params_->phase_noise.residualSd(baseline, pair.wavenumber, range) * 2.0 * M_PI / pair.period;
+  const PhaseLikelihood likelihood(PhaseLikelihood::kappaFromSd(sd), params_->phase_outlier_probability);
+  const float max_w = likelihood.apply(pair, n, qx_.data(), qy_.data(), qz_.empty() ? nullptr : qz_.data(),
+                                       origin_, scale_, log_weights_.data());
+  max_log_weight_ = max_w;
+  if (std::abs(max_w) > kRenormaliseAt) {
+    for (float& w : log_weights_) w -= max_w;
+    max_log_weight_ = 0.0f;
+  }
+  estimate_valid_ = false;
+  return max_log_weight_;
+}
+
+double TagFilter::effectiveSampleSize() const {
+  const std::vector<double> w = weights();
+  double s2 = 0.0;
+  for (double v : w) s2 += v * v;
+  return s2 > 0.0 ? 1.0 / s2 : 0.0;
+}
+
+bool TagFilter::resampleIfDepleted() {
+  const int n = size();
+  if (n < 2 || compact_ || params_->resample_ess <= 0.0) return false;
+  const std::vector<double> w = weights();
+  double s2 = 0.0;
+  for (double v : w) s2 += v * v;
+  if (!(s2 > 0.0) || 1.0 / s2 >= params_->resample_ess * n) return false;
+  const bool three_d = !qz_.empty();
+  // Weighted spread per axis, in int16 steps.
+  Eigen::Vector3d s = Eigen::Vector3d::Zero(), ss = Eigen::Vector3d::Zero();
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d q(qx_[i], qy_[i], three_d ? qz_[i] : 0.0);
+    s += w[i] * q;
+    ss += w[i] * q.cwiseProduct(q);
+  }
+  const Eigen::Vector3d sd = (ss - s.cwiseProduct(s)).cwiseMax(0.0).cwiseSqrt();
+  const double dims = three_d ? 3.0 : 2.0;
+  const double factor = params_->roughening * std::pow(static_cast<double>(n), -1.0 / dims);
+  const double min_steps = 1e-3 / scale_;
+  const Eigen::Vector3d jitter = (factor * sd).cwiseMax(min_steps);
+  std::uniform_real_distribution<double> unit(0.0, 1.0 / n);
+  std::vector<int> sources;
+  rfid_trajectory_pf::SystematicResampler::resample(w, unit(rng_), sources);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const auto rough = [&](std::int16_t q, double sd_steps) {
+    return static_cast<std::int16_t>(std::clamp(std::round(q + sd_steps * normal(rng_)), -32767.0, 32767.0));
+  };
+  // Heights stay inside [z_min, z_max] (in steps from the origin).
+  double z_lo = std::ceil((params_->z_min - origin_.z()) / scale_), z_hi = std::floor((params_->z_max - origin_.z()) / scale_);
+  if (z_lo > z_hi) z_lo = z_hi = std::round((params_->z_min - origin_.z()) / scale_);
+  std::vector<std::int16_t> nx(n), ny(n), nz(three_d ? n : 0);
+  for (int i = 0; i < n; ++i) {
+    const int src = sources[i];
+    nx[i] = rough(qx_[src], jitter.x());
+    ny[i] = rough(qy_[src], jitter.y());
+    if (three_d) {
+      const std::int16_t z = rough(qz_[src], jitter.z());
+      nz[i] = static_cast<std::int16_t>(std::clamp(static_cast<double>(z), z_lo, z_hi));
+    }
+  }
+  qx_.swap(nx);
+  qy_.swap(ny);
+  qz_.swap(nz);
+  std::fill(log_weights_.begin(), log_weights_.end(), 0.0f);
+  max_log_weight_ = 0.0f;
+  estimate_valid_ = false;
   return true;
 }
 

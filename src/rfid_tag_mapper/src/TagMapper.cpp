@@ -35,6 +35,11 @@ void TagMapperParams::validate() const {
   if (!(spread_floor_cells >= 0.0 && spread_floor_cells <= 10.0)) {
     fail("spread_floor must be in [0, 10] cells, got " + std::to_string(spread_floor_cells));
   }
+  phase.track.validate();
+  if (!(phase.weight > 0.0 && phase.weight <= 1.0)) fail("phase/weight must be in (0, 1], got " + std::to_string(phase.weight));
+  if (!(phase.spread_floor >= 0.0 && phase.spread_floor <= 10.0)) {
+    fail("phase/spread_floor must be in [0, 10] m, got " + std::to_string(phase.spread_floor));
+  }
   if (batch_rounds < 1) fail("batch_rounds must be >= 1, got " + std::to_string(batch_rounds));
   if (!(std::isfinite(rss_min) && std::isfinite(rss_max) && rss_min < rss_max)) {
     fail("rss_min/rss_max must be finite with rss_min < rss_max");
@@ -42,6 +47,7 @@ void TagMapperParams::validate() const {
 }
 
 TagMapper::TagMapper(const TagMapperParams& params) : params_(params) {
+  params_.filter.rss_likelihood = params_.observation != ObservationModel::kPhase;
   params_.validate();
   filter_params_ = std::make_shared<const TagFilterParams>(params_.filter);
   partitions_.resize(params_.threads);
@@ -57,6 +63,8 @@ void TagMapper::setModel(std::shared_ptr<const rfid_sensor_model::AntennaModel> 
     const double k = params_.update == UpdateRule::kDecorrelated ? params_.spread_floor_cells / std::sqrt(12.0) : 0.0;
     params_.filter.spread_floor = k * model->grid().cell_size;
     if (model->dims() == rfid_sensor_model::ModelDims::k2D) params_.filter.spread_floor.z() = k * model->grid().cell_size.x();
+    // With phase the cloud resolves far below a model cell: its own floor.
+    if (usesPhase()) params_.filter.spread_floor = Eigen::Vector3d::Constant(params_.phase.spread_floor);
     filter_params_ = std::make_shared<const TagFilterParams>(params_.filter);
   }
   default_table_ = model ? std::make_shared<CellLikelihoodTable>(std::move(model), 512, params_.likelihood_exponent) : nullptr;
@@ -89,7 +97,8 @@ int TagMapper::partitionOf(const std::string& epc) const {
   return static_cast<int>((epcHash(epc) >> 17) % partitions_.size());
 }
 
-RoundStatus TagMapper::processRound(const rfid_sensor_model::InventoryRound& round, const PoseLookup& poses) {
+RoundStatus TagMapper::processRound(const rfid_sensor_model::InventoryRound& round, const PoseLookup& poses,
+                                    const PoseLookup& odom_poses) {
   RoundStatus status;
   ++stats_.rounds;
   if (last_stamp_ >= 0.0 && round.stamp < last_stamp_) {
@@ -107,6 +116,8 @@ RoundStatus TagMapper::processRound(const rfid_sensor_model::InventoryRound& rou
     std::vector<DetectionInput> detections;
     std::vector<const std::string*> frames;  // antenna of each detection
     std::set<std::string> seen_by;
+    std::vector<PhasePairInput> phase_pairs;
+    std::vector<std::pair<std::string, double>> pair_tracks;  // (antenna, frequency) of each pair
   };
   std::map<std::string, TagReads> by_tag;
   for (const auto& read : round.reads) {
@@ -148,6 +159,32 @@ RoundStatus TagMapper::processRound(const rfid_sensor_model::InventoryRound& rou
     }
     entry.detections.push_back(DetectionInput{table, *pose, read.rssi, 1.0f});
     entry.frames.push_back(&read.antenna);
+    if (usesPhase()) {
+      if (!std::isfinite(read.phase)) {
+        ++stats_.reads_phase_nan;
+      } else if (!(read.frequency > 0.0)) {
+        ++stats_.reads_phase_no_channel;
+      } else {
+        PhaseRead pr{read.antenna, read.frequency, read.phase, stamp, *pose, std::nullopt};
+        if (odom_poses) {
+          const auto odom = odom_poses(read.antenna, stamp);
+          if (odom && odom->matrix().allFinite()) pr.antenna_in_odom = *odom;
+        }
+        if (auto pair = phase_tracks_[read.epc].add(pr, params_.phase.track)) {
+          entry.phase_pairs.push_back(*pair);
+          entry.pair_tracks.emplace_back(read.antenna, read.frequency);
+        }
+      }
+    }
+  }
+  // The pairs of one (antenna, channel) in a round share the pair weight (reads of one dwell are one
+  // observation, whatever the read rate).
+  for (auto& [epc, entry] : by_tag) {
+    for (std::size_t i = 0; i < entry.phase_pairs.size(); ++i) {
+      int same = 0;
+      for (const auto& t : entry.pair_tracks) same += t == entry.pair_tracks[i];
+      entry.phase_pairs[i].weight = static_cast<float>(params_.phase.weight / same);
+    }
   }
   if (params_.update == UpdateRule::kDecorrelated) {
     // The reads of one (tag, antenna) pair in this round share the pair's weight (from its first read's pose).
@@ -171,7 +208,7 @@ RoundStatus TagMapper::processRound(const rfid_sensor_model::InventoryRound& rou
 
   // Queried antennas usable for non-detections (pose at the end of the round).
   std::vector<std::pair<std::string, MissInput>> queried;
-  if (params_.negative_information) {
+  if (params_.negative_information && params_.observation != ObservationModel::kPhase) {
     std::set<std::string> seen;
     for (const auto& frame : round.antennas) {
       if (!seen.insert(frame).second || !allowed(frame)) continue;
@@ -188,6 +225,8 @@ RoundStatus TagMapper::processRound(const rfid_sensor_model::InventoryRound& rou
     Work work;
     work.epc = epc;
     work.detections = std::move(entry.detections);
+    stats_.phase_pairs += static_cast<long long>(entry.phase_pairs.size());
+    work.phase_pairs = std::move(entry.phase_pairs);
     // Sect. VI: only a tag detected in this round gets the non-detections of the other antennas.
     for (const auto& [frame, miss] : queried) {
       if (entry.seen_by.count(frame) != 0) continue;
@@ -259,7 +298,8 @@ TagFilter& TagMapper::filterFor(Partition& p, const std::string& epc) {
 void TagMapper::runPartition(Partition& p) {
   for (const auto& work : p.queue) {
     TagFilter& filter = filterFor(p, work.epc);
-    const TagRoundReport r = filter.processRound(work.detections, work.misses, p.kld.get());
+    const TagRoundReport r = filter.processRound(work.detections, work.misses, p.kld.get(), work.phase_pairs);
+    if (r.resampled) ++p.stats.resamplings;
     p.stats.detections_applied += r.detections;
     p.stats.misses_applied += r.misses;
     if (r.reinitialized) {
@@ -305,6 +345,7 @@ void TagMapper::flush() {
     stats_.expansions += p.stats.expansions;
     stats_.compactions += p.stats.compactions;
     stats_.moves += p.stats.moves;
+    stats_.resamplings += p.stats.resamplings;
     p.stats = TagMapperStats{};
     events_.insert(events_.end(), p.events.begin(), p.events.end());
     p.events.clear();
@@ -373,6 +414,7 @@ bool TagMapper::resetTag(const std::string& epc) {
   flush();
   last_update_.erase(epc);
   last_pose_.erase(epc);
+  phase_tracks_.erase(epc);
   moved_tags_.erase(epc);
   return partitions_[partitionOf(epc)].tags.erase(epc) > 0;
 }
@@ -382,6 +424,7 @@ void TagMapper::resetAll() {
   last_update_.clear();
   last_pose_.clear();
   antenna_tracks_.clear();
+  phase_tracks_.clear();
   moved_tags_.clear();
   for (auto& p : partitions_) p.tags.clear();
 }

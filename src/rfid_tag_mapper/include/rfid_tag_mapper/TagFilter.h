@@ -16,6 +16,7 @@
 
 #include "rfid_tag_mapper/CellLikelihoodTable.h"
 #include "rfid_tag_mapper/KldSampler.h"
+#include "rfid_tag_mapper/PhaseLikelihood.h"
 #include "rfid_tag_mapper/SplitMix64.h"
 
 namespace rfid_tag_mapper {
@@ -53,6 +54,17 @@ struct TagFilterParams {
   double moved_p_detect = 0.01;
   int moved_min_detections = 30;
   double moved_max_std = 1.0;
+  // Observation (issue 16). rss_likelihood false: detections (and non-detections) only place a new cloud and
+  // count, their model's likelihood is not applied (observation: phase).
+  bool rss_likelihood = true;
+  PhaseNoiseModel phase_noise;            // kappa of each phase pair (PhaseLikelihood.h)
+  double phase_outlier_probability = 0.05;  // [0, 1): the uniform share of the phase mixture
+  // Regularised resampling after phase pairs (their likelihood is sharp: lambda / 2 fringes): when the
+  // effective sample size falls below resample_ess * N the cloud is resampled (systematic) and every copy
+  // jittered by N(0, (roughening * sd_axis * N^(-1/d))^2) per axis (Gordon, Salmond & Smith 1993's
+  // roughening, at the cloud's own spread), at least 1 mm.
+  double resample_ess = 0.5;  // [0, 1]; 0: never
+  double roughening = 1.0;    // [0, 10]
   void validate() const;            // throws std::invalid_argument naming the parameter and its range
 };
 
@@ -79,6 +91,8 @@ struct TagRoundReport {
   bool moved = false;          // the reads stopped fitting the estimate: flagged moved and re-initialised
   int detections = 0;
   int misses = 0;
+  int phase_pairs = 0;
+  bool resampled = false;      // regularised resampling after the phase pairs
 };
 
 class TagFilter {
@@ -88,8 +102,16 @@ class TagFilter {
 
   // One inventory round for this tag: its detections (at least one), then the non-detections of the
   // round's other antennas, then KLD-sampling when `kld` is given and enabled.
+  // Phase pairs of the round's reads are applied after the detections and non-detections.
   TagRoundReport processRound(const std::vector<DetectionInput>& detections,
-                              const std::vector<MissInput>& misses, KldSampler* kld);
+                              const std::vector<MissInput>& misses, KldSampler* kld,
+                              const std::vector<PhasePairInput>& phase_pairs = {});
+  // Multiplies each weight by exp(weight * log p(pair | particle)) (kappa from params().phase_noise with
+  // `range` m from the antenna to the tag); returns the largest log-weight.
+  float applyPhasePair(const PhasePairInput& pair, double range);
+  // Regularised resampling when the effective sample size is below resample_ess * N; true if it resampled.
+  bool resampleIfDepleted();
+  double effectiveSampleSize() const;
 
   // Particles uniform in the disc of radius `range` around the antenna (x/y) and [z_min, z_max] (3D).
   void initializeUniform(const Eigen::Vector3d& antenna_position, double range);

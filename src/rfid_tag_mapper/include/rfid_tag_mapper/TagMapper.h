@@ -20,6 +20,7 @@
 
 #include "rfid_tag_mapper/CellLikelihoodTable.h"
 #include "rfid_tag_mapper/KldSampler.h"
+#include "rfid_tag_mapper/PhaseTrack.h"
 #include "rfid_tag_mapper/TagFilter.h"
 
 namespace rfid_tag_mapper {
@@ -35,8 +36,27 @@ namespace rfid_tag_mapper {
 // longer depends on how often the reader reports a tag, only on the path.
 enum class UpdateRule { kPaper, kDecorrelated };
 
+// What weighs the particles (issue 16): rss = the learned antenna model (detection rate, RSS, non-detections);
+// phase = phase differences of read pairs (PhaseTrack, PhaseLikelihood) only, detections just place a new
+// cloud; rss+phase = both: the antenna model gives the coarse position (and resolves the mirror ambiguity
+// about the path), phase sharpens it.
+enum class ObservationModel { kRss, kPhase, kRssPhase };
+
+// Phase settings of the mapper (the filter's share is in TagFilterParams: noise model, outliers, resampling).
+struct PhaseMapperParams {
+  PhaseTrackParams track;
+  // Tempering: the pairs of one (tag, antenna, channel) in one round share this weight (so the read rate does
+  // not count; pairs along a path are correlated through multipath and pose error, hence < 1). (0, 1].
+  double weight = 1.0;
+  // m per axis, [0, 10]: the published covariance's floor in the phase modes (replaces spread_floor cells:
+  // phase resolves far below the antenna model's cells).
+  double spread_floor = 0.02;
+};
+
 struct TagMapperParams {
   TagFilterParams filter;
+  ObservationModel observation = ObservationModel::kRss;
+  PhaseMapperParams phase;
   UpdateRule update = UpdateRule::kDecorrelated;
   double decorrelation_length = 2.0;  // m, (0, 100]; 2.0 and spread_floor_cells 6 chosen in doc/CALIBRATION.md
   double decorrelation_angle = 0.5;   // rad, (0, 10]
@@ -90,6 +110,10 @@ struct TagMapperStats {
   long long expansions = 0;
   long long compactions = 0;
   long long moves = 0;                   // tags found moved and re-mapped
+  long long reads_phase_nan = 0;         // phase modes: reads without phase (RSS only)
+  long long reads_phase_no_channel = 0;  // phase modes: frequency 0 (unknown channel: RSS only)
+  long long phase_pairs = 0;             // phase pairs formed and applied
+  long long resamplings = 0;             // regularised resamplings after phase pairs
 };
 
 // Problems found in one round (for rate-limited logging by the caller).
@@ -113,7 +137,10 @@ class TagMapper {
 
   // Resolves poses now (the lookup is called from this thread only) and queues the work; it runs when
   // batch_rounds rounds are queued or at flush().
-  RoundStatus processRound(const rfid_sensor_model::InventoryRound& round, const PoseLookup& poses);
+  // odom_poses (optional): the antenna in the odometry frame at a time; phase pairs then take their baseline
+  // from the odometry (PhaseTrack.h). Empty function: the map poses.
+  RoundStatus processRound(const rfid_sensor_model::InventoryRound& round, const PoseLookup& poses,
+                           const PoseLookup& odom_poses = {});
   void flush();
 
   bool ownsTag(const std::string& epc) const;
@@ -138,6 +165,7 @@ class TagMapper {
     std::string epc;
     std::vector<DetectionInput> detections;
     std::vector<MissInput> misses;
+    std::vector<PhasePairInput> phase_pairs;
   };
   struct Partition {
     std::unordered_map<std::string, std::unique_ptr<TagFilter>> tags;
@@ -171,6 +199,8 @@ class TagMapper {
     Eigen::Isometry3d current = Eigen::Isometry3d::Identity(), previous = Eigen::Isometry3d::Identity();
   };
   std::map<std::string, AntennaTrack> antenna_tracks_;
+  std::unordered_map<std::string, PhaseTrack> phase_tracks_;  // per EPC (phase modes)
+  bool usesPhase() const { return params_.observation != ObservationModel::kRss; }
   double stretchFraction(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to) const;
   TagMapperStats stats_;
   std::vector<std::string> events_;

@@ -84,6 +84,20 @@ int main(int argc, char** argv) {
   cl.option("compact", "keep converged tags as compact Gaussians on|off", "off");
   cl.option("map-frame", "map frame", "map");
   cl.option("topic", "inventory topic", "/rfid/inventory");
+  // Phase (issue 16; config/tag_mapper.yaml documents each).
+  cl.option("observation", "rss | phase | rss+phase: what weighs the particles", "rss");
+  cl.option("phase-period", "the reported phase is modulo this: 2pi, or pi (readers with the pi ambiguity)", "2pi");
+  cl.option("phase-max-baseline-time", "s: reads further apart are not paired", "1.2");
+  cl.option("phase-min-baseline", "m: antenna travel a phase pair needs", "0.05");
+  cl.option("phase-noise", "rad: phase noise per read (sd)", "0.1");
+  cl.option("phase-position-sd", "m: absolute antenna position error (sd)", "0.05");
+  cl.option("phase-baseline-sd", "m per m: relative error of the baseline (sd)", "0.02");
+  cl.option("phase-outlier", "uniform share of the phase mixture", "0.05");
+  cl.option("phase-weight", "weight of the pairs of one (antenna, channel) in one round", "1");
+  cl.option("phase-spread-floor", "m per axis: published sd floor in the phase modes", "0.02");
+  cl.option("phase-resample-ess", "resample when the effective sample size is below this share", "0.5");
+  cl.option("phase-roughening", "jitter after resampling, times sd * N^(-1/d)", "1");
+  cl.option("odom-frame", "odometry frame for the phase baselines (\"\": map poses; ignored with --truth)", "odom");
   cl.flag("stats", "print one line of key=value statistics to stdout");
   try {
     if (!cl.parse(argc, argv)) {
@@ -122,6 +136,25 @@ int main(int argc, char** argv) {
     p.spread_floor_cells = cl.getDouble("spread-floor", 0.0, 10.0);
     p.filter.moved_after = cl.getDouble("moved-after", 0.0, 1e6);
     p.filter.moved_p_detect = cl.getDouble("moved-p-detect", 0.0, 0.99);
+    const std::string observation = cl.get("observation");
+    if (observation != "rss" && observation != "phase" && observation != "rss+phase") {
+      throw rfid_sensor_model::CommandLineError("--observation must be rss, phase or rss+phase, got '" + observation + "'");
+    }
+    p.observation = observation == "rss" ? ObservationModel::kRss
+                    : observation == "phase" ? ObservationModel::kPhase : ObservationModel::kRssPhase;
+    const std::string period = cl.get("phase-period");
+    if (period != "2pi" && period != "pi") throw rfid_sensor_model::CommandLineError("--phase-period must be 2pi or pi");
+    p.phase.track.period = period == "pi" ? M_PI : 2.0 * M_PI;
+    p.phase.track.max_baseline_time = cl.getDouble("phase-max-baseline-time", 1e-3, 60.0);
+    p.phase.track.min_baseline = cl.getDouble("phase-min-baseline", 0.0, 10.0);
+    p.filter.phase_noise.phase_sd = cl.getDouble("phase-noise", 0.0, 3.0);
+    p.filter.phase_noise.position_sd = cl.getDouble("phase-position-sd", 0.0, 10.0);
+    p.filter.phase_noise.baseline_sd_per_m = cl.getDouble("phase-baseline-sd", 0.0, 1.0);
+    p.filter.phase_outlier_probability = cl.getDouble("phase-outlier", 0.0, 0.99);
+    p.phase.weight = cl.getDouble("phase-weight", 1e-6, 1.0);
+    p.phase.spread_floor = cl.getDouble("phase-spread-floor", 0.0, 10.0);
+    p.filter.resample_ess = cl.getDouble("phase-resample-ess", 0.0, 1.0);
+    p.filter.roughening = cl.getDouble("phase-roughening", 0.0, 10.0);
     const bool stats_line = cl.given("stats");
     const auto get = [&](const std::string& k) { return cl.get(k); };
     const std::string map_frame = get("map-frame");
@@ -164,6 +197,15 @@ int main(int argc, char** argv) {
       cache.emplace(key, out);
       return out;
     };
+    // Phase baselines from the odometry (PhaseTrack.h): the antenna in the odometry frame.
+    const std::string odom_frame = truth.empty() ? get("odom-frame") : "";
+    TagMapper::PoseLookup odom_poses;
+    if (!odom_frame.empty() && p.observation != ObservationModel::kRss) {
+      odom_poses = [&](const std::string& frame, double stamp) {
+        Eigen::Isometry3d t;
+        return tf.lookup(odom_frame, frame, ros::Time(stamp), t) ? std::optional<Eigen::Isometry3d>(t) : std::nullopt;
+      };
+    }
     for (const rosbag::MessageInstance& m : view) {
       const auto msg = m.instantiate<rfid_msgs::Inventory>();
       ++messages;
@@ -177,7 +219,7 @@ int main(int argc, char** argv) {
       cache.clear();
       const auto t0 = std::chrono::steady_clock::now();
       const double c0 = cpuSeconds();
-      mapper.processRound(round, poses);
+      mapper.processRound(round, poses, odom_poses);
       mapping_cpu += cpuSeconds() - c0;
       mapping_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       bar.update(messages);
@@ -205,10 +247,12 @@ int main(int argc, char** argv) {
     if (stats_line) {
       std::printf("tags=%zu rounds=%lld detections=%lld misses=%lld wall_s=%.4f mapping_s=%.4f "
                   "mapping_cpu_s=%.4f detections_per_cpu_s=%.1f particle_bytes=%zu peak_rss_kb=%ld no_pose=%lld malformed=%lld "
-                  "detections_too_close=%lld misses_too_close=%lld moves=%lld\n",
+                  "detections_too_close=%lld misses_too_close=%lld moves=%lld phase_pairs=%lld resamplings=%lld "
+                  "reads_phase_nan=%lld reads_phase_no_channel=%lld\n",
                   estimates.size(), s.rounds, s.detections_applied, s.misses_applied, wall, mapping_seconds,
                   mapping_cpu, s.detections_applied / std::max(mapping_cpu, 1e-9), mapper.particleMemoryBytes(),
-                  usage.ru_maxrss, s.reads_no_pose, malformed, s.detections_too_close, s.misses_too_close, s.moves);
+                  usage.ru_maxrss, s.reads_no_pose, malformed, s.detections_too_close, s.misses_too_close, s.moves,
+                  s.phase_pairs, s.resamplings, s.reads_phase_nan, s.reads_phase_no_channel);
     }
   } catch (const rfid_sensor_model::CommandLineError& e) {
     std::cerr << e.what() << "\n" << cl.help();

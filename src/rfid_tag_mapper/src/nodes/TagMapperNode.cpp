@@ -93,6 +93,23 @@ TagMapperNode::TagMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   p.decorrelation_length = readParam(pnh_, "decorrelation_length", 2.0, 1e-3, 100.0);
   p.decorrelation_angle = readParam(pnh_, "decorrelation_angle", 0.5, 1e-3, 10.0);
   p.spread_floor_cells = readParam(pnh_, "spread_floor", 6.0, 0.0, 10.0);
+  // Phase (issue 16): config/tag_mapper.yaml documents each value.
+  const std::string observation = readParamChoice(pnh_, "observation", "rss", {"rss", "phase", "rss+phase"});
+  p.observation = observation == "rss" ? ObservationModel::kRss
+                  : observation == "phase" ? ObservationModel::kPhase : ObservationModel::kRssPhase;
+  const std::string period = readParamChoice(pnh_, "phase/period", "2pi", {"2pi", "pi"});
+  p.phase.track.period = period == "pi" ? M_PI : 2.0 * M_PI;
+  p.phase.track.max_baseline_time = readParam(pnh_, "phase/max_baseline_time", 1.2, 1e-3, 60.0);
+  p.phase.track.min_baseline = readParam(pnh_, "phase/min_baseline", 0.05, 0.0, 10.0);
+  p.filter.phase_noise.phase_sd = readParam(pnh_, "phase/noise", 0.1, 0.0, 3.0);
+  p.filter.phase_noise.position_sd = readParam(pnh_, "phase/position_sd", 0.05, 0.0, 10.0);
+  p.filter.phase_noise.baseline_sd_per_m = readParam(pnh_, "phase/baseline_sd", 0.02, 0.0, 1.0);
+  p.filter.phase_outlier_probability = readParam(pnh_, "phase/outlier_probability", 0.05, 0.0, 0.99);
+  p.phase.weight = readParam(pnh_, "phase/weight", 1.0, 1e-6, 1.0);
+  p.phase.spread_floor = readParam(pnh_, "phase/spread_floor", 0.02, 0.0, 10.0);
+  p.filter.resample_ess = readParam(pnh_, "phase/resample_ess", 0.5, 0.0, 1.0);
+  p.filter.roughening = readParam(pnh_, "phase/roughening", 1.0, 0.0, 10.0);
+  odom_frame_ = readParam<std::string>(pnh_, "odom_frame", "odom");
   p.filter.moved_after = readParam(pnh_, "moved/after", 3.0, 0.0, 1e6);
   p.filter.moved_p_detect = readParam(pnh_, "moved/p_detect", 0.01, 0.0, 0.99);
   p.filter.moved_min_detections = readParam(pnh_, "moved/min_detections", 30, 1, 1000000);
@@ -405,7 +422,12 @@ void TagMapperNode::processOne(const rfid_msgs::Inventory& msg) {
   {
     std::lock_guard<std::mutex> lock(mapper_mutex_);
     newest_stamp_ = std::max(newest_stamp_, round.stamp);
-    s = mapper_->processRound(round, [this](const std::string& frame, double stamp) { return antennaPose(frame, stamp); });
+    TagMapper::PoseLookup odom_poses;  // phase baselines from the odometry (PhaseTrack.h)
+    if (!odom_frame_.empty() && mapper_->params().observation != ObservationModel::kRss) {
+      odom_poses = [this](const std::string& frame, double stamp) { return antennaOdomPose(frame, stamp); };
+    }
+    s = mapper_->processRound(round, [this](const std::string& frame, double stamp) { return antennaPose(frame, stamp); },
+                              odom_poses);
     events = mapper_->takeEvents();
     std::lock_guard<std::mutex> snap(snapshot_mutex_);
     snapshot_.stats = mapper_->stats();
@@ -428,6 +450,25 @@ std::optional<Eigen::Isometry3d> TagMapperNode::antennaPose(const std::string& f
     const auto base = basePoseFromAmcl(stamp);
     if (!base) return std::nullopt;
     return *base * toIso(tf_buffer_.lookupTransform(base_frame_, frame, ros::Time(0)).transform);
+  } catch (const tf2::TransformException&) {
+    return std::nullopt;
+  }
+}
+
+std::optional<Eigen::Isometry3d> TagMapperNode::antennaOdomPose(const std::string& frame, double stamp) {
+  try {
+    if (pose_source_ == "tf") {
+      return toIso(tf_buffer_.lookupTransform(odom_frame_, frame, ros::Time(stamp)).transform);
+    }
+    std::optional<Eigen::Isometry3d> odom;
+    {
+      std::lock_guard<std::mutex> lock(pose_mutex_);
+      std::deque<std::pair<double, Eigen::Isometry3d>> buf;
+      for (const auto& o : odom_) buf.emplace_back(o.stamp, o.pose);
+      odom = interpolate(buf, stamp);
+    }
+    if (!odom) return std::nullopt;
+    return *odom * toIso(tf_buffer_.lookupTransform(base_frame_, frame, ros::Time(0)).transform);
   } catch (const tf2::TransformException&) {
     return std::nullopt;
   }

@@ -76,6 +76,8 @@ class TagMapperNode {
   void resetPoseBuffers(const std::string& why);
   std::optional<Eigen::Isometry3d> antennaPose(const std::string& frame, double stamp);
   std::optional<Eigen::Isometry3d> basePoseFromAmcl(double stamp);
+  // The antenna in odom_frame_ (tf) or from /odom (amcl): the baseline of phase pairs.
+  std::optional<Eigen::Isometry3d> antennaOdomPose(const std::string& frame, double stamp);
   void publish();
   void publishMarkers(const std::vector<TagEstimate>& tags, const ros::Time& stamp);
   void publishParticles(const ros::Time& stamp);
@@ -93,6 +95,7 @@ class TagMapperNode {
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   std::string map_frame_, base_frame_, pose_source_, map_file_;
+  std::string odom_frame_;  // "" = phase baselines from the map poses
   std::vector<std::string> particle_tags_;
   int particles_max_points_ = 50000;
   double tf_wait_ = 0.5;

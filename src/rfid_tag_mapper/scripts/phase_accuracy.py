@@ -25,9 +25,10 @@ import yaml
 
 TUNE = [("liu_b110", 11), ("liu_b110", 12)]
 REPORT = [("liu_b030", 1), ("liu_b070", 1), ("liu_b110", 1), ("liu_b110", 2)]
-# (name, map_tags arguments) of the tuning grid: pair weight (tempering) x published floor.
-GRID = [("w%g_f%g" % (w, f), ["--phase-weight", str(w), "--phase-spread-floor", str(f)])
-        for w in (1.0, 0.3, 0.1) for f in (0.02, 0.05, 0.1)]
+# (name, map_tags arguments) of the tuning grid: roughening x pair weight (tempering) x published floor.
+GRID = [("r%g_w%g_f%g" % (r, w, f), ["--phase-roughening", str(r), "--phase-weight", str(w),
+                                     "--phase-spread-floor", str(f)])
+        for r in (3.0, 6.0) for w in (1.0, 0.3) for f in (0.02, 0.05)]
 
 
 def run(cmd):

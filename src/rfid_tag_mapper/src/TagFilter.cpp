@@ -54,6 +54,7 @@ void TagFilterParams::validate() const {
   if (!(pn.baseline_sd_min >= 0.0 && pn.baseline_sd_min <= 1.0)) fail("phase/baseline_sd_min must be in [0, 1] m, got " + std::to_string(pn.baseline_sd_min));
   if (!(phase_outlier_probability >= 0.0 && phase_outlier_probability < 1.0)) fail("phase/outlier_probability must be in [0, 1)");
   if (!(resample_ess >= 0.0 && resample_ess <= 1.0)) fail("phase/resample_ess must be in [0, 1], got " + std::to_string(resample_ess));
+  if (!(phase_gate_sd >= 0.0 && phase_gate_sd <= 100.0)) fail("phase/gate_sd must be in [0, 100] m, got " + std::to_string(phase_gate_sd));
   if (!(roughening >= 0.0 && roughening <= 10.0)) fail("phase/roughening must be in [0, 10], got " + std::to_string(roughening));
 }
 
@@ -564,7 +565,11 @@ TagRoundReport TagFilter::processRound(const std::vector<DetectionInput>& detect
     applyLogLikelihood(m.table->model(), m.antenna_in_map, m.table->miss().data(), m.weight);
     ++report.misses;
   }
-  if (!phase_pairs.empty()) {
+  // Phase refines a cloud the antenna model has narrowed (phase_gate_sd): on a cloud metres wide its
+  // lambda / 2 fringes would pick a lobe among hundreds at random.
+  const bool gate_open = params_->phase_gate_sd <= 0.0 || !params_->rss_likelihood ||
+                         cloudCovariance().diagonal().maxCoeff() <= params_->phase_gate_sd * params_->phase_gate_sd;
+  if (!phase_pairs.empty() && gate_open) {
     // The tag's range enters kappa (the common pose shift); the cloud's mean before this round's pairs is
     // close enough for it.
     const Eigen::Vector3d reference = mean();

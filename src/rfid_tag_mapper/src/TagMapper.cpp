@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <stdexcept>
 #include <thread>
@@ -48,6 +49,14 @@ void TagMapperParams::validate() const {
 
 TagMapper::TagMapper(const TagMapperParams& params) : params_(params) {
   params_.filter.rss_likelihood = params_.observation != ObservationModel::kPhase;
+  if (usesPhase()) {
+    // The collapse and moved tests judge the cloud by the antenna model alone: once phase has pinned a tag
+    // down to centimetres, a position the learned model calls (nearly) undetectable - a cell at its floor,
+    // never read in training - "contradicts" every particle and the tag would be re-initialised uniformly,
+    // throwing away what phase found. In the phase modes both are off (moved tags: unfinished).
+    params_.filter.collapse_detections = std::numeric_limits<int>::max();
+    params_.filter.moved_after = 0.0;
+  }
   params_.validate();
   filter_params_ = std::make_shared<const TagFilterParams>(params_.filter);
   partitions_.resize(params_.threads);

@@ -63,6 +63,9 @@ struct TagFilterParams {
   // effective sample size falls below resample_ess * N the cloud is resampled (systematic) and every copy
   // jittered by N(0, (roughening * sd_axis * N^(-1/d))^2) per axis (Gordon, Salmond & Smith 1993's
   // roughening, at the cloud's own spread), at least 1 mm.
+  // rss+phase: phase pairs are applied only once the cloud's largest sd per axis is at most this (m; the
+  // antenna model gives the coarse position first); 0: always. Not used with phase alone.
+  double phase_gate_sd = 0.0;
   double resample_ess = 0.5;  // [0, 1]; 0: never
   double roughening = 1.0;    // [0, 10]
   void validate() const;            // throws std::invalid_argument naming the parameter and its range

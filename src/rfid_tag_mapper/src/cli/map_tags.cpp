@@ -96,6 +96,7 @@ int main(int argc, char** argv) {
   cl.option("phase-weight", "weight of the pairs of one (antenna, channel) in one round", "1");
   cl.option("phase-spread-floor", "m per axis: published sd floor in the phase modes", "0.02");
   cl.option("phase-resample-ess", "resample when the effective sample size is below this share", "0.5");
+  cl.option("phase-gate-sd", "m: rss+phase applies phase once the cloud's largest sd is at most this (0: always)", "0");
   cl.option("phase-roughening", "jitter after resampling, times sd * N^(-1/d)", "1");
   cl.option("odom-frame", "odometry frame for the phase baselines (\"\": map poses; ignored with --truth)", "odom");
   cl.flag("stats", "print one line of key=value statistics to stdout");
@@ -155,6 +156,7 @@ int main(int argc, char** argv) {
     p.phase.spread_floor = cl.getDouble("phase-spread-floor", 0.0, 10.0);
     p.filter.resample_ess = cl.getDouble("phase-resample-ess", 0.0, 1.0);
     p.filter.roughening = cl.getDouble("phase-roughening", 0.0, 10.0);
+    p.filter.phase_gate_sd = cl.getDouble("phase-gate-sd", 0.0, 100.0);
     const bool stats_line = cl.given("stats");
     const auto get = [&](const std::string& k) { return cl.get(k); };
     const std::string map_frame = get("map-frame");

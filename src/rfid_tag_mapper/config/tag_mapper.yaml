@@ -51,9 +51,11 @@ phase:
   baseline_sd: 0.02       # m per m, [0, 1]: error of the old antenna position relative to the new (odometry)
   outlier_probability: 0.05  # [0, 0.99]: uniform share of the robust von Mises mixture
   weight: 1.0             # (0, 1]: the pairs of one (antenna, channel) in one round share this (tempering)
-  spread_floor: 0.02      # m, [0, 10]: published sd floor per axis in the phase modes (replaces spread_floor)
+  spread_floor: 0.05      # m, [0, 10]: published sd floor per axis in the phase modes (replaces spread_floor)
   resample_ess: 0.5       # [0, 1]: resample when the effective sample size falls below this share (0 = never)
-  roughening: 1.0         # [0, 10]: jitter of the resampled copies, times the cloud's sd * N^(-1/d)
+  roughening: 6.0         # [0, 10]: jitter of the resampled copies, times the cloud's sd * N^(-1/d)
+                          # weight, spread_floor, roughening: chosen on held-out bags (doc/PHASE.md)
+  gate_sd: 0.0            # m, [0, 100]: rss+phase applies phase once the cloud's largest sd is at most this; 0 = always
 
 # --- moved tags ---------------------------------------------------------------------------------------
 moved:

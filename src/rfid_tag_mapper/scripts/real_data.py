@@ -9,6 +9,8 @@ offset raw - 150 into the [-100, 0] "dBm" range the tools accept; the model is l
 units, so the constant cancels (the scale stays the M5e's own). Antenna mounting unknown in both: one
 antenna at base_link (any fixed mounting is absorbed into a model learned on the same robot); 2D model and
 2D map at height 0 (the truth has z = 0). Rounds: 0.5 s windows of reads (no empty rounds were recorded).
+L-CAS is imported from reads_phase.csv (the same reads with phase and channel) and mapped also with
+observation rss+phase and phase (issue 16; phase modulo pi, baselines from the AMCL poses: no odometry).
   real_data.py --data ../shared/data/real --devel DEVEL --work DIR --doc DOC
 """
 import argparse

@@ -67,7 +67,7 @@ struct TagFilterParams {
   // antenna model gives the coarse position first); 0: always. Not used with phase alone.
   double phase_gate_sd = 0.0;
   double resample_ess = 0.5;  // [0, 1]; 0: never
-  double roughening = 1.0;    // [0, 10]
+  double roughening = 6.0;    // [0, 10] (6: chosen on held-out bags, doc/PHASE.md)
   void validate() const;            // throws std::invalid_argument naming the parameter and its range
 };
 

@@ -50,7 +50,7 @@ struct PhaseMapperParams {
   double weight = 1.0;
   // m per axis, [0, 10]: the published covariance's floor in the phase modes (replaces spread_floor cells:
   // phase resolves far below the antenna model's cells).
-  double spread_floor = 0.02;
+  double spread_floor = 0.05;  // chosen on held-out bags (doc/PHASE.md)
 };
 
 struct TagMapperParams {

@@ -94,10 +94,10 @@ int main(int argc, char** argv) {
   cl.option("phase-baseline-sd", "m per m: relative error of the baseline (sd)", "0.02");
   cl.option("phase-outlier", "uniform share of the phase mixture", "0.05");
   cl.option("phase-weight", "weight of the pairs of one (antenna, channel) in one round", "1");
-  cl.option("phase-spread-floor", "m per axis: published sd floor in the phase modes", "0.02");
+  cl.option("phase-spread-floor", "m per axis: published sd floor in the phase modes", "0.05");
   cl.option("phase-resample-ess", "resample when the effective sample size is below this share", "0.5");
   cl.option("phase-gate-sd", "m: rss+phase applies phase once the cloud's largest sd is at most this (0: always)", "0");
-  cl.option("phase-roughening", "jitter after resampling, times sd * N^(-1/d)", "1");
+  cl.option("phase-roughening", "jitter after resampling, times sd * N^(-1/d)", "6");
   cl.option("odom-frame", "odometry frame for the phase baselines (\"\": map poses; ignored with --truth)", "odom");
   cl.flag("stats", "print one line of key=value statistics to stdout");
   try {

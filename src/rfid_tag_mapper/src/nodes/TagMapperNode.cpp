@@ -106,9 +106,10 @@ TagMapperNode::TagMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   p.filter.phase_noise.baseline_sd_per_m = readParam(pnh_, "phase/baseline_sd", 0.02, 0.0, 1.0);
   p.filter.phase_outlier_probability = readParam(pnh_, "phase/outlier_probability", 0.05, 0.0, 0.99);
   p.phase.weight = readParam(pnh_, "phase/weight", 1.0, 1e-6, 1.0);
-  p.phase.spread_floor = readParam(pnh_, "phase/spread_floor", 0.02, 0.0, 10.0);
+  p.phase.spread_floor = readParam(pnh_, "phase/spread_floor", 0.05, 0.0, 10.0);
   p.filter.resample_ess = readParam(pnh_, "phase/resample_ess", 0.5, 0.0, 1.0);
-  p.filter.roughening = readParam(pnh_, "phase/roughening", 1.0, 0.0, 10.0);
+  p.filter.roughening = readParam(pnh_, "phase/roughening", 6.0, 0.0, 10.0);
+  p.filter.phase_gate_sd = readParam(pnh_, "phase/gate_sd", 0.0, 0.0, 100.0);
   odom_frame_ = readParam<std::string>(pnh_, "odom_frame", "odom");
   p.filter.moved_after = readParam(pnh_, "moved/after", 3.0, 0.0, 1e6);
   p.filter.moved_p_detect = readParam(pnh_, "moved/p_detect", 0.01, 0.0, 0.99);

@@ -18,7 +18,7 @@ import concurrent.futures as cf
 import json
 import math
 import os
-import subprocess
+import sys
 import time
 
 import yaml
@@ -31,34 +31,16 @@ GRID = [("r%g_w%g_f%g" % (r, w, f), ["--phase-roughening", str(r), "--phase-weig
         for r in (3.0, 6.0) for w in (1.0, 0.3) for f in (0.02, 0.05)]
 
 
-def run(cmd):
-    res = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    if res.returncode != 0:
-        raise RuntimeError("%s failed:\n%s" % (" ".join(cmd), res.stderr[-2000:]))
-    return res.stdout
+# The bag and model helpers of the calibration script (same folders, same binaries).
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from calibration import Lab as CalibrationLab, run  # noqa: E402
 
 
-class Lab:
+class Lab(CalibrationLab):
     def __init__(self, a):
-        self.a = a
-        os.makedirs(os.path.join(a.work, "maps"), exist_ok=True)
-        self.bin = lambda pkg, exe: os.path.join(a.devel, "lib", pkg, exe)
+        super().__init__(a)
         with open(a.world) as f:
             self.world = {t["epc"].upper(): t["position"] for t in yaml.safe_load(f)["tags"]}
-
-    def bag(self, scenario, seed):
-        out = os.path.join(self.a.work, "%s_s%d.bag" % (scenario, seed))
-        if not os.path.exists(out):
-            run([self.bin("rfid_sim_reader", "generate_dataset"), "--scenario", scenario, "--seed", str(seed),
-                 "--out", out, "--quiet"])
-        return out
-
-    def model(self):
-        out = os.path.join(self.a.work, "model_3d_combined.yaml")
-        if not os.path.exists(out):
-            run([self.bin("rfid_sensor_model", "learn_antenna_model"), "--bag", self.bag("liu_training", 100),
-                 "--world", self.a.world, "--out", out, "--dims", "3", "--type", "combined"])
-        return out
 
     def map(self, name, scenario, seed, extra, truth):
         out = os.path.join(self.a.work, "maps", "%s_%s_s%d%s.yaml" % (name, scenario, seed, "_truth" if truth else ""))

@@ -74,6 +74,7 @@ void TagFilter::clearParticles() {
   log_weights_.clear();
   max_log_weight_ = 0.0f;
   estimate_valid_ = false;
+  phase_reference_valid_ = false;
 }
 
 void TagFilter::setOrigin(const Eigen::Vector3d& origin, double extent) {
@@ -572,7 +573,7 @@ TagRoundReport TagFilter::processRound(const std::vector<DetectionInput>& detect
   if (!phase_pairs.empty() && gate_open) {
     // The tag's range enters kappa (the common pose shift); the cloud's mean before this round's pairs is
     // close enough for it.
-    const Eigen::Vector3d reference = mean();
+    const Eigen::Vector3d reference = phase_reference_valid_ ? phase_reference_ : mean();
     for (const auto& pair : phase_pairs) {
       applyPhasePair(pair, (reference - pair.antenna_new).norm());
       ++report.phase_pairs;
@@ -663,17 +664,19 @@ bool TagFilter::resampleIfDepleted() {
   const int n = size();
   if (n < 2 || compact_ || params_->resample_ess <= 0.0) return false;
   const std::vector<double> w = weights();
-  double s2 = 0.0;
-  for (double v : w) s2 += v * v;
-  if (!(s2 > 0.0) || 1.0 / s2 >= params_->resample_ess * n) return false;
   const bool three_d = !qz_.empty();
-  // Weighted spread per axis, in int16 steps.
+  // Weighted mean and spread per axis, in int16 steps.
   Eigen::Vector3d s = Eigen::Vector3d::Zero(), ss = Eigen::Vector3d::Zero();
+  double s2 = 0.0;
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d q(qx_[i], qy_[i], three_d ? qz_[i] : 0.0);
     s += w[i] * q;
     ss += w[i] * q.cwiseProduct(q);
+    s2 += w[i] * w[i];
   }
+  phase_reference_ = origin_ + scale_ * s;
+  phase_reference_valid_ = true;
+  if (!(s2 > 0.0) || 1.0 / s2 >= params_->resample_ess * n) return false;
   const Eigen::Vector3d sd = (ss - s.cwiseProduct(s)).cwiseMax(0.0).cwiseSqrt();
   const double dims = three_d ? 3.0 : 2.0;
   const double factor = params_->roughening * std::pow(static_cast<double>(n), -1.0 / dims);

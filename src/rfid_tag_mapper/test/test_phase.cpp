@@ -82,6 +82,33 @@ TEST(PhaseLikelihood, QuarterWavelengthChangeIsHalfAFringe) {
   EXPECT_NEAR(lw[1], at_opposite, 0.05);
 }
 
+TEST(PhaseLikelihood, ParticleLoopMatchesTheExactDensity) {
+  // 37 particles (the AVX2 loop takes 8 at a time, the scalar loop the tail of 5): every particle's update is
+  // the exact log density of its residual to within the table's bin (2 pi / 1024 rad: at kappa 10 the log
+  // density changes by at most kappa * 2 pi / 1024 = 0.06 per bin, half of it from the bin centre).
+  PhasePairInput pair;
+  pair.antenna_old = Eigen::Vector3d(0.3, -0.2, 1.0);
+  pair.antenna_new = Eigen::Vector3d(0.5, -0.2, 1.0);
+  pair.wavenumber = kWavenumber;
+  pair.dphi = 0.9;
+  pair.weight = 0.5f;
+  const Eigen::Vector3d origin(1.0, 2.0, 0.5);
+  const double scale = 2e-4;
+  std::vector<std::int16_t> qx, qy, qz;
+  for (int i = 0; i < 37; ++i) {
+    qx.push_back(static_cast<std::int16_t>(-9000 + 487 * i));
+    qy.push_back(static_cast<std::int16_t>(5000 - 263 * i));
+    qz.push_back(static_cast<std::int16_t>(-3000 + 151 * i));
+  }
+  std::vector<float> lw(37, 1.0f);
+  const PhaseLikelihood l(10.0, 0.05);
+  l.apply(pair, 37, qx.data(), qy.data(), qz.data(), origin, scale, lw.data());
+  for (int i = 0; i < 37; ++i) {
+    const Eigen::Vector3d x = origin + scale * Eigen::Vector3d(qx[i], qy[i], qz[i]);
+    EXPECT_NEAR(lw[i], 1.0 + 0.5 * PhaseLikelihood::pairLogLikelihood(pair, x, 10.0, 0.05), 0.5 * 0.035) << i;
+  }
+}
+
 TEST(PhaseLikelihood, PiAmbiguityWrapsAtPi) {
   // A reader reporting modulo pi: lambda / 8 towards the tag changes the phase by -pi / 2. From 0.3 rad it
   // would go to 0.3 - pi / 2 < 0, which the reader reports as 0.3 - pi / 2 + pi = 0.3 + pi / 2: dphi = +pi / 2.
@@ -249,9 +276,12 @@ TEST(PhaseMapping, StraightDriveRssPlusPhaseResolvesTheMirror) {
   const auto est = mapper.estimates().at(0);
   EXPECT_NEAR(est.position.x(), 2.0, 0.03);
   EXPECT_NEAR(est.position.y(), 1.2, 0.03);
-  // Published sd: the cloud's own plus the 2 cm phase floor; below 5 cm.
-  EXPECT_LT(std::sqrt(est.covariance(0, 0)), 0.05);
-  EXPECT_LT(std::sqrt(est.covariance(1, 1)), 0.05);
+  // The cloud's own sd: below 2 cm; published: that plus the 5 cm phase floor in quadrature.
+  const Eigen::Matrix3d own = mapper.filter("E1")->cloudCovariance();
+  EXPECT_LT(std::sqrt(own(0, 0)), 0.02);
+  EXPECT_LT(std::sqrt(own(1, 1)), 0.02);
+  EXPECT_NEAR(est.covariance(0, 0), own(0, 0) + 0.05 * 0.05, 1e-9);
+  EXPECT_NEAR(est.covariance(1, 1), own(1, 1) + 0.05 * 0.05, 1e-9);
   // RSS alone on the same drive: decimetres (the model's cells are 1 m).
   TagMapper rss(driveParams(ObservationModel::kRss));
   rss.setModel(test::nearFarModel(0.9f, 0.5f));

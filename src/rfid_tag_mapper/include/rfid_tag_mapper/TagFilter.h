@@ -186,6 +186,10 @@ class TagFilter {
   Eigen::Vector3d moved_reference_ = Eigen::Vector3d::Zero();
   double moved_reference_sd_ = 0.0;
   bool checkMoved(const std::vector<DetectionInput>& detections);
+  // The cloud's mean as of the last phase round (the range in each pair's kappa): computed from the weights
+  // the effective sample size needs anyway, so a round costs one exp per particle, not two.
+  bool phase_reference_valid_ = false;
+  Eigen::Vector3d phase_reference_ = Eigen::Vector3d::Zero();
   mutable bool estimate_valid_ = false;
   mutable Eigen::Vector3d mean_ = Eigen::Vector3d::Zero();
   mutable Eigen::Matrix3d covariance_ = Eigen::Matrix3d::Zero();  // the cloud's own

@@ -23,6 +23,8 @@ add_library(rfid_tag_mapper
   src/MapFileKeeper.cpp
   src/RoundQueue.cpp
   src/SiteZones.cpp
+  src/PhaseLikelihood.cpp
+  src/PhaseTrack.cpp
   src/TagFilter.cpp
   src/TagMapExport.cpp
   src/TagMapFile.cpp
@@ -74,6 +76,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_chi_square.cpp
     test/test_kld_sampler.cpp
     test/test_map_calibration.cpp
+    test/test_phase.cpp
     test/test_read_rate.cpp
     test/test_tag_filter.cpp
     test/test_tag_map_file.cpp

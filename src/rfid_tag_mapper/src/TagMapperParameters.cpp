@@ -156,6 +156,45 @@ std::vector<ParameterEntry> makeTable() {
   t.push_back(number("spread_floor", 0.0, 10.0, "cells", "published sd floor per axis, times the model's cell edge / sqrt(12)",
                      [](auto& p) -> auto& { return p.mapper.spread_floor_cells; }));
   // --- moved tags
+  // --- phase (issue 16)
+  t.push_back(choice("observation", {"rss", "phase", "rss+phase"},
+                     "rss: the antenna model; phase: phase differences of read pairs only; rss+phase: both (RSS coarse, phase fine)",
+                     [](const P& p) {
+                       return p.mapper.observation == ObservationModel::kRss     ? std::string("rss")
+                              : p.mapper.observation == ObservationModel::kPhase ? std::string("phase")
+                                                                                 : std::string("rss+phase");
+                     },
+                     [](P& p, const std::string& v) {
+                       p.mapper.observation = v == "rss" ? ObservationModel::kRss
+                                              : v == "phase" ? ObservationModel::kPhase : ObservationModel::kRssPhase;
+                     }));
+  t.push_back(text("odom_frame", "phase baselines from the odometry motion between two reads (\"\" = the map poses)",
+                   [](auto& p) -> auto& { return p.pipeline.odom_frame; }));
+  t.push_back(choice("phase.period", {"2pi", "pi"}, "the reported phase is modulo this (pi: readers with the pi ambiguity, ThingMagic)",
+                     [](const P& p) { return p.mapper.phase.track.period < 4.0 ? std::string("pi") : std::string("2pi"); },
+                     [](P& p, const std::string& v) { p.mapper.phase.track.period = v == "pi" ? M_PI : 2.0 * M_PI; }));
+  t.push_back(number("phase.max_baseline_time", 1e-3, 60.0, "s", "reads of one tag, antenna and channel further apart are not paired",
+                     [](auto& p) -> auto& { return p.mapper.phase.track.max_baseline_time; }));
+  t.push_back(number("phase.min_baseline", 0.0, 10.0, "m", "antenna travel a pair needs (shorter ones tell little, mostly jitter)",
+                     [](auto& p) -> auto& { return p.mapper.phase.track.min_baseline; }));
+  t.push_back(number("phase.noise", 0.0, 3.0, "rad", "phase noise per read (sd)",
+                     [](auto& p) -> auto& { return p.mapper.filter.phase_noise.phase_sd; }));
+  t.push_back(number("phase.position_sd", 0.0, 10.0, "m", "absolute antenna position error (sd): a common shift of both reads",
+                     [](auto& p) -> auto& { return p.mapper.filter.phase_noise.position_sd; }));
+  t.push_back(number("phase.baseline_sd", 0.0, 1.0, "m/m", "error of the old antenna position relative to the new (odometry)",
+                     [](auto& p) -> auto& { return p.mapper.filter.phase_noise.baseline_sd_per_m; }));
+  t.push_back(number("phase.outlier_probability", 0.0, 0.99, "", "uniform share of the robust von Mises mixture",
+                     [](auto& p) -> auto& { return p.mapper.filter.phase_outlier_probability; }));
+  t.push_back(number("phase.weight", 1e-6, 1.0, "", "the pairs of one (antenna, channel) in one round share this (tempering)",
+                     [](auto& p) -> auto& { return p.mapper.phase.weight; }));
+  t.push_back(number("phase.spread_floor", 0.0, 10.0, "m", "published sd floor per axis in the phase modes (replaces spread_floor)",
+                     [](auto& p) -> auto& { return p.mapper.phase.spread_floor; }));
+  t.push_back(number("phase.resample_ess", 0.0, 1.0, "", "resample when the effective sample size falls below this share (0 = never)",
+                     [](auto& p) -> auto& { return p.mapper.filter.resample_ess; }));
+  t.push_back(number("phase.roughening", 0.0, 10.0, "", "jitter of the resampled copies, times the cloud's sd * N^(-1/d)",
+                     [](auto& p) -> auto& { return p.mapper.filter.roughening; }));
+  t.push_back(number("phase.gate_sd", 0.0, 100.0, "m", "rss+phase applies phase once the cloud's largest sd is at most this; 0 = always",
+                     [](auto& p) -> auto& { return p.mapper.filter.phase_gate_sd; }));
   t.push_back(number("moved.after", 0.0, 1e6, "", "observations in a row that do not fit -> moved; 0 = off",
                      [](auto& p) -> auto& { return p.mapper.filter.moved_after; }));
   t.push_back(number("moved.p_detect", 0.0, 0.99, "", "p(d | estimate) below which a detection does not fit",

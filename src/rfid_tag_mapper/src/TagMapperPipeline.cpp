@@ -123,10 +123,25 @@ std::optional<Eigen::Isometry3d> TagMapperPipeline::antennaPose(const std::strin
   return *base * *mount;
 }
 
+TagMapper::PoseLookup TagMapperPipeline::odometryPoses(const TfLookup& tf) const {
+  if (params_.odom_frame.empty() || mapper_->params().observation == ObservationModel::kRss) return {};
+  if (!amcl()) {
+    return [this, tf](const std::string& frame, double stamp) { return tf(params_.odom_frame, frame, stamp); };
+  }
+  return [this, tf](const std::string& frame, double stamp) -> std::optional<Eigen::Isometry3d> {
+    const auto odom = poses_.odometryPose(stamp);
+    if (!odom) return std::nullopt;
+    const auto mount = tf(params_.base_frame, frame, 0.0);
+    if (!mount) return std::nullopt;
+    return *odom * *mount;
+  };
+}
+
 std::vector<std::string> TagMapperPipeline::process(const rfid_sensor_model::InventoryRound& round,
-                                                    const TagMapper::PoseLookup& poses) {
+                                                    const TagMapper::PoseLookup& poses,
+                                                    const TagMapper::PoseLookup& odometry_poses) {
   newest_stamp_ = std::max(newest_stamp_, round.stamp);
-  const RoundStatus s = mapper_->processRound(round, poses);
+  const RoundStatus s = mapper_->processRound(round, poses, odometry_poses);
   drop("unknown_antenna", "reads from antennas without a model", s.unknown_antenna);
   drop("no_pose", "reads without an antenna pose near their stamp", s.no_pose);
   drop("bad_rss", "reads with RSS outside [rss_min, rss_max] or infinite", s.bad_rss);

@@ -33,6 +33,8 @@ class AmclOdometryPoses {
   // Odometry has reached `stamp`: a round at that stamp has its pose (no later AMCL update can change it).
   bool covers(double stamp) const { return !odom_.empty() && odom_.back().stamp >= stamp; }
   std::optional<Eigen::Isometry3d> basePose(double stamp) const;
+  // odom -> base at the stamp (interpolated), for the odometry baselines of phase pairs.
+  std::optional<Eigen::Isometry3d> odometryPose(double stamp) const { return interpolatePose(odom_, stamp); }
   void clear();
 
  private:

@@ -16,6 +16,7 @@
 
 #include "rfid_tag_mapper/CellLikelihoodTable.h"
 #include "rfid_tag_mapper/KldSampler.h"
+#include "rfid_tag_mapper/PhaseLikelihood.h"
 #include "rfid_tag_mapper/SplitMix64.h"
 
 namespace rfid_tag_mapper {
@@ -54,6 +55,20 @@ struct TagFilterParams {
   double moved_p_detect = 0.01;
   int moved_min_detections = 30;
   double moved_max_std = 1.0;
+  // Observation (issue 16). rss_likelihood false: detections (and non-detections) only place a new cloud and
+  // count, their model's likelihood is not applied (observation: phase).
+  bool rss_likelihood = true;
+  PhaseNoiseModel phase_noise;            // kappa of each phase pair (PhaseLikelihood.h)
+  double phase_outlier_probability = 0.05;  // [0, 1): the uniform share of the phase mixture
+  // Regularised resampling after phase pairs (their likelihood is sharp: lambda / 2 fringes): when the
+  // effective sample size falls below resample_ess * N the cloud is resampled (systematic) and every copy
+  // jittered by N(0, (roughening * sd_axis * N^(-1/d))^2) per axis (Gordon, Salmond & Smith 1993's
+  // roughening, at the cloud's own spread), at least 1 mm.
+  // rss+phase: phase pairs are applied only once the cloud's largest sd per axis is at most this (m; the
+  // antenna model gives the coarse position first); 0: always. Not used with phase alone.
+  double phase_gate_sd = 0.0;
+  double resample_ess = 0.5;  // [0, 1]; 0: never
+  double roughening = 6.0;    // [0, 10] (6: chosen on held-out bags, doc/PHASE.md)
   void validate() const;            // throws std::invalid_argument naming the parameter and its range
 };
 
@@ -80,6 +95,8 @@ struct TagRoundReport {
   bool moved = false;          // the reads stopped fitting the estimate: flagged moved and re-initialised
   int detections = 0;
   int misses = 0;
+  int phase_pairs = 0;
+  bool resampled = false;      // regularised resampling after the phase pairs
 };
 
 class TagFilter {
@@ -89,8 +106,16 @@ class TagFilter {
 
   // One inventory round for this tag: its detections (at least one), then the non-detections of the
   // round's other antennas, then KLD-sampling when `kld` is given and enabled.
+  // Phase pairs of the round's reads are applied after the detections and non-detections.
   TagRoundReport processRound(const std::vector<DetectionInput>& detections,
-                              const std::vector<MissInput>& misses, KldSampler* kld);
+                              const std::vector<MissInput>& misses, KldSampler* kld,
+                              const std::vector<PhasePairInput>& phase_pairs = {});
+  // Multiplies each weight by exp(weight * log p(pair | particle)) (kappa from params().phase_noise with
+  // `range` m from the antenna to the tag); returns the largest log-weight.
+  float applyPhasePair(const PhasePairInput& pair, double range);
+  // Regularised resampling when the effective sample size is below resample_ess * N; true if it resampled.
+  bool resampleIfDepleted();
+  double effectiveSampleSize() const;
 
   // Particles uniform in the disc of radius `range` around the antenna (x/y) and [z_min, z_max] (3D).
   void initializeUniform(const Eigen::Vector3d& antenna_position, double range);
@@ -162,6 +187,10 @@ class TagFilter {
   Eigen::Vector3d moved_reference_ = Eigen::Vector3d::Zero();
   double moved_reference_sd_ = 0.0;
   bool checkMoved(const std::vector<DetectionInput>& detections);
+  // The cloud's mean as of the last phase round (the range in each pair's kappa): computed from the weights
+  // the effective sample size needs anyway, so a round costs one exp per particle, not two.
+  bool phase_reference_valid_ = false;
+  Eigen::Vector3d phase_reference_ = Eigen::Vector3d::Zero();
   mutable bool estimate_valid_ = false;
   mutable Eigen::Vector3d mean_ = Eigen::Vector3d::Zero();
   mutable Eigen::Matrix3d covariance_ = Eigen::Matrix3d::Zero();  // the cloud's own

@@ -20,6 +20,7 @@
 
 #include "rfid_tag_mapper/CellLikelihoodTable.h"
 #include "rfid_tag_mapper/KldSampler.h"
+#include "rfid_tag_mapper/PhaseTrack.h"
 #include "rfid_tag_mapper/TagFilter.h"
 
 namespace rfid_tag_mapper {
@@ -37,8 +38,27 @@ enum class UpdateRule { kPaper, kDecorrelated };
 
 // Defaults: these initializers; allowed ranges: the parameter table (TagMapperParameters.cpp), which every
 // node, twin and config file reads. validate() here only guards the mapper's own preconditions.
+// What weighs the particles (issue 16): rss = the learned antenna model (detection rate, RSS, non-detections);
+// phase = phase differences of read pairs (PhaseTrack, PhaseLikelihood) only, detections just place a new
+// cloud; rss+phase = both: the antenna model gives the coarse position (and resolves the mirror ambiguity
+// about the path), phase sharpens it.
+enum class ObservationModel { kRss, kPhase, kRssPhase };
+
+// Phase settings of the mapper (the filter's share is in TagFilterParams: noise model, outliers, resampling).
+struct PhaseMapperParams {
+  PhaseTrackParams track;
+  // Tempering: the pairs of one (tag, antenna, channel) in one round share this weight (so the read rate does
+  // not count; pairs along a path are correlated through multipath and pose error, hence < 1). (0, 1].
+  double weight = 1.0;
+  // m per axis, [0, 10]: the published covariance's floor in the phase modes (replaces spread_floor cells:
+  // phase resolves far below the antenna model's cells).
+  double spread_floor = 0.05;  // chosen on held-out bags (doc/PHASE.md)
+};
+
 struct TagMapperParams {
   TagFilterParams filter;
+  ObservationModel observation = ObservationModel::kRss;
+  PhaseMapperParams phase;
   UpdateRule update = UpdateRule::kDecorrelated;
   double decorrelation_length = 2.0;  // m; 2.0 and spread_floor_cells 6 chosen in doc/CALIBRATION.md
   double decorrelation_angle = 0.5;   // rad
@@ -97,6 +117,10 @@ struct TagMapperStats {
   long long expansions = 0;
   long long compactions = 0;
   long long moves = 0;                   // tags found moved and re-mapped
+  long long reads_phase_nan = 0;         // phase modes: reads without phase (RSS only)
+  long long reads_phase_no_channel = 0;  // phase modes: frequency 0 (unknown channel: RSS only)
+  long long phase_pairs = 0;             // phase pairs formed and applied
+  long long resamplings = 0;             // regularised resamplings after phase pairs
 };
 
 // Problems found in one round (for rate-limited logging by the caller).
@@ -120,7 +144,10 @@ class TagMapper {
 
   // Resolves poses now (the lookup is called from this thread only) and queues the work; it runs when
   // batch_rounds rounds are queued or at flush().
-  RoundStatus processRound(const rfid_sensor_model::InventoryRound& round, const PoseLookup& poses);
+  // odom_poses (optional): the antenna in the odometry frame at a time; phase pairs then take their baseline
+  // from the odometry (PhaseTrack.h). Empty function: the map poses.
+  RoundStatus processRound(const rfid_sensor_model::InventoryRound& round, const PoseLookup& poses,
+                           const PoseLookup& odom_poses = {});
   void flush();
 
   bool ownsTag(const std::string& epc) const;
@@ -145,6 +172,7 @@ class TagMapper {
     std::string epc;
     std::vector<DetectionInput> detections;
     std::vector<MissInput> misses;
+    std::vector<PhasePairInput> phase_pairs;
     double first_stamp = 0.0, last_stamp = 0.0;  // of this round's detections of the tag
   };
   struct SeenTimes {
@@ -189,6 +217,8 @@ class TagMapper {
   // then compute, tag for tag, the single mapper's weights (their union is the single mapper's map).
   void updateAntennaTracks(const rfid_sensor_model::InventoryRound& round, const PoseLookup& poses);
   void moveTrack(const std::string& frame, const Eigen::Isometry3d& pose);
+  std::unordered_map<std::string, PhaseTrack> phase_tracks_;  // per EPC (phase modes)
+  bool usesPhase() const { return params_.observation != ObservationModel::kRss; }
   double stretchFraction(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to) const;
   TagMapperStats stats_;
   std::vector<std::string> events_;

@@ -42,6 +42,9 @@ struct TagMapperPipelineParams {
   std::string pose_source = "tf";     // "tf": tf map -> antenna; "amcl": /amcl_pose + /odom + static tf
   std::string map_frame = "map";
   std::string base_frame = "base_link";
+  // Phase modes: the odometry frame whose motion between two reads gives a phase pair's baseline
+  // ("" = the map poses). tf: tf odom_frame -> antenna; amcl: the /odom buffer times the static mount.
+  std::string odom_frame = "odom";
   double tf_wait = 0.5;               // s of clock time a round waits for its poses
   // s, pose_source amcl: a round waits until odometry is this far past its stamp, so that an AMCL update
   // stamped before the round but arriving after the odometry that covers it (AMCL's processing time, or a
@@ -98,12 +101,16 @@ class TagMapperPipeline {
   bool posesReady(const rfid_sensor_model::InventoryRound& round,
                   const std::function<bool(const std::string& frame, double stamp)>& tf_ready) const;
   std::optional<Eigen::Isometry3d> antennaPose(const std::string& frame, double stamp, const TfLookup& tf) const;
+  // odom_frame -> antenna at the stamp (tf, or pose_source amcl: the /odom buffer times the static mount): the
+  // baselines of phase pairs. An empty function when odom_frame is "" or the observation is rss.
+  TagMapper::PoseLookup odometryPoses(const TfLookup& tf) const;
   void clearPoses() { poses_.clear(); }
 
   // --- map ---
   // Runs the round through the mapper with `poses`; reports unknown_antenna, no_pose and bad_rss drops.
   // Returns the mapper's events (collapsed, expanded, moved tags) of this round.
-  std::vector<std::string> process(const rfid_sensor_model::InventoryRound& round, const TagMapper::PoseLookup& poses);
+  std::vector<std::string> process(const rfid_sensor_model::InventoryRound& round, const TagMapper::PoseLookup& poses,
+                                   const TagMapper::PoseLookup& odometry_poses = {});
   // After a reset: the published map's stamp starts again.
   void resetStamp() { newest_stamp_ = 0.0; }
   double newestStamp() const { return newest_stamp_; }

@@ -58,7 +58,13 @@ const std::map<std::string, std::string>& oldFlagNames() {
       {"exponent", "likelihood_exponent"}, {"decorrelation-length", "decorrelation_length"},
       {"decorrelation-angle", "decorrelation_angle"}, {"spread-floor", "spread_floor"}, {"moved-after", "moved.after"},
       {"moved-p-detect", "moved.p_detect"}, {"min-update-distance", "min_update_distance"}, {"compact", "compact.enabled"},
-      {"map-frame", "map_frame"}, {"base-frame", "base_frame"}, {"shard-count", "shard_count"}, {"shard-index", "shard_index"}};
+      {"map-frame", "map_frame"}, {"base-frame", "base_frame"}, {"shard-count", "shard_count"}, {"shard-index", "shard_index"},
+      {"phase-period", "phase.period"}, {"phase-max-baseline-time", "phase.max_baseline_time"},
+      {"phase-min-baseline", "phase.min_baseline"}, {"phase-noise", "phase.noise"}, {"phase-position-sd", "phase.position_sd"},
+      {"phase-baseline-sd", "phase.baseline_sd"}, {"phase-outlier", "phase.outlier_probability"},
+      {"phase-weight", "phase.weight"}, {"phase-spread-floor", "phase.spread_floor"},
+      {"phase-resample-ess", "phase.resample_ess"}, {"phase-gate-sd", "phase.gate_sd"},
+      {"phase-roughening", "phase.roughening"}, {"odom-frame", "odom_frame"}};
   return names;
 }
 
@@ -167,6 +173,8 @@ int main(int argc, char** argv) {
       cache.emplace(key, out);
       return out;
     };
+    // Phase baselines from the odometry (PhaseTrack.h): the antenna in odom_frame; none with --truth.
+    const TagMapper::PoseLookup odometry_poses = truth.empty() ? pipeline.odometryPoses(bag_tf) : TagMapper::PoseLookup{};
     // A jump back in time: what the node does but clear its tf buffer (the bag's tf spans the whole bag).
     const auto resetPoses = [&] {
       ++pose_resets;
@@ -196,7 +204,7 @@ int main(int argc, char** argv) {
         cache.clear();
         const auto t0 = std::chrono::steady_clock::now();
         const double c0 = cpuSeconds();
-        pipeline.process(item.round, poses);
+        pipeline.process(item.round, poses, odometry_poses);
         mapping_cpu += cpuSeconds() - c0;
         mapping_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       }
@@ -256,11 +264,13 @@ int main(int argc, char** argv) {
     if (stats_line) {
       std::printf("tags=%zu rounds=%lld detections=%lld misses=%lld wall_s=%.4f mapping_s=%.4f "
                   "mapping_cpu_s=%.4f detections_per_cpu_s=%.1f particle_bytes=%zu peak_rss_kb=%ld no_pose=%lld malformed=%lld "
-                  "detections_too_close=%lld misses_too_close=%lld moves=%lld reads=%lld reads_other_shard=%lld\n",
+                  "detections_too_close=%lld misses_too_close=%lld moves=%lld reads=%lld reads_other_shard=%lld "
+                  "phase_pairs=%lld resamplings=%lld reads_phase_nan=%lld reads_phase_no_channel=%lld\n",
                   estimates.size(), s.rounds, s.detections_applied, s.misses_applied, wall, mapping_seconds,
                   mapping_cpu, s.detections_applied / std::max(mapping_cpu, 1e-9), mapper.particleMemoryBytes(),
                   usage.ru_maxrss, s.reads_no_pose, malformed, s.detections_too_close, s.misses_too_close, s.moves,
-                  s.reads, s.reads_other_shard);
+                  s.reads, s.reads_other_shard, s.phase_pairs, s.resamplings, s.reads_phase_nan,
+                  s.reads_phase_no_channel);
     }
   } catch (const rfid_core::CommandLineError& e) {
     std::cerr << e.what() << "\n" << cl.help();

@@ -261,7 +261,9 @@ void TagMapperNode::processOne(const rfid_sensor_model::InventoryRound& round) {
   std::vector<std::string> events;
   {
     std::lock_guard<std::mutex> lock(mapper_mutex_);
-    events = pipeline_->process(round, [this](const std::string& frame, double stamp) { return antennaPose(frame, stamp); });
+    events = pipeline_->process(
+        round, [this](const std::string& frame, double stamp) { return antennaPose(frame, stamp); },
+        [this](const std::string& frame, double stamp) { return antennaOdometryPose(frame, stamp); });
     std::lock_guard<std::mutex> snap(snapshot_mutex_);
     snapshot_.stats = mapper_->stats();
     snapshot_.tags = mapper_->tagCount();
@@ -282,6 +284,21 @@ std::optional<Eigen::Isometry3d> TagMapperNode::antennaPose(const std::string& f
   };
   std::lock_guard<std::mutex> lock(pose_mutex_);
   return pipeline_->antennaPose(frame, stamp, tf);
+}
+
+// The antenna in odom_frame (phase baselines, TagMapperPipeline::odometryPoses).
+std::optional<Eigen::Isometry3d> TagMapperNode::antennaOdometryPose(const std::string& frame, double stamp) {
+  const auto tf = [this](const std::string& target, const std::string& source, double t) -> std::optional<Eigen::Isometry3d> {
+    try {
+      return toIso(tf_buffer_.lookupTransform(target, source, ros::Time(t)).transform);
+    } catch (const tf2::TransformException&) {
+      return std::nullopt;
+    }
+  };
+  std::lock_guard<std::mutex> lock(pose_mutex_);
+  const TagMapper::PoseLookup odometry = pipeline_->odometryPoses(tf);
+  if (!odometry) return std::nullopt;
+  return odometry(frame, stamp);
 }
 
 void TagMapperNode::amclCallback(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg) {

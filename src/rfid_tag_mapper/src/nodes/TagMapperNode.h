@@ -66,6 +66,7 @@ class TagMapperNode {
   bool flushQueue(double timeout);
   void resetPoseBuffers(const std::string& why);
   std::optional<Eigen::Isometry3d> antennaPose(const std::string& frame, double stamp);
+  std::optional<Eigen::Isometry3d> antennaOdometryPose(const std::string& frame, double stamp);
   void publish();
   void publishMarkers(const std::vector<TagEstimate>& tags, const ros::Time& stamp);
   void publishParticles(const ros::Time& stamp);

@@ -18,13 +18,12 @@ import sys
 import yaml
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-# (package, node, config file relative to ROOT, from_table): from_table components are printed by
+# (package, node executable, config file relative to ROOT, from_table): from_table components are printed by
 # `<node> --print-parameters`; the others are parsed from their config file's comments.
 NODES = [
     ("rfid_tag_mapper", "rfid_tag_mapper_node", "src/rfid_tag_mapper/config/tag_mapper.yaml", False),
-    ("rfid_trajectory_pf", "rfid_trajectory_pf_node", "src/rfid_trajectory_pf/config/trajectory_pf.yaml", True),
-    ("rfid_floor_localizer", "rfid_floor_localizer_node", "src/rfid_floor_localizer/config/floor_localizer.yaml",
-     True),
+    ("rfid_trajectory_pf", "rfid_trajectory_pf", "src/rfid_trajectory_pf/config/trajectory_pf.yaml", True),
+    ("rfid_floor_localizer", "rfid_floor_localizer", "src/rfid_floor_localizer/config/floor_localizer.yaml", True),
     ("rfid_sensor_model", "inventory_adapter", "src/rfid_sensor_model/config/inventory_adapter.yaml", True),
     ("rfid_sensor_model", "antenna_model_view", "src/rfid_sensor_model/config/antenna_model_view.yaml", True),
     ("rfid_llrp", "llrp_reader", "src/rfid_llrp/config/llrp_reader.yaml", True),
@@ -116,7 +115,7 @@ def print_parameters(devel, package, node):
     if not os.access(exe, os.X_OK):
         sys.exit(f"param_tables.py: {exe} is not built (scripts/build.sh first); it prints the parameter table")
     out = subprocess.run([exe, "--print-parameters"], check=True, capture_output=True, text=True).stdout
-    return yaml.safe_load(out)
+    return yaml.load(out, Loader=yaml.BaseLoader)  # every field as text, as the table wrote it
 
 
 def required(entry):
@@ -144,17 +143,14 @@ def table_rows(entries):
 
 
 def leading_comments(path):
-    """The config file's leading comment block (kept when the file is rewritten)."""
+    """The config file's leading comment paragraph, up to its first blank line (kept when the file is rewritten)."""
     if not os.path.exists(path):
         return []
     head = []
     for line in open(path).read().splitlines():
-        if line.startswith("#") or line.strip() == "":
-            head.append(line)
-        else:
+        if not line.startswith("#"):
             break
-    while head and head[-1].strip() == "":
-        head.pop()
+        head.append(line)
     return head
 
 
@@ -174,7 +170,7 @@ def config_text(path, entries):
         indent = "  " * (len(parts) - 1)
         comment = f"# {e['doc']} ({allowed(e)})"
         if required(e):
-            out.append(f"{indent}# {parts[-1]}:   {comment}; required, no default")
+            out.append(f"{indent}# {parts[-1]}:   # {e['doc']} (no default)")
             continue
         value = e["default"]
         if e["type"] in ("text", "one of") and (value == "" or not re.match(r"^[A-Za-z0-9_./:~-]+$", value)):

@@ -47,7 +47,7 @@ TEST(LlrpReaderParams, RefusedAtStartUp) {
   ros::param::set("/frame_twice/antenna_frames", std::vector<std::string>{"a", "a"});
   ros::param::set("/ports_text/antenna_ports", std::string("[1, 2]"));
   for (const Case& c : cases) {
-    const NodeRun r = runNode(c.args);
+    const rfid_core_test::NodeRun r = runNode(c.args);
     EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.output;
     EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << "\n" << r.output;
   }

@@ -9,8 +9,9 @@
 #include "rfid_core/TestNodeRun.h"
 #include "rfid_core/ros/ParamCheck.h"
 
-using namespace rfid_sim_reader;
 
+
+using rfid_core_test::NodeRun;
 using rfid_core_test::runNode;
 
 TEST(NodeParams, TypesRangesAndRequiredNames) {

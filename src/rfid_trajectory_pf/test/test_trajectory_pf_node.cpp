@@ -16,6 +16,7 @@
 #include "rfid_trajectory_pf/TrajectoryAlignment.h"
 
 using namespace rfid_trajectory_pf;
+using rfid_core::Pose2;
 
 namespace {
 nav_msgs::Path::ConstPtr latest;

@@ -21,6 +21,7 @@
 #include "rfid_sensor_model/ros/InventoryConversion.h"
 
 using namespace rfid_trajectory_pf;
+using rfid_core::Pose2;
 
 namespace {
 std::vector<nav_msgs::Path::ConstPtr> paths;

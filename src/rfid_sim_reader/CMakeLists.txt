@@ -29,6 +29,7 @@ configure_file(src/rfid_sim_reader_paths.h.in ${CMAKE_CURRENT_BINARY_DIR}/genera
 # ROS-free core: physics, robot, worlds, scenarios, the simulation loop. No ROS header may appear here.
 add_library(rfid_sim_reader
   src/AmclStandIn.cpp
+  src/ChannelHopper.cpp
   src/DataPaths.cpp
   src/DiffDriveOdometry.cpp
   src/HfReader.cpp
@@ -93,6 +94,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_pose_log.cpp
     test/test_read_statistics.cpp
     test/test_simulation.cpp
+    test/test_uhf_phase.cpp
     test/test_uhf_reader.cpp
   )
   target_link_libraries(test_rfid_sim_reader_core rfid_sim_reader gtest_main)

@@ -70,6 +70,13 @@ constexpr double kSameHeadingDeg = 5.0;
 constexpr double kSamePlaceM = 0.02;
 const std::vector<double> kDetectionEdges = {0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 10.0, 12.0};
 const std::vector<double> kSpeedEdges = {0.0, 0.02, 0.1, 0.2, 0.4, 5.0};
+// Phase pairs: the two time spans of issue 16, and the distance change that makes a pair "moving".
+constexpr double kPhasePairShortS = 0.5;
+constexpr double kPhasePairMaxS = 1.0;
+constexpr double kPhasePairMovingM = 0.005;
+
+// x wrapped into [-range / 2, range / 2).
+double wrapToHalfRange(double x, double range) { return x - range * std::floor(x / range + 0.5); }
 
 // Tolerances for a simulated recording against a real one (README "Calibration": chosen as what the
 // estimators could notice, not fitted). relative: fraction of the reference value.
@@ -90,6 +97,8 @@ const std::map<std::string, Tolerance>& tolerances() {
       {"residual_sd", {1.5, false}},         {"shadowing_share", {0.2, false}},
       {"correlation_length_m", {0.5, true}}, {"angle_correlation_deg", {0.5, true}}, {"range_p99_m", {0.2, true}},
       {"range_p50_m", {0.25, true}},         {"phase_jitter_rad", {0.1, false}},
+      {"phase_pair_residual_05s", {0.1, false}}, {"phase_pair_residual_1s", {0.1, false}},
+      {"phase_pair_moving_residual_05s", {0.1, false}}, {"phase_pair_moving_residual_1s", {0.1, false}},
   };
   return t;
 }
@@ -542,6 +551,12 @@ ReadStatistics computeReadStatistics(const Recording& rec, const StatisticsOptio
     // Phase modulo pi (as ThingMagic readers report it) is doubled before circular statistics.
     const double m = std::isfinite(phase_max) && phase_max <= M_PI + 0.05 ? 2.0 : 1.0;
     std::vector<double> jitters, slopes, theory;
+    // Pair residuals (issue 16): reads of one tag, antenna and channel at most 0.5 s / 1 s apart; the
+    // phase change minus what the change of the antenna-to-tag distance (from the recording's poses)
+    // predicts, 4 pi f dd / c, wrapped to the reader's range (pi or 2 pi) and taken absolute. Pure chance
+    // (uniform phase) gives a median of range / 4; "moving": pairs whose distance changed by >= 5 mm.
+    const double wrap_range = m == 2.0 ? M_PI : 2.0 * M_PI;
+    std::vector<double> pair_05, pair_1, moving_05, moving_1;
     for (const auto& g : groups) {
       std::map<double, std::vector<const Item*>> by_channel;
       for (const auto& it : g.second)
@@ -566,6 +581,27 @@ ReadStatistics computeReadStatistics(const Recording& rec, const StatisticsOptio
           last = it->read->stamp;
         }
         flush();
+        if (ch.first > 0.0) {
+          const auto& v = ch.second;
+          for (std::size_t i = 0; i < v.size(); ++i) {
+            if (!std::isfinite(v[i]->distance)) continue;
+            for (std::size_t j = i + 1; j < v.size(); ++j) {
+              const double dt = v[j]->read->stamp - v[i]->read->stamp;
+              if (dt > kPhasePairMaxS) break;
+              if (!(dt > 0.0) || !std::isfinite(v[j]->distance)) continue;
+              const double dd = v[j]->distance - v[i]->distance;
+              const double r = std::fabs(wrapToHalfRange(
+                  v[j]->read->phase - v[i]->read->phase - 4.0 * M_PI * ch.first * dd / kSpeedOfLight, wrap_range));
+              const bool moving = std::fabs(dd) >= kPhasePairMovingM;
+              pair_1.push_back(r);
+              if (moving) moving_1.push_back(r);
+              if (dt <= kPhasePairShortS) {
+                pair_05.push_back(r);
+                if (moving) moving_05.push_back(r);
+              }
+            }
+          }
+        }
         // Slope of phase over distance: the k maximising |mean exp(i m (phase - k d))| over moving reads.
         std::vector<const Item*> moving;
         for (const Item* it : ch.second)
@@ -588,6 +624,17 @@ ReadStatistics computeReadStatistics(const Recording& rec, const StatisticsOptio
     add("phase_jitter_rad", "phase jitter at a standstill (median circular sd per channel episode)", "rad",
         quantile(jitters, 0.5));
     add("phase_slope_rad_per_m", "phase vs distance slope per channel (median)", "rad/m", quantile(slopes, 0.5));
+    const bool any_pairs = !pair_1.empty();
+    add("phase_pairs_05s", "phase pairs (same tag, antenna, channel) <= 0.5 s apart", "", any_pairs ? double(pair_05.size()) : kNaN);
+    add("phase_pair_residual_05s", "phase pair residual |wrap(dphi - 4 pi f dd / c)|, median, <= 0.5 s apart", "rad",
+        quantile(pair_05, 0.5));
+    add("phase_pair_residual_1s", "phase pair residual, median, <= 1 s apart", "rad", quantile(pair_1, 0.5));
+    add("phase_pair_moving_residual_05s", "phase pair residual, median, <= 0.5 s apart, |dd| >= 5 mm", "rad",
+        quantile(moving_05, 0.5));
+    add("phase_pair_moving_residual_1s", "phase pair residual, median, <= 1 s apart, |dd| >= 5 mm", "rad",
+        quantile(moving_1, 0.5));
+    add("phase_pair_chance", "phase pair residual of pure chance (uniform phase): range / 4", "rad",
+        any_pairs ? wrap_range / 4.0 : kNaN);
     add("phase_slope_theory", "4 pi f / c (monostatic round trip)", "rad/m", mean(theory));
   }
 

@@ -190,7 +190,20 @@ Scenario loadScenario(const std::string& path) {
     if (r.has("parameters")) {
       YamlMap pm = r.map("parameters");
       s.uhf.table().read(pm);
-      if (pm.has("channels_hz")) s.uhf.channels_hz = pm.numbers("channels_hz", -1);
+      if (pm.has("hop_table") && pm.has("channels_hz"))
+        pm.fail(pm.node()["channels_hz"], "give either hop_table or channels_hz, not both");
+      if (pm.has("hop_table")) {
+        const std::string table = pm.text("hop_table");
+        try {
+          s.uhf.selectHopTable(table);
+        } catch (const ConfigError& e) {
+          pm.fail(pm.node()["hop_table"], e.what());
+        }
+      }
+      if (pm.has("channels_hz")) {
+        s.uhf.channels_hz = pm.numbers("channels_hz", -1);
+        s.uhf.hop_table = "custom";
+      }
       pm.finish();
     }
     const YAML::Node ants = r.sequence("antennas");

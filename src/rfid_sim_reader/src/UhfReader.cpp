@@ -9,6 +9,9 @@ namespace rfid_sim_reader {
 namespace {
 constexpr double kSpeedOfLight = 299792458.0;
 constexpr double kDeg = M_PI / 180.0;
+// Plane waves of the diffuse field per tag: enough for a Rayleigh-like sum (phase and amplitude), few
+// enough to stay cheap (they are evaluated only for reported reads).
+constexpr int kMultipathWaves = 16;
 
 double freeSpaceLossDb(double distance, double frequency) {
   return 20.0 * std::log10(4.0 * M_PI * distance * frequency / kSpeedOfLight);
@@ -73,6 +76,9 @@ UhfReader::UhfReader(UhfReaderParams params, const World& world, std::uint64_t e
       pattern_(params_.azimuth_beamwidth_deg * kDeg, params_.elevation_beamwidth_deg * kDeg, params_.front_to_back_db),
       shadowing_(params_.shadowing_sigma_db, params_.shadowing_correlation_m, 16,
                  params_.shadowing_angle_correlation_deg * kDeg),
+      environment_seed_(environment_seed),
+      hopper_(params_.channels_hz, params_.hop_pseudo_random > 0.5, params_.channel_dwell_s,
+              Random::mix(environment_seed, Random::hash("hop_sequence:" + params_.model))),
       rng_(Random::mix(run_seed, Random::hash("uhf_reader:" + params_.model))) {
   params_.validate();
   std::vector<Eigen::Vector3d> positions;
@@ -94,6 +100,12 @@ UhfReader::UhfReader(UhfReaderParams params, const World& world, std::uint64_t e
     mounting_loss_.push_back(mount);
     phase_offset_.push_back(r.uniform(0.0, 2.0 * M_PI));
     shadowing_.addTag(Random::mix(tag_seed, 0x5AD0));
+    // Own generator: the draws above (and so every RSS of existing worlds) stay what they were.
+    Random waves(Random::mix(tag_seed, 0x9A5E));
+    for (int k = 0; k < kMultipathWaves; ++k) {
+      const Eigen::Vector3d u = randomUnit(waves);
+      multipath_waves_.emplace_back(u.x(), u.y(), u.z(), waves.uniform(0.0, 2.0 * M_PI));
+    }
     positions.push_back(tag.position);
   }
   const double f_min = *std::min_element(params_.channels_hz.begin(), params_.channels_hz.end());
@@ -135,16 +147,19 @@ LinkBudget UhfReader::freeLink(std::size_t tag, const Eigen::Isometry3d& antenna
   gain -= params_.polarization_loss_db + mounting_loss_[tag];
   if (t.normal.squaredNorm() > 0.0 && t.normal.dot(-dir_map) < 0.0) gain -= params_.backside_loss_db;
   b.direct_gain_db = gain - pathLossDb(d, frequency, params_.breakpoint_m, params_.path_loss_exponent_far);
-  b.path_gain_db = addPowerDb(b.direct_gain_db, diffuseGainDb(b.distance_m) - mounting_loss_[tag]);
+  b.diffuse_db = diffuseGainDb(b.distance_m) - mounting_loss_[tag];
+  b.direct_obstructed_db = b.direct_gain_db;
+  b.path_gain_db = addPowerDb(b.direct_gain_db, b.diffuse_db);
   return b;
 }
 
 void UhfReader::completeLink(std::size_t tag, const Eigen::Isometry3d& antenna, bool with_shadowing,
                              LinkBudget& b) const {
   // Obstacles attenuate the direct path; the diffuse field reaches the tag around them.
-  if (!world_.obstacles.empty())
-    b.path_gain_db = addPowerDb(b.direct_gain_db - obstacleLossDb(antenna.translation(), world_.tags[tag].position),
-                                diffuseGainDb(b.distance_m) - mounting_loss_[tag]);
+  if (!world_.obstacles.empty()) {
+    b.direct_obstructed_db = b.direct_gain_db - obstacleLossDb(antenna.translation(), world_.tags[tag].position);
+    b.path_gain_db = addPowerDb(b.direct_obstructed_db, diffuseGainDb(b.distance_m) - mounting_loss_[tag]);
+  }
   if (with_shadowing) b.path_gain_db += shadowing_.valueDb(tag, antenna.translation(), antenna.linear().col(0));
   b.tag_power_dbm = params_.tx_power_dbm - params_.cable_loss_db + b.path_gain_db;
   b.reply_power_dbm = b.tag_power_dbm + b.path_gain_db - params_.backscatter_loss_db - params_.cable_loss_db;
@@ -155,6 +170,44 @@ LinkBudget UhfReader::link(std::size_t tag, const Eigen::Isometry3d& antenna, do
   LinkBudget b = freeLink(tag, antenna, frequency);
   completeLink(tag, antenna, with_shadowing, b);
   return b;
+}
+
+double UhfReader::antennaChannelOffset(int antenna, double frequency_hz) const {
+  const std::pair<int, long long> key(antenna, std::llround(frequency_hz));
+  const auto it = channel_offsets_.find(key);
+  if (it != channel_offsets_.end()) return it->second;
+  Random r(Random::mix(Random::mix(environment_seed_, Random::hash("antenna_channel_phase")),
+                       Random::mix(static_cast<std::uint64_t>(antenna), static_cast<std::uint64_t>(key.second))));
+  return channel_offsets_[key] = r.uniform(0.0, 2.0 * M_PI);
+}
+
+std::complex<double> UhfReader::channelPhasor(std::size_t tag, const Eigen::Isometry3d& pose, double frequency) const {
+  LinkBudget b = freeLink(tag, pose, frequency);
+  if (!world_.obstacles.empty())
+    b.direct_obstructed_db = b.direct_gain_db - obstacleLossDb(pose.translation(), world_.tags[tag].position);
+  const double k = 2.0 * M_PI * frequency / kSpeedOfLight;
+  std::complex<double> h = std::polar(std::pow(10.0, b.direct_obstructed_db / 20.0), -k * b.distance_m);
+  if (params_.phase_multipath > 0.5 && params_.phase_multipath_share > 0.0 && b.diffuse_db > -300.0) {
+    // Plane waves of equal power summing to the diffuse power on average (the RSS model adds that mean
+    // power to the direct path's; here the same field is a phasor that moves with the antenna).
+    const double a = std::sqrt(params_.phase_multipath_share / kMultipathWaves) * std::pow(10.0, b.diffuse_db / 20.0);
+    const Eigen::Vector3d& p = pose.translation();
+    const Eigen::Vector4d* w = &multipath_waves_[tag * kMultipathWaves];
+    for (int i = 0; i < kMultipathWaves; ++i) h += std::polar(a, k * w[i].head<3>().dot(p) + w[i].w());
+  }
+  return h;
+}
+
+double UhfReader::meanPhase(std::size_t tag, int antenna, const Eigen::Isometry3d& pose, double frequency) const {
+  // Monostatic: the reply crosses the same channel twice (reciprocity), the reader reports the delay as
+  // a positive phase: -arg(h^2) = 4 pi f d / c for the direct path alone.
+  // Written as the direct path's 4 pi f d / c (unwrapped) plus the bend of the diffuse field, the
+  // argument of the phasor relative to the direct path's (0 without multipath).
+  const double k = 2.0 * M_PI * frequency / kSpeedOfLight;
+  const double d = (world_.tags[tag].position - pose.translation()).norm();
+  const std::complex<double> relative = channelPhasor(tag, pose, frequency) * std::polar(1.0, k * d);
+  const double round_trip = 2.0 * k * d - 2.0 * std::arg(relative);
+  return round_trip + phase_offset_[tag] + antennaChannelOffset(antenna, frequency);
 }
 
 void UhfReader::dwell(int antenna, const Eigen::Isometry3d& pose, double t0, double duration, double frequency,
@@ -232,10 +285,14 @@ void UhfReader::dwell(int antenna, const Eigen::Isometry3d& pose, double t0, dou
       read.rssi_dbm = std::numeric_limits<double>::quiet_NaN();
     }
     if (p.reports_phase > 0.5) {
-      double phase = 4.0 * M_PI * r.distance * frequency / kSpeedOfLight + phase_offset_[r.tag] +
-                     p.phase_noise_rad * rng_.normal();
-      phase = std::fmod(phase, p.phase_range_rad);
-      read.phase_rad = phase < 0.0 ? phase + p.phase_range_rad : phase;
+      // The noise is drawn from the read stream exactly as before the phase model grew (one normal per
+      // read with phase): RSS and detections of every scenario stay bit-identical.
+      double phase = meanPhase(r.tag, antenna, pose, frequency) + p.phase_noise_rad * rng_.normal();
+      phase -= p.phase_range_rad * std::floor(phase / p.phase_range_rad);
+      if (p.phase_step_rad > 0.0) phase = std::round(phase / p.phase_step_rad) * p.phase_step_rad;
+      // Rounding (or the modulo of a tiny negative value) may reach the top of the range: that is 0.
+      if (phase >= p.phase_range_rad - 1e-9) phase = 0.0;
+      read.phase_rad = phase;
     } else {
       read.phase_rad = std::numeric_limits<double>::quiet_NaN();
     }
@@ -252,7 +309,7 @@ SimInventory UhfReader::inventoryRound(double start, const std::vector<int>& ant
   for (int a : antennas) {
     const double duration =
         std::max(0.001, params_.dwell_time_s + params_.timing_jitter_s * (2.0 * rng_.uniform() - 1.0));
-    const double frequency = params_.channels_hz[hop_++ % params_.channels_hz.size()];
+    const double frequency = hopper_.channelFor(t);
     // The robot moves a few centimetres during a dwell: the pose at its middle stands for it.
     dwell(a, antenna_pose(a, t + 0.5 * duration), t, duration, frequency, inv);
     t += duration + params_.antenna_switch_s;

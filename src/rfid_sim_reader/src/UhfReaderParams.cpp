@@ -1,5 +1,6 @@
 #include "rfid_sim_reader/UhfReaderParams.h"
 
+#include "rfid_sim_reader/ChannelHopper.h"
 #include "rfid_sim_reader/ConfigError.h"
 
 namespace rfid_sim_reader {
@@ -28,7 +29,12 @@ ParameterTable UhfReaderParams::table() {
   t.add("rssi_step_db", rssi_step_db, 0.0, 10.0, "dB, RSS quantization step (0: none)");
   t.add("rssi_noise_db", rssi_noise_db, 0.0, 10.0, "dB, receiver measurement noise per read");
   t.add("reports_phase", reports_phase, 0.0, 1.0, "1: reader reports backscatter phase, 0: NaN");
-  t.add("phase_noise_rad", phase_noise_rad, 0.0, 3.0, "rad, phase noise per read");
+  t.add("phase_noise_rad", phase_noise_rad, 0.0, 3.0, "rad, phase noise per read (Gaussian, before the modulo)");
+  t.add("phase_step_rad", phase_step_rad, 0.0, 1.0, "rad, resolution of the reported phase (0: none)");
+  t.add("phase_multipath", phase_multipath, 0.0, 1.0,
+        "1: the phase is that of the direct + diffuse phasor (plane waves at the carrier), 0: of the direct path");
+  t.add("phase_multipath_share", phase_multipath_share, 0.0, 1.0,
+        "share of the diffuse power (diffuse_gain_db) that adds coherently to the phase at the antenna");
   t.add("shadowing_sigma_db", shadowing_sigma_db, 0.0, 20.0, "dB, indoor shadowing 3..6 dB");
   t.add("shadowing_correlation_m", shadowing_correlation_m, 0.01, 20.0, "m, correlation length of the field");
   t.add("shadowing_angle_correlation_deg", shadowing_angle_correlation_deg, 0.0, 360.0,
@@ -41,7 +47,9 @@ ParameterTable UhfReaderParams::table() {
   t.add("diffuse_gain_db", diffuse_gain_db, -200.0, 0.0,
         "dB, one-way gain of the diffuse multipath at 1 m, added in power to the direct path (-200: off)");
   t.add("diffuse_exponent", diffuse_exponent, 0.0, 6.0, "decay of the diffuse multipath, 10 n log10(d / 1 m) dB");
-  t.add("phase_range_rad", phase_range_rad, 0.1, 6.2832, "rad, reported phase is modulo this (2 pi; ThingMagic: pi)");
+  t.add("phase_range_rad", phase_range_rad, 0.1, 6.2832, "rad, reported phase is modulo this: 2 pi, or pi for a reader with the pi ambiguity (ThingMagic M6e)");
+  t.add("hop_pseudo_random", hop_pseudo_random, 0.0, 1.0, "1: channels in a fixed pseudo-random order, 0: table order");
+  t.add("channel_dwell_s", channel_dwell_s, 0.0, 10.0, "s on one channel before hopping (0: a new channel every antenna dwell)");
   t.add("dwell_time_s", dwell_time_s, 0.001, 10.0, "s, time the reader spends on one antenna per round");
   t.add("antenna_switch_s", antenna_switch_s, 0.0, 1.0, "s, antenna multiplexer switching time");
   t.add("round_overhead_s", round_overhead_s, 0.0, 2.0, "s, report generation and host transfer per round");
@@ -60,6 +68,11 @@ void UhfReaderParams::validate() {
   if (channels_hz.empty()) throw ConfigError("uhf reader: channels_hz must not be empty");
   for (double f : channels_hz)
     if (!(f >= 100e6 && f <= 6e9)) throw ConfigError("uhf reader: channels_hz entries must be in [100 MHz, 6 GHz]");
+}
+
+void UhfReaderParams::selectHopTable(const std::string& name) {
+  channels_hz = hopTableFrequencies(name);
+  hop_table = name;
 }
 
 namespace {
@@ -106,6 +119,12 @@ UhfReaderParams thingmagicM6e() {
   set(p, "reports_phase", 1, "recording: phase reported");
   set(p, "phase_noise_rad", 0.1, f + "phase jitter at a standstill");
   set(p, "phase_range_rad", M_PI, f + "phase in 0..3.09 rad (modulo pi)");
+  set(p, "phase_step_rad", M_PI / 64.0,
+      f + "64 distinct phases in 0..177 deg: steps of 180/64 deg (reported in integer degrees)");
+  set(p, "phase_multipath", 1, "physics: the diffuse field fitted to the RSS (diffuse_gain_db) is a sum of waves that bends the phase");
+  set(p, "phase_multipath_share", 1, "physics: all of it (see phase_noise_rad for the fit)");
+  set(p, "hop_pseudo_random", 0, f + "the channels come in table order 865.7, 866.3, 866.9, 867.5 MHz");
+  set(p, "channel_dwell_s", 0, f + "a new channel on every read cycle (~30 ms)");
   set(p, "shadowing_sigma_db", 2.8, f + "RSS residual sd x sqrt(share that stays in place) / 2 (one way)");
   set(p, "shadowing_correlation_m", 0.21, f + "correlation length of RSS residuals over displacement (same heading)");
   set(p, "shadowing_angle_correlation_deg", 20, f + "correlation length of RSS residuals over heading change (same place)");
@@ -124,7 +143,9 @@ UhfReaderParams thingmagicM6e() {
   set(p, "miss_per_tag", 0.002, "chosen: not measurable with 2 tags");
   set(p, "miss_max", 0.5, "chosen");
   set(p, "ghost_rate", 0, f + "no read of a tag out of range in 12,044 reads");
+  p.selectHopTable("etsi");
   p.sources["channels_hz"] = "recording: 865.7, 866.3, 866.9, 867.5 MHz (ETSI)";
+  p.sources["hop_table"] = p.sources["channels_hz"];
   return p;
 }
 
@@ -155,6 +176,7 @@ UhfReaderParams uhfReaderPreset(const std::string& name) {
     set(p, "diffuse_gain_db", -39, "= thingmagic_m6e (fitted to lcas_alfie_long)");
     set(p, "diffuse_exponent", 2, f + "read range (p99 2.9 m): the diffuse field of a hallway fades with distance");
     p.sources["channels_hz"] = "assumed ETSI like the M6e (the US M5e hops 902..928 MHz; the link budget hardly changes)";
+    p.sources["hop_table"] = p.sources["channels_hz"];
     return p;
   }
   UhfReaderParams p = thingmagicM6e();
@@ -172,6 +194,7 @@ UhfReaderParams uhfReaderPreset(const std::string& name) {
     set(p, "rssi_max_dbm", -35, "Liu: RSS -35..-80 dBm");
     set(p, "rssi_step_db", 1, "datasheet: Speedway reports integer dBm");
     set(p, "phase_range_rad", 2 * M_PI, "datasheet: Speedway reports 0..2 pi");
+    set(p, "phase_step_rad", 2 * M_PI / 4096, "Impinj LLRP extension: RFPhaseAngle 12 bit, 0..4095 = 0..2 pi");
     set(p, "breakpoint_m", 4, "Liu: range up to 8 m (with exponent 3 beyond)");
     set(p, "path_loss_exponent_far", 3, "Liu: range up to 8 m");
     set(p, "dwell_time_s", 0.25, "Liu: >= 2000 rounds per ~20-minute log (0.54 s per round, 2 antennas)");
@@ -182,6 +205,7 @@ UhfReaderParams uhfReaderPreset(const std::string& name) {
     set(p, "diffuse_exponent", 1.3, "Liu: maximum read range up to 8 m: p99 read distance 8.0 m on liu_b110 seed 3 (held out; 0.4 of the M6e: 8.8 m)");
     set(p, "miss_probability", 0.02, "chosen: a 0.25 s dwell spans ~7 of the M6e's cycles, whose loss (0.2 each) does not carry over");
     p.sources["channels_hz"] = "Liu: Tübingen, ETSI EN 302 208";
+    p.sources["hop_table"] = p.sources["channels_hz"];
     return p;
   }
   if (name == "alien_alr8780") {
@@ -204,6 +228,7 @@ UhfReaderParams uhfReaderPreset(const std::string& name) {
     set(p, "diffuse_exponent", 1.1, "Vorst Fig. 2: EQU range ~6-7 m: p99 read distance ~7 m on vorst_office_loop01 seed 3 (held out; 0.5: 10.3 m)");
     set(p, "miss_probability", 0.02, "chosen: a 0.15 s dwell spans several Gen2 cycles, the M6e's per-cycle loss does not carry over");
     p.sources["channels_hz"] = "Vorst: Tübingen, ETSI EN 302 208";
+    p.sources["hop_table"] = p.sources["channels_hz"];
     return p;
   }
   throw ConfigError("unknown uhf reader preset '" + name +

@@ -143,3 +143,31 @@ TEST(ReadStatistics, MarkdownComparesWithinTolerance) {
   EXPECT_NE(md.find("| RSS mean | dBm | -60 | -56 | 4 | ±3 | **no** |"), std::string::npos) << md;
   EXPECT_NE(md.find("| reads per second (first to last read) | 1/s | 2.11 | 2.11 | 0 | ±25 % | yes |"), std::string::npos) << md;
 }
+
+TEST(ReadStatistics, PhasePairResidualsRemoveTheMotionTerm) {
+  // A tag 2 m behind an antenna that backs away 2 cm per read, a read every 0.125 s on one channel; the
+  // reader reports phase modulo pi. The phase is 4 pi f d / c plus an error of 0.3 rad on every odd read:
+  // a pair's residual is 0.3 when its lag is odd, 0 when even. Lags 1..4 (<= 0.5 s) occur 8, 7, 6, 5 times
+  // among 9 reads: 14 of 26 pairs odd, median 0.3; lags 1..8 (<= 1 s): 20 of 36 odd, median 0.3. Every
+  // pair moved (|dd| >= 2 cm). Without the motion term the residuals would be 4 pi f 0.02 lag / c.
+  const double f = 866.9e6, c = 299792458.0;
+  Recording rec;
+  rec.tags["T"] = Eigen::Vector3d(-2.0, 0.0, 0.0);
+  for (int k = 0; k < 9; ++k) {
+    const double x = 0.02 * k;
+    RecordedRead r = readAt(0.125 * k, "T", -60.0, x, 0.16);
+    const double phase = 4.0 * M_PI * f * (2.0 + x) / c + (k % 2 ? 0.3 : 0.0);
+    r.phase = phase - M_PI * std::floor(phase / M_PI);
+    r.frequency = f;
+    rec.rounds.push_back(roundAt(0.125 * k + 0.01, {r}));
+  }
+  const ReadStatistics s = computeReadStatistics(rec);
+  EXPECT_EQ(value(s, "phase_pairs_05s"), 26.0);
+  EXPECT_NEAR(value(s, "phase_pair_residual_05s"), 0.3, 1e-9);
+  EXPECT_NEAR(value(s, "phase_pair_residual_1s"), 0.3, 1e-9);
+  EXPECT_NEAR(value(s, "phase_pair_moving_residual_05s"), 0.3, 1e-9);
+  EXPECT_NEAR(value(s, "phase_pair_chance"), M_PI / 4.0, 1e-12);
+  // Unknown channel (frequency 0): no pairs, not measurable.
+  for (auto& round : rec.rounds) round.reads[0].frequency = 0.0;
+  EXPECT_TRUE(std::isnan(value(computeReadStatistics(rec), "phase_pair_residual_05s")));
+}

@@ -7,6 +7,7 @@
 // estimator's model.
 #pragma once
 
+#include "rfid_sim_reader/ChannelHopper.h"
 #include "rfid_sim_reader/PatchAntennaPattern.h"
 #include "rfid_sim_reader/Random.h"
 #include "rfid_sim_reader/ShadowingField.h"
@@ -16,7 +17,9 @@
 
 #include <Eigen/Geometry>
 
+#include <complex>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -47,6 +50,8 @@ struct LinkBudget {
   double distance_m = 0.0;
   double path_gain_db = 0.0;      // one way, antenna port excluded (direct + diffuse)
   double direct_gain_db = 0.0;    // one way, the direct path alone (before obstacles)
+  double direct_obstructed_db = 0.0;  // one way, the direct path after obstacles
+  double diffuse_db = -400.0;     // one way, the diffuse field (with the tag's mounting loss)
   double tag_power_dbm = 0.0;     // incident at the chip
   double reply_power_dbm = 0.0;   // at the reader's receiver
 };
@@ -67,6 +72,17 @@ class UhfReader {
   double maxRange() const { return max_range_; }
   const UhfReaderParams& params() const { return params_; }
   const Eigen::Vector3d& dipoleAxis(std::size_t tag) const { return axis_[tag]; }
+  // The noiseless reported phase before the modulo (rad): 4 pi f d / c, bent by the diffuse field when
+  // phase_multipath is on, plus the tag's and the (antenna, channel) offsets.
+  double meanPhase(std::size_t tag, int antenna, const Eigen::Isometry3d& pose, double frequency_hz) const;
+  // One way channel of the tag seen from the antenna position: direct path + diffuse plane waves
+  // (amplitudes from the RSS model's direct and diffuse gains; no offsets).
+  std::complex<double> channelPhasor(std::size_t tag, const Eigen::Isometry3d& pose, double frequency_hz) const;
+  // The phase offset of one antenna port on one channel (cables, filters, the receiver's chain):
+  // fixed per environment seed, uniform in [0, 2 pi).
+  double antennaChannelOffset(int antenna, double frequency_hz) const;
+  double tagPhaseOffset(std::size_t tag) const { return phase_offset_[tag]; }
+  const ChannelHopper& hopper() const { return hopper_; }
 
  private:
   void dwell(int antenna, const Eigen::Isometry3d& pose, double t0, double duration, double frequency,
@@ -85,10 +101,14 @@ class UhfReader {
   std::vector<Eigen::Vector3d> axis_;
   std::vector<double> mounting_loss_;
   std::vector<double> phase_offset_;
+  // Diffuse field per tag: kMultipathWaves plane waves (unit direction, phase), tags one after the other.
+  std::vector<Eigen::Vector4d> multipath_waves_;
+  std::uint64_t environment_seed_;
+  mutable std::map<std::pair<int, long long>, double> channel_offsets_;
+  ChannelHopper hopper_;
   std::unique_ptr<TagGrid> grid_;
   Random rng_;
   double max_range_ = 0.0;
-  std::size_t hop_ = 0;
   std::vector<std::size_t> candidates_;
 };
 

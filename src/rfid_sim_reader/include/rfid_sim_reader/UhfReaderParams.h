@@ -38,7 +38,13 @@ struct UhfReaderParams {
   double rssi_step_db = 1.0;
   double rssi_noise_db = 0.5;
   double reports_phase = 1.0;  // 0/1
+  // Phase model (README "Phase"): reported phase = (4 pi f d / c + per-tag offset + per-antenna-and-channel
+  // offset + noise) mod phase_range_rad, quantized to phase_step_rad; with phase_multipath the distance
+  // term is the phase of the direct + diffuse phasor (the same two paths whose powers the RSS adds).
   double phase_noise_rad = 0.1;
+  double phase_step_rad = 0.0;       // reported phase resolution; 0: none
+  double phase_multipath = 1.0;      // 0/1: the diffuse field bends the phase
+  double phase_multipath_share = 1.0;  // share of the diffuse power that adds coherently at the antenna
   // Channel.
   double shadowing_sigma_db = 4.0;
   double shadowing_correlation_m = 0.5;
@@ -54,7 +60,12 @@ struct UhfReaderParams {
   double diffuse_gain_db = -200.0;   // one-way path gain at 1 m; -200: off
   double diffuse_exponent = 0.0;     // decay with distance, 10 n log10(d / 1 m)
   double phase_range_rad = 2.0 * M_PI;  // reported phase modulo this (ThingMagic: pi)
+  // Hop table: hop_table names a regulatory plan (ChannelHopper.h: fcc, etsi) and sets channels_hz;
+  // "custom": channels_hz as given.
+  std::string hop_table = "etsi";
   std::vector<double> channels_hz = {865.7e6, 866.3e6, 866.9e6, 867.5e6};
+  double hop_pseudo_random = 0.0;  // 0/1: visit the channels in a fixed pseudo-random order (FCC requires it)
+  double channel_dwell_s = 0.0;    // s on one channel; 0: a new channel on every antenna dwell
   // Inventory protocol and timing.
   double dwell_time_s = 0.25;
   double antenna_switch_s = 0.01;
@@ -71,6 +82,8 @@ struct UhfReaderParams {
 
   ParameterTable table();
   void validate();
+  // Selects a named hop table (fcc, etsi): sets hop_table and channels_hz; throws ConfigError otherwise.
+  void selectHopTable(const std::string& name);
   // Duration of one round over `antennas` antennas without jitter.
   double nominalRoundDuration(int antennas) const {
     return antennas * (dwell_time_s + antenna_switch_s) + round_overhead_s;

@@ -43,7 +43,9 @@ void printPresets() {
     printTable(name, p.table(), "  ", p.sources);
     std::cout << "    channels_hz: [";
     for (std::size_t i = 0; i < p.channels_hz.size(); ++i) std::cout << (i ? ", " : "") << p.channels_hz[i];
-    std::cout << "]   # ETSI EN 302 208 channels; source: " << p.sources["channels_hz"] << "\n";
+    std::cout << "]   # Hz, the channels (set by hop_table unless it is custom); source: " << p.sources["channels_hz"] << "\n";
+    std::cout << "    hop_table: " << p.hop_table << "   # fcc | etsi (ChannelHopper.h) | custom: channels_hz as given; source: "
+              << p.sources["hop_table"] << "\n";
   }
   std::cout << "hf_reader_presets:\n";
   HfReaderParams hf = hfReaderPreset("kts_srr1356");

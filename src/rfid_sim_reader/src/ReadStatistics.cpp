@@ -626,12 +626,12 @@ ReadStatistics computeReadStatistics(const Recording& rec, const StatisticsOptio
     add("phase_slope_rad_per_m", "phase vs distance slope per channel (median)", "rad/m", quantile(slopes, 0.5));
     const bool any_pairs = !pair_1.empty();
     add("phase_pairs_05s", "phase pairs (same tag, antenna, channel) <= 0.5 s apart", "", any_pairs ? double(pair_05.size()) : kNaN);
-    add("phase_pair_residual_05s", "phase pair residual |wrap(dphi - 4 pi f dd / c)|, median, <= 0.5 s apart", "rad",
+    add("phase_pair_residual_05s", "phase pair residual abs(wrap(dphi - 4 pi f dd / c)), median, <= 0.5 s apart", "rad",
         quantile(pair_05, 0.5));
     add("phase_pair_residual_1s", "phase pair residual, median, <= 1 s apart", "rad", quantile(pair_1, 0.5));
-    add("phase_pair_moving_residual_05s", "phase pair residual, median, <= 0.5 s apart, |dd| >= 5 mm", "rad",
+    add("phase_pair_moving_residual_05s", "phase pair residual, median, <= 0.5 s apart, abs(dd) >= 5 mm", "rad",
         quantile(moving_05, 0.5));
-    add("phase_pair_moving_residual_1s", "phase pair residual, median, <= 1 s apart, |dd| >= 5 mm", "rad",
+    add("phase_pair_moving_residual_1s", "phase pair residual, median, <= 1 s apart, abs(dd) >= 5 mm", "rad",
         quantile(moving_1, 0.5));
     add("phase_pair_chance", "phase pair residual of pure chance (uniform phase): range / 4", "rad",
         any_pairs ? wrap_range / 4.0 : kNaN);

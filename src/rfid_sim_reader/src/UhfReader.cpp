@@ -287,7 +287,9 @@ void UhfReader::dwell(int antenna, const Eigen::Isometry3d& pose, double t0, dou
     if (p.reports_phase > 0.5) {
       // The noise is drawn from the read stream exactly as before the phase model grew (one normal per
       // read with phase): RSS and detections of every scenario stay bit-identical.
-      double phase = meanPhase(r.tag, antenna, pose, frequency) + p.phase_noise_rad * rng_.normal();
+      const double sigma = std::max(p.phase_noise_min_rad, p.phase_noise_rad + p.phase_noise_slope_rad_per_db *
+                                                                          (p.phase_noise_reference_dbm - r.power));
+      double phase = meanPhase(r.tag, antenna, pose, frequency) + sigma * rng_.normal();
       phase -= p.phase_range_rad * std::floor(phase / p.phase_range_rad);
       if (p.phase_step_rad > 0.0) phase = std::round(phase / p.phase_step_rad) * p.phase_step_rad;
       // Rounding (or the modulo of a tiny negative value) may reach the top of the range: that is 0.

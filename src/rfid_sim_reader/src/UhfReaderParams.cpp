@@ -29,7 +29,12 @@ ParameterTable UhfReaderParams::table() {
   t.add("rssi_step_db", rssi_step_db, 0.0, 10.0, "dB, RSS quantization step (0: none)");
   t.add("rssi_noise_db", rssi_noise_db, 0.0, 10.0, "dB, receiver measurement noise per read");
   t.add("reports_phase", reports_phase, 0.0, 1.0, "1: reader reports backscatter phase, 0: NaN");
-  t.add("phase_noise_rad", phase_noise_rad, 0.0, 3.0, "rad, phase noise per read (Gaussian, before the modulo)");
+  t.add("phase_noise_rad", phase_noise_rad, 0.0, 3.0,
+        "rad, sd of the Gaussian phase noise per read at phase_noise_reference_dbm of received power");
+  t.add("phase_noise_slope_rad_per_db", phase_noise_slope_rad_per_db, 0.0, 0.2,
+        "rad/dB, the sd grows by this per dB the reply is weaker than the reference (0: constant)");
+  t.add("phase_noise_reference_dbm", phase_noise_reference_dbm, -120.0, 0.0, "dBm, received power of phase_noise_rad");
+  t.add("phase_noise_min_rad", phase_noise_min_rad, 0.0, 3.0, "rad, smallest sd of the phase noise (strong replies)");
   t.add("phase_step_rad", phase_step_rad, 0.0, 1.0, "rad, resolution of the reported phase (0: none)");
   t.add("phase_multipath", phase_multipath, 0.0, 1.0,
         "1: the phase is that of the direct + diffuse phasor (plane waves at the carrier), 0: of the direct path");
@@ -117,14 +122,18 @@ UhfReaderParams thingmagicM6e() {
   set(p, "rssi_step_db", 1, f + "integer dBm");
   set(p, "rssi_noise_db", 0.5, f + "RSS jitter at a standstill");
   set(p, "reports_phase", 1, "recording: phase reported");
-  set(p, "phase_noise_rad", 0.1, f + "phase jitter at a standstill");
+  set(p, "phase_noise_rad", 0.24, f + "phase pairs at a standstill (<= 0.25 s, same channel): median 0.19 rad at -65..-60 dBm; "
+      "with the slope: jitter 0.142 and pair residual <= 0.5 s 0.244 rad (sim seed 1)");
+  set(p, "phase_noise_slope_rad_per_db", 0.01, f + "standstill pair medians grow from 0.10 rad at -55..-50 dBm to 0.33 rad at -80..-75 dBm");
+  set(p, "phase_noise_reference_dbm", -65, "chosen: the middle of the recording's RSS");
+  set(p, "phase_noise_min_rad", 0.03, f + "standstill pairs at -45..-30 dBm: at the quantization limit (median 0.05 rad)");
   set(p, "phase_range_rad", M_PI, f + "phase in 0..3.09 rad (modulo pi)");
   set(p, "phase_step_rad", M_PI / 64.0,
       f + "64 distinct phases in 0..177 deg: steps of 180/64 deg (reported in integer degrees)");
   set(p, "phase_multipath", 1, "physics: the diffuse field fitted to the RSS (diffuse_gain_db) is a sum of waves that bends the phase");
   set(p, "phase_multipath_share", 1, "physics: all of it (see phase_noise_rad for the fit)");
   set(p, "hop_pseudo_random", 0, f + "the channels come in table order 865.7, 866.3, 866.9, 867.5 MHz");
-  set(p, "channel_dwell_s", 0, f + "a new channel on every read cycle (~30 ms)");
+  set(p, "channel_dwell_s", 0.25, f + "a channel's reads last 0.25 s (median), the 4 channels repeat every 1.01 s");
   set(p, "shadowing_sigma_db", 2.8, f + "RSS residual sd x sqrt(share that stays in place) / 2 (one way)");
   set(p, "shadowing_correlation_m", 0.21, f + "correlation length of RSS residuals over displacement (same heading)");
   set(p, "shadowing_angle_correlation_deg", 20, f + "correlation length of RSS residuals over heading change (same place)");
@@ -170,6 +179,7 @@ UhfReaderParams uhfReaderPreset(const std::string& name) {
     set(p, "tx_power_dbm", 30, "recording README: 30 dBm");
     set(p, "reports_rssi", 0, "refused: raw units (76..106) without a documented dBm conversion");
     set(p, "reports_phase", 0, "recording: no phase");
+    set(p, "channel_dwell_s", 0, "recording: no channel recorded; one channel per dwell (as before the phase model)");
     set(p, "dwell_time_s", 0.05, "recording README: 50 ms rounds");
     set(p, "round_overhead_s", 0.06, f + "round time (about 9 rounds/s)");
     set(p, "miss_probability", 0.2, f + "reads per tag per second while visible");
@@ -195,6 +205,7 @@ UhfReaderParams uhfReaderPreset(const std::string& name) {
     set(p, "rssi_step_db", 1, "datasheet: Speedway reports integer dBm");
     set(p, "phase_range_rad", 2 * M_PI, "datasheet: Speedway reports 0..2 pi");
     set(p, "phase_step_rad", 2 * M_PI / 4096, "Impinj LLRP extension: RFPhaseAngle 12 bit, 0..4095 = 0..2 pi");
+    set(p, "channel_dwell_s", 0, "chosen: one channel per 0.25 s antenna dwell (Liu does not state it; keeps the reproduction's reads)");
     set(p, "breakpoint_m", 4, "Liu: range up to 8 m (with exponent 3 beyond)");
     set(p, "path_loss_exponent_far", 3, "Liu: range up to 8 m");
     set(p, "dwell_time_s", 0.25, "Liu: >= 2000 rounds per ~20-minute log (0.54 s per round, 2 antennas)");
@@ -217,6 +228,7 @@ UhfReaderParams uhfReaderPreset(const std::string& name) {
     set(p, "tag_sensitivity_dbm", -15, "datasheet class of Vorst's tags (Higgs-2 generation): -15 dBm");
     set(p, "reports_rssi", 0, "Vorst: detections only");
     set(p, "reports_phase", 0, "Vorst: detections only");
+    set(p, "channel_dwell_s", 0, "chosen: one channel per 0.15 s antenna dwell (Vorst does not state it; keeps the reproduction's reads)");
     set(p, "breakpoint_m", 4, "Vorst Fig. 2: EQU range ~6-7 m (with exponent 3 beyond)");
     set(p, "path_loss_exponent_far", 3, "Vorst Fig. 2: EQU range ~6-7 m");
     set(p, "dwell_time_s", 0.15, "Vorst: an inquiry every ~0.7 s over 4 antennas (8123 fingerprints in 68 min)");

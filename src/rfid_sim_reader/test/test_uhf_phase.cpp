@@ -40,7 +40,10 @@ UhfReaderParams exactReader() {
   p.miss_per_tag = 0.0;
   p.ghost_rate = 0.0;
   p.phase_noise_rad = 0.0;
+  p.phase_noise_slope_rad_per_db = 0.0;
+  p.phase_noise_min_rad = 0.0;
   p.phase_step_rad = 0.0;
+  p.channel_dwell_s = 0.0;
   p.phase_range_rad = 2.0 * M_PI;
   return p;
 }
@@ -170,6 +173,36 @@ TEST(UhfPhase, MultipathBendsThePhaseByTheDiffuseToDirectRatioAndLeavesRssAlone)
       EXPECT_EQ(ra[k].rssi_dbm, rb[k].rssi_dbm);
       EXPECT_EQ(ra[k].stamp, rb[k].stamp);
     }
+  }
+}
+
+TEST(UhfPhase, NoiseGrowsAsTheReplyWeakens) {
+  // sd = max(min, phase_noise_rad + slope (reference - P_rx)): 0.1 rad at -50 dBm with 0.02 rad/dB below
+  // -50 dBm: the tag at 1 m replies far above -50 dBm (the floor, 0.05 rad, applies), the one at 4 m
+  // below it (no fading, no shadowing: every read has the power link() gives).
+  UhfReaderParams p = exactReader();
+  p.phase_noise_rad = 0.1;
+  p.phase_noise_slope_rad_per_db = 0.02;
+  p.phase_noise_reference_dbm = -50.0;
+  p.phase_noise_min_rad = 0.05;
+  p.channels_hz = {866.9e6};
+  for (double d : {1.0, 4.0}) {
+    const World w = oneTag({d, 0.0, 0.0});
+    UhfReader reader(p, w, 8, 9);
+    const double power = reader.link(0, antennaAtX(0.0), 866.9e6).reply_power_dbm;
+    const double expected = std::max(0.05, 0.1 + 0.02 * (-50.0 - power));
+    const double mean = reader.meanPhase(0, 0, antennaAtX(0.0), 866.9e6);
+    double sum2 = 0.0;
+    int n = 0;
+    for (int r = 0; r < 2000; ++r)
+      for (const auto& read : reader.inventoryRound(r, {0}, [](int, double) { return antennaAtX(0.0); }).reads) {
+        const double e = read.phase_rad - mean;
+        const double wrapped = e - 2.0 * M_PI * std::floor(e / (2.0 * M_PI) + 0.5);
+        sum2 += wrapped * wrapped;
+        ++n;
+      }
+    ASSERT_EQ(n, 2000);
+    EXPECT_NEAR(std::sqrt(sum2 / n), expected, 0.1 * expected) << "tag at " << d << " m, reply " << power << " dBm";
   }
 }
 

@@ -41,7 +41,10 @@ struct UhfReaderParams {
   // Phase model (README "Phase"): reported phase = (4 pi f d / c + per-tag offset + per-antenna-and-channel
   // offset + noise) mod phase_range_rad, quantized to phase_step_rad; with phase_multipath the distance
   // term is the phase of the direct + diffuse phasor (the same two paths whose powers the RSS adds).
-  double phase_noise_rad = 0.1;
+  double phase_noise_rad = 0.1;      // sd at phase_noise_reference_dbm of received power
+  double phase_noise_slope_rad_per_db = 0.0;  // weaker replies are noisier: + this per dB below the reference
+  double phase_noise_reference_dbm = -65.0;
+  double phase_noise_min_rad = 0.0;  // the sd never falls below this (strong replies)
   double phase_step_rad = 0.0;       // reported phase resolution; 0: none
   double phase_multipath = 1.0;      // 0/1: the diffuse field bends the phase
   double phase_multipath_share = 1.0;  // share of the diffuse power that adds coherently at the antenna

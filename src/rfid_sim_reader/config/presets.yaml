@@ -25,7 +25,13 @@ uhf_reader_presets:
     rssi_step_db: 1   # [0, 10] dB, RSS quantization step (0: none); source: datasheet: Speedway reports integer dBm
     rssi_noise_db: 0.5   # [0, 10] dB, receiver measurement noise per read; source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
     reports_phase: 1   # [0, 1] 1: reader reports backscatter phase, 0: NaN; source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
-    phase_noise_rad: 0.1   # [0, 3] rad, phase noise per read; source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
+    phase_noise_rad: 0.24   # [0, 3] rad, sd of the Gaussian phase noise per read at phase_noise_reference_dbm of received power; source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
+    phase_noise_slope_rad_per_db: 0.01   # [0, 0.2] rad/dB, the sd grows by this per dB the reply is weaker than the reference (0: constant); source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
+    phase_noise_reference_dbm: -65   # [-120, 0] dBm, received power of phase_noise_rad; source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
+    phase_noise_min_rad: 0.03   # [0, 3] rad, smallest sd of the phase noise (strong replies); source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
+    phase_step_rad: 0.00153398   # [0, 1] rad, resolution of the reported phase (0: none); source: Impinj LLRP extension: RFPhaseAngle 12 bit, 0..4095 = 0..2 pi
+    phase_multipath: 1   # [0, 1] 1: the phase is that of the direct + diffuse phasor (plane waves at the carrier), 0: of the direct path; source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
+    phase_multipath_share: 1   # [0, 1] share of the diffuse power (diffuse_gain_db) that adds coherently to the phase at the antenna; source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
     shadowing_sigma_db: 2.8   # [0, 20] dB, indoor shadowing 3..6 dB; source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
     shadowing_correlation_m: 0.21   # [0.01, 20] m, correlation length of the field; source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
     shadowing_angle_correlation_deg: 20   # [0, 360] deg, correlation of the field over the antenna's heading (0: independent of it); source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
@@ -35,7 +41,9 @@ uhf_reader_presets:
     path_loss_exponent_far: 3   # [1.5, 6] beyond the breakpoint (indoor clutter, 2.5..3.5); 3 reproduces 'range up to 8 m' (Liu) / 7 m (Vorst); source: Liu: range up to 8 m
     diffuse_gain_db: -39   # [-200, 0] dB, one-way gain of the diffuse multipath at 1 m, added in power to the direct path (-200: off); source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
     diffuse_exponent: 1.3   # [0, 6] decay of the diffuse multipath, 10 n log10(d / 1 m) dB; source: Liu: maximum read range up to 8 m: p99 read distance 8.0 m on liu_b110 seed 3 (held out; 0.4 of the M6e: 8.8 m)
-    phase_range_rad: 6.28319   # [0.1, 6.2832] rad, reported phase is modulo this (2 pi; ThingMagic: pi); source: datasheet: Speedway reports 0..2 pi
+    phase_range_rad: 6.28319   # [0.1, 6.2832] rad, reported phase is modulo this: 2 pi, or pi for a reader with the pi ambiguity (ThingMagic M6e); source: datasheet: Speedway reports 0..2 pi
+    hop_pseudo_random: 0   # [0, 1] 1: channels in a fixed pseudo-random order, 0: table order; source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
+    channel_dwell_s: 0   # [0, 10] s on one channel before hopping (0: a new channel every antenna dwell); source: chosen: one channel per 0.25 s antenna dwell (Liu does not state it; keeps the reproduction's reads)
     dwell_time_s: 0.25   # [0.001, 10] s, time the reader spends on one antenna per round; source: Liu: >= 2000 rounds per ~20-minute log (0.54 s per round, 2 antennas)
     antenna_switch_s: 0.01   # [0, 1] s, antenna multiplexer switching time; source: Liu: round time (chosen split)
     round_overhead_s: 0.02   # [0, 2] s, report generation and host transfer per round; source: Liu: round time (chosen split)
@@ -45,7 +53,8 @@ uhf_reader_presets:
     miss_per_tag: 0.002   # [0, 1] extra miss probability per other tag in the field (collisions); source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
     miss_max: 0.5   # [0, 1] upper limit of the miss probability; source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
     ghost_rate: 0.01   # [0, 10] expected ghost reads (far tags via reflections) per dwell; source: Liu mentions ghost reads (reflections); rate chosen
-    channels_hz: [8.657e+08, 8.663e+08, 8.669e+08, 8.675e+08]   # ETSI EN 302 208 channels; source: Liu: Tübingen, ETSI EN 302 208
+    channels_hz: [8.657e+08, 8.663e+08, 8.669e+08, 8.675e+08]   # Hz, the channels (set by hop_table unless it is custom); source: Liu: Tübingen, ETSI EN 302 208
+    hop_table: etsi   # fcc | etsi (ChannelHopper.h) | custom: channels_hz as given; source: Liu: Tübingen, ETSI EN 302 208
   alien_alr8780:
     ports: 4   # [1, 64] antenna ports (Speedway R1000: 4, ALR-8780: 4); source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
     tx_power_dbm: 28   # [0, 33] dBm conducted at the port; R1000 max 30 dBm, ALR-8780 2 W EIRP; source: Vorst: 2 W EIRP = 28 dBm - 1 dB + 6 dBic
@@ -69,7 +78,13 @@ uhf_reader_presets:
     rssi_step_db: 1   # [0, 10] dB, RSS quantization step (0: none); source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
     rssi_noise_db: 0.5   # [0, 10] dB, receiver measurement noise per read; source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
     reports_phase: 0   # [0, 1] 1: reader reports backscatter phase, 0: NaN; source: Vorst: detections only
-    phase_noise_rad: 0.1   # [0, 3] rad, phase noise per read; source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
+    phase_noise_rad: 0.24   # [0, 3] rad, sd of the Gaussian phase noise per read at phase_noise_reference_dbm of received power; source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
+    phase_noise_slope_rad_per_db: 0.01   # [0, 0.2] rad/dB, the sd grows by this per dB the reply is weaker than the reference (0: constant); source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
+    phase_noise_reference_dbm: -65   # [-120, 0] dBm, received power of phase_noise_rad; source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
+    phase_noise_min_rad: 0.03   # [0, 3] rad, smallest sd of the phase noise (strong replies); source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
+    phase_step_rad: 0.0490874   # [0, 1] rad, resolution of the reported phase (0: none); source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
+    phase_multipath: 1   # [0, 1] 1: the phase is that of the direct + diffuse phasor (plane waves at the carrier), 0: of the direct path; source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
+    phase_multipath_share: 1   # [0, 1] share of the diffuse power (diffuse_gain_db) that adds coherently to the phase at the antenna; source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
     shadowing_sigma_db: 2.8   # [0, 20] dB, indoor shadowing 3..6 dB; source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
     shadowing_correlation_m: 0.21   # [0.01, 20] m, correlation length of the field; source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
     shadowing_angle_correlation_deg: 20   # [0, 360] deg, correlation of the field over the antenna's heading (0: independent of it); source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
@@ -79,7 +94,9 @@ uhf_reader_presets:
     path_loss_exponent_far: 3   # [1.5, 6] beyond the breakpoint (indoor clutter, 2.5..3.5); 3 reproduces 'range up to 8 m' (Liu) / 7 m (Vorst); source: Vorst Fig. 2: EQU range ~6-7 m
     diffuse_gain_db: -39   # [-200, 0] dB, one-way gain of the diffuse multipath at 1 m, added in power to the direct path (-200: off); source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
     diffuse_exponent: 1.1   # [0, 6] decay of the diffuse multipath, 10 n log10(d / 1 m) dB; source: Vorst Fig. 2: EQU range ~6-7 m: p99 read distance ~7 m on vorst_office_loop01 seed 3 (held out; 0.5: 10.3 m)
-    phase_range_rad: 3.14159   # [0.1, 6.2832] rad, reported phase is modulo this (2 pi; ThingMagic: pi); source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
+    phase_range_rad: 3.14159   # [0.1, 6.2832] rad, reported phase is modulo this: 2 pi, or pi for a reader with the pi ambiguity (ThingMagic M6e); source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
+    hop_pseudo_random: 0   # [0, 1] 1: channels in a fixed pseudo-random order, 0: table order; source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
+    channel_dwell_s: 0   # [0, 10] s on one channel before hopping (0: a new channel every antenna dwell); source: chosen: one channel per 0.15 s antenna dwell (Vorst does not state it; keeps the reproduction's reads)
     dwell_time_s: 0.15   # [0.001, 10] s, time the reader spends on one antenna per round; source: Vorst: an inquiry every ~0.7 s over 4 antennas (8123 fingerprints in 68 min)
     antenna_switch_s: 0.02   # [0, 1] s, antenna multiplexer switching time; source: Vorst: round time ~0.7 s (chosen split)
     round_overhead_s: 0.02   # [0, 2] s, report generation and host transfer per round; source: Vorst: round time ~0.7 s (chosen split)
@@ -89,7 +106,8 @@ uhf_reader_presets:
     miss_per_tag: 0.002   # [0, 1] extra miss probability per other tag in the field (collisions); source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
     miss_max: 0.5   # [0, 1] upper limit of the miss probability; source: = thingmagic_m6e (the paper does not state it; taken from the fitted real reader)
     ghost_rate: 0.01   # [0, 10] expected ghost reads (far tags via reflections) per dwell; source: chosen (reflections)
-    channels_hz: [8.657e+08, 8.663e+08, 8.669e+08, 8.675e+08]   # ETSI EN 302 208 channels; source: Vorst: Tübingen, ETSI EN 302 208
+    channels_hz: [8.657e+08, 8.663e+08, 8.669e+08, 8.675e+08]   # Hz, the channels (set by hop_table unless it is custom); source: Vorst: Tübingen, ETSI EN 302 208
+    hop_table: etsi   # fcc | etsi (ChannelHopper.h) | custom: channels_hz as given; source: Vorst: Tübingen, ETSI EN 302 208
   thingmagic_m6e:
     ports: 4   # [1, 64] antenna ports (Speedway R1000: 4, ALR-8780: 4); source: datasheet (M6e: 4 ports); the recording uses one
     tx_power_dbm: 30   # [0, 33] dBm conducted at the port; R1000 max 30 dBm, ALR-8780 2 W EIRP; source: assumed: not recorded (M6e: 5..31.5 dBm); the diffuse gain is fitted given it
@@ -113,7 +131,13 @@ uhf_reader_presets:
     rssi_step_db: 1   # [0, 10] dB, RSS quantization step (0: none); source: fitted to lcas_alfie_long: integer dBm
     rssi_noise_db: 0.5   # [0, 10] dB, receiver measurement noise per read; source: fitted to lcas_alfie_long: RSS jitter at a standstill
     reports_phase: 1   # [0, 1] 1: reader reports backscatter phase, 0: NaN; source: recording: phase reported
-    phase_noise_rad: 0.1   # [0, 3] rad, phase noise per read; source: fitted to lcas_alfie_long: phase jitter at a standstill
+    phase_noise_rad: 0.24   # [0, 3] rad, sd of the Gaussian phase noise per read at phase_noise_reference_dbm of received power; source: fitted to lcas_alfie_long: phase pairs at a standstill (<= 0.25 s, same channel): median 0.19 rad at -65..-60 dBm; with the slope, standstill jitter 0.146 rad on sim seed 1 (real 0.142)
+    phase_noise_slope_rad_per_db: 0.01   # [0, 0.2] rad/dB, the sd grows by this per dB the reply is weaker than the reference (0: constant); source: fitted to lcas_alfie_long: standstill pair medians grow from 0.10 rad at -55..-50 dBm to 0.33 rad at -80..-75 dBm
+    phase_noise_reference_dbm: -65   # [-120, 0] dBm, received power of phase_noise_rad; source: chosen: the middle of the recording's RSS
+    phase_noise_min_rad: 0.03   # [0, 3] rad, smallest sd of the phase noise (strong replies); source: fitted to lcas_alfie_long: standstill pairs at -45..-30 dBm: at the quantization limit (median 0.05 rad)
+    phase_step_rad: 0.0490874   # [0, 1] rad, resolution of the reported phase (0: none); source: fitted to lcas_alfie_long: 64 distinct phases in 0..177 deg: steps of 180/64 deg (reported in integer degrees)
+    phase_multipath: 1   # [0, 1] 1: the phase is that of the direct + diffuse phasor (plane waves at the carrier), 0: of the direct path; source: physics: the diffuse field fitted to the RSS (diffuse_gain_db) is a sum of waves that bends the phase
+    phase_multipath_share: 1   # [0, 1] share of the diffuse power (diffuse_gain_db) that adds coherently to the phase at the antenna; source: physics: all of it (see phase_noise_rad for the fit)
     shadowing_sigma_db: 2.8   # [0, 20] dB, indoor shadowing 3..6 dB; source: fitted to lcas_alfie_long: RSS residual sd x sqrt(share that stays in place) / 2 (one way)
     shadowing_correlation_m: 0.21   # [0.01, 20] m, correlation length of the field; source: fitted to lcas_alfie_long: correlation length of RSS residuals over displacement (same heading)
     shadowing_angle_correlation_deg: 20   # [0, 360] deg, correlation of the field over the antenna's heading (0: independent of it); source: fitted to lcas_alfie_long: correlation length of RSS residuals over heading change (same place)
@@ -123,7 +147,9 @@ uhf_reader_presets:
     path_loss_exponent_far: 3   # [1.5, 6] beyond the breakpoint (indoor clutter, 2.5..3.5); 3 reproduces 'range up to 8 m' (Liu) / 7 m (Vorst); source: chosen: indoor clutter 2.5..3.5
     diffuse_gain_db: -39   # [-200, 0] dB, one-way gain of the diffuse multipath at 1 m, added in power to the direct path (-200: off); source: fitted to lcas_alfie_long: RSS behind the antenna (with tag 14's fitted mounting loss)
     diffuse_exponent: 0.4   # [0, 6] decay of the diffuse multipath, 10 n log10(d / 1 m) dB; source: fitted to lcas_alfie_long: RSS slope at 1.5-5 m
-    phase_range_rad: 3.14159   # [0.1, 6.2832] rad, reported phase is modulo this (2 pi; ThingMagic: pi); source: fitted to lcas_alfie_long: phase in 0..3.09 rad (modulo pi)
+    phase_range_rad: 3.14159   # [0.1, 6.2832] rad, reported phase is modulo this: 2 pi, or pi for a reader with the pi ambiguity (ThingMagic M6e); source: fitted to lcas_alfie_long: phase in 0..3.09 rad (modulo pi)
+    hop_pseudo_random: 0   # [0, 1] 1: channels in a fixed pseudo-random order, 0: table order; source: fitted to lcas_alfie_long: the channels come in table order 865.7, 866.3, 866.9, 867.5 MHz
+    channel_dwell_s: 0.25   # [0, 10] s on one channel before hopping (0: a new channel every antenna dwell); source: fitted to lcas_alfie_long: a channel's reads last 0.25 s (median), the 4 channels repeat every 1.01 s
     dwell_time_s: 0.03   # [0.001, 10] s, time the reader spends on one antenna per round; source: fitted to lcas_alfie_long: read gaps of a lone tag (median 0.04 s): continuous inventory as short rounds
     antenna_switch_s: 0   # [0, 1] s, antenna multiplexer switching time; source: one antenna: no switching
     round_overhead_s: 0.005   # [0, 2] s, report generation and host transfer per round; source: fitted to lcas_alfie_long: read gaps (median 0.04 s)
@@ -133,7 +159,8 @@ uhf_reader_presets:
     miss_per_tag: 0.002   # [0, 1] extra miss probability per other tag in the field (collisions); source: chosen: not measurable with 2 tags
     miss_max: 0.5   # [0, 1] upper limit of the miss probability; source: chosen
     ghost_rate: 0   # [0, 10] expected ghost reads (far tags via reflections) per dwell; source: fitted to lcas_alfie_long: no read of a tag out of range in 12,044 reads
-    channels_hz: [8.657e+08, 8.663e+08, 8.669e+08, 8.675e+08]   # ETSI EN 302 208 channels; source: recording: 865.7, 866.3, 866.9, 867.5 MHz (ETSI)
+    channels_hz: [8.657e+08, 8.663e+08, 8.669e+08, 8.675e+08]   # Hz, the channels (set by hop_table unless it is custom); source: recording: 865.7, 866.3, 866.9, 867.5 MHz (ETSI)
+    hop_table: etsi   # fcc | etsi (ChannelHopper.h) | custom: channels_hz as given; source: recording: 865.7, 866.3, 866.9, 867.5 MHz (ETSI)
   thingmagic_m5e:
     ports: 4   # [1, 64] antenna ports (Speedway R1000: 4, ALR-8780: 4); source: datasheet (M5e: 4 ports); the recording uses one
     tx_power_dbm: 30   # [0, 33] dBm conducted at the port; R1000 max 30 dBm, ALR-8780 2 W EIRP; source: recording README: 30 dBm
@@ -157,7 +184,13 @@ uhf_reader_presets:
     rssi_step_db: 1   # [0, 10] dB, RSS quantization step (0: none); source: = thingmagic_m6e (fitted to lcas_alfie_long: integer dBm)
     rssi_noise_db: 0.5   # [0, 10] dB, receiver measurement noise per read; source: = thingmagic_m6e (fitted to lcas_alfie_long: RSS jitter at a standstill)
     reports_phase: 0   # [0, 1] 1: reader reports backscatter phase, 0: NaN; source: recording: no phase
-    phase_noise_rad: 0.1   # [0, 3] rad, phase noise per read; source: = thingmagic_m6e (fitted to lcas_alfie_long: phase jitter at a standstill)
+    phase_noise_rad: 0.24   # [0, 3] rad, sd of the Gaussian phase noise per read at phase_noise_reference_dbm of received power; source: = thingmagic_m6e (fitted to lcas_alfie_long: phase pairs at a standstill (<= 0.25 s, same channel): median 0.19 rad at -65..-60 dBm; with the slope, standstill jitter 0.146 rad on sim seed 1 (real 0.142))
+    phase_noise_slope_rad_per_db: 0.01   # [0, 0.2] rad/dB, the sd grows by this per dB the reply is weaker than the reference (0: constant); source: = thingmagic_m6e (fitted to lcas_alfie_long: standstill pair medians grow from 0.10 rad at -55..-50 dBm to 0.33 rad at -80..-75 dBm)
+    phase_noise_reference_dbm: -65   # [-120, 0] dBm, received power of phase_noise_rad; source: = thingmagic_m6e (chosen: the middle of the recording's RSS)
+    phase_noise_min_rad: 0.03   # [0, 3] rad, smallest sd of the phase noise (strong replies); source: = thingmagic_m6e (fitted to lcas_alfie_long: standstill pairs at -45..-30 dBm: at the quantization limit (median 0.05 rad))
+    phase_step_rad: 0.0490874   # [0, 1] rad, resolution of the reported phase (0: none); source: = thingmagic_m6e (fitted to lcas_alfie_long: 64 distinct phases in 0..177 deg: steps of 180/64 deg (reported in integer degrees))
+    phase_multipath: 1   # [0, 1] 1: the phase is that of the direct + diffuse phasor (plane waves at the carrier), 0: of the direct path; source: = thingmagic_m6e (physics: the diffuse field fitted to the RSS (diffuse_gain_db) is a sum of waves that bends the phase)
+    phase_multipath_share: 1   # [0, 1] share of the diffuse power (diffuse_gain_db) that adds coherently to the phase at the antenna; source: = thingmagic_m6e (physics: all of it (see phase_noise_rad for the fit))
     shadowing_sigma_db: 2.8   # [0, 20] dB, indoor shadowing 3..6 dB; source: = thingmagic_m6e (fitted to lcas_alfie_long: RSS residual sd x sqrt(share that stays in place) / 2 (one way))
     shadowing_correlation_m: 0.21   # [0.01, 20] m, correlation length of the field; source: = thingmagic_m6e (fitted to lcas_alfie_long: correlation length of RSS residuals over displacement (same heading))
     shadowing_angle_correlation_deg: 20   # [0, 360] deg, correlation of the field over the antenna's heading (0: independent of it); source: = thingmagic_m6e (fitted to lcas_alfie_long: correlation length of RSS residuals over heading change (same place))
@@ -167,7 +200,9 @@ uhf_reader_presets:
     path_loss_exponent_far: 3   # [1.5, 6] beyond the breakpoint (indoor clutter, 2.5..3.5); 3 reproduces 'range up to 8 m' (Liu) / 7 m (Vorst); source: = thingmagic_m6e (chosen: indoor clutter 2.5..3.5)
     diffuse_gain_db: -39   # [-200, 0] dB, one-way gain of the diffuse multipath at 1 m, added in power to the direct path (-200: off); source: = thingmagic_m6e (fitted to lcas_alfie_long)
     diffuse_exponent: 2   # [0, 6] decay of the diffuse multipath, 10 n log10(d / 1 m) dB; source: fitted to duke_hallway_test1: read range (p99 2.9 m): the diffuse field of a hallway fades with distance
-    phase_range_rad: 3.14159   # [0.1, 6.2832] rad, reported phase is modulo this (2 pi; ThingMagic: pi); source: = thingmagic_m6e (fitted to lcas_alfie_long: phase in 0..3.09 rad (modulo pi))
+    phase_range_rad: 3.14159   # [0.1, 6.2832] rad, reported phase is modulo this: 2 pi, or pi for a reader with the pi ambiguity (ThingMagic M6e); source: = thingmagic_m6e (fitted to lcas_alfie_long: phase in 0..3.09 rad (modulo pi))
+    hop_pseudo_random: 0   # [0, 1] 1: channels in a fixed pseudo-random order, 0: table order; source: = thingmagic_m6e (fitted to lcas_alfie_long: the channels come in table order 865.7, 866.3, 866.9, 867.5 MHz)
+    channel_dwell_s: 0   # [0, 10] s on one channel before hopping (0: a new channel every antenna dwell); source: recording: no channel recorded; one channel per dwell (as before the phase model)
     dwell_time_s: 0.05   # [0.001, 10] s, time the reader spends on one antenna per round; source: recording README: 50 ms rounds
     antenna_switch_s: 0   # [0, 1] s, antenna multiplexer switching time; source: = thingmagic_m6e (one antenna: no switching)
     round_overhead_s: 0.06   # [0, 2] s, report generation and host transfer per round; source: fitted to duke_hallway_test1: round time (about 9 rounds/s)
@@ -177,7 +212,8 @@ uhf_reader_presets:
     miss_per_tag: 0.002   # [0, 1] extra miss probability per other tag in the field (collisions); source: = thingmagic_m6e (chosen: not measurable with 2 tags)
     miss_max: 0.5   # [0, 1] upper limit of the miss probability; source: = thingmagic_m6e (chosen)
     ghost_rate: 0   # [0, 10] expected ghost reads (far tags via reflections) per dwell; source: = thingmagic_m6e (fitted to lcas_alfie_long: no read of a tag out of range in 12,044 reads)
-    channels_hz: [8.657e+08, 8.663e+08, 8.669e+08, 8.675e+08]   # ETSI EN 302 208 channels; source: assumed ETSI like the M6e (the US M5e hops 902..928 MHz; the link budget hardly changes)
+    channels_hz: [8.657e+08, 8.663e+08, 8.669e+08, 8.675e+08]   # Hz, the channels (set by hop_table unless it is custom); source: assumed ETSI like the M6e (the US M5e hops 902..928 MHz; the link budget hardly changes)
+    hop_table: etsi   # fcc | etsi (ChannelHopper.h) | custom: channels_hz as given; source: assumed ETSI like the M6e (the US M5e hops 902..928 MHz; the link budget hardly changes)
 hf_reader_presets:
   kts_srr1356:
     radius_m: 0.1   # [0.001, 1] m, detection circle radius; Heß & Röhrig: 0.100 at 15 mm height

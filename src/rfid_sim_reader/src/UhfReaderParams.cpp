@@ -123,7 +123,7 @@ UhfReaderParams thingmagicM6e() {
   set(p, "rssi_noise_db", 0.5, f + "RSS jitter at a standstill");
   set(p, "reports_phase", 1, "recording: phase reported");
   set(p, "phase_noise_rad", 0.24, f + "phase pairs at a standstill (<= 0.25 s, same channel): median 0.19 rad at -65..-60 dBm; "
-      "with the slope: jitter 0.142 and pair residual <= 0.5 s 0.244 rad (sim seed 1)");
+      "with the slope, standstill jitter 0.146 rad on sim seed 1 (real 0.142)");
   set(p, "phase_noise_slope_rad_per_db", 0.01, f + "standstill pair medians grow from 0.10 rad at -55..-50 dBm to 0.33 rad at -80..-75 dBm");
   set(p, "phase_noise_reference_dbm", -65, "chosen: the middle of the recording's RSS");
   set(p, "phase_noise_min_rad", 0.03, f + "standstill pairs at -45..-30 dBm: at the quantization limit (median 0.05 rad)");

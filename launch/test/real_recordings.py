@@ -50,6 +50,53 @@ def csv_rows(path):
         return sum(1 for line in f if line.strip()) - 1
 
 
+def phase_pair_medians(folder, max_dts=(0.5, 1.0)):
+    """Median phase-pair residual |wrap_pi(dphi - 4 pi f dd / c)| of reads of one tag and channel at most
+    max_dt apart, computed from the CSV files alone (reads_phase.csv, poses.csv linearly interpolated,
+    truth.yaml tag positions, antenna at base_link): an independent check of read_statistics' phase_pair_*."""
+    import bisect
+    import yaml
+    with open(os.path.join(folder, "poses.csv")) as f:
+        poses = [(float(r["time"]), float(r["x"]), float(r["y"])) for r in csv.DictReader(f)]
+    with open(os.path.join(folder, "truth.yaml")) as f:
+        tags = {t["epc"].upper(): t["position"] for t in yaml.safe_load(f)["tags"]}
+    times = [p[0] for p in poses]
+    by_key = {}
+    with open(os.path.join(folder, "reads_phase.csv")) as f:
+        for r in csv.DictReader(f):
+            t = float(r["time"])
+            if t < times[0] or t > times[-1]:
+                continue  # outside the poses: no tf for it in the imported bag either
+            i = min(max(bisect.bisect_left(times, t), 1), len(times) - 1)
+            a, b = poses[i - 1], poses[i]
+            w = (t - a[0]) / (b[0] - a[0]) if b[0] > a[0] else 1.0
+            x, y = a[1] + w * (b[1] - a[1]), a[2] + w * (b[2] - a[2])
+            tag = tags[r["epc"].upper()]
+            by_key.setdefault((r["epc"], float(r["frequency"])), []).append(
+                (t, float(r["phase"]), math.hypot(tag[0] - x, tag[1] - y)))
+    residuals = {dt: [] for dt in max_dts}
+    for (_, f), reads in by_key.items():
+        reads.sort()
+        for i in range(len(reads)):
+            for j in range(i + 1, len(reads)):
+                dt = reads[j][0] - reads[i][0]
+                if dt > max(max_dts):
+                    break
+                if dt <= 0:
+                    continue
+                x = reads[j][1] - reads[i][1] - 4 * math.pi * f * (reads[j][2] - reads[i][2]) / 299792458.0
+                r = abs(x - math.pi * math.floor(x / math.pi + 0.5))
+                for m in max_dts:
+                    if dt <= m:
+                        residuals[m].append(r)
+    out = {}
+    for m, v in residuals.items():
+        v.sort()
+        n = len(v)
+        out[m] = 0.5 * (v[(n - 1) // 2] + v[n // 2])
+    return out
+
+
 # What each recording must show: the counts of its CSV files, and the pipeline that fits it.
 RECORDINGS = {
     "lcas_alfie_long": {
@@ -102,6 +149,13 @@ class RealRecording(unittest.TestCase):
             self.assertGreaterEqual(s["rss_min"], -80.0)
             self.assertLessEqual(s["rss_max"], -20.0)
             self.assertLessEqual(s["phase_max_rad"], math.pi)  # ThingMagic: phase modulo pi
+            # Phase pairs (issue 16): read_statistics on the bag agrees with the CSV files' own computation,
+            # and real phase is informative over short spans (chance: pi / 4 = 0.785 rad).
+            medians = phase_pair_medians(os.path.join(data_dir, "lcas_alfie_long"))
+            self.assertAlmostEqual(s["phase_pair_residual_05s"], medians[0.5], delta=0.01)
+            self.assertAlmostEqual(s["phase_pair_residual_1s"], medians[1.0], delta=0.01)
+            self.assertAlmostEqual(s["phase_pair_chance"], math.pi / 4, delta=1e-9)
+            self.assertLess(s["phase_pair_residual_05s"], 0.5 * s["phase_pair_chance"])
         else:
             self.assertEqual(s["rss_reported_fraction"], 0.0)  # raw M5e units refused: NaN
             self.assertTrue(math.isnan(s["rss_mean"]))

@@ -120,14 +120,20 @@ ReaderCapabilities SimLlrpReader::capabilities() const {
   c.model = config_.model;
   c.firmware = config_.firmware;
   for (std::uint16_t a = 1; a <= config_.antennas; ++a) c.antennas.push_back(a);
-  c.country_code = 276;            // ISO 3166 Germany (the ETSI channels of the presets)
-  c.communications_standard = 2;   // ETSI 302 208
+  // LLRP CommunicationsStandard: 1 = US FCC Part 15 (hopping), 2 = ETSI 302 208 (fixed channels).
+  c.country_code = config_.hopping ? 840 : 276;  // ISO 3166: United States / Germany
+  c.communications_standard = config_.hopping ? 1 : 2;
   std::uint16_t index = 1;
   for (double p = config_.min_tx_dbm; p <= config_.max_tx_dbm + 1e-9; p += 0.25) {
     c.transmit_power.push_back({index++, static_cast<std::int16_t>(std::lround(p * 100.0))});
   }
-  c.frequency.hopping = false;
-  for (double f : config_.channels_hz) c.frequency.fixed_khz.push_back(static_cast<std::uint32_t>(std::lround(f / 1e3)));
+  c.frequency.hopping = config_.hopping;
+  std::vector<std::uint32_t> khz;
+  for (double f : config_.channels_hz) khz.push_back(static_cast<std::uint32_t>(std::lround(f / 1e3)));
+  if (config_.hopping)
+    c.frequency.hop_tables.push_back({1, khz});
+  else
+    c.frequency.fixed_khz = khz;
   return c;
 }
 

@@ -2,6 +2,7 @@
 // rounds with their units, a second client refused, a reader that drops the connection and the client's
 // reconnection, and the shutdown sequence.
 #include "rfid_llrp/LlrpClient.h"
+#include "rfid_sim_reader/ChannelHopper.h"
 #include "rfid_sim_reader/SimLlrpReader.h"
 
 #include <gtest/gtest.h>
@@ -18,7 +19,7 @@ using namespace rfid_llrp;
 
 namespace {
 
-std::uint16_t testPort(int k) { return static_cast<std::uint16_t>(20000 + (::getpid() % 2000) * 4 + k); }
+std::uint16_t testPort(int k) { return static_cast<std::uint16_t>(20000 + (::getpid() % 2000) * 5 + k); }
 
 struct Harness {
   SimLlrpReaderConfig config;
@@ -32,10 +33,14 @@ struct Harness {
   std::atomic<int> connected{0}, disconnected{0};
   std::atomic<bool> impinj{false};
 
-  explicit Harness(std::uint16_t port, std::uint16_t antennas = 2) {
+  rfid_llrp::ReaderCapabilities capabilities;  // as the client received them
+
+  // fcc: the reader hops over the FCC table (LLRP: a hop table), else the 4 fixed ETSI channels.
+  explicit Harness(std::uint16_t port, std::uint16_t antennas = 2, bool fcc = false) {
     config.port = port;
     config.antennas = antennas;
-    config.channels_hz = {865.7e6, 866.3e6, 866.9e6, 867.5e6};
+    config.channels_hz = fcc ? hopTableFrequencies("fcc") : hopTableFrequencies("etsi");
+    config.hopping = fcc;
     config.max_tx_dbm = 30.0;
     reader = std::make_unique<SimLlrpReader>(config, [] { return 1000.0; });
     reader->listen();
@@ -60,7 +65,14 @@ struct Harness {
       std::lock_guard<std::mutex> lock(result_mutex);
       rounds.push_back(std::move(r));
     };
-    cb.connected = [this](const ReaderCapabilities&, double, bool i) { impinj = i; ++connected; };
+    cb.connected = [this](const ReaderCapabilities& caps, double, bool i) {
+      {
+        std::lock_guard<std::mutex> lock(result_mutex);
+        capabilities = caps;
+      }
+      impinj = i;
+      ++connected;
+    };
     cb.disconnected = [this](const std::string&, std::size_t) { ++disconnected; };
     cb.refusal = [this](const std::string& request, const LlrpStatus& s) {
       std::lock_guard<std::mutex> lock(result_mutex);
@@ -128,6 +140,30 @@ TEST(SimLlrpReader, SessionRoundsAndUnits) {
   EXPECT_EQ(r.reads[1].antenna, 2);
   EXPECT_EQ(h.rounds[1].end_us, 1001080000u);
   EXPECT_TRUE(h.rounds[1].reads.empty());
+  EXPECT_TRUE(h.refusals.empty());
+}
+
+TEST(SimLlrpReader, AnFccReaderReportsItsHopTableAndTheClientMapsChannelIndices) {
+  Harness h(testPort(4), 2, true);
+  LlrpClientConfig c;
+  c.antennas = {1};
+  c.tx_power_dbm = 30.0;
+  h.startClient(c);
+  ASSERT_TRUE(h.waitFor([&] { return h.running(); }));
+  // 915.25 MHz is channel 26 of 902.75 + 0.5 MHz k (k = 0..49), 927.25 MHz the last (50).
+  ASSERT_TRUE(h.sendRound({{"E200341100000001", 1, -61.0, 1.0, 915.25e6, 1000.25},
+                           {"E200341100000002", 1, -62.0, 2.0, 927.25e6, 1000.3}},
+                          1000.54));
+  ASSERT_TRUE(h.waitFor([&] { return h.roundCount() >= 1; }));
+  std::lock_guard<std::mutex> lock(h.result_mutex);
+  EXPECT_TRUE(h.capabilities.frequency.hopping);
+  EXPECT_EQ(h.capabilities.country_code, 840);
+  ASSERT_EQ(h.capabilities.frequency.hop_tables.size(), 1u);
+  EXPECT_EQ(h.capabilities.frequency.hop_tables[0].frequencies_khz.size(), 50u);
+  EXPECT_EQ(h.capabilities.frequency.hop_tables[0].frequencies_khz[25], 915250u);
+  ASSERT_EQ(h.rounds[0].reads.size(), 2u);
+  EXPECT_DOUBLE_EQ(h.rounds[0].reads[0].frequency_hz, 915.25e6);
+  EXPECT_DOUBLE_EQ(h.rounds[0].reads[1].frequency_hz, 927.25e6);
   EXPECT_TRUE(h.refusals.empty());
 }
 

@@ -21,7 +21,8 @@ struct SimLlrpReaderConfig {
   std::string bind_address = "127.0.0.1";
   std::uint16_t port = 5084;
   std::uint16_t antennas = 4;                    // ports 1..antennas
-  std::vector<double> channels_hz;               // the fixed frequency table (ETSI: not hopping)
+  std::vector<double> channels_hz;               // the channels: a fixed frequency table (ETSI) or, with
+  bool hopping = false;                          // hopping, hop table 1 (FCC: US, Part 15)
   double min_tx_dbm = 10.0, max_tx_dbm = 32.5;   // power table in 0.25 dB steps (Speedway R420 range)
   bool impinj = true;                            // manufacturer 25882 and its extensions
   std::uint32_t model = 1000;

@@ -34,6 +34,7 @@ int run(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   const std::string topic = nodeParamName(pnh, "inventory_topic", false, "", "a topic name or empty");
   config.antennas = static_cast<std::uint16_t>(scenario.uhf_antennas.size());
   config.channels_hz = scenario.uhf.channels_hz;
+  config.hopping = scenario.uhf.hop_table == "fcc";  // FCC readers report a hop table, ETSI ones fixed channels
   config.max_tx_dbm = std::max(config.min_tx_dbm, scenario.uhf.tx_power_dbm);
   config.firmware = "rfid_sim_reader " + scenario.uhf.model;
 

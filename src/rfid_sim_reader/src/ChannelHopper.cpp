@@ -1,6 +1,6 @@
 #include "rfid_sim_reader/ChannelHopper.h"
 
-#include "rfid_sim_reader/ConfigError.h"
+#include "rfid_core/ConfigError.h"
 #include "rfid_sim_reader/Random.h"
 
 #include <algorithm>
@@ -20,13 +20,13 @@ std::vector<double> hopTableFrequencies(const std::string& name) {
     return f;
   }
   if (name == "etsi") return {865.7e6, 866.3e6, 866.9e6, 867.5e6};
-  throw ConfigError("unknown hop table '" + name + "' (known: fcc, etsi)");
+  throw rfid_core::ConfigError("unknown hop table '" + name + "' (known: fcc, etsi)");
 }
 
 ChannelHopper::ChannelHopper(std::vector<double> channels_hz, bool pseudo_random, double channel_dwell_s,
                              std::uint64_t sequence_seed)
     : sequence_(std::move(channels_hz)), channel_dwell_s_(channel_dwell_s) {
-  if (sequence_.empty()) throw ConfigError("ChannelHopper: no channels");
+  if (sequence_.empty()) throw rfid_core::ConfigError("ChannelHopper: no channels");
   if (pseudo_random) {
     // Fisher-Yates with the project's generator (std::shuffle's algorithm is not fixed by the standard).
     Random rng(sequence_seed);

@@ -11,7 +11,7 @@
 namespace rfid_core {
 
 namespace {
-int lineOf(const YAML::Node& node) { return node.Mark().line >= 0 ? node.Mark().line + 1 : 0; }
+int lineOf(const YAML::Node& node) { return node.Mark().line >= 0 ? node.Mark().line + 1 : 1; }  // 1: a node built here (an empty file)
 }  // namespace
 
 YamlMap::YamlMap(const YAML::Node& node, std::string file, std::string where)

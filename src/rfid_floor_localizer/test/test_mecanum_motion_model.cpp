@@ -105,6 +105,8 @@ TEST(MecanumMotionModel, RejectsNegativeAlphaByName) {
     MecanumMotionModel m(p);
     FAIL() << "accepted a negative alpha";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("alpha[y][dphi_e]"), std::string::npos) << e.what();
+    // Row y (2), column |dphi_e| (4).
+    EXPECT_NE(std::string(e.what()).find("'motion_alpha' entry (row 2, column 4) has -0.1, outside"), std::string::npos)
+        << e.what();
   }
 }

@@ -24,7 +24,7 @@ TEST(LlrpReaderParams, RefusedAtStartUp) {
       {"__name:=bad_port _host:=127.0.0.1 _port:=0", "parameter /bad_port/port: value 0 is outside the allowed range [1, 65535]"},
       {"__name:=frames _host:=127.0.0.1", "parameter /frames/antenna_frames: has 1 entries, antenna_ports 2: one frame per port"},
       {"__name:=twice _host:=127.0.0.1", "parameter /twice/antenna_ports: names port 1 twice"},
-      {"__name:=port_zero _host:=127.0.0.1", "parameter /port_zero/antenna_ports: value 0 is outside the allowed range [1, 65535]"},
+      {"__name:=port_zero _host:=127.0.0.1", "parameter /port_zero/antenna_ports: has 0, outside the allowed range [1, 65535]"},
       {"__name:=frame_twice _host:=127.0.0.1", "parameter /frame_twice/antenna_frames: names 'a' twice"},
       {"__name:=ports_text _host:=127.0.0.1", "parameter /ports_text/antenna_ports: must be a list of integers"},
       {"__name:=power _host:=127.0.0.1 _tx_power:=50.0", "parameter /power/tx_power: value 50 is outside the allowed range [0, 40]"},

@@ -105,7 +105,7 @@ TEST(ScenarioLoader, RefusesBadInputNamingLineAndProblem) {
   EXPECT_NE(m.find("scenario_under_test.yaml:6: robot.odometry: unknown key 'wheel_slip'"), std::string::npos) << m;
   m = scenarioRefusal("distance_sigma: 0.01", "distance_sigma: 3");
   EXPECT_NE(m.find(":6:"), std::string::npos) << m;
-  EXPECT_NE(m.find("'distance_sigma' = 3 is outside the allowed range [0, 1]"), std::string::npos) << m;
+  EXPECT_NE(m.find("'distance_sigma' value 3 is outside the allowed range [0, 1]"), std::string::npos) << m;
   m = scenarioRefusal("impinj_speedway_r1000", "impinj_speedway_r9");
   EXPECT_NE(m.find(":10: uhf_reader: unknown uhf reader preset 'impinj_speedway_r9'"), std::string::npos) << m;
   m = scenarioRefusal("  drive: differential\n", "");
@@ -160,7 +160,8 @@ TEST(WorldLoader, RefusesWrongTypesDuplicateKeysBadEpcAndTruncation) {
   // Truncated mid-flow and an empty file.
   EXPECT_NE(refusal("frame: map\ntags:\n  - {epc: \"0A\", position: [0, 0").find("world_under_test.yaml:"),
             std::string::npos);
-  EXPECT_NE(refusal("").find("world_under_test.yaml:1: expected a mapping at the top level"), std::string::npos);
+  // An empty file is an empty mapping (a config file of defaults); a world needs its frame.
+  EXPECT_NE(refusal("").find("world_under_test.yaml:1: missing required field 'frame'"), std::string::npos) << refusal("");
 }
 
 TEST(ScenarioLoader, RefusesOutOfRangeRunsPathsAndSeeds) {

@@ -151,7 +151,16 @@ ParameterTable& ParameterTable::addMatrix(const std::string& name, Matrix& value
     (void)rows;
   };
   e.get = [flat]() { return realsNode(flat()); };
-  e.check = [flat, size, min, max]() { return checkReals(flat(), size, min, max); };
+  e.check = [flat, cols, min, max]() -> std::string {
+    const std::vector<double> v = flat();
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (!checkReals({v[i]}, 1, min, max).empty()) {
+        return "entry (row " + std::to_string(i / static_cast<std::size_t>(cols) + 1) + ", column " +
+               std::to_string(i % static_cast<std::size_t>(cols) + 1) + ") " + checkReals({v[i]}, 1, min, max);
+      }
+    }
+    return "";
+  };
   return addEntry(std::move(e));
 }
 

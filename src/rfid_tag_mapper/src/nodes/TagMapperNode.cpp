@@ -274,27 +274,23 @@ void TagMapperNode::processOne(const rfid_sensor_model::InventoryRound& round) {
   for (const auto& event : events) ROS_WARN_STREAM_THROTTLE(1.0, "rfid_tag_mapper: " << event);
 }
 
+std::optional<Eigen::Isometry3d> TagMapperNode::tfLookup(const std::string& target, const std::string& source, double t) const {
+  try {
+    return toIso(tf_buffer_.lookupTransform(target, source, ros::Time(t)).transform);
+  } catch (const tf2::TransformException&) {
+    return std::nullopt;
+  }
+}
+
 std::optional<Eigen::Isometry3d> TagMapperNode::antennaPose(const std::string& frame, double stamp) {
-  const auto tf = [this](const std::string& target, const std::string& source, double t) -> std::optional<Eigen::Isometry3d> {
-    try {
-      return toIso(tf_buffer_.lookupTransform(target, source, ros::Time(t)).transform);
-    } catch (const tf2::TransformException&) {
-      return std::nullopt;
-    }
-  };
+  const auto tf = [this](const std::string& target, const std::string& source, double t) { return tfLookup(target, source, t); };
   std::lock_guard<std::mutex> lock(pose_mutex_);
   return pipeline_->antennaPose(frame, stamp, tf);
 }
 
 // The antenna in odom_frame (phase baselines, TagMapperPipeline::odometryPoses).
 std::optional<Eigen::Isometry3d> TagMapperNode::antennaOdometryPose(const std::string& frame, double stamp) {
-  const auto tf = [this](const std::string& target, const std::string& source, double t) -> std::optional<Eigen::Isometry3d> {
-    try {
-      return toIso(tf_buffer_.lookupTransform(target, source, ros::Time(t)).transform);
-    } catch (const tf2::TransformException&) {
-      return std::nullopt;
-    }
-  };
+  const auto tf = [this](const std::string& target, const std::string& source, double t) { return tfLookup(target, source, t); };
   std::lock_guard<std::mutex> lock(pose_mutex_);
   const TagMapper::PoseLookup odometry = pipeline_->odometryPoses(tf);
   if (!odometry) return std::nullopt;

@@ -67,6 +67,8 @@ class TagMapperNode {
   void resetPoseBuffers(const std::string& why);
   std::optional<Eigen::Isometry3d> antennaPose(const std::string& frame, double stamp);
   std::optional<Eigen::Isometry3d> antennaOdometryPose(const std::string& frame, double stamp);
+  // tf target <- source at t (0: the newest), or nothing.
+  std::optional<Eigen::Isometry3d> tfLookup(const std::string& target, const std::string& source, double t) const;
   void publish();
   void publishMarkers(const std::vector<TagEstimate>& tags, const ros::Time& stamp);
   void publishParticles(const ros::Time& stamp);

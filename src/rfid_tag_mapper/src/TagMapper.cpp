@@ -56,6 +56,10 @@ TagMapper::TagMapper(const TagMapperParams& params) : params_(params) {
     // throwing away what phase found. In the phase modes both are off (moved tags: unfinished).
     params_.filter.collapse_detections = std::numeric_limits<int>::max();
     params_.filter.moved_after = 0.0;
+    // Compact Gaussians (converge_std, judged on the RSS model's spread) would freeze a cloud that phase
+    // pairs are still sharpening: a straight drive past a tag ends at 5 / 14 cm sd instead of < 2 cm. Off in
+    // the phase modes, whatever compact.enabled says (the node's default turns it on for rss).
+    params_.filter.compact_enabled = false;
   }
   params_.validate();
   filter_params_ = std::make_shared<const TagFilterParams>(params_.filter);

@@ -27,6 +27,7 @@
   <arg name="fingerprint_model" default="$(find rfid_sensor_model)/models/vorst_corridor_fingerprint.yaml"/>
   <arg name="particles" default="1000"/>
   <arg name="floor_map" default="$(find rfid_floor_localizer)/config/navifloor_floor.yaml"/>
+  <arg name="odometry_wait" default=""/>  <!-- trajectory: "" = the config's 2 s -->
   <arg name="reorder_delay" default=""/>  <!-- floor: "" = the config's 0.1 s -->
   <arg name="seed" default="$(eval 0 if pipeline == 'tag_mapping' else 1)"/>
 
@@ -50,6 +51,7 @@
     <arg name="model" value="$(arg fingerprint_model)"/>
     <arg name="particles" value="$(arg particles)"/>
     <arg name="seed" value="$(arg seed)"/>
+    <arg name="odometry_wait" value="$(arg odometry_wait)"/>
   </include>
   <include if="$(eval pipeline == 'floor')" file="$(dirname)/include/floor_localizer.xml">
     <arg name="floor_map" value="$(arg floor_map)"/>

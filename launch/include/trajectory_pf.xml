@@ -6,6 +6,8 @@
   <arg name="seed" default="1"/>
   <arg name="particles" default="1000"/>
   <arg name="map_frame" default="odom_origin"/>
+  <!-- "" keeps config/trajectory_pf.yaml's odometry_wait (2 s of stamp time) -->
+  <arg name="odometry_wait" default=""/>
   <node pkg="rfid_trajectory_pf" type="rfid_trajectory_pf" name="rfid_trajectory_pf" output="screen">
     <rosparam command="load" file="$(find rfid_trajectory_pf)/config/trajectory_pf.yaml"/>
     <param name="model" value="$(arg model)"/>
@@ -13,5 +15,6 @@
     <param name="particles" value="$(arg particles)"/>
     <param name="map_frame" value="$(arg map_frame)"/>
     <param name="publish_tf" value="false"/>
+    <param if="$(eval odometry_wait != '')" name="odometry_wait" value="$(arg odometry_wait)" type="double"/>
   </node>
 </launch>

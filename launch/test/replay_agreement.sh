@@ -81,6 +81,11 @@ for p in "${pipelines[@]}"; do
         --model_file "$root/src/rfid_sensor_model/models/liu_3d_combined.yaml" --pose_source "$pose_source" \
         "${twin[@]}" --out "$expected" --seed 0 2>&1 | tail -n 1 ;;
     trajectory)
+      # A round whose odometry has not arrived yet is processed with older odometry once a later round is
+      # odometry_wait newer. At 4x, the default 2 s of stamp time is 0.5 s of wall time: on a loaded machine the
+      # /odom connection lagged that much once (3 of 4 suites passed; 5 cm off from there on). The live run
+      # waits 10 s; the offline twin sees every odometry message in time either way.
+      extra=(odometry_wait:=10.0)
       rate=4
       bag="$work/agreement_vorst.bag"; expected="$work/agreement_vorst.offline.tum"
       generate vorst_office_loop01 60 "$bag"

@@ -160,6 +160,16 @@ class CrashTest(unittest.TestCase):
                 time.sleep(0.02)
             epc_count += 40  # more tags, longer saves: more kills land inside one
             epcs = ["E2000017221101441890%04X" % i for i in range(epc_count)]
+            if cycle == 0:
+                # The first kill only once the node maps (its tf and subscriptions are up: on a slow start every
+                # round of a short feed was dropped as no_pose and each save held 0 tags, 1 of 4 suites).
+                give_up = time.monotonic() + 30.0
+                while time.monotonic() < give_up:
+                    self.pub.publish(node_probe.inventory(rospy.Time.now(), epcs, 1))
+                    with self.lock:
+                        if any(len(m.tags) > 0 for _, m in self.maps):
+                            break
+                    time.sleep(0.02)
             kill_at = time.monotonic() + rng.uniform(0.5, 2.5)
             while time.monotonic() < kill_at:
                 self.pub.publish(node_probe.inventory(rospy.Time.now(), epcs, 1))

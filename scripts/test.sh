@@ -15,12 +15,44 @@ total_passed=0
 total_failed=0
 total_skipped=0
 
-# Runs one configuration's tests and adds its counts; returns non-zero on failure or zero tests.
+# Builds one configuration: `tests` alone builds only what the gtests link; the rostests and launch tests
+# run the CLIs and nodes too.
+build_suite() {
+  "$here/build.sh" "$1" all tests
+}
+
+# The sanitizer build runs in the background while the release tests run: those mostly wait on ROS time
+# (bag replays, node start-up), and the build, at the lowest CPU priority, takes only the cycles they leave.
+# Built one after the other, the two stages took 56 min in CI; overlapped, the sanitizer build is mostly done
+# when the release tests end.
+asan_build_pid=""
+asan_build_log=""
+start_sanitize_build() {
+  asan_build_log="$(mktemp "${TMPDIR:-/tmp}/rfid_sanitize_build.XXXXXX.log")"
+  echo "test.sh: building the sanitizer configuration in the background (log: $asan_build_log)"
+  nice -n 19 "$here/build.sh" sanitize all tests > "$asan_build_log" 2>&1 &
+  asan_build_pid=$!
+}
+# Waits for the background build and shows its log (the whole log when it failed).
+finish_sanitize_build() {
+  local rc=0
+  wait "$asan_build_pid" || rc=$?
+  if [ $rc -ne 0 ]; then
+    cat "$asan_build_log"
+  else
+    tail -n 3 "$asan_build_log"
+  fi
+  rm -f "$asan_build_log"
+  return $rc
+}
+
+# Runs one configuration's tests and adds its counts; returns non-zero on failure or zero tests. The build
+# is done by the caller (`built` says whether it succeeded).
 run_suite() {
-  local mode="$1" build_dir="$2" devel_dir="$3" launch_rc=0
+  local mode="$1" build_dir="$2" devel_dir="$3" built="$4" launch_rc=0
+  local tests_start=$SECONDS
   rm -rf "$build_dir/test_results"
-  # `tests` alone builds only what the gtests link; the rostests and launch tests run the CLIs and nodes too.
-  if ! "$here/build.sh" "$mode" all tests; then
+  if [ "$built" != "yes" ]; then
     echo "test.sh: $mode: the build failed" >&2
     total_failed=$((total_failed + 1))
     return 1
@@ -62,6 +94,7 @@ run_suite() {
     echo "test.sh: $mode: $bad of $tests tests failed" >&2
     return 1
   fi
+  echo "test.sh: $mode: tests took $((SECONDS - tests_start)) s"
   local skip_note=""
   [ "$skipped" -gt 0 ] && skip_note=", $skipped skipped (named above)"
   echo "test.sh: $mode: all $((tests - skipped)) tests passed$skip_note"
@@ -70,14 +103,23 @@ run_suite() {
 status=0
 checks_failed=0
 if [ "$sanitize" != "only" ]; then
-  run_suite release "$RFID_BUILD_DIR" "$RFID_DEVEL_DIR" || status=1
+  built=yes
+  build_suite release || built=no
+  [ "$sanitize" != "0" ] && start_sanitize_build
+  run_suite release "$RFID_BUILD_DIR" "$RFID_DEVEL_DIR" "$built" || status=1
 fi
 if [ "$sanitize" != "0" ]; then
+  built=yes
+  if [ -n "$asan_build_pid" ]; then
+    finish_sanitize_build || built=no
+  else
+    build_suite sanitize || built=no
+  fi
   # Leaks inside the ROS client libraries (static singletons torn down after main) are not ours: see the file.
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1"
   export LSAN_OPTIONS="suppressions=$here/sanitizers/lsan.supp:print_suppressions=0"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$here/sanitizers/ubsan.supp"
-  run_suite sanitize "$RFID_ROOT/build_asan" "$RFID_ROOT/devel_asan" || status=1
+  run_suite sanitize "$RFID_ROOT/build_asan" "$RFID_ROOT/devel_asan" "$built" || status=1
 fi
 # The README's parameter tables and the table-driven config/*.yaml are generated from the components'
 # parameter tables (their nodes' --print-parameters, so this runs after a build): a default or range changed in
@@ -89,5 +131,5 @@ if ! ASAN_OPTIONS=detect_leaks=0 /usr/bin/python3 "$here/param_tables.py" --chec
   checks_failed=$((checks_failed + 1))
   status=1
 fi
-echo "${total_passed} passed, ${total_failed} failed, ${total_skipped} skipped; ${checks_failed} tree checks failed"
+echo "${total_passed} passed, ${total_failed} failed, ${total_skipped} skipped; ${checks_failed} tree checks failed; $((SECONDS / 60)) min"
 exit $status

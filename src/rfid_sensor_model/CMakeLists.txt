@@ -41,7 +41,6 @@ add_library(rfid_sensor_model
   src/MercuryReadParser.cpp
   src/ReaderClockCheck.cpp
   src/TagWorld.cpp
-  src/YamlChecks.cpp
 )
 target_include_directories(rfid_sensor_model PUBLIC include)
 target_include_directories(rfid_sensor_model SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR})

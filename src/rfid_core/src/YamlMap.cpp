@@ -2,6 +2,7 @@
 
 #include "rfid_core/ConfigError.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -47,9 +48,17 @@ void YamlMap::fail(const YAML::Node& at, const std::string& problem) const {
   throw ConfigError(place + problem);
 }
 
-bool YamlMap::has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+void YamlMap::ask(const std::string& key) const {
+  if (std::find(asked_.begin(), asked_.end(), key) == asked_.end()) asked_.push_back(key);
+}
+
+bool YamlMap::has(const std::string& key) const {
+  ask(key);
+  return static_cast<bool>(node_[key]);
+}
 
 YAML::Node YamlMap::get(const std::string& key) {
+  ask(key);
   YAML::Node value = node_[key];
   if (!value) fail(node_, "missing required field '" + key + "'");
   used_.insert(key);
@@ -134,7 +143,28 @@ std::vector<double> YamlMap::numbersOf(const YAML::Node& item, int size, const s
   if (size >= 0 && static_cast<int>(item.size()) != size)
     fail(item, "'" + what + "' must have " + std::to_string(size) + " numbers, has " + std::to_string(item.size()));
   std::vector<double> out;
-  for (const auto& v : item) out.push_back(finiteNumber(v, what));
+  out.reserve(item.size());
+  std::size_t index = 0;
+  for (const auto& v : item) {
+    // Model files hold lists of 10^5..10^6 numbers: strtod first (as<double> goes through a stringstream),
+    // the checked conversion and its message only for what strtod does not take.
+    if (v.IsScalar()) {
+      const std::string& text = v.Scalar();
+      char* end = nullptr;
+      const double x = std::strtod(text.c_str(), &end);
+      if (end != text.c_str() && *end == '\0' && std::isfinite(x)) {
+        out.push_back(x);
+        ++index;
+        continue;
+      }
+    }
+    try {
+      out.push_back(finiteNumber(v, what));
+    } catch (const ConfigError& e) {
+      throw ConfigError(std::string(e.what()) + " (element " + std::to_string(index) + ")");
+    }
+    ++index;
+  }
   return out;
 }
 
@@ -164,7 +194,12 @@ YamlMap YamlMap::element(const YAML::Node& item, std::size_t index, const std::s
 void YamlMap::finish() const {
   for (const auto& kv : node_) {
     const std::string key = kv.first.Scalar();
-    if (!used_.count(key)) fail(kv.first, "unknown key '" + key + "'");
+    if (used_.count(key)) continue;
+    std::string allowed;
+    for (const auto& a : asked_) allowed += (allowed.empty() ? "" : ", ") + a;
+    // A table of 70 parameters is better read in its documentation (--print-parameters) than in one line.
+    if (asked_.size() > 16) allowed.clear();
+    fail(kv.first, "unknown key '" + key + "'" + (allowed.empty() ? "" : " (allowed: " + allowed + ")"));
   }
 }
 

@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "rfid_core/AtomicFile.h"
-#include "YamlChecks.h"
+#include "rfid_core/YamlMap.h"
 
 namespace rfid_sensor_model {
 
@@ -15,24 +15,22 @@ namespace {
 
 constexpr const char* kFormat = "rfid_sensor_model/antenna_model";
 
-std::vector<float> toFloats(const std::string& path, const YAML::Node& node, const std::vector<double>& v,
-                            const std::string& what) {
+std::vector<float> toFloats(const rfid_core::YamlMap& map, const std::string& key, const std::vector<double>& v) {
   std::vector<float> out(v.size());
   for (std::size_t i = 0; i < v.size(); ++i) {
     if (std::abs(v[i]) > std::numeric_limits<float>::max()) {
-      yaml_checks::fail(path, node, what + "[" + std::to_string(i) + "] does not fit a float");
+      map.fail(map.node()[key], key + "[" + std::to_string(i) + "] does not fit a float");
     }
     out[i] = static_cast<float>(v[i]);
   }
   return out;
 }
 
-std::vector<long long> toCounts(const std::string& path, const YAML::Node& node, const std::vector<double>& v,
-                                const std::string& what) {
+std::vector<long long> toCounts(const rfid_core::YamlMap& map, const std::string& key, const std::vector<double>& v) {
   std::vector<long long> out(v.size());
   for (std::size_t i = 0; i < v.size(); ++i) {
     if (v[i] < 0.0 || v[i] != std::floor(v[i]) || v[i] > 9.0e15) {
-      yaml_checks::fail(path, node, what + "[" + std::to_string(i) + "] must be a count >= 0");
+      map.fail(map.node()[key], key + "[" + std::to_string(i) + "] must be a count >= 0");
     }
     out[i] = static_cast<long long>(v[i]);
   }
@@ -91,85 +89,66 @@ void saveAntennaModel(const std::string& path, const AntennaModel& model, const 
 }
 
 AntennaModel loadAntennaModel(const std::string& path, AntennaModelCounts* counts) {
-  using namespace yaml_checks;
-  const YAML::Node root = loadFile(path);
-  checkKeys(path, root, "the antenna model",
-            {"format", "version", "dims", "type", "floor_probability", "grid", "info", "p_detect",
-             "rss_mean", "rss_std", "detections", "observations"},
-            {"format", "version", "dims", "type", "grid", "p_detect"});
-  const std::string format = readString(path, root["format"], "format");
-  if (format != kFormat) fail(path, root["format"], "format is '" + format + "', expected '" + kFormat + "'");
-  const long long version = readInteger(path, root["version"], "version");
+  rfid_core::YamlMap root = rfid_core::YamlMap::loadFile(path);
+  const std::string format = root.text("format");
+  if (format != kFormat) root.fail(root.node()["format"], "format is '" + format + "', expected '" + kFormat + "'");
+  const long long version = root.integer("version", 0, std::numeric_limits<long long>::max());
   if (version != kAntennaModelFileVersion) {
-    fail(path, root["version"], "unsupported version " + std::to_string(version) + " (this build reads " +
-                                    std::to_string(kAntennaModelFileVersion) + ")");
+    root.fail(root.node()["version"], "unsupported version " + std::to_string(version) + " (this build reads " +
+                                          std::to_string(kAntennaModelFileVersion) + ")");
   }
-  const long long dims_value = readInteger(path, root["dims"], "dims");
-  if (dims_value != 2 && dims_value != 3) fail(path, root["dims"], "dims must be 2 or 3");
-  const ModelDims dims = dims_value == 2 ? ModelDims::k2D : ModelDims::k3D;
-  const std::string type_name = readString(path, root["type"], "type");
+  const ModelDims dims = root.integer("dims", 2, 3) == 2 ? ModelDims::k2D : ModelDims::k3D;
+  const std::string type_name = root.text("type");
   if (type_name != "detection" && type_name != "combined") {
-    fail(path, root["type"], "type must be 'detection' or 'combined', got '" + type_name + "'");
+    root.fail(root.node()["type"], "type must be 'detection' or 'combined', got '" + type_name + "'");
   }
   const ModelType type = type_name == "combined" ? ModelType::kCombined : ModelType::kDetection;
-  double floor_probability = AntennaModel::kDefaultFloorProbability;
-  if (root["floor_probability"]) {
-    floor_probability = readFinite(path, root["floor_probability"], "floor_probability");
-  }
+  const double floor_probability = root.number("floor_probability", AntennaModel::kDefaultFloorProbability);
 
-  const YAML::Node grid_node = root["grid"];
-  checkKeys(path, grid_node, "grid", {"min_corner", "cell_size", "cells"}, {"min_corner", "cell_size", "cells"});
+  rfid_core::YamlMap grid_map = root.map("grid");
   AntennaGrid grid;
-  const auto min_corner = readFiniteSequence(path, grid_node["min_corner"], "grid.min_corner", 3);
-  const auto cell_size = readFiniteSequence(path, grid_node["cell_size"], "grid.cell_size", 3);
-  const auto cells = readFiniteSequence(path, grid_node["cells"], "grid.cells", 3);
+  const auto min_corner = grid_map.numbers("min_corner", 3);
+  const auto cell_size = grid_map.numbers("cell_size", 3);
+  const auto cells = grid_map.numbers("cells", 3);
+  grid_map.finish();
   long long cell_count = 1;
   for (int a = 0; a < 3; ++a) {
     grid.min_corner[a] = min_corner[a];
     grid.cell_size[a] = cell_size[a];
-    if (!(cell_size[a] > 0.0)) fail(path, grid_node["cell_size"], "grid.cell_size must be > 0 on every axis");
+    if (!(cell_size[a] > 0.0)) grid_map.fail(grid_map.node()["cell_size"], "cell_size must be > 0 on every axis");
     if (cells[a] < 1 || cells[a] > 100000 || cells[a] != std::floor(cells[a])) {
-      fail(path, grid_node["cells"], "grid.cells must be integers in [1, 100000]");
+      grid_map.fail(grid_map.node()["cells"], "cells must be integers in [1, 100000]");
     }
     grid.cells[a] = static_cast<int>(cells[a]);
     cell_count *= grid.cells[a];
   }
-  if (cell_count > 100000000LL) fail(path, grid_node["cells"], "grid has more than 1e8 cells");
+  if (cell_count > 100000000LL) grid_map.fail(grid_map.node()["cells"], "the grid has more than 1e8 cells");
+  const int size = static_cast<int>(cell_count);
 
   AntennaModelInfo info;
-  if (root["info"]) {
-    const YAML::Node i = root["info"];
-    checkKeys(path, i, "info", {"source", "created", "antennas", "smoothing", "observations"}, {});
-    if (i["source"]) info.source = readString(path, i["source"], "info.source");
-    if (i["created"]) info.created = readString(path, i["created"], "info.created");
-    if (i["antennas"]) info.antennas = readString(path, i["antennas"], "info.antennas");
-    if (i["smoothing"]) info.smoothing = readString(path, i["smoothing"], "info.smoothing");
-    if (i["observations"]) info.observations = readInteger(path, i["observations"], "info.observations");
+  if (root.has("info")) {
+    rfid_core::YamlMap i = root.map("info");
+    info.source = i.text("source", info.source);
+    info.created = i.text("created", info.created);
+    info.antennas = i.text("antennas", info.antennas);
+    info.smoothing = i.text("smoothing", info.smoothing);
+    if (i.has("observations")) info.observations = i.integer("observations", 0, std::numeric_limits<long long>::max());
+    i.finish();
   }
 
-  auto p_detect = toFloats(path, root["p_detect"],
-                           readFiniteSequence(path, root["p_detect"], "p_detect", cell_count), "p_detect");
+  auto p_detect = toFloats(root, "p_detect", root.numbers("p_detect", size));
   std::vector<float> rss_mean, rss_std;
-  if (type == ModelType::kCombined && (!root["rss_mean"] || !root["rss_std"])) {
-    fail(path, root, "a combined model needs rss_mean and rss_std");
+  if (type == ModelType::kCombined && (!root.has("rss_mean") || !root.has("rss_std"))) {
+    root.fail(root.node(), "a combined model needs rss_mean and rss_std");
   }
-  if (root["rss_mean"]) {
-    rss_mean = toFloats(path, root["rss_mean"],
-                        readFiniteSequence(path, root["rss_mean"], "rss_mean", cell_count), "rss_mean");
-  }
-  if (root["rss_std"]) {
-    rss_std = toFloats(path, root["rss_std"],
-                       readFiniteSequence(path, root["rss_std"], "rss_std", cell_count), "rss_std");
-  }
+  if (root.has("rss_mean")) rss_mean = toFloats(root, "rss_mean", root.numbers("rss_mean", size));
+  if (root.has("rss_std")) rss_std = toFloats(root, "rss_std", root.numbers("rss_std", size));
   AntennaModelCounts loaded_counts;
-  if (root["detections"]) {
-    loaded_counts.detections = toCounts(path, root["detections"],
-        readFiniteSequence(path, root["detections"], "detections", cell_count), "detections");
+  if (root.has("detections")) loaded_counts.detections = toCounts(root, "detections", root.numbers("detections", size));
+  if (root.has("observations")) {
+    loaded_counts.observations = toCounts(root, "observations", root.numbers("observations", size));
   }
-  if (root["observations"]) {
-    loaded_counts.observations = toCounts(path, root["observations"],
-        readFiniteSequence(path, root["observations"], "observations", cell_count), "observations");
-  }
+  root.finish();
   if (counts != nullptr) *counts = std::move(loaded_counts);
   try {
     return AntennaModel(dims, type, grid, std::move(p_detect), std::move(rss_mean), std::move(rss_std),

@@ -3,11 +3,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 
 #include "rfid_core/AtomicFile.h"
-#include "YamlChecks.h"
+#include "rfid_core/YamlMap.h"
 
 namespace rfid_sensor_model {
 
@@ -78,60 +79,52 @@ void saveFingerprintModel(const std::string& path, const FingerprintModel& model
 }
 
 FingerprintModel loadFingerprintModel(const std::string& path, std::vector<double>* prior) {
-  using namespace yaml_checks;
-  const YAML::Node root = loadFile(path);
-  checkKeys(path, root, "the fingerprint model",
-            {"format", "version", "k_max", "distance_step", "distance_bins", "info", "table", "prior", "jaccard_bins",
-             "jaccard_table", "tag_jaccard_table", "odometry_noise"},
-            {"format", "version", "k_max", "distance_step", "distance_bins", "table"});
-  const std::string format = readString(path, root["format"], "format");
-  if (format != kFormat) fail(path, root["format"], "format is '" + format + "', expected '" + kFormat + "'");
-  const long long version = readInteger(path, root["version"], "version");
+  rfid_core::YamlMap root = rfid_core::YamlMap::loadFile(path);
+  const std::string format = root.text("format");
+  if (format != kFormat) root.fail(root.node()["format"], "format is '" + format + "', expected '" + kFormat + "'");
+  const long long version = root.integer("version", 0, std::numeric_limits<long long>::max());
   if (version != kFingerprintModelFileVersion) {
-    fail(path, root["version"], "unsupported version " + std::to_string(version) + " (this build reads " +
-                                    std::to_string(kFingerprintModelFileVersion) + ")");
+    root.fail(root.node()["version"], "unsupported version " + std::to_string(version) + " (this build reads " +
+                                          std::to_string(kFingerprintModelFileVersion) + ")");
   }
-  const long long k_max = readInteger(path, root["k_max"], "k_max");
-  if (k_max < 0 || k_max > 100000) fail(path, root["k_max"], "k_max must be in [0, 100000]");
-  const double step = readFinite(path, root["distance_step"], "distance_step");
-  if (!(step > 0.0)) fail(path, root["distance_step"], "distance_step must be > 0");
-  const long long bins = readInteger(path, root["distance_bins"], "distance_bins");
-  if (bins < 2 || bins > 10000000) fail(path, root["distance_bins"], "distance_bins must be in [2, 1e7]");
+  const long long k_max = root.integer("k_max", 0, 100000);
+  const double step = root.number("distance_step");
+  if (!(step > 0.0)) root.fail(root.node()["distance_step"], "distance_step must be > 0");
+  const long long bins = root.integer("distance_bins", 2, 10000000);
 
   FingerprintModelInfo info;
-  if (root["info"]) {
-    const YAML::Node i = root["info"];
-    checkKeys(path, i, "info", {"source", "created", "pairs", "bandwidth", "keys_per_round"}, {});
-    if (i["source"]) info.source = readString(path, i["source"], "info.source");
-    if (i["created"]) info.created = readString(path, i["created"], "info.created");
-    if (i["pairs"]) info.pairs = readInteger(path, i["pairs"], "info.pairs");
-    if (i["bandwidth"]) info.bandwidth = readFinite(path, i["bandwidth"], "info.bandwidth");
-    if (i["keys_per_round"]) {
-      info.keys_per_round = readFinite(path, i["keys_per_round"], "info.keys_per_round");
-      if (!(info.keys_per_round >= 0.0 && info.keys_per_round <= 1e6)) {
-        fail(path, i["keys_per_round"], "info.keys_per_round must be in [0, 1e6]");
-      }
+  if (root.has("info")) {
+    rfid_core::YamlMap i = root.map("info");
+    info.source = i.text("source", info.source);
+    info.created = i.text("created", info.created);
+    if (i.has("pairs")) info.pairs = i.integer("pairs", 0, std::numeric_limits<long long>::max());
+    info.bandwidth = i.number("bandwidth", info.bandwidth);
+    info.keys_per_round = i.number("keys_per_round", info.keys_per_round);
+    if (!(info.keys_per_round >= 0.0 && info.keys_per_round <= 1e6)) {
+      i.fail(i.node()["keys_per_round"], "keys_per_round must be in [0, 1e6]");
     }
+    i.finish();
   }
 
-  const YAML::Node table_node = root["table"];
-  if (!table_node.IsSequence() || static_cast<long long>(table_node.size()) != k_max + 1) {
-    fail(path, table_node, "table must be a sequence of k_max + 1 = " + std::to_string(k_max + 1) + " rows");
-  }
   if (!std::isfinite(step * static_cast<double>(bins - 1))) {
-    fail(path, root["distance_step"], "distance_step * (distance_bins - 1) is not finite");
+    root.fail(root.node()["distance_step"], "distance_step * (distance_bins - 1) is not finite");
   }
-  // No reserve from the header's numbers: a file claiming 1e7 bins but holding one row must be refused by
-  // the size check below, not by a failed allocation first.
-  const auto readTable = [&](const YAML::Node& node, const std::string& name) {
+  // A table: `rows` rows of `bins` probabilities. No reserve from the header's numbers: a file claiming 1e7
+  // bins but holding one row must be refused by the size check, not by a failed allocation first.
+  const auto readTable = [&](const std::string& key, long long rows, const std::string& rows_text) {
+    const YAML::Node node = root.sequence(key);
+    if (static_cast<long long>(node.size()) != rows) {
+      root.fail(node, key + " must be a list of " + rows_text + " = " + std::to_string(rows) + " rows");
+    }
     std::vector<double> table;
     long long k = 0;
     for (const auto& row : node) {
-      const auto values = readFiniteSequence(path, row, name + " row " + std::to_string(k), bins);
+      const std::string name = key + " row " + std::to_string(k);
+      const auto values = root.numbersOf(row, static_cast<int>(bins), name);
       for (long long b = 0; b < bins; ++b) {
         if (values[b] < 0.0 || values[b] > 1.0) {
-          fail(path, row, name + " row " + std::to_string(k) + " value " + std::to_string(b) + " = " +
-                              std::to_string(values[b]) + " is not a probability in [0, 1]");
+          root.fail(row, name + " value " + std::to_string(b) + " = " + std::to_string(values[b]) +
+                             " is not a probability in [0, 1]");
         }
       }
       table.insert(table.end(), values.begin(), values.end());
@@ -139,11 +132,11 @@ FingerprintModel loadFingerprintModel(const std::string& path, std::vector<doubl
     }
     return table;
   };
-  std::vector<double> table = readTable(table_node, "table");
-  if (root["prior"]) {
-    const auto p = readFiniteSequence(path, root["prior"], "prior", k_max + 1);
+  std::vector<double> table = readTable("table", k_max + 1, "k_max + 1");
+  if (root.has("prior")) {
+    const auto p = root.numbers("prior", static_cast<int>(k_max + 1));
     for (double v : p) {
-      if (v < 0.0 || v > 1.0) fail(path, root["prior"], "prior values must be in [0, 1]");
+      if (v < 0.0 || v > 1.0) root.fail(root.node()["prior"], "prior values must be in [0, 1]");
     }
     if (prior != nullptr) *prior = p;
   } else if (prior != nullptr) {
@@ -151,21 +144,15 @@ FingerprintModel loadFingerprintModel(const std::string& path, std::vector<doubl
   }
   try {
     FingerprintModel model(static_cast<int>(k_max), step, static_cast<int>(bins), std::move(table), info);
-    const bool any_jaccard = root["jaccard_bins"] || root["jaccard_table"] || root["tag_jaccard_table"];
+    const bool any_jaccard = root.has("jaccard_bins") || root.has("jaccard_table") || root.has("tag_jaccard_table");
     if (any_jaccard) {
-      if (!(root["jaccard_bins"] && root["jaccard_table"] && root["tag_jaccard_table"])) {
-        fail(path, root, "jaccard_bins, jaccard_table and tag_jaccard_table come together");
+      if (!(root.has("jaccard_bins") && root.has("jaccard_table") && root.has("tag_jaccard_table"))) {
+        root.fail(root.node(), "jaccard_bins, jaccard_table and tag_jaccard_table come together");
       }
-      const long long jbins = readInteger(path, root["jaccard_bins"], "jaccard_bins");
-      if (jbins < 1 || jbins > 1000) fail(path, root["jaccard_bins"], "jaccard_bins must be in [1, 1000]");
+      const long long jbins = root.integer("jaccard_bins", 1, 1000);
       for (const char* key : {"jaccard_table", "tag_jaccard_table"}) {
-        const YAML::Node node = root[key];
-        if (!node.IsSequence() || static_cast<long long>(node.size()) != jbins + 1) {
-          fail(path, node, std::string(key) + " must be a sequence of jaccard_bins + 1 = " +
-                               std::to_string(jbins + 1) + " rows");
-        }
         auto sub = std::make_shared<FingerprintModel>(static_cast<int>(jbins), step, static_cast<int>(bins),
-                                                      readTable(node, key), info);
+                                                      readTable(key, jbins + 1, "jaccard_bins + 1"), info);
         if (std::string(key) == "jaccard_table") {
           model.setJaccard(std::move(sub));
         } else {
@@ -173,30 +160,25 @@ FingerprintModel loadFingerprintModel(const std::string& path, std::vector<doubl
         }
       }
     }
-    if (root["odometry_noise"]) {
-      const YAML::Node n = root["odometry_noise"];
-      checkKeys(path, n, "odometry_noise",
-                {"rot_per_rot", "rot_per_trans", "trans_per_trans", "trans_per_rot", "steps", "horizon_steps"},
-                {"rot_per_rot", "rot_per_trans", "trans_per_trans", "trans_per_rot"});
+    if (root.has("odometry_noise")) {
+      rfid_core::YamlMap n = root.map("odometry_noise");
       OdometryNoise noise;
       noise.known = true;
       const auto coefficient = [&](const char* key) {
-        const double v = readFinite(path, n[key], std::string("odometry_noise.") + key);
-        if (!(v >= 0.0 && v <= 10.0)) fail(path, n[key], std::string("odometry_noise.") + key + " must be in [0, 10]");
+        const double v = n.number(key);
+        if (!(v >= 0.0 && v <= 10.0)) n.fail(n.node()[key], std::string(key) + " must be in [0, 10]");
         return v;
       };
       noise.rot_per_rot = coefficient("rot_per_rot");
       noise.rot_per_trans = coefficient("rot_per_trans");
       noise.trans_per_trans = coefficient("trans_per_trans");
       noise.trans_per_rot = coefficient("trans_per_rot");
-      if (n["steps"]) noise.steps = readInteger(path, n["steps"], "odometry_noise.steps");
-      if (n["horizon_steps"]) {
-        const long long h = readInteger(path, n["horizon_steps"], "odometry_noise.horizon_steps");
-        if (h < 0 || h > 1000000) fail(path, n["horizon_steps"], "odometry_noise.horizon_steps must be in [0, 1e6]");
-        noise.horizon_steps = static_cast<int>(h);
-      }
+      if (n.has("steps")) noise.steps = n.integer("steps", 0, std::numeric_limits<long long>::max());
+      if (n.has("horizon_steps")) noise.horizon_steps = static_cast<int>(n.integer("horizon_steps", 0, 1000000));
+      n.finish();
       model.setOdometryNoise(noise);
     }
+    root.finish();
     return model;
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(path + ": " + e.what());

@@ -4,7 +4,7 @@
 #include <cctype>
 #include <stdexcept>
 
-#include "YamlChecks.h"
+#include "rfid_core/YamlMap.h"
 
 namespace rfid_sensor_model {
 
@@ -16,24 +16,12 @@ namespace {
 const std::vector<std::string> kSimulatorWorldKeys{"name", "description", "source", "bounds", "obstacles"};
 const std::vector<std::string> kSimulatorTagKeys{"normal", "axis", "mounting_loss_db"};
 
-void acceptKeys(const std::string& path, const YAML::Node& map, const std::string& where,
-                const std::vector<std::string>& used, const std::vector<std::string>& tolerated,
-                const std::string& prefix, std::vector<std::string>& ignored) {
-  std::vector<std::string> seen;
-  for (const auto& entry : map) {
-    if (!entry.first.IsScalar()) yaml_checks::fail(path, entry.first, "a key in " + where + " is not a string");
-    const std::string key = entry.first.Scalar();
-    if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
-      yaml_checks::fail(path, entry.first, "duplicate key '" + key + "' in " + where);
-    }
-    seen.push_back(key);
-    if (std::find(used.begin(), used.end(), key) != used.end()) continue;
-    if (std::find(tolerated.begin(), tolerated.end(), key) == tolerated.end()) {
-      std::string list;
-      for (const auto& k : used) list += (list.empty() ? "" : ", ") + k;
-      for (const auto& k : tolerated) list += ", " + k;
-      yaml_checks::fail(path, entry.first, "unknown key '" + key + "' in " + where + " (allowed: " + list + ")");
-    }
+// Marks the simulator's keys present in `map` as read and records them (with `prefix`) as ignored.
+void tolerate(rfid_core::YamlMap& map, const std::vector<std::string>& keys, const std::string& prefix,
+              std::vector<std::string>& ignored) {
+  for (const auto& key : keys) {
+    if (!map.has(key)) continue;
+    map.take(key);
     ignored.push_back(prefix + key);
   }
 }
@@ -80,26 +68,23 @@ const WorldTag* TagWorld::find(const std::string& epc) const {
 }
 
 TagWorld TagWorld::read(const std::string& path) {
-  using namespace yaml_checks;
-  const YAML::Node root = loadFile(path);
-  if (!root.IsMap()) fail(path, root, "a world file must be a map with 'frame' and 'tags'");
+  rfid_core::YamlMap root = rfid_core::YamlMap::loadFile(path);
   std::vector<std::string> ignored;
-  acceptKeys(path, root, "the world", {"frame", "tags"}, kSimulatorWorldKeys, "", ignored);
-  const std::string frame = readString(path, child(path, root, "frame", "the world"), "frame");
-  const YAML::Node tags_node = child(path, root, "tags", "the world");
-  if (!tags_node.IsSequence()) fail(path, tags_node, "tags must be a sequence of {epc, position}");
+  tolerate(root, kSimulatorWorldKeys, "", ignored);
+  const std::string frame = root.text("frame");
+  const YAML::Node tags_node = root.sequence("tags");
+  root.finish();
   std::vector<WorldTag> tags;
   tags.reserve(tags_node.size());
   std::size_t i = 0;
   for (const auto& t : tags_node) {
-    const std::string where = "tags[" + std::to_string(i) + "]";
-    if (!t.IsMap()) fail(path, t, where + " must be a map with epc and position");
-    acceptKeys(path, t, where, {"epc", "position"}, kSimulatorTagKeys, "tags[].", ignored);
+    rfid_core::YamlMap tag_map = root.element(t, i, "tags");
+    tolerate(tag_map, kSimulatorTagKeys, "tags[].", ignored);
     WorldTag tag;
     tag.line = t.Mark().line + 1;
-    tag.epc = readString(path, child(path, t, "epc", where), where + ".epc");
-    const auto p = readFiniteSequence(path, child(path, t, "position", where), where + ".position", 3);
-    tag.position = Eigen::Vector3d(p[0], p[1], p[2]);
+    tag.epc = tag_map.text("epc");
+    tag.position = tag_map.vector3("position");
+    tag_map.finish();
     tags.push_back(std::move(tag));
     ++i;
   }

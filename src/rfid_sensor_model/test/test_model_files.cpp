@@ -116,9 +116,9 @@ TEST(AntennaModelFile, RefusesCorruptFiles) {
   EXPECT_NE(e.find(bad), std::string::npos) << e;
   EXPECT_NE(e.find("unsupported version 2"), std::string::npos) << e;
   e = corrupt("p_detect: [0, ", "p_detect: [");
-  EXPECT_NE(e.find("p_detect has 23 values, expected 24"), std::string::npos) << e;
+  EXPECT_NE(e.find("'p_detect' must have 24 numbers, has 23"), std::string::npos) << e;
   e = corrupt("rss_mean: [-80, ", "rss_mean: [.nan, ");
-  EXPECT_NE(e.find("rss_mean[0] must be finite"), std::string::npos) << e;
+  EXPECT_NE(e.find("'rss_mean' must be finite, got '.nan' (element 0)"), std::string::npos) << e;
   e = corrupt("dims: 3", "dims: 3\ncolour: blue");
   EXPECT_NE(e.find("unknown key 'colour'"), std::string::npos) << e;
   e = corrupt("type: combined", "type: fancy");
@@ -126,7 +126,7 @@ TEST(AntennaModelFile, RefusesCorruptFiles) {
   e = corrupt("format: rfid_sensor_model/antenna_model", "format: something_else");
   EXPECT_NE(e.find("format is 'something_else'"), std::string::npos) << e;
   e = corrupt("cells: [3, 4, 2]", "cells: [3, 4, 3]");
-  EXPECT_NE(e.find("expected 36"), std::string::npos) << e;
+  EXPECT_NE(e.find("must have 36 numbers, has 24"), std::string::npos) << e;
   e = corrupt("rss_std: [0.300000012", "rss_std: [-1");
   EXPECT_NE(e.find("rss_std[0]"), std::string::npos) << e;
   e = corrupt("rss_std:", "<drop line>");
@@ -138,13 +138,13 @@ TEST(AntennaModelFile, RefusesCorruptFiles) {
   // Wrong types, duplicate keys, a missing required key, truncation.
   e = corrupt("dims: 3", "dims: three");
   EXPECT_NE(e.find(bad + ":"), std::string::npos) << e;
-  EXPECT_NE(e.find("dims must be an integer, got 'three'"), std::string::npos) << e;
+  EXPECT_NE(e.find("'dims' must be an integer in [2, 3], got 'three'"), std::string::npos) << e;
   e = corrupt("cells: [3, 4, 2]", "cells: {x: 3}");
-  EXPECT_NE(e.find("grid.cells must be a sequence"), std::string::npos) << e;
+  EXPECT_NE(e.find("grid: 'cells' must be a list of numbers"), std::string::npos) << e;
   e = corrupt("dims: 3", "dims: 3\ndims: 3");
   EXPECT_NE(e.find("duplicate key 'dims'"), std::string::npos) << e;
   e = corrupt("p_detect:", "<drop line>");
-  EXPECT_NE(e.find("missing key 'p_detect'"), std::string::npos) << e;
+  EXPECT_NE(e.find("missing required field 'p_detect'"), std::string::npos) << e;
   writeText(bad, text.substr(0, text.find("p_detect:") + 20));
   e = errorOf([&] { loadAntennaModel(bad); });
   EXPECT_NE(e.find(bad + ":"), std::string::npos) << e;
@@ -264,17 +264,17 @@ TEST(FingerprintModelFile, RefusesCorruptFiles) {
   e = corrupt("k_max: 3", "k_max: 4");
   EXPECT_NE(e.find("k_max + 1 = 5 rows"), std::string::npos) << e;
   e = corrupt("distance_bins: 5", "distance_bins: 6");
-  EXPECT_NE(e.find("table row 0 has 5 values, expected 6"), std::string::npos) << e;
+  EXPECT_NE(e.find("'table row 0' must have 6 numbers, has 5"), std::string::npos) << e;
   e = corrupt("[0.33333333333333331", "[-0.5");
   EXPECT_NE(e.find("table row 0 value 0 = -0.500000 is not a probability in [0, 1]"), std::string::npos) << e;
   e = corrupt("[0.33333333333333331", "[1.5");
   EXPECT_NE(e.find("table row 0 value 0 = 1.500000 is not a probability in [0, 1]"), std::string::npos) << e;
   // A header claiming huge rows must be refused by the size check, not by an allocation.
   e = corrupt("distance_bins: 5", "distance_bins: 10000000");
-  EXPECT_NE(e.find("table row 0 has 5 values, expected 10000000"), std::string::npos) << e;
+  EXPECT_NE(e.find("'table row 0' must have 10000000 numbers, has 5"), std::string::npos) << e;
   e = corrupt("k_max: 3", "k_max: three");
   EXPECT_NE(e.find(bad + ":"), std::string::npos) << e;
-  EXPECT_NE(e.find("k_max must be an integer, got 'three'"), std::string::npos) << e;
+  EXPECT_NE(e.find("'k_max' must be an integer in [0, 100000], got 'three'"), std::string::npos) << e;
   e = corrupt("k_max: 3", "k_max: 3\nk_max: 3");
   EXPECT_NE(e.find("duplicate key 'k_max'"), std::string::npos) << e;
   e = corrupt("distance_step: 0.25", "distance_step: 1e308");
@@ -282,7 +282,7 @@ TEST(FingerprintModelFile, RefusesCorruptFiles) {
   e = corrupt("prior: [0.69999999999999996", "prior: [1.5");
   EXPECT_NE(e.find("prior values must be in [0, 1]"), std::string::npos) << e;
   e = corrupt("prior: [", "prior: [0.5, ");
-  EXPECT_NE(e.find("prior has 5 values, expected 4"), std::string::npos) << e;
+  EXPECT_NE(e.find("'prior' must have 4 numbers, has 5"), std::string::npos) << e;
   // Truncated in the middle of the table.
   writeText(bad, text.substr(0, text.find("table:") + 30));
   e = errorOf([&] { loadFingerprintModel(bad); });
@@ -292,9 +292,9 @@ TEST(FingerprintModelFile, RefusesCorruptFiles) {
   e = corrupt("k_max: 3", "k_max: 3\nkmax: 3");
   EXPECT_NE(e.find("unknown key 'kmax'"), std::string::npos) << e;
   e = corrupt("distance_step:", "<drop line>");
-  EXPECT_NE(e.find("missing key 'distance_step'"), std::string::npos) << e;
+  EXPECT_NE(e.find("missing required field 'distance_step'"), std::string::npos) << e;
   e = corrupt("keys_per_round: 45.125", "keys_per_round: -3");
-  EXPECT_NE(e.find("info.keys_per_round must be in [0, 1e6]"), std::string::npos) << e;
+  EXPECT_NE(e.find("info: keys_per_round must be in [0, 1e6]"), std::string::npos) << e;
 }
 
 TEST(ShippedModels, LoadAndAnswerPlausibly) {

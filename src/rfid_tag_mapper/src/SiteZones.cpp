@@ -1,6 +1,7 @@
 #include "rfid_tag_mapper/SiteZones.h"
 
-#include <yaml-cpp/yaml.h>
+#include <rfid_core/ConfigError.h>
+#include <rfid_core/YamlMap.h>
 
 #include <set>
 #include <stdexcept>
@@ -19,46 +20,24 @@ SiteZones::SiteZones(std::vector<SiteZone> zones) : zones_(std::move(zones)) {
 }
 
 SiteZones SiteZones::load(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error("zones " + path + ": " + e.what());
-  }
-  const auto fail = [&](const std::string& what) { throw std::runtime_error("zones " + path + ": " + what); };
-  if (!root.IsMap() || !root["zones"] || !root["zones"].IsSequence()) fail("needs a list 'zones'");
-  for (const auto& entry : root) {
-    if (entry.first.Scalar() != "zones") fail("unknown key '" + entry.first.Scalar() + "' (allowed: zones)");
-  }
+  rfid_core::YamlMap root = rfid_core::YamlMap::loadFile(path);
+  const YAML::Node list = root.sequence("zones");
+  root.finish();
   std::vector<SiteZone> zones;
-  for (std::size_t i = 0; i < root["zones"].size(); ++i) {
-    const YAML::Node n = root["zones"][i];
-    const std::string where = "zones[" + std::to_string(i) + "]";
-    if (!n.IsMap()) fail(where + " must be a map with name, min, max");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    rfid_core::YamlMap m = root.element(list[i], i, "zones");
     SiteZone z;
-    try {
-      for (const auto& entry : n) {
-        const std::string key = entry.first.Scalar();
-        if (key != "name" && key != "min" && key != "max") fail(where + ": unknown key '" + key + "' (allowed: name, min, max)");
-      }
-      if (!n["name"] || !n["min"] || !n["max"]) fail(where + ": needs name, min and max");
-      z.name = n["name"].as<std::string>();
-      for (const auto& [key, v] : {std::make_pair("min", &z.min), std::make_pair("max", &z.max)}) {
-        const YAML::Node xyz = n[key];
-        if (!xyz.IsSequence() || xyz.size() != 3) fail(where + "." + key + ": must be 3 numbers [x, y, z]");
-        for (int k = 0; k < 3; ++k) (*v)[k] = xyz[k].as<double>();
-      }
-    } catch (const YAML::Exception& e) {
-      fail(where + ": " + e.what());
-    }
+    z.name = m.text("name");
+    z.min = m.vector3("min");
+    z.max = m.vector3("max");
+    m.finish();
     zones.push_back(std::move(z));
   }
   try {
     return SiteZones(std::move(zones));
   } catch (const std::invalid_argument& e) {
-    fail(e.what());
+    throw rfid_core::ConfigError(path + ": " + e.what());
   }
-  return {};
 }
 
 int SiteZones::zoneOf(const Eigen::Vector3d& p) const {

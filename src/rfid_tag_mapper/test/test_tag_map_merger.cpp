@@ -163,7 +163,7 @@ TEST(SiteZones, RefusesBadZonesNamingThem) {
     SiteZones::load(path);
     ADD_FAILURE() << "a zone with 2 numbers in max was loaded";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("zones[1].max"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("zones[1]: 'max' must have 3 numbers"), std::string::npos) << e.what();
   }
   std::ofstream(path) << "zones:\n  - {name: aisle_01, min: [0, 0, 0], max: [10, 2, 3]}\n";
   const SiteZones ok = SiteZones::load(path);

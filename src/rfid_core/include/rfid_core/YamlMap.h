@@ -42,7 +42,8 @@ class YamlMap {
   YamlMap element(const YAML::Node& item, std::size_t index, const std::string& sequence_key) const;
   std::vector<double> numbersOf(const YAML::Node& item, int size, const std::string& what) const;
 
-  // Refuses every key that was never read.
+  // Refuses every key that was never read, naming the keys this reader asked for (has() or a read): those
+  // are the allowed keys, whatever the reader's order of reading.
   void finish() const;
 
   [[noreturn]] void fail(const YAML::Node& at, const std::string& problem) const;
@@ -53,11 +54,13 @@ class YamlMap {
  private:
   YAML::Node get(const std::string& key);
   double finiteNumber(const YAML::Node& value, const std::string& what) const;
+  void ask(const std::string& key) const;
 
   YAML::Node node_;
   std::string file_;
   std::string where_;
   std::set<std::string> used_;
+  mutable std::vector<std::string> asked_;  // in the order asked, each once
 };
 
 }  // namespace rfid_core

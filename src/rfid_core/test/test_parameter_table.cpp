@@ -89,7 +89,7 @@ TEST(ParameterTable, RefusesWithFileLineParameterAndRange) {
   EXPECT_EQ(readError(p, "verbose: maybe\n"), "p.yaml:1: test parameter 'verbose' must be true or false");
   EXPECT_EQ(readError(p, "gain: .nan\n"), "p.yaml:1: test parameter 'gain' must be a finite number, got '.nan'");
   EXPECT_EQ(readError(p, "motion: {nois: 1}\n"), "p.yaml:1: motion: unknown key 'nois' (allowed: noise)");
-  EXPECT_EQ(readError(p, "gian: 1\n"), "p.yaml:1: unknown key 'gian'");
+  EXPECT_EQ(readError(p, "gian: 1\n"), "p.yaml:1: unknown key 'gian' (allowed: gain, particles, seed, verbose, frame, mode, antennas, offset, motion)");
 }
 
 TEST(ParameterTable, ValidateNamesTheParameterAndItsRange) {

@@ -70,20 +70,20 @@ const WorldTag* TagWorld::find(const std::string& epc) const {
 TagWorld TagWorld::read(const std::string& path) {
   rfid_core::YamlMap root = rfid_core::YamlMap::loadFile(path);
   std::vector<std::string> ignored;
-  tolerate(root, kSimulatorWorldKeys, "", ignored);
   const std::string frame = root.text("frame");
   const YAML::Node tags_node = root.sequence("tags");
+  tolerate(root, kSimulatorWorldKeys, "", ignored);
   root.finish();
   std::vector<WorldTag> tags;
   tags.reserve(tags_node.size());
   std::size_t i = 0;
   for (const auto& t : tags_node) {
     rfid_core::YamlMap tag_map = root.element(t, i, "tags");
-    tolerate(tag_map, kSimulatorTagKeys, "tags[].", ignored);
     WorldTag tag;
     tag.line = t.Mark().line + 1;
     tag.epc = tag_map.text("epc");
     tag.position = tag_map.vector3("position");
+    tolerate(tag_map, kSimulatorTagKeys, "tags[].", ignored);
     tag_map.finish();
     tags.push_back(std::move(tag));
     ++i;

@@ -48,34 +48,33 @@ TEST(TagWorld, RefusesBadWorldsNamingFileAndLine) {
   EXPECT_NE(e.find(path + ":4: duplicate epc AA (first at line 3)"), std::string::npos) << e;
   e = errorOf("frame: map\ntags:\n  - {epc: AB, position: [1, .nan, 3]}\n");
   EXPECT_NE(e.find(path + ":3:"), std::string::npos) << e;
-  EXPECT_NE(e.find("position[1] must be finite"), std::string::npos) << e;
+  EXPECT_NE(e.find("tags[0]: 'position' must be finite, got '.nan' (element 1)"), std::string::npos) << e;
   e = errorOf("frame: map\ntags:\n  - {epc: AB, position: [1, 2]}\n");
-  EXPECT_NE(e.find("expected 3"), std::string::npos) << e;
+  EXPECT_NE(e.find("'position' must have 3 numbers, has 2"), std::string::npos) << e;
   e = errorOf("frame: map\ntags:\n  - {epc: AB}\n");
-  EXPECT_NE(e.find("missing key 'position'"), std::string::npos) << e;
+  EXPECT_NE(e.find("missing required field 'position'"), std::string::npos) << e;
   e = errorOf("frame: map\ntags:\n  - {epc: XYZ, position: [1, 2, 3]}\n");
   EXPECT_NE(e.find(path + ":3: epc 'XYZ'"), std::string::npos) << e;
   e = errorOf("tags: []\n");
-  EXPECT_NE(e.find("missing key 'frame'"), std::string::npos) << e;
+  EXPECT_NE(e.find("missing required field 'frame'"), std::string::npos) << e;
   e = errorOf("frame: map\n");
-  EXPECT_NE(e.find("missing key 'tags'"), std::string::npos) << e;
+  EXPECT_NE(e.find("missing required field 'tags'"), std::string::npos) << e;
   e = errorOf("frame: map\ntags: [\n");
   EXPECT_NE(e.find(path + ":"), std::string::npos) << e;
   // Unknown and duplicate keys, at the top and per tag; wrong types.
   EXPECT_EQ(errorOf("frame: map\ntag: []\ntags: []\n"),
-            path + ":2: unknown key 'tag' in the world (allowed: frame, tags, name, description, source, bounds, "
-                   "obstacles)");
+            path + ":2: unknown key 'tag' (allowed: frame, tags, name, description, source, bounds, obstacles)");
   EXPECT_EQ(errorOf("frame: map\ntags:\n  - {epc: AB, position: [1, 2, 3], orientation: [0, 0, 1]}\n"),
-            path + ":3: unknown key 'orientation' in tags[0] (allowed: epc, position, normal, axis, "
+            path + ":3: tags[0]: unknown key 'orientation' (allowed: epc, position, normal, axis, "
                    "mounting_loss_db)");
-  EXPECT_EQ(errorOf("frame: map\nframe: odom\ntags: []\n"), path + ":2: duplicate key 'frame' in the world");
+  EXPECT_EQ(errorOf("frame: map\nframe: odom\ntags: []\n"), path + ":2: duplicate key 'frame' (first at line 1)");
   EXPECT_EQ(errorOf("frame: map\ntags:\n  - {epc: AB, position: [1, 2, 3], epc: AC}\n"),
-            path + ":3: duplicate key 'epc' in tags[0]");
-  EXPECT_EQ(errorOf("frame: map\ntags: {epc: AB}\n"), path + ":2: tags must be a sequence of {epc, position}");
-  EXPECT_EQ(errorOf("frame: [map]\ntags: []\n"), path + ":1: frame must be a string");
+            path + ":3: tags[0]: duplicate key 'epc' (first at line 3)");
+  EXPECT_EQ(errorOf("frame: map\ntags: {epc: AB}\n"), path + ":2: 'tags' must be a list");
+  EXPECT_EQ(errorOf("frame: [map]\ntags: []\n"), path + ":1: 'frame' must be a string");
   EXPECT_EQ(errorOf("frame: map\ntags:\n  - {epc: AB, position: [1, x, 3]}\n"),
-            path + ":3: tags[0].position[1] must be a number, got 'x'");
-  EXPECT_EQ(errorOf(""), path + ": a world file must be a map with 'frame' and 'tags'");
+            path + ":3: tags[0]: 'position' must be a number, got 'x' (element 1)");
+  EXPECT_EQ(errorOf(""), path + ":1: missing required field 'frame'");
 }
 
 TEST(TagWorld, NormalizeEpc) {

@@ -62,6 +62,8 @@ long long countOf(rfid_core::YamlMap& map, const std::string& key) {
 
 std::vector<TagEstimate> readTagMap(const std::string& path, std::string* frame) {
   rfid_core::YamlMap root = rfid_core::YamlMap::loadFile(path);
+  // An autosave cut off at its first byte: say so rather than "missing 'frame'".
+  if (root.node().size() == 0) root.fail(root.node(), "the file is empty");
   const std::string map_frame = root.text("frame");
   if (map_frame.empty()) root.fail(root.node()["frame"], "'frame' must not be empty");
   const YAML::Node list = root.sequence("tags");

@@ -61,61 +61,61 @@ TEST(TagMapFileStrict, LoadsAGoodFileAndNormalisesTheEpc) {
 }
 
 TEST(TagMapFileStrict, RefusesUnknownKeys) {
-  expectRefused("unknown_top", std::string("frame: map\nversion: 2\ntags:\n") + kGoodTag, {"top level", "unknown key 'version'"}, 2);
+  expectRefused("unknown_top", std::string("frame: map\nversion: 2\ntags:\n") + kGoodTag, {"unknown key 'version'"}, 2);
   expectRefused("unknown_tag", "frame: map\ntags:\n  - {epc: AB, position: [0, 0, 1], covariance: [1, 0, 0, 0, 1, 0, 0, 0, 1], detections: 1, colour: red}\n",
                 {"tags[0]", "unknown key 'colour'"}, 3);
-  expectRefused("duplicate_key", "frame: map\nframe: odom\ntags: []\n", {"key 'frame' appears twice"}, 2);
+  expectRefused("duplicate_key", "frame: map\nframe: odom\ntags: []\n", {"duplicate key 'frame'"}, 2);
 }
 
 TEST(TagMapFileStrict, RefusesMissingFields) {
-  expectRefused("no_frame", std::string("tags:\n") + kGoodTag, {"top level", "missing key 'frame'"});
-  expectRefused("no_tags", "frame: map\n", {"top level", "missing key 'tags'"});
+  expectRefused("no_frame", std::string("tags:\n") + kGoodTag, {"missing required field 'frame'"});
+  expectRefused("no_tags", "frame: map\n", {"missing required field 'tags'"});
   expectRefused("no_epc", "frame: map\ntags:\n  - {position: [0, 0, 1], covariance: [1, 0, 0, 0, 1, 0, 0, 0, 1], detections: 1}\n",
-                {"tags[0]", "missing key 'epc'"}, 3);
+                {"tags[0]", "missing required field 'epc'"}, 3);
   expectRefused("no_covariance", "frame: map\ntags:\n  - {epc: AB, position: [0, 0, 1], detections: 1}\n",
-                {"tags[0].covariance", "missing"}, 3);
+                {"tags[0]", "missing required field 'covariance'"}, 3);
   expectRefused("no_detections", "frame: map\ntags:\n  - {epc: AB, position: [0, 0, 1], covariance: [1, 0, 0, 0, 1, 0, 0, 0, 1]}\n",
-                {"tags[0].detections", "missing"}, 3);
+                {"tags[0]", "missing required field 'detections'"}, 3);
   expectRefused("empty_file", "", {"is empty"});
 }
 
 TEST(TagMapFileStrict, RefusesWrongTypes) {
-  expectRefused("tags_not_list", "frame: map\ntags: {epc: AB}\n", {"tags", "must be a list"}, 2);
-  expectRefused("tag_not_map", "frame: map\ntags:\n  - AB\n", {"tags[0]", "must be a map"}, 3);
-  expectRefused("frame_list", "frame: [map]\ntags: []\n", {"frame", "must be a non-empty string"}, 1);
+  expectRefused("tags_not_list", "frame: map\ntags: {epc: AB}\n", {"'tags' must be a list"}, 2);
+  expectRefused("tag_not_map", "frame: map\ntags:\n  - AB\n", {"tags[0]", "expected a mapping"}, 3);
+  expectRefused("frame_list", "frame: [map]\ntags: []\n", {"'frame' must be a string"}, 1);
   expectRefused("position_word", "frame: map\ntags:\n  - {epc: AB, position: [0, x, 1], covariance: [1, 0, 0, 0, 1, 0, 0, 0, 1], detections: 1}\n",
-                {"tags[0].position[1]", "must be a number, got 'x'"}, 3);
+                {"tags[0]", "'position' must be a number, got 'x' (element 1)"}, 3);
   expectRefused("detections_float", "frame: map\ntags:\n  - {epc: AB, position: [0, 0, 1], covariance: [1, 0, 0, 0, 1, 0, 0, 0, 1], detections: 1.5}\n",
-                {"tags[0].detections", "must be an integer, got '1.5'"}, 3);
+                {"tags[0]", "'detections' must be an integer in [0, ", "got '1.5'"}, 3);
   expectRefused("detections_negative", "frame: map\ntags:\n  - {epc: AB, position: [0, 0, 1], covariance: [1, 0, 0, 0, 1, 0, 0, 0, 1], detections: -3}\n",
-                {"tags[0].detections", "must be >= 0"}, 3);
+                {"tags[0]", "'detections' must be an integer in [0, ", "got '-3'"}, 3);
   expectRefused("epc_not_hex", "frame: map\ntags:\n  - {epc: E2G0, position: [0, 0, 1], covariance: [1, 0, 0, 0, 1, 0, 0, 0, 1], detections: 1}\n",
-                {"tags[0].epc", "not a hexadecimal EPC"}, 3);
-  expectRefused("top_scalar", "just text\n", {"top level", "must be a map"});
+                {"tags[0]", "not a hexadecimal EPC"}, 3);
+  expectRefused("top_scalar", "just text\n", {"expected a mapping at the top level"});
 }
 
 TEST(TagMapFileStrict, RefusesNonFiniteNumbers) {
   expectRefused("nan_position", "frame: map\ntags:\n  - {epc: AB, position: [.nan, 0, 1], covariance: [1, 0, 0, 0, 1, 0, 0, 0, 1], detections: 1}\n",
-                {"tags[0].position[0]", "must be finite"}, 3);
+                {"tags[0]", "'position' must be finite", "(element 0)"}, 3);
   expectRefused("inf_covariance", "frame: map\ntags:\n  - {epc: AB, position: [0, 0, 1], covariance: [1, 0, 0, 0, 1, 0, 0, 0, .inf], detections: 1}\n",
-                {"tags[0].covariance[8]", "must be finite"}, 3);
+                {"tags[0]", "'covariance' must be finite", "(element 8)"}, 3);
 }
 
 TEST(TagMapFileStrict, RefusesWrongSizesAndNonCovariances) {
   expectRefused("covariance_6", "frame: map\ntags:\n  - {epc: AB, position: [0, 0, 1], covariance: [1, 0, 0, 1, 0, 1], detections: 1}\n",
-                {"tags[0].covariance", "has 6 values, expected 9"}, 3);
+                {"tags[0]", "'covariance' must have 9 numbers, has 6"}, 3);
   expectRefused("position_4", "frame: map\ntags:\n  - {epc: AB, position: [0, 0, 1, 2], covariance: [1, 0, 0, 0, 1, 0, 0, 0, 1], detections: 1}\n",
-                {"tags[0].position", "has 4 values, expected 3"}, 3);
+                {"tags[0]", "'position' must have 3 numbers, has 4"}, 3);
   expectRefused("negative_variance", "frame: map\ntags:\n  - {epc: AB, position: [0, 0, 1], covariance: [1, 0, 0, 0, -1, 0, 0, 0, 1], detections: 1}\n",
-                {"tags[0].covariance", "negative"}, 3);
+                {"tags[0]", "covariance", "negative"}, 3);
   expectRefused("asymmetric", "frame: map\ntags:\n  - {epc: AB, position: [0, 0, 1], covariance: [1, 0.5, 0, 0, 1, 0, 0, 0, 1], detections: 1}\n",
-                {"tags[0].covariance", "not symmetric"}, 3);
+                {"tags[0]", "covariance is not symmetric"}, 3);
 }
 
 TEST(TagMapFileStrict, RefusesDuplicateEpcsAlsoAfterNormalisation) {
   expectRefused("duplicate_epc", std::string("frame: map\ntags:\n") + kGoodTag +
                 "  - {epc: E200AB, position: [0, 0, 1], covariance: [1, 0, 0, 0, 1, 0, 0, 0, 1], detections: 1}\n",
-                {"tags[1].epc", "duplicate EPC E200AB"}, 4);
+                {"tags[1]", "duplicate EPC E200AB"}, 4);
 }
 
 TEST(TagMapFileStrict, RefusesTruncatedFiles) {
@@ -142,7 +142,7 @@ TEST(TagMapFileStrict, RefusesTruncatedFiles) {
   const std::string path = writeFile("cut_newline", full.substr(0, full.size() - 1));
   EXPECT_EQ(loadTagMap(path).size(), 3u);
   std::remove(path.c_str());
-  expectRefused("torn_flow", "frame: map\ntags:\n  - {epc: AB, position: [0, 0, 1], covariance: [1, 0, 0, 0,", {"not valid YAML"});
+  expectRefused("torn_flow", "frame: map\ntags:\n  - {epc: AB, position: [0, 0, 1], covariance: [1, 0, 0, 0,", {"malformed YAML"});
 }
 
 TEST(TagMapFileStrict, RefusesAMissingFileWithItsName) {

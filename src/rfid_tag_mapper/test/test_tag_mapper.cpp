@@ -317,7 +317,7 @@ TEST(TagMapFile, RejectsMalformedFilesWithTheReason) {
     loadTagMap(path);
     FAIL() << "no exception";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("tags[0].position"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("tags[0]: 'position' must have 3 numbers, has 2"), std::string::npos) << e.what();
   }
   std::remove(path.c_str());
   EXPECT_THROW(loadTagMap(path), std::runtime_error);  // missing file

@@ -24,6 +24,8 @@ catkin_package(
 add_library(rfid_core
   src/AtomicFile.cpp
   src/CommandLine.cpp
+  src/CsvPoseLog.cpp
+  src/CsvRows.cpp
   src/DropCounters.cpp
   src/ParameterTable.cpp
   src/ProgressBar.cpp

@@ -25,9 +25,7 @@ add_library(rfid_sensor_model
   src/AntennaModelFile.cpp
   src/AntennaModelLearner.cpp
   src/AntennaModelScore.cpp
-  src/CsvPoseLog.cpp
   src/CsvReadLog.cpp
-  src/CsvRows.cpp
   src/DetectionArea.cpp
   src/ErrorStatistics.cpp
   src/Fingerprint.cpp

@@ -3,11 +3,11 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "rfid_sensor_model/CsvPoseLog.h"
+#include "rfid_core/CsvPoseLog.h"
 #include "rfid_core/FuzzInputFile.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  using namespace rfid_sensor_model;
+  using rfid_core::CsvPoseLog;
   rfid_core::fuzzLoader(".csv", data, size, [](const std::string& path) {
                const CsvPoseLog log = CsvPoseLog::read(path);
                double previous = 0.0;

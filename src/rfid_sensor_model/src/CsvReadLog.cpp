@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "CsvRows.h"
+#include "rfid_core/CsvRows.h"
 #include "rfid_sensor_model/TagWorld.h"
 
 namespace rfid_sensor_model {
@@ -15,7 +15,7 @@ constexpr double kMaxStamp = 4294967295.0;
 }  // namespace
 
 CsvReadLog CsvReadLog::read(const std::string& path) {
-  csv_rows::CsvRows rows(path, {{"time", "epc", "antenna", "rssi"},
+  rfid_core::CsvRows rows(path, {{"time", "epc", "antenna", "rssi"},
                                 {"time", "epc", "antenna", "rssi", "phase", "frequency"}});
   CsvReadLog log;
   log.path_ = path;

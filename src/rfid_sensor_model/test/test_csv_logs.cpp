@@ -4,10 +4,11 @@
 #include <stdexcept>
 
 #include "rfid_core/TestTempDir.h"
-#include "rfid_sensor_model/CsvPoseLog.h"
+#include "rfid_core/CsvPoseLog.h"
 #include "rfid_sensor_model/CsvReadLog.h"
 
 using namespace rfid_sensor_model;
+using rfid_core::CsvPoseLog;
 using rfid_core_test::tempPath;
 using rfid_core_test::writeText;
 

@@ -46,9 +46,9 @@ TEST(PoseLog, ReadsCsvAndTumAndInterpolates) {
 }
 
 TEST(PoseLog, RefusesBadFilesNamingTheLine) {
-  EXPECT_NE(refusal("time,x,y,yaw\n1,0,0,0\n1,1,0,0\n").find(":3: time must increase strictly"), std::string::npos);
-  EXPECT_NE(refusal("1,0,0\n2,0,0\n").find(":1: expected 4 fields"), std::string::npos);
-  EXPECT_NE(refusal("1,0,nan,0\n2,0,0,0\n").find(":1: 'nan' is not a finite number"), std::string::npos);
+  EXPECT_NE(refusal("time,x,y,yaw\n1,0,0,0\n1,1,0,0\n").find(":3: time 1 is not later than the previous pose's (line 2)"), std::string::npos);
+  EXPECT_NE(refusal("1,0,0\n2,0,0\n").find(":1: 3 columns, expected 4"), std::string::npos);
+  EXPECT_NE(refusal("1,0,nan,0\n2,0,0,0\n").find(":1: y 'nan' is not a number"), std::string::npos);
   EXPECT_NE(refusal("1,0,0,0\n").find("at least 2 poses"), std::string::npos);
 }
 

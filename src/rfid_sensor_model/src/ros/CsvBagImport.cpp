@@ -10,7 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "rfid_sensor_model/CsvPoseLog.h"
+#include "rfid_core/CsvPoseLog.h"
 #include "rfid_sensor_model/CsvReadLog.h"
 #include "rfid_sensor_model/ros/InventoryBagWriter.h"
 
@@ -111,7 +111,7 @@ std::vector<AntennaMountSpec> parseAntennaMounts(const std::string& text) {
 
 CsvBagImportReport importCsvBag(const CsvBagImportOptions& options) {
   const CsvReadLog reads = CsvReadLog::read(options.reads);
-  const CsvPoseLog poses = CsvPoseLog::read(options.poses);
+  const rfid_core::CsvPoseLog poses = rfid_core::CsvPoseLog::read(options.poses);
   if (options.map_frame.empty() || options.grouper.base_frame.empty()) {
     throw std::runtime_error("the map and base frames must not be empty");
   }
@@ -165,7 +165,7 @@ CsvBagImportReport importCsvBag(const CsvBagImportOptions& options) {
   std::size_t i = 0, j = 0;
   while (i < rs.size() || j < ps.size()) {
     if (j < ps.size() && (i >= rs.size() || ps[j].stamp <= rs[i].stamp)) {
-      const CsvPose& p = ps[j++];
+      const rfid_core::CsvPose& p = ps[j++];
       out.advanceTo(p.stamp);
       tf2_msgs::TFMessage tf;
       tf.transforms.push_back(

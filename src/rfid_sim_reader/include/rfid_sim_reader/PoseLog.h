@@ -20,9 +20,9 @@ class PoseLog {
  public:
   PoseLog() = default;
   explicit PoseLog(std::vector<TimedPose> poses) : poses_(std::move(poses)) {}
-  // Reads a CSV (comma-separated; optional header `time,x,y,yaw`) or, if the file's first data line has
-  // 8 space-separated fields, a TUM file. Times strictly increasing, every number finite, >= 2 poses;
-  // refusals are rfid_core::ConfigError "<file>:<line>: <problem>".
+  // Reads a CSV pose log (rfid_core::CsvPoseLog: `time,x,y,yaw`) or, if the file's first data line has no
+  // comma, a TUM file (rfid_core::readTum). Times > 0 and strictly increasing, >= 2 poses; refusals are
+  // rfid_core::ConfigError "<file>:<line>: <problem>".
   static PoseLog load(const std::string& path);
 
   bool empty() const { return poses_.empty(); }

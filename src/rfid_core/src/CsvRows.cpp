@@ -1,12 +1,11 @@
-#include "CsvRows.h"
+#include "rfid_core/CsvRows.h"
 
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
 
-namespace rfid_sensor_model {
-namespace csv_rows {
+namespace rfid_core {
 
 namespace {
 
@@ -113,5 +112,4 @@ double CsvRows::finiteOrEmpty(const std::string& text, const std::string& what, 
   return text.empty() ? empty_value : finite(text, what);
 }
 
-}  // namespace csv_rows
-}  // namespace rfid_sensor_model
+}  // namespace rfid_core

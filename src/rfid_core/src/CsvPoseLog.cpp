@@ -1,15 +1,15 @@
-#include "rfid_sensor_model/CsvPoseLog.h"
+#include "rfid_core/CsvPoseLog.h"
 
-#include "CsvRows.h"
+#include "rfid_core/CsvRows.h"
 
-namespace rfid_sensor_model {
+namespace rfid_core {
 
 namespace {
 constexpr double kMaxStamp = 4294967295.0;  // ros::Time holds unsigned 32-bit seconds
 }  // namespace
 
 CsvPoseLog CsvPoseLog::read(const std::string& path) {
-  csv_rows::CsvRows rows(path, {{"time", "x", "y", "yaw"}});
+  CsvRows rows(path, {{"time", "x", "y", "yaw"}});
   CsvPoseLog log;
   log.path_ = path;
   std::vector<std::string> f;
@@ -31,4 +31,4 @@ CsvPoseLog CsvPoseLog::read(const std::string& path) {
   return log;
 }
 
-}  // namespace rfid_sensor_model
+}  // namespace rfid_core

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace rfid_sensor_model {
+namespace rfid_core {
 
 struct CsvPose {
   double stamp = 0.0;
@@ -28,4 +28,4 @@ class CsvPoseLog {
   std::vector<CsvPose> poses_;
 };
 
-}  // namespace rfid_sensor_model
+}  // namespace rfid_core

@@ -1,5 +1,4 @@
-// Internal to the rfid_sensor_model library: the line-level rules shared by the CSV loaders (CsvReadLog,
-// CsvPoseLog), so that both formats refuse the same things the same way, with "<file>:<line>: <problem>".
+// The line-level rules shared by the CSV loaders (rfid_sensor_model's CsvReadLog, CsvPoseLog), so that both formats refuse the same things the same way, with "<file>:<line>: <problem>".
 // Rules: comma-separated, spaces around a field ignored, '\r' line ends accepted, blank lines and lines
 // starting with '#' skipped, an optional header row (the first data line whose first field is not a
 // number) that must name exactly the expected columns.
@@ -9,8 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace rfid_sensor_model {
-namespace csv_rows {
+namespace rfid_core {
 
 class CsvRows {
  public:
@@ -40,5 +38,4 @@ class CsvRows {
   bool header_ = false;
 };
 
-}  // namespace csv_rows
-}  // namespace rfid_sensor_model
+}  // namespace rfid_core

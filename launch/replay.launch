@@ -25,7 +25,7 @@
   <arg name="compact" default="true"/>
   <arg name="map_file" default=""/>
   <arg name="fingerprint_model" default="$(find rfid_sensor_model)/models/vorst_corridor_fingerprint.yaml"/>
-  <arg name="particles" default="1000"/>
+  <arg name="particles" default=""/>  <!-- trajectory: "" = the config's 1000 -->
   <arg name="floor_map" default="$(find rfid_floor_localizer)/config/navifloor_floor.yaml"/>
   <arg name="odometry_wait" default=""/>  <!-- trajectory: "" = the config's 2 s -->
   <arg name="reorder_delay" default=""/>  <!-- floor: "" = the config's 0.1 s -->

@@ -27,15 +27,15 @@
   <arg name="antenna_b_frame" default="rfid_antenna_top"/>
   <arg name="antenna_b_pose" default="0.1 0.25 1.45 1.5708 0 0"/>
   <!-- adapter (reader_format:=mercury) -->
-  <arg name="adapter_window" default="0.5"/>  <!-- s: reads within one window form one round -->
+  <arg name="adapter_window" default=""/>  <!-- s: reads within one window form one round; "": config/inventory_adapter.yaml's (0.5) -->
   <arg name="adapter_antenna_frames" default="[$(arg antenna_a_frame)]"/>  <!-- by the string's antenna index -->
 
   <!-- llrp (reader:=llrp): rfid_llrp's driver on the reader at host:llrp_port -->
   <arg name="host" default=""/>
-  <arg name="llrp_port" default="5084"/>
+  <arg name="llrp_port" default=""/>  <!-- "": config/llrp_reader.yaml's (5084) -->
   <arg name="llrp_antenna_ports" default="[1, 2]"/>  <!-- reader ports of antenna_a_frame, antenna_b_frame -->
-  <arg name="llrp_tx_power" default="0.0"/>          <!-- dBm; 0: the reader's highest -->
-  <arg name="llrp_round_duration" default="0.5"/>    <!-- s per round (one AISpec over both antennas) -->
+  <arg name="llrp_tx_power" default=""/>          <!-- dBm; 0: the reader's highest; "": the config's (0) -->
+  <arg name="llrp_round_duration" default=""/>    <!-- s per round (one AISpec over both antennas); "": the config's (0.5) -->
   <arg name="llrp_impinj_extensions" default="auto"/>
 
   <arg name="check" value="$(eval reader in ['inventory', 'mercury', 'llrp'] or arg('reader_must_be_inventory_mercury_or_llrp'))"/>
@@ -54,7 +54,7 @@
       <param name="input_topic" value="$(arg reader_topic)"/>
       <param name="output_topic" value="/rfid/inventory"/>
       <param name="base_frame" value="$(arg base_frame)"/>
-      <param name="window" value="$(arg adapter_window)"/>
+      <param if="$(eval adapter_window != '')" name="window" value="$(arg adapter_window)"/>
       <rosparam param="antenna_frames" subst_value="true">$(arg adapter_antenna_frames)</rosparam>
     </node>
   </group>

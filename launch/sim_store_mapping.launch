@@ -12,11 +12,11 @@
   <arg name="speed" default="1"/>
   <arg name="model_file" default="$(find rfid_sensor_model)/models/liu_3d_combined.yaml"/>
   <arg name="map_dir" default=""/>  <!-- "": no map files; else map_dir/shard_<i>.yaml (autosave, resume) -->
-  <arg name="autosave_period" default="30.0"/>
+  <arg name="autosave_period" default=""/>  <!-- "": config/tag_mapper.yaml's (30 s) -->
   <arg name="respawn" default="$(eval map_dir != '')"/>  <!-- a killed shard restarts and resumes its file -->
-  <arg name="threads" default="1"/>
+  <arg name="threads" default=""/>  <!-- "": config/tag_mapper.yaml's (1) -->
   <arg name="zones_file" default="$(find rfid_sim_reader)/worlds/store.zones.yaml"/>
-  <arg name="stale_after" default="600.0"/>
+  <arg name="stale_after" default=""/>  <!-- "": config/tag_map_merger.yaml's (600 s) -->
   <arg name="machines_file" default=""/>  <!-- a launch file with the <machine> tags of the shards -->
   <arg name="machine_prefix" default=""/>  <!-- shard i runs on machine "<machine_prefix><i>" -->
   <arg name="rviz" default="false"/>
@@ -43,7 +43,7 @@
     <rosparam command="load" file="$(find rfid_tag_mapper)/config/tag_map_merger.yaml"/>
     <param name="shards" value="$(arg shards)"/>
     <param name="zones_file" value="$(arg zones_file)"/>
-    <param name="stale_after" value="$(arg stale_after)"/>
+    <param if="$(eval stale_after != '')" name="stale_after" value="$(arg stale_after)"/>
   </node>
   <include file="$(dirname)/include/paths.xml"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/rviz/store_mapping.rviz"/>

@@ -10,7 +10,7 @@
   <arg name="world" default=""/>
   <arg name="seed" default="1"/>
   <arg name="model" default="$(find rfid_sensor_model)/models/vorst_corridor_fingerprint.yaml"/>
-  <arg name="particles" default="1000"/>
+  <arg name="particles" default=""/>  <!-- "": config/trajectory_pf.yaml's (1000) -->
 
   <include file="$(dirname)/include/sim_clock.xml">
     <arg name="speed" value="$(arg speed)"/>

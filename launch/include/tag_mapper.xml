@@ -5,7 +5,7 @@
   <arg name="seed" default="0"/>
   <arg name="map_file" default=""/>
   <arg name="compact" default="true"/>
-  <arg name="threads" default="1"/>
+  <arg name="threads" default=""/>  <!-- "": config/tag_mapper.yaml's (1) -->
   <arg name="publish_rate" default="1.0"/>
   <arg name="base_frame" default="base_link"/>
   <arg name="map_frame" default="map"/>
@@ -21,7 +21,7 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="map_file" value="$(arg map_file)"/>
     <param name="compact/enabled" value="$(arg compact)"/>
-    <param name="threads" value="$(arg threads)"/>
+    <param if="$(eval threads != '')" name="threads" value="$(arg threads)"/>
     <param name="publish_rate" value="$(arg publish_rate)"/>
     <param name="base_frame" value="$(arg base_frame)"/>
     <param name="map_frame" value="$(arg map_frame)"/>

@@ -8,9 +8,9 @@
   <arg name="model_file"/>
   <arg name="seed" default="0"/>
   <arg name="map_dir" default=""/>
-  <arg name="autosave_period" default="30.0"/>
+  <arg name="autosave_period" default=""/>  <!-- "": the config's -->
   <arg name="respawn" default="false"/>
-  <arg name="threads" default="1"/>
+  <arg name="threads" default=""/>  <!-- "": the config's -->
   <arg name="machine_prefix" default=""/>
   <arg name="map_file" value="$(eval '' if map_dir == '' else map_dir + '/shard_' + str(index) + '.yaml')"/>
   <arg name="node_name" value="rfid_tag_mapper_shard_$(arg index)"/>
@@ -24,8 +24,8 @@
       <param name="shard_count" value="$(arg shards)"/>
       <param name="shard_index" value="$(arg index)"/>
       <param name="map_file" value="$(arg map_file)"/>
-      <param name="autosave_period" value="$(arg autosave_period)"/>
-      <param name="threads" value="$(arg threads)"/>
+      <param if="$(eval autosave_period != '')" name="autosave_period" value="$(arg autosave_period)"/>
+      <param if="$(eval threads != '')" name="threads" value="$(arg threads)"/>
       <remap from="rfid/tag_map" to="rfid/shard_$(arg index)/tag_map"/>
       <remap from="rfid/tag_markers" to="rfid/shard_$(arg index)/tag_markers"/>
       <remap from="rfid/tag_particles" to="rfid/shard_$(arg index)/tag_particles"/>
@@ -41,8 +41,8 @@
       <param name="shard_count" value="$(arg shards)"/>
       <param name="shard_index" value="$(arg index)"/>
       <param name="map_file" value="$(arg map_file)"/>
-      <param name="autosave_period" value="$(arg autosave_period)"/>
-      <param name="threads" value="$(arg threads)"/>
+      <param if="$(eval autosave_period != '')" name="autosave_period" value="$(arg autosave_period)"/>
+      <param if="$(eval threads != '')" name="threads" value="$(arg threads)"/>
       <remap from="rfid/tag_map" to="rfid/shard_$(arg index)/tag_map"/>
       <remap from="rfid/tag_markers" to="rfid/shard_$(arg index)/tag_markers"/>
       <remap from="rfid/tag_particles" to="rfid/shard_$(arg index)/tag_particles"/>

@@ -4,7 +4,7 @@
        first ground-truth pose, so that rviz draws the estimate where the robot started. -->
   <arg name="model" default="$(find rfid_sensor_model)/models/vorst_corridor_fingerprint.yaml"/>
   <arg name="seed" default="1"/>
-  <arg name="particles" default="1000"/>
+  <arg name="particles" default=""/>  <!-- "": config/trajectory_pf.yaml's (1000) -->
   <arg name="map_frame" default="odom_origin"/>
   <!-- "" keeps config/trajectory_pf.yaml's odometry_wait (2 s of stamp time) -->
   <arg name="odometry_wait" default=""/>
@@ -12,7 +12,7 @@
     <rosparam command="load" file="$(find rfid_trajectory_pf)/config/trajectory_pf.yaml"/>
     <param name="model" value="$(arg model)"/>
     <param name="seed" value="$(arg seed)"/>
-    <param name="particles" value="$(arg particles)"/>
+    <param if="$(eval particles != '')" name="particles" value="$(arg particles)"/>
     <param name="map_frame" value="$(arg map_frame)"/>
     <param name="publish_tf" value="false"/>
     <param if="$(eval odometry_wait != '')" name="odometry_wait" value="$(arg odometry_wait)" type="double"/>

@@ -29,6 +29,7 @@ add_library(rfid_tag_mapper
   src/TagMapExport.cpp
   src/TagMapFile.cpp
   src/TagMapMerger.cpp
+  src/TagMapMergerConfig.cpp
   src/TagMapper.cpp
   src/TagMapperParameters.cpp
   src/TagMapperPipeline.cpp
@@ -81,12 +82,13 @@ if(CATKIN_ENABLE_TESTING)
     test/test_tag_filter.cpp
     test/test_tag_map_file.cpp
     test/test_tag_map_merger.cpp
+    test/test_tag_map_merger_config.cpp
     test/test_tag_mapper.cpp
     test/test_tag_mapper_parameters.cpp
     test/test_tag_mapper_pipeline.cpp
   )
   target_link_libraries(test_rfid_tag_mapper_core rfid_tag_mapper gtest_main)
-  # The parameter test reads config/tag_mapper.yaml from the source tree.
+  # The parameter tests read config/tag_mapper.yaml and config/tag_map_merger.yaml from the source tree.
   target_compile_definitions(test_rfid_tag_mapper_core PRIVATE RFID_TAG_MAPPER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endif()
 

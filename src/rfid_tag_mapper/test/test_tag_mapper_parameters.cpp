@@ -1,15 +1,18 @@
 // The parameter table is the one place of every default and range: config/tag_mapper.yaml (which the node
-// loads and from which scripts/param_tables.py writes the README) must hold exactly the table's keys with its
-// defaults, and its comments the table's ranges; the core's own checks must accept the whole table range.
+// loads, written by scripts/param_tables.py from the table) must hold exactly the table's keys with its
+// defaults; the core's own checks must accept the whole table range; a bad value is refused naming it.
 #include <gtest/gtest.h>
 
 #include <yaml-cpp/yaml.h>
 
-#include <cmath>
+#include <rfid_core/CommandLine.h>
+#include <rfid_core/ConfigError.h>
+#include <rfid_core/TestParameterTable.h>
+
 #include <fstream>
-#include <regex>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "rfid_tag_mapper/TagMapperParameters.h"
 
@@ -19,18 +22,11 @@ namespace {
 
 const std::string kConfig = std::string(RFID_TAG_MAPPER_SOURCE_DIR) + "/config/tag_mapper.yaml";
 
-YAML::Node nodeOf(const YAML::Node& root, const std::string& name) {
-  const auto dot = name.find('.');
-  if (dot == std::string::npos) return root[name];
-  const YAML::Node parent = root[name.substr(0, dot)];
-  return parent ? parent[name.substr(dot + 1)] : YAML::Node();
-}
-
 void collectLeaves(const YAML::Node& map, const std::string& prefix, std::set<std::string>& out) {
   for (const auto& kv : map) {
     const std::string key = prefix + kv.first.Scalar();
     if (kv.second.IsMap()) {
-      collectLeaves(kv.second, key + ".", out);
+      collectLeaves(kv.second, key + "/", out);
     } else {
       out.insert(key);
     }
@@ -44,119 +40,90 @@ std::string tempFile(const std::string& text) {
   return path;
 }
 
+// The table's flags as map_tags declares and applies them.
+void applyFlags(TagMapperParameters& p, std::vector<std::string> args) {
+  const rfid_core::ParameterTable table = p.table();
+  rfid_core::CommandLine cl("test", "");
+  table.declareFlags(cl);
+  args.insert(args.begin(), "test");
+  std::vector<const char*> argv;
+  for (const auto& a : args) argv.push_back(a.c_str());
+  ASSERT_TRUE(cl.parse(static_cast<int>(argv.size()), argv.data()));
+  table.applyFlags(cl);
+}
+
+// [lo, hi] of a numeric entry's range text.
+std::pair<std::string, std::string> bounds(const rfid_core::ParameterEntry& e) {
+  const auto comma = e.range.find(", ");
+  return {e.range.substr(1, comma - 1), e.range.substr(comma + 2, e.range.size() - comma - 3)};
+}
+
 }  // namespace
 
 TEST(TagMapperParameters, ConfigFileHoldsTheTablesKeysAndDefaults) {
-  const YAML::Node root = YAML::LoadFile(kConfig);
+  TagMapperParameters loaded;
+  loadTagMapperParameters(kConfig, loaded);
+  TagMapperParameters d;
+  const rfid_core::ParameterTable defaults = d.table();
+  rfid_core_test::expectValuesAreDefaults(loaded.table(), defaults);
+  EXPECT_TRUE(loaded.outputs.model_file.empty());  // the model is per robot, not a default
   std::set<std::string> table_names, yaml_names;
-  collectLeaves(root, "", yaml_names);
-  for (const auto& e : tagMapperParameterTable()) {
-    table_names.insert(e.name);
-    const YAML::Node n = nodeOf(root, e.name);
-    ASSERT_TRUE(n) << e.name << " is in the table but not in " << kConfig;
-    const ParameterValue d = e.defaultValue();
-    switch (e.type) {
-      case ParameterType::kDouble: EXPECT_EQ(n.as<double>(), std::get<double>(d)) << e.name; break;
-      case ParameterType::kInt: EXPECT_EQ(n.as<long long>(), std::get<long long>(d)) << e.name; break;
-      case ParameterType::kBool: EXPECT_EQ(n.as<bool>(), std::get<bool>(d)) << e.name; break;
-      case ParameterType::kChoice:
-      case ParameterType::kString: EXPECT_EQ(n.as<std::string>(), std::get<std::string>(d)) << e.name; break;
-      case ParameterType::kStringList: EXPECT_EQ(n.as<std::vector<std::string>>(), std::get<std::vector<std::string>>(d)) << e.name; break;
-    }
+  collectLeaves(YAML::LoadFile(kConfig), "", yaml_names);
+  for (const auto& e : defaults.entries()) {
+    if (e.name != "model_file") table_names.insert(e.name);  // commented out: per robot
   }
   EXPECT_EQ(yaml_names, table_names);
-}
-
-TEST(TagMapperParameters, ConfigCommentsStateTheTablesRangesOnly) {
-  // A numeric range in a comment ("[0, 10]", "(0, 1]") is the table's range of that key, written once, and no
-  // other comment line writes one (the README table is generated from these comments).
-  const std::regex range(R"([\[(]\s*-?[0-9][0-9.e+-]*\s*,\s*-?[0-9][0-9.e+-]*\s*[\])])");
-  const std::regex key_line(R"(^(\s*)([A-Za-z_][A-Za-z0-9_]*):([^#]*)(#(.*))?$)");
-  std::ifstream in(kConfig);
-  std::string line, parent;
-  std::set<std::string> ranged;
-  while (std::getline(in, line)) {
-    std::smatch m;
-    std::string name, comment;
-    if (std::regex_match(line, m, key_line)) {
-      const bool nested = !m[1].str().empty();
-      std::string value = m[3].str();
-      value.erase(0, value.find_first_not_of(' '));
-      if (!nested && value.empty()) {
-        parent = m[2].str();
-        continue;
-      }
-      name = nested ? parent + "." + m[2].str() : m[2].str();
-      comment = m[5].str();
-    } else {
-      const auto hash = line.find('#');
-      comment = hash == std::string::npos ? "" : line.substr(hash);
-    }
-    std::vector<std::string> found;
-    for (auto it = std::sregex_iterator(comment.begin(), comment.end(), range); it != std::sregex_iterator(); ++it) {
-      found.push_back(it->str());
-    }
-    const ParameterEntry* e = name.empty() ? nullptr : findTagMapperParameter(name);
-    if (e != nullptr && (e->type == ParameterType::kDouble || e->type == ParameterType::kInt)) {
-      ASSERT_EQ(found.size(), 1u) << name << ": its comment must start with the table's range " << e->rangeText()
-                                  << ": " << line;
-      EXPECT_EQ(found[0], e->rangeText()) << name << ": " << line;
-      EXPECT_EQ(comment.find_first_not_of(' '), comment.find(found[0])) << name << ": the range comes first: " << line;
-      ranged.insert(name);
-    } else {
-      EXPECT_TRUE(found.empty()) << "a range outside the table: " << line;
-    }
-  }
-  for (const auto& e : tagMapperParameterTable()) {
-    if (e.type == ParameterType::kDouble || e.type == ParameterType::kInt) {
-      EXPECT_EQ(ranged.count(e.name), 1u) << e.name;
-    }
-  }
-}
-
-TEST(TagMapperParameters, LoadingTheConfigGivesTheDefaults) {
-  TagMapperParameters p;
-  std::set<std::string> given;
-  loadTagMapperParameters(kConfig, p, &given);
-  EXPECT_EQ(given.size(), tagMapperParameterTable().size());
-  for (const auto& e : tagMapperParameterTable()) EXPECT_EQ(e.get(p), e.defaultValue()) << e.name;
+  EXPECT_NO_THROW(loaded.validate());
 }
 
 TEST(TagMapperParameters, NodeDefaultsForTheDisputedValues) {
   // Issue 19: the core, node and twin disagreed on these; the node's values (what users ran) hold everywhere.
-  const TagMapperParameters p;
+  TagMapperParameters p;
   EXPECT_TRUE(p.mapper.filter.compact_enabled);
   EXPECT_EQ(p.mapper.batch_rounds, 1);
   EXPECT_EQ(p.mapper.threads, 1);
-  EXPECT_EQ(findTagMapperParameter("likelihood_exponent")->rangeText(), "[0.001, 1]");
-  EXPECT_EQ(findTagMapperParameter("kld.delta")->rangeText(), "[1e-09, 0.5]");
+  const rfid_core::ParameterTable t = p.table();
+  EXPECT_EQ(t.find("likelihood_exponent")->range, "[0.001, 1]");
+  EXPECT_EQ(t.find("kld/delta")->range, "[1e-09, 0.5]");
   EXPECT_NO_THROW(p.validate());
+}
+
+TEST(TagMapperParameters, FlagNamesAreDistinct) {
+  // map_tags declares one flag per entry (ParameterTable::flagName): two names may not share one.
+  TagMapperParameters p;
+  const rfid_core::ParameterTable table = p.table();
+  std::set<std::string> flags;
+  for (const auto& e : table.entries()) EXPECT_TRUE(flags.insert(rfid_core::ParameterTable::flagName(e.name)).second) << e.name;
 }
 
 TEST(TagMapperParameters, CoreChecksAcceptTheWholeTableRange) {
   // validate() writes the ranges once (the table); the core structs' own checks may only be looser, so a value
   // the table allows never fails later in a constructor. Each numeric parameter at its min and at its max:
-  for (const auto& e : tagMapperParameterTable()) {
-    if (e.type != ParameterType::kDouble && e.type != ParameterType::kInt) continue;
-    for (const double bound : {e.min, e.max}) {
+  TagMapperParameters d;
+  const rfid_core::ParameterTable defaults = d.table();
+  int checked = 0;
+  for (const auto& entry : defaults.entries()) {
+    if (entry.type != "real" && entry.type != "integer") continue;
+    const auto [lo, hi] = bounds(entry);
+    for (const std::string& bound : {lo, hi}) {
       TagMapperParameters p;
-      if (e.name == "z_min") p.mapper.filter.z_max = 100.0;            // keep z_max >= z_min
-      if (e.name == "z_max") p.mapper.filter.z_min = -100.0;
-      if (e.name == "rss_min") p.mapper.rss_max = 50.0;
-      if (e.name == "rss_max") p.mapper.rss_min = -200.0;
-      if (e.name == "shard_index") p.mapper.shard_count = 100000;
-      if (e.name == "z_levels" && bound == 1.0) continue;
-      if (e.name == "rss_min" && bound == 50.0) continue;            // needs rss_max above it
-      if (e.name == "rss_max" && bound == -200.0) continue;
-      if (e.type == ParameterType::kDouble) {
-        e.set(p, ParameterValue(bound));
-      } else {
-        e.set(p, ParameterValue(static_cast<long long>(bound)));
-      }
-      EXPECT_NO_THROW(p.validate()) << e.name << " = " << bound;
-      EXPECT_NO_THROW(TagMapper mapper(p.mapper)) << e.name << " = " << bound;
+      if (entry.name == "z_min") p.mapper.filter.z_max = 100.0;  // keep z_max >= z_min
+      if (entry.name == "z_max") p.mapper.filter.z_min = -100.0;
+      if (entry.name == "rss_min") p.mapper.rss_max = 50.0;
+      if (entry.name == "rss_max") p.mapper.rss_min = -200.0;
+      if (entry.name == "shard_index") p.mapper.shard_count = 100000;
+      if (entry.name == "rss_min" && bound == "50") continue;  // needs rss_max above it
+      if (entry.name == "rss_max" && bound == "-200") continue;
+      const rfid_core::ParameterTable t = p.table();
+      EXPECT_NO_THROW(t.find(entry.name)->set(YAML::Node(bound), [&](const std::string& problem) {
+        throw std::invalid_argument(entry.name + ": " + problem);
+      })) << entry.name << " = " << bound;
+      EXPECT_NO_THROW(p.validate()) << entry.name << " = " << bound;
+      EXPECT_NO_THROW(TagMapper mapper(p.mapper)) << entry.name << " = " << bound;
+      ++checked;
     }
   }
+  EXPECT_EQ(checked, 112);  // 57 numeric parameters, two bounds each, two skipped
 }
 
 TEST(TagMapperParameters, OutOfRangeNamesTheParameterAndItsRange) {
@@ -164,10 +131,10 @@ TEST(TagMapperParameters, OutOfRangeNamesTheParameterAndItsRange) {
   p.mapper.kld.delta = 0.7;
   try {
     p.validate();
-    FAIL() << "kld.delta 0.7 accepted";
-  } catch (const ParameterError& e) {
-    EXPECT_EQ(e.name(), "kld.delta");
-    EXPECT_EQ(e.detail(), "value 0.7 is outside the allowed range [1e-09, 0.5]");
+    FAIL() << "kld/delta 0.7 accepted";
+  } catch (const rfid_core::ParameterError& e) {
+    EXPECT_EQ(e.name(), "kld/delta");
+    EXPECT_EQ(e.problem().rfind("value 0.7 is outside the allowed range [1e-09, 0.5]", 0), 0u) << e.problem();
   }
   TagMapperParameters q;
   q.mapper.shard_count = 3;
@@ -175,61 +142,83 @@ TEST(TagMapperParameters, OutOfRangeNamesTheParameterAndItsRange) {
   try {
     q.validate();
     FAIL() << "shard_index 3 of 3 accepted";
-  } catch (const ParameterError& e) {
+  } catch (const rfid_core::ParameterError& e) {
     EXPECT_EQ(e.name(), "shard_index");
   }
   TagMapperParameters r;
-  r.pipeline.pose_source = "gps";
-  EXPECT_THROW(r.validate(), ParameterError);
+  r.mapper.filter.z_min = 2.0;
+  r.mapper.filter.z_max = 1.0;
+  try {
+    r.validate();
+    FAIL() << "z_max 1 below z_min 2 accepted";
+  } catch (const rfid_core::ParameterError& e) {
+    EXPECT_EQ(e.name(), "z_max");
+    EXPECT_EQ(e.problem(), "value 1 is below z_min = 2");
+  }
+  TagMapperParameters s;
+  s.pipeline.pose_source = "gps";
+  EXPECT_THROW(s.validate(), rfid_core::ParameterError);
+  TagMapperParameters u;
+  u.pipeline.map_frame = "";
+  EXPECT_THROW(u.validate(), rfid_core::ParameterError);
 }
 
 TEST(TagMapperParameters, FlagsParseEveryType) {
   TagMapperParameters p;
-  setTagMapperParameter(p, *findTagMapperParameter("kld.delta"), "0.02");
-  setTagMapperParameter(p, *findTagMapperParameter("particles"), "500");
-  setTagMapperParameter(p, *findTagMapperParameter("compact.enabled"), "off");
-  setTagMapperParameter(p, *findTagMapperParameter("dims"), "2");
-  setTagMapperParameter(p, *findTagMapperParameter("antennas"), "a,b");
+  applyFlags(p, {"--kld-delta", "0.02", "--particles", "500", "--compact-enabled", "off", "--dims", "2", "--antennas",
+                 "a,b", "--phase-period", "pi", "--seed", "7"});
   EXPECT_EQ(p.mapper.kld.delta, 0.02);
   EXPECT_EQ(p.mapper.filter.particles, 500);
   EXPECT_FALSE(p.mapper.filter.compact_enabled);
   EXPECT_EQ(p.mapper.filter.dims, FilterDims::k2D);
   EXPECT_EQ(p.mapper.antennas, (std::vector<std::string>{"a", "b"}));
-  EXPECT_THROW(setTagMapperParameter(p, *findTagMapperParameter("particles"), "5.5"), ParameterError);
-  EXPECT_THROW(setTagMapperParameter(p, *findTagMapperParameter("kld.delta"), "0.9"), ParameterError);
-  EXPECT_THROW(setTagMapperParameter(p, *findTagMapperParameter("dims"), "4"), ParameterError);
-  EXPECT_THROW(setTagMapperParameter(p, *findTagMapperParameter("kld.enabled"), "maybe"), ParameterError);
+  EXPECT_EQ(p.mapper.phase.track.period, M_PI);
+  EXPECT_EQ(p.mapper.seed, 7u);
+  EXPECT_THROW(applyFlags(p, {"--particles", "5.5"}), std::invalid_argument);
+  EXPECT_THROW(applyFlags(p, {"--kld-delta", "0.9"}), std::invalid_argument);
+  EXPECT_THROW(applyFlags(p, {"--dims", "4"}), std::invalid_argument);
+  EXPECT_THROW(applyFlags(p, {"--kld-enabled", "maybe"}), std::invalid_argument);
 }
 
 TEST(TagMapperParameters, ParticlesFollowDimsUnlessGiven) {
   TagMapperParameters p;
-  p.mapper.filter.dims = FilterDims::k2D;
-  applyDependentDefaults(p, {"dims"});
+  loadTagMapperParameters(tempFile("dims: '2'\n"), p);
   EXPECT_EQ(p.mapper.filter.particles, 1000);
   TagMapperParameters q;
-  q.mapper.filter.dims = FilterDims::k2D;
-  q.mapper.filter.particles = 13000;
-  applyDependentDefaults(q, {"dims", "particles"});
+  loadTagMapperParameters(tempFile("dims: '2'\nparticles: 13000\n"), q);
   EXPECT_EQ(q.mapper.filter.particles, 13000);
+  // Across sources: a later source's dims keeps an earlier source's particles, and the other way round.
+  TagMapperParameters r;
+  loadTagMapperParameters(tempFile("particles: 5000\n"), r);
+  applyFlags(r, {"--dims", "2"});
+  EXPECT_EQ(r.mapper.filter.particles, 5000);
+  TagMapperParameters s;
+  loadTagMapperParameters(tempFile("dims: '2'\n"), s);
+  applyFlags(s, {"--particles", "300"});
+  EXPECT_EQ(s.mapper.filter.particles, 300);
+  TagMapperParameters t;
+  applyFlags(t, {"--dims", "3"});
+  EXPECT_EQ(t.mapper.filter.particles, 13000);
 }
 
 TEST(TagMapperParameters, FileRefusesUnknownKeysAndBadValues) {
   TagMapperParameters p;
-  EXPECT_THROW(loadTagMapperParameters(tempFile("kld:\n  delat: 0.1\n"), p), std::runtime_error);
-  EXPECT_THROW(loadTagMapperParameters(tempFile("particels: 10\n"), p), std::runtime_error);
-  EXPECT_THROW(loadTagMapperParameters(tempFile("particles: 2.5\n"), p), std::runtime_error);
-  EXPECT_THROW(loadTagMapperParameters(tempFile("kld:\n  delta: 0.9\n"), p), std::runtime_error);
-  std::set<std::string> given;
-  loadTagMapperParameters(tempFile("kld:\n  delta: 0.1\npose_source: amcl\nantennas: [x]\n"), p, &given);
-  EXPECT_EQ(p.mapper.kld.delta, 0.1);
-  EXPECT_EQ(p.pipeline.pose_source, "amcl");
-  EXPECT_EQ(p.mapper.antennas, std::vector<std::string>{"x"});
-  EXPECT_EQ(given, (std::set<std::string>{"kld.delta", "pose_source", "antennas"}));
+  EXPECT_THROW(loadTagMapperParameters(tempFile("kld:\n  delat: 0.1\n"), p), rfid_core::ConfigError);
+  EXPECT_THROW(loadTagMapperParameters(tempFile("particels: 10\n"), p), rfid_core::ConfigError);
+  EXPECT_THROW(loadTagMapperParameters(tempFile("particles: 2.5\n"), p), rfid_core::ConfigError);
+  EXPECT_THROW(loadTagMapperParameters(tempFile("kld:\n  delta: 0.9\n"), p), rfid_core::ConfigError);
+  TagMapperParameters q;
+  loadTagMapperParameters(tempFile("kld:\n  delta: 0.1\npose_source: amcl\nantennas: [x]\n"), q);
+  EXPECT_EQ(q.mapper.kld.delta, 0.1);
+  EXPECT_EQ(q.pipeline.pose_source, "amcl");
+  EXPECT_EQ(q.mapper.antennas, std::vector<std::string>{"x"});
   try {
-    loadTagMapperParameters(tempFile("tf_wait: 0.5\nkld:\n  delta: 0.9\n"), p);
-  } catch (const std::runtime_error& e) {
+    loadTagMapperParameters(tempFile("tf_wait: 0.5\nkld:\n  delta: 0.9\n"), q);
+    FAIL() << "kld/delta 0.9 accepted";
+  } catch (const rfid_core::ConfigError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find(":3:"), std::string::npos) << what;  // the line of the bad value
+    EXPECT_NE(what.find("'kld/delta'"), std::string::npos) << what;
     EXPECT_NE(what.find("[1e-09, 0.5]"), std::string::npos) << what;
   }
 }

@@ -24,7 +24,7 @@ struct KldParams {
   double epsilon = 0.01;   // KL error bound
   double bin_size = 0.5;   // m, edge of the cubic bins that count the support
   int k_min = 1000;        // never keep fewer particles (if the set has them)
-  long long n_max = 300000;  // never draw more than this
+  int n_max = 300000;      // never draw more than this
   void validate() const;   // throws std::invalid_argument naming the parameter and its range
 };
 

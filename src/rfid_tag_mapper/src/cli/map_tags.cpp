@@ -4,9 +4,10 @@
 // pose_source amcl, /amcl_pose and /odom into the same AMCL∘odometry composition; a round is processed
 // when the node would process it (its poses are there, or the clock is tf_wait past it). Antenna poses come
 // from the bag's tf (the whole bag, so pose_source tf never waits).
-//   map_tags --bag run.bag --model model.yaml --out map.yaml [--config config/tag_mapper.yaml]
-//            [--<parameter> <value> ...]   every parameter of config/tag_mapper.yaml, '.' for nested keys
-//            (--kld.delta 0.02); --help lists all. Flags override --config, which overrides the defaults.
+//   map_tags --bag run.bag --model-file model.yaml --out map.yaml [--config config/tag_mapper.yaml]
+//            [--<parameter> <value> ...]   every parameter of the node's table, '/' and '_' written as '-'
+//            (--kld-delta 0.02); --help lists all. Flags override --config, which overrides the defaults.
+//            The names used before (--kld.delta, --tf_wait, --model, --kld, --negative, ...) still work.
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sys/resource.h>
@@ -14,12 +15,13 @@
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <nav_msgs/Odometry.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <cstdio>
 #include <iostream>
 #include <map>
-#include <set>
+#include <vector>
 #include <sstream>
 #include <string>
 
@@ -49,23 +51,42 @@ double cpuSeconds() {
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
-// The names map_tags had before it read the parameter table (scripts use them); each sets the parameter.
+// Flag names map_tags accepted before the table's --kld-delta form (scripts and tests use them): a table
+// name as written ('_', '.' or '/': --tf_wait, --kld.delta) and the short names below.
 const std::map<std::string, std::string>& oldFlagNames() {
   static const std::map<std::string, std::string> names{
-      {"model", "model_file"}, {"kld", "kld.enabled"}, {"kld-epsilon", "kld.epsilon"}, {"kld-kmin", "kld.k_min"},
-      {"kld-bin", "kld.bin_size"}, {"negative", "negative_information"}, {"z-min", "z_min"}, {"z-max", "z_max"},
-      {"z-levels", "z_levels"}, {"fixed-height", "fixed_height"}, {"init-range", "init_range"},
-      {"exponent", "likelihood_exponent"}, {"decorrelation-length", "decorrelation_length"},
-      {"decorrelation-angle", "decorrelation_angle"}, {"spread-floor", "spread_floor"}, {"moved-after", "moved.after"},
-      {"moved-p-detect", "moved.p_detect"}, {"min-update-distance", "min_update_distance"}, {"compact", "compact.enabled"},
-      {"map-frame", "map_frame"}, {"base-frame", "base_frame"}, {"shard-count", "shard_count"}, {"shard-index", "shard_index"},
-      {"phase-period", "phase.period"}, {"phase-max-baseline-time", "phase.max_baseline_time"},
-      {"phase-min-baseline", "phase.min_baseline"}, {"phase-noise", "phase.noise"}, {"phase-position-sd", "phase.position_sd"},
-      {"phase-baseline-sd", "phase.baseline_sd"}, {"phase-outlier", "phase.outlier_probability"},
-      {"phase-weight", "phase.weight"}, {"phase-spread-floor", "phase.spread_floor"},
-      {"phase-resample-ess", "phase.resample_ess"}, {"phase-gate-sd", "phase.gate_sd"},
-      {"phase-roughening", "phase.roughening"}, {"odom-frame", "odom_frame"}};
+      {"model", "model_file"},       {"kld", "kld/enabled"},        {"kld-kmin", "kld/k_min"},
+      {"kld-bin", "kld/bin_size"},   {"negative", "negative_information"}, {"exponent", "likelihood_exponent"},
+      {"compact", "compact/enabled"}, {"phase-outlier", "phase/outlier_probability"}};
   return names;
+}
+
+// argv with every old flag name replaced by the table's flag, and an empty value of a text parameter
+// written as YAML's '' (ParameterTable::applyFlags reads a flag's value as YAML, where "" is null).
+std::vector<std::string> withTableFlagNames(int argc, char** argv, const rfid_core::ParameterTable& table) {
+  std::vector<std::string> args(argv, argv + argc);
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    if (args[i].rfind("--", 0) != 0) continue;
+    std::string name = args[i].substr(2), value;
+    const auto eq = name.find('=');
+    if (eq != std::string::npos) {
+      value = name.substr(eq);
+      name = name.substr(0, eq);
+    }
+    const auto old = oldFlagNames().find(name);
+    if (old != oldFlagNames().end()) name = old->second;
+    std::replace(name.begin(), name.end(), '.', '/');
+    const std::string flag = rfid_core::ParameterTable::flagName(name);
+    const rfid_core::ParameterEntry* entry = nullptr;
+    for (const auto& e : table.entries()) {
+      if (rfid_core::ParameterTable::flagName(e.name) == flag) entry = &e;
+    }
+    if (entry == nullptr) continue;
+    args[i] = "--" + flag + value;
+    if (entry->type == "text" && eq == std::string::npos && i + 1 < args.size() && args[i + 1].empty()) args[i + 1] = "''";
+    if (entry->type == "text" && value == "=") args[i] = "--" + flag + "=''";
+  }
+  return args;
 }
 
 }  // namespace
@@ -75,15 +96,10 @@ int main(int argc, char** argv) {
   cl.option("bag", "bag with /rfid/inventory, /tf, /tf_static (and /amcl_pose, /odom for pose_source amcl)", "", true);
   cl.option("out", "tag map YAML to write", "", true);
   cl.option("config", "parameters YAML with the node's keys (config/tag_mapper.yaml); flags override it");
-  for (const auto& e : tagMapperParameterTable()) {
-    std::string help = e.doc;
-    if (!e.unit.empty()) help += " (" + e.unit + ")";
-    const std::string range = e.rangeText();
-    if (!range.empty()) help += "; " + range;
-    help += "; default " + ParameterEntry::format(e.defaultValue());
-    cl.option(e.name, help);
-  }
-  for (const auto& kv : oldFlagNames()) cl.option(kv.first, "= --" + kv.second);
+  // Defaults, then the node's parameter file (--config), then single flags: the node's table throughout.
+  TagMapperParameters params;
+  const rfid_core::ParameterTable table = params.table();
+  table.declareFlags(cl);
   cl.option("truth", "TUM file with the true map -> base pose (<bag>.truth.tum): antenna poses from it and the "
             "bag's static base_frame -> antenna tf instead of the bag's localisation (an oracle for experiments)", "");
   cl.option("topic", "inventory topic", "/rfid/inventory");
@@ -92,31 +108,23 @@ int main(int argc, char** argv) {
   cl.option("odom-topic", "odometry topic (pose_source amcl)", "/odom");
   cl.flag("stats", "print one line of key=value statistics to stdout");
   try {
-    if (!cl.parse(argc, argv)) {
+    const std::vector<std::string> args = withTableFlagNames(argc, argv, table);
+    std::vector<const char*> arg_pointers;
+    for (const auto& a : args) arg_pointers.push_back(a.c_str());
+    if (!cl.parse(static_cast<int>(arg_pointers.size()), arg_pointers.data())) {
       std::cout << cl.help();
       return 0;
     }
-    TagMapperParameters params;
-    std::set<std::string> given;
-    if (cl.given("config")) loadTagMapperParameters(cl.get("config"), params, &given);
-    const auto set = [&](const std::string& flag, const std::string& name) {
-      if (!cl.given(flag)) return;
-      try {
-        setTagMapperParameter(params, *findTagMapperParameter(name), cl.get(flag));
-      } catch (const ParameterError& e) {
-        throw rfid_core::CommandLineError("--" + flag + ": " + e.detail());
-      }
-      given.insert(name);
-    };
-    for (const auto& kv : oldFlagNames()) set(kv.first, kv.second);
-    for (const auto& e : tagMapperParameterTable()) set(e.name, e.name);
-    applyDependentDefaults(params, given);
+    if (cl.given("config")) loadTagMapperParameters(cl.get("config"), params);
     try {
+      table.applyFlags(cl);
       params.validate();
-    } catch (const ParameterError& e) {
-      throw rfid_core::CommandLineError("--" + e.name() + ": " + e.detail());
+    } catch (const rfid_core::ParameterError& e) {
+      throw rfid_core::CommandLineError("--" + rfid_core::ParameterTable::flagName(e.name()) + ": " + e.problem());
+    } catch (const std::invalid_argument& e) {
+      throw rfid_core::CommandLineError(e.what());
     }
-    if (params.outputs.model_file.empty()) throw rfid_core::CommandLineError("--model (model_file) is required");
+    if (params.outputs.model_file.empty()) throw rfid_core::CommandLineError("--model-file (or --model) is required");
     const bool stats_line = cl.given("stats");
     const auto get = [&](const std::string& k) { return cl.get(k); };
     const std::string topic = get("topic"), amcl_topic = get("amcl-topic"), odom_topic = get("odom-topic");

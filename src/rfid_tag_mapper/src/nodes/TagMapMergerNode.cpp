@@ -7,9 +7,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include <rfid_core/ros/ParamCheck.h>
+#include <rfid_core/ros/ParameterReading.h>
 
 #include "rfid_tag_mapper/TagMapExport.h"
+#include "rfid_tag_mapper/TagMapMergerConfig.h"
 #include "TagMapMessages.h"
 
 namespace rfid_tag_mapper {
@@ -26,24 +27,21 @@ std::string shardTopic(std::string format, int index) {
 
 TagMapMergerNode::TagMapMergerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
     : nh_(nh), pnh_(pnh), tf_listener_(tf_buffer_) {
-  using rfid_core::readParam;
-  const int shards = readParam(pnh_, "shards", 1, 1, 1000);
-  const std::string topic_format = readParam<std::string>(pnh_, "shard_topic", "rfid/shard_{i}/tag_map");
-  if (shards > 1 && topic_format.find("{i}") == std::string::npos) {
-    rfid_core::failParam(pnh_, "shard_topic", "must contain {i} (the shard index) when shards > 1");
-  }
-  map_frame_ = readParam<std::string>(pnh_, "map_frame", "map");
-  if (map_frame_.empty()) rfid_core::failParam(pnh_, "map_frame", "must not be empty");
-  const double publish_rate = readParam(pnh_, "publish_rate", 1.0, 0.01, 100.0);
-  const std::string zones_file = readParam<std::string>(pnh_, "zones_file", "");
-  stale_after_ = readParam(pnh_, "stale_after", 600.0, 0.0, 1e9);
-  marker_frame_ = readParam<std::string>(pnh_, "marker_frame", "base_link");
-  marker_nearest_ = readParam(pnh_, "marker_nearest", 200, 0, 100000);
-  marker_epcs_ = readParam(pnh_, "marker_epcs", std::vector<std::string>{});
-  marker_sigma_ = readParam(pnh_, "marker_sigma", 2.0, 0.1, 10.0);
-  sd_good_ = readParam(pnh_, "cloud_sd_good", 0.5, 0.0, 100.0);
-  sd_bad_ = readParam(pnh_, "cloud_sd_bad", 1.5, sd_good_ + 1e-3, 1000.0);
-  const double diagnostics_period = readParam(pnh_, "diagnostics_period", 1.0, 0.05, 60.0);
+  TagMapMergerConfig config;
+  rfid_core::readConfig(pnh_, config);  // a bad value stops the node naming it and its allowed range
+  const int shards = config.shards;
+  const std::string& topic_format = config.shard_topic;
+  map_frame_ = config.map_frame;
+  const double publish_rate = config.publish_rate;
+  const std::string& zones_file = config.zones_file;
+  stale_after_ = config.stale_after;
+  marker_frame_ = config.marker_frame;
+  marker_nearest_ = config.marker_nearest;
+  marker_epcs_ = config.marker_epcs;
+  marker_sigma_ = config.marker_sigma;
+  sd_good_ = config.cloud_sd_good;
+  sd_bad_ = config.cloud_sd_bad;
+  const double diagnostics_period = config.diagnostics_period;
   if (!zones_file.empty()) {
     try {
       zones_ = SiteZones::load(zones_file);

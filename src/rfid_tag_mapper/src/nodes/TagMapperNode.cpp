@@ -14,7 +14,7 @@
 
 #include <rfid_sensor_model/AntennaModelFile.h>
 #include <rfid_sensor_model/ros/InventoryConversion.h>
-#include <rfid_core/ros/ParamCheck.h>
+#include <rfid_core/ros/ParameterReading.h>
 
 #include "IsometryFromMsg.h"
 #include "rfid_tag_mapper/TagMapFile.h"
@@ -24,39 +24,11 @@ namespace rfid_tag_mapper {
 
 namespace {
 
-// Every parameter of the table from the private namespace ('/' for the table's '.'), typed as the table
-// says; a missing one keeps its default, a bad one stops the node naming it and its allowed range.
+// Every parameter of the table from the private namespace (rfid_core::readConfig: a missing one keeps its
+// default, a bad one stops the node naming it and its allowed range), then the cross checks of validate().
 TagMapperParameters readParameters(const ros::NodeHandle& pnh) {
-  using rfid_core::readParam;
   TagMapperParameters p;
-  std::set<std::string> given;
-  for (const auto& e : tagMapperParameterTable()) {
-    const std::string name = e.rosName();
-    if (!pnh.hasParam(name)) continue;
-    given.insert(e.name);
-    ParameterValue v;
-    switch (e.type) {
-      case ParameterType::kDouble: v = readParam<double>(pnh, name, 0.0); break;
-      case ParameterType::kInt: v = static_cast<long long>(readParam<int>(pnh, name, 0)); break;
-      case ParameterType::kBool: v = readParam<bool>(pnh, name, false); break;
-      case ParameterType::kChoice:
-      case ParameterType::kString: v = readParam<std::string>(pnh, name, ""); break;
-      case ParameterType::kStringList: v = readParam<std::vector<std::string>>(pnh, name, {}); break;
-    }
-    try {
-      checkTagMapperParameter(e, v);
-    } catch (const ParameterError& err) {
-      rfid_core::failParam(pnh, name, err.detail());
-    }
-    e.set(p, v);
-  }
-  applyDependentDefaults(p, given);
-  try {
-    p.validate();
-  } catch (const ParameterError& err) {
-    const ParameterEntry* e = findTagMapperParameter(err.name());
-    rfid_core::failParam(pnh, e != nullptr ? e->rosName() : err.name(), err.detail());
-  }
+  rfid_core::readConfig(pnh, p);
   if (p.outputs.model_file.empty()) rfid_core::failParam(pnh, "model_file", "is required (an antenna model YAML)");
   return p;
 }

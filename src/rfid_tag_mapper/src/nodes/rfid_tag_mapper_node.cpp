@@ -1,15 +1,15 @@
 #include <ros/ros.h>
 
+#include <rfid_core/ros/ParameterReading.h>
+
 #include "TagMapperNode.h"
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "rfid_tag_mapper");
-  try {
-    rfid_tag_mapper::TagMapperNode node{ros::NodeHandle(), ros::NodeHandle("~")};
+  rfid_tag_mapper::TagMapperParameters defaults;
+  if (rfid_core::printParametersIfAsked(argc, argv, defaults.table())) return 0;
+  return rfid_core::runNode(argc, argv, "rfid_tag_mapper", [](ros::NodeHandle& nh, ros::NodeHandle& pnh) {
+    rfid_tag_mapper::TagMapperNode node{nh, pnh};
     ros::spin();
-  } catch (const std::exception& e) {
-    ROS_FATAL_STREAM("rfid_tag_mapper: " << e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

@@ -99,6 +99,13 @@ if(CATKIN_ENABLE_TESTING AND RFID_BUILD_NODES)
   target_include_directories(test_tag_mapper_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   add_dependencies(test_tag_mapper_node rfid_tag_mapper_node ${catkin_EXPORTED_TARGETS})
   add_rostest(test/tag_mapper_node_amcl.test DEPENDENCIES test_tag_mapper_node)
+  # A bad parameter stops rfid_tag_mapper and tag_map_merger with exit code 2 naming it.
+  add_rostest_gtest(test_tag_mapper_params test/tag_mapper_params.test test/test_tag_mapper_params.cpp)
+  target_link_libraries(test_tag_mapper_params ${catkin_LIBRARIES})
+  target_include_directories(test_tag_mapper_params SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_compile_definitions(test_tag_mapper_params PRIVATE TAG_MAPPER="$<TARGET_FILE:rfid_tag_mapper_node>"
+    TAG_MAP_MERGER="$<TARGET_FILE:tag_map_merger>")
+  add_dependencies(test_tag_mapper_params rfid_tag_mapper_node tag_map_merger)
   # Reliability (Python tests; they read the node's memory, kill it, drive /clock): a 20,000 reads/s burst,
   # kill -9 during autosaves, sim time at 0 and jumping back, rosbag play --loop.
   add_rostest(test/tag_mapper_load.test DEPENDENCIES rfid_tag_mapper_node)

@@ -29,6 +29,7 @@ add_library(rfid_tag_mapper
   src/TagMapExport.cpp
   src/TagMapFile.cpp
   src/TagMapMerger.cpp
+  src/TagMapMergerConfig.cpp
   src/TagMapper.cpp
   src/TagMapperParameters.cpp
   src/TagMapperPipeline.cpp
@@ -81,12 +82,13 @@ if(CATKIN_ENABLE_TESTING)
     test/test_tag_filter.cpp
     test/test_tag_map_file.cpp
     test/test_tag_map_merger.cpp
+    test/test_tag_map_merger_config.cpp
     test/test_tag_mapper.cpp
     test/test_tag_mapper_parameters.cpp
     test/test_tag_mapper_pipeline.cpp
   )
   target_link_libraries(test_rfid_tag_mapper_core rfid_tag_mapper gtest_main)
-  # The parameter test reads config/tag_mapper.yaml from the source tree.
+  # The parameter tests read config/tag_mapper.yaml and config/tag_map_merger.yaml from the source tree.
   target_compile_definitions(test_rfid_tag_mapper_core PRIVATE RFID_TAG_MAPPER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endif()
 
@@ -97,6 +99,13 @@ if(CATKIN_ENABLE_TESTING AND RFID_BUILD_NODES)
   target_include_directories(test_tag_mapper_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   add_dependencies(test_tag_mapper_node rfid_tag_mapper_node ${catkin_EXPORTED_TARGETS})
   add_rostest(test/tag_mapper_node_amcl.test DEPENDENCIES test_tag_mapper_node)
+  # A bad parameter stops rfid_tag_mapper and tag_map_merger with exit code 2 naming it.
+  add_rostest_gtest(test_tag_mapper_params test/tag_mapper_params.test test/test_tag_mapper_params.cpp)
+  target_link_libraries(test_tag_mapper_params ${catkin_LIBRARIES})
+  target_include_directories(test_tag_mapper_params SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_compile_definitions(test_tag_mapper_params PRIVATE TAG_MAPPER="$<TARGET_FILE:rfid_tag_mapper_node>"
+    TAG_MAP_MERGER="$<TARGET_FILE:tag_map_merger>")
+  add_dependencies(test_tag_mapper_params rfid_tag_mapper_node tag_map_merger)
   # Reliability (Python tests; they read the node's memory, kill it, drive /clock): a 20,000 reads/s burst,
   # kill -9 during autosaves, sim time at 0 and jumping back, rosbag play --loop.
   add_rostest(test/tag_mapper_load.test DEPENDENCIES rfid_tag_mapper_node)

@@ -336,7 +336,8 @@ void ParameterTable::applyFlags(const CommandLine& command_line) const {
     if (!command_line.given(flag)) continue;
     YAML::Node value;
     try {
-      value = YAML::Load(command_line.get(flag));
+      // `--frame ""` is the empty text, not YAML's null (which an empty document is).
+      value = command_line.get(flag).empty() ? YAML::Node(std::string()) : YAML::Load(command_line.get(flag));
     } catch (const YAML::Exception&) {
       throw std::invalid_argument("--" + flag + " '" + command_line.get(flag) + "' is not a value");
     }

@@ -126,6 +126,17 @@ TEST(ParameterTable, FlagsUseDashedNamesAndTheSameParser) {
   } catch (const std::invalid_argument& e) {
     EXPECT_EQ(std::string(e.what()), "--gain value 2 is outside the allowed range [0, 1]");
   }
+  // An empty flag value is the empty text (not YAML's null): refused here because frame may not be empty.
+  rfid_core::CommandLine empty("prog", "test");
+  t.declareFlags(empty);
+  const char* argv3[] = {"prog", "--frame", ""};
+  ASSERT_TRUE(empty.parse(3, argv3));
+  try {
+    t.applyFlags(empty);
+    FAIL() << "--frame '' was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "--frame must not be empty");
+  }
 }
 
 TEST(ParameterTable, RealsRoundTripThroughTheirText) {

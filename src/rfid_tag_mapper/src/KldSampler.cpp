@@ -1,5 +1,7 @@
 #include "rfid_tag_mapper/KldSampler.h"
 
+#include "rfid_tag_mapper/TagMapperParameters.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -11,12 +13,10 @@
 namespace rfid_tag_mapper {
 
 void KldParams::validate() const {
-  const auto fail = [](const std::string& what) { throw std::invalid_argument("kld." + what); };
-  if (!(delta > 0.0 && delta < 1.0)) fail("delta must be in (0, 1), got " + std::to_string(delta));
-  if (!(epsilon > 0.0 && epsilon <= 1.0)) fail("epsilon must be in (0, 1], got " + std::to_string(epsilon));
-  if (!(bin_size > 0.0 && bin_size <= 100.0)) fail("bin_size must be in (0, 100] m, got " + std::to_string(bin_size));
-  if (k_min < 1) fail("k_min must be >= 1, got " + std::to_string(k_min));
-  if (n_max < 1) fail("n_max must be >= 1, got " + std::to_string(n_max));
+  // The ranges are the tag mapper's table's (TagMapperParameters.cpp): written once.
+  TagMapperParameters p;
+  p.mapper.kld = *this;
+  p.validate();
 }
 
 KldSampler::KldSampler(const KldParams& params) : params_(params) {

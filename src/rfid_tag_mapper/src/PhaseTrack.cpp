@@ -1,5 +1,7 @@
 #include "rfid_tag_mapper/PhaseTrack.h"
 
+#include "rfid_tag_mapper/TagMapperParameters.h"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -7,16 +9,10 @@
 namespace rfid_tag_mapper {
 
 void PhaseTrackParams::validate() const {
-  const auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
-  if (!(max_baseline_time > 0.0 && max_baseline_time <= 60.0)) {
-    fail("phase/max_baseline_time must be in (0, 60] s, got " + std::to_string(max_baseline_time));
-  }
-  if (!(min_baseline >= 0.0 && min_baseline <= 10.0)) {
-    fail("phase/min_baseline must be in [0, 10] m, got " + std::to_string(min_baseline));
-  }
-  if (!(std::abs(period - M_PI) < 1e-6 || std::abs(period - 2.0 * M_PI) < 1e-6)) {
-    fail("phase/period must be pi or 2 pi rad, got " + std::to_string(period));
-  }
+  // The ranges are the tag mapper's table's (TagMapperParameters.cpp): written once.
+  TagMapperParameters p;
+  p.mapper.phase.track = *this;
+  p.validate();
 }
 
 std::size_t PhaseTrack::reads() const {

@@ -1,5 +1,7 @@
 #include "rfid_tag_mapper/TagFilter.h"
 
+#include "rfid_tag_mapper/TagMapperParameters.h"
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -24,47 +26,26 @@ constexpr long long kMovedRefreshDetections = 10;
 }  // namespace
 
 void TagFilterParams::validate() const {
+  // Every range a user can set is written once, in the tag mapper's table (TagMapperParameters.cpp).
+  TagMapperParameters p;
+  p.mapper.filter = *this;
+  p.validate();
+  // What no table shows (the mapper derives it): checked here alone.
   const auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
-  if (particles < 1 || particles > 10000000) fail("particles must be in [1, 1e7], got " + std::to_string(particles));
-  if (!(std::isfinite(z_min) && std::isfinite(z_max) && z_max >= z_min)) {
-    fail("z_min/z_max must be finite with z_max >= z_min, got [" + std::to_string(z_min) + ", " +
-         std::to_string(z_max) + "]");
-  }
-  if (z_levels < 0 || z_levels == 1) fail("z_levels must be 0 (continuous) or >= 2, got " + std::to_string(z_levels));
-  if (!std::isfinite(fixed_height)) fail("fixed_height must be finite");
-  if (!(init_range >= 0.0 && init_range <= 1000.0)) fail("init_range must be in [0, 1000] m, got " + std::to_string(init_range));
-  if (collapse_detections < 1) fail("collapse_detections must be >= 1, got " + std::to_string(collapse_detections));
-  if (!(converge_std > 0.0)) fail("converge_std must be > 0, got " + std::to_string(converge_std));
-  if (converge_min_detections < 1) fail("converge_min_detections must be >= 1");
-  if (!(disagree_p_detect >= 0.0 && disagree_p_detect < 1.0)) fail("disagree_p_detect must be in [0, 1)");
-  if (expand_after < 1) fail("expand_after must be >= 1");
-  if (expand_particles < 1) fail("expand_particles must be >= 1");
-  if (!(expand_inflation >= 1.0 && expand_inflation <= 100.0)) fail("expand_inflation must be in [1, 100]");
   if (!(spread_floor.allFinite() && spread_floor.minCoeff() >= 0.0 && spread_floor.maxCoeff() <= 100.0)) {
     fail("spread_floor must be in [0, 100] m per axis");
   }
-  if (!(moved_after >= 0.0 && moved_after <= 1e6)) fail("moved_after must be in [0, 1e6] (0 = off), got " + std::to_string(moved_after));
-  if (!(moved_p_detect >= 0.0 && moved_p_detect < 1.0)) fail("moved_p_detect must be in [0, 1)");
-  if (moved_min_detections < 1) fail("moved_min_detections must be >= 1");
-  if (!(moved_max_std > 0.0)) fail("moved_max_std must be > 0");
-  const auto& pn = phase_noise;
-  if (!(pn.phase_sd >= 0.0 && pn.phase_sd <= 3.0)) fail("phase/noise must be in [0, 3] rad, got " + std::to_string(pn.phase_sd));
-  if (!(pn.position_sd >= 0.0 && pn.position_sd <= 10.0)) fail("phase/position_sd must be in [0, 10] m, got " + std::to_string(pn.position_sd));
-  if (!(pn.baseline_sd_per_m >= 0.0 && pn.baseline_sd_per_m <= 1.0)) fail("phase/baseline_sd_per_m must be in [0, 1], got " + std::to_string(pn.baseline_sd_per_m));
-  if (!(pn.baseline_sd_min >= 0.0 && pn.baseline_sd_min <= 1.0)) fail("phase/baseline_sd_min must be in [0, 1] m, got " + std::to_string(pn.baseline_sd_min));
-  if (!(phase_outlier_probability >= 0.0 && phase_outlier_probability < 1.0)) fail("phase/outlier_probability must be in [0, 1)");
-  if (!(resample_ess >= 0.0 && resample_ess <= 1.0)) fail("phase/resample_ess must be in [0, 1], got " + std::to_string(resample_ess));
-  if (!(phase_gate_sd >= 0.0 && phase_gate_sd <= 100.0)) fail("phase/gate_sd must be in [0, 100] m, got " + std::to_string(phase_gate_sd));
-  if (!(roughening >= 0.0 && roughening <= 10.0)) fail("phase/roughening must be in [0, 10], got " + std::to_string(roughening));
+  if (!(phase_noise.baseline_sd_min >= 0.0 && phase_noise.baseline_sd_min <= 1.0)) {
+    fail("phase/baseline_sd_min must be in [0, 1] m, got " + std::to_string(phase_noise.baseline_sd_min));
+  }
 }
 
 TagFilter::TagFilter(const TagFilterParams& params, std::uint64_t seed)
-    : TagFilter(std::make_shared<const TagFilterParams>(params), seed) {}
+    : TagFilter((params.validate(), std::make_shared<const TagFilterParams>(params)), seed) {}
 
 TagFilter::TagFilter(std::shared_ptr<const TagFilterParams> params, std::uint64_t seed)
     : params_(std::move(params)), rng_(seed) {
   if (!params_) throw std::invalid_argument("TagFilter: no parameters");
-  params_->validate();
 }
 
 void TagFilter::clearParticles() {
@@ -541,7 +522,7 @@ TagRoundReport TagFilter::processRound(const std::vector<DetectionInput>& detect
     float max_ll = applyLogLikelihood(d.table->model(), d.antenna_in_map, table->data(), d.weight);
     // Slot 0 (outside the grid) is the floor: no particle lies where the model expects detections.
     if (max_ll <= (*table)[0] + 1e-4f) {
-      if (++contradiction_streak_ >= params_->collapse_detections) {
+      if (++contradiction_streak_ >= params_->collapse_detections && params_->collapse_enabled) {
         initializeUniform(d.antenna_in_map.translation(), initRange(d));
         report.reinitialized = true;
         if (params_->moved_after > 0.0 && detections_ >= params_->moved_min_detections) {

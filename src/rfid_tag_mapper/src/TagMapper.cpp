@@ -1,5 +1,7 @@
 #include "rfid_tag_mapper/TagMapper.h"
 
+#include "rfid_tag_mapper/TagMapperParameters.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -12,39 +14,12 @@
 namespace rfid_tag_mapper {
 
 void TagMapperParams::validate() const {
+  // The ranges are the tag mapper's table's (TagMapperParameters.cpp): written once. The filter adds the
+  // checks of what it derives.
+  TagMapperParameters p;
+  p.mapper = *this;
+  p.validate();
   filter.validate();
-  kld.validate();
-  const auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
-  if (shard_count < 1) fail("shard_count must be >= 1, got " + std::to_string(shard_count));
-  if (shard_index < 0 || shard_index >= shard_count) {
-    fail("shard_index must be in [0, shard_count - 1] = [0, " + std::to_string(shard_count - 1) + "], got " +
-         std::to_string(shard_index));
-  }
-  if (threads < 1 || threads > 64) fail("threads must be in [1, 64], got " + std::to_string(threads));
-  if (!(likelihood_exponent > 0.0 && likelihood_exponent <= 1.0)) {
-    fail("likelihood_exponent must be in (0, 1], got " + std::to_string(likelihood_exponent));
-  }
-  if (!(min_update_distance >= 0.0 && min_update_distance <= 100.0)) {
-    fail("min_update_distance must be in [0, 100] m, got " + std::to_string(min_update_distance));
-  }
-  if (!(decorrelation_length > 0.0 && decorrelation_length <= 100.0)) {
-    fail("decorrelation_length must be in (0, 100] m, got " + std::to_string(decorrelation_length));
-  }
-  if (!(decorrelation_angle > 0.0 && decorrelation_angle <= 10.0)) {
-    fail("decorrelation_angle must be in (0, 10] rad, got " + std::to_string(decorrelation_angle));
-  }
-  if (!(spread_floor_cells >= 0.0 && spread_floor_cells <= 10.0)) {
-    fail("spread_floor must be in [0, 10] cells, got " + std::to_string(spread_floor_cells));
-  }
-  phase.track.validate();
-  if (!(phase.weight > 0.0 && phase.weight <= 1.0)) fail("phase/weight must be in (0, 1], got " + std::to_string(phase.weight));
-  if (!(phase.spread_floor >= 0.0 && phase.spread_floor <= 10.0)) {
-    fail("phase/spread_floor must be in [0, 10] m, got " + std::to_string(phase.spread_floor));
-  }
-  if (batch_rounds < 1) fail("batch_rounds must be >= 1, got " + std::to_string(batch_rounds));
-  if (!(std::isfinite(rss_min) && std::isfinite(rss_max) && rss_min < rss_max)) {
-    fail("rss_min/rss_max must be finite with rss_min < rss_max");
-  }
 }
 
 TagMapper::TagMapper(const TagMapperParams& params) : params_(params) {
@@ -54,7 +29,7 @@ TagMapper::TagMapper(const TagMapperParams& params) : params_(params) {
     // down to centimetres, a position the learned model calls (nearly) undetectable - a cell at its floor,
     // never read in training - "contradicts" every particle and the tag would be re-initialised uniformly,
     // throwing away what phase found. In the phase modes both are off (moved tags: unfinished).
-    params_.filter.collapse_detections = std::numeric_limits<int>::max();
+    params_.filter.collapse_enabled = false;
     params_.filter.moved_after = 0.0;
     // Compact Gaussians (converge_std, judged on the RSS model's spread) would freeze a cloud that phase
     // pairs are still sharpening: a straight drive past a tag ends at 5 / 14 cm sd instead of < 2 cm. Off in
@@ -78,6 +53,7 @@ void TagMapper::setModel(std::shared_ptr<const rfid_sensor_model::AntennaModel> 
     if (model->dims() == rfid_sensor_model::ModelDims::k2D) params_.filter.spread_floor.z() = k * model->grid().cell_size.x();
     // With phase the cloud resolves far below a model cell: its own floor.
     if (usesPhase()) params_.filter.spread_floor = Eigen::Vector3d::Constant(params_.phase.spread_floor);
+    params_.filter.validate();  // once here: the filters share these and do not check them again
     filter_params_ = std::make_shared<const TagFilterParams>(params_.filter);
   }
   default_table_ = model ? std::make_shared<CellLikelihoodTable>(std::move(model), 512, params_.likelihood_exponent) : nullptr;

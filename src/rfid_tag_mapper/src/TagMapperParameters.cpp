@@ -172,8 +172,6 @@ void TagMapperParameters::validate() const {
   if (!(mapper.rss_max > mapper.rss_min)) {
     fail("rss_max", "value " + number(mapper.rss_max) + " must be above rss_min = " + number(mapper.rss_min));
   }
-  // The core's own checks (never stricter than the table: test_tag_mapper_parameters.cpp).
-  mapper.validate();
 }
 
 void loadTagMapperParameters(const std::string& path, TagMapperParameters& p) {

@@ -15,6 +15,9 @@
 #include <vector>
 
 #include "rfid_tag_mapper/TagMapperParameters.h"
+#include "rfid_tag_mapper/PhaseTrack.h"
+#include "rfid_tag_mapper/TagFilter.h"
+#include "rfid_tag_mapper/KldSampler.h"
 
 using namespace rfid_tag_mapper;
 
@@ -96,9 +99,38 @@ TEST(TagMapperParameters, FlagNamesAreDistinct) {
   for (const auto& e : table.entries()) EXPECT_TRUE(flags.insert(rfid_core::ParameterTable::flagName(e.name)).second) << e.name;
 }
 
+TEST(TagMapperParameters, CoreStructsCheckThroughTheTable) {
+  // The core's validate() is the table's: a value just outside a row's range is refused by the component
+  // itself, naming the table's parameter (kld/delta: [1e-09, 0.5]; particles: [1, 1e7]; phase/min_baseline: [0, 10]).
+  KldParams kld;
+  kld.delta = 0.6;
+  try {
+    KldSampler sampler(kld);
+    ADD_FAILURE() << "kld delta 0.6 accepted";
+  } catch (const rfid_core::ParameterError& e) {
+    EXPECT_EQ(e.name(), "kld/delta");
+  }
+  TagFilterParams filter;
+  filter.particles = 0;
+  try {
+    TagFilter f(filter, 1);
+    ADD_FAILURE() << "0 particles accepted";
+  } catch (const rfid_core::ParameterError& e) {
+    EXPECT_EQ(e.name(), "particles");
+  }
+  PhaseTrackParams track;
+  track.min_baseline = 10.5;
+  try {
+    track.validate();
+    ADD_FAILURE() << "min_baseline 10.5 accepted";
+  } catch (const rfid_core::ParameterError& e) {
+    EXPECT_EQ(e.name(), "phase/min_baseline");
+  }
+}
+
 TEST(TagMapperParameters, CoreChecksAcceptTheWholeTableRange) {
-  // validate() writes the ranges once (the table); the core structs' own checks may only be looser, so a value
-  // the table allows never fails later in a constructor. Each numeric parameter at its min and at its max:
+  // validate() writes the ranges once (the table) and the core structs check through it, so a value the
+  // table allows never fails later in a constructor. Each numeric parameter at its min and at its max:
   TagMapperParameters d;
   const rfid_core::ParameterTable defaults = d.table();
   int checked = 0;

@@ -32,6 +32,7 @@ struct TagFilterParams {
   double fixed_height = 1.0;    // m, z of every particle in 2D
   double init_range = 0.0;      // m, x/y radius of a new filter around the antenna; 0: the model's maxRange
   int collapse_detections = 3;  // consecutive detections that contradict every particle before a re-init
+  bool collapse_enabled = true;  // the collapse test at all (TagMapper: off in the phase modes)
   // Compact Gaussians for converged tags (off: the paper's filter). On by default, as the node always ran:
   // memory then grows with the uncertain tags only.
   bool compact_enabled = true;
@@ -101,7 +102,10 @@ struct TagRoundReport {
 
 class TagFilter {
  public:
+  // Validates `params` (std::invalid_argument naming the parameter).
   TagFilter(const TagFilterParams& params, std::uint64_t seed);
+  // Parameters shared by many filters, validated once by their owner (TagMapper): not again per tag, where
+  // building the parameter table would cost more than the filter.
   TagFilter(std::shared_ptr<const TagFilterParams> params, std::uint64_t seed);
 
   // One inventory round for this tag: its detections (at least one), then the non-detections of the

@@ -61,8 +61,7 @@ const std::map<std::string, std::string>& oldFlagNames() {
   return names;
 }
 
-// argv with every old flag name replaced by the table's flag, and an empty value of a text parameter
-// written as YAML's '' (ParameterTable::applyFlags reads a flag's value as YAML, where "" is null).
+// argv with every old flag name replaced by the table's flag.
 std::vector<std::string> withTableFlagNames(int argc, char** argv, const rfid_core::ParameterTable& table) {
   std::vector<std::string> args(argv, argv + argc);
   for (std::size_t i = 1; i < args.size(); ++i) {
@@ -83,8 +82,6 @@ std::vector<std::string> withTableFlagNames(int argc, char** argv, const rfid_co
     }
     if (entry == nullptr) continue;
     args[i] = "--" + flag + value;
-    if (entry->type == "text" && eq == std::string::npos && i + 1 < args.size() && args[i + 1].empty()) args[i + 1] = "''";
-    if (entry->type == "text" && value == "=") args[i] = "--" + flag + "=''";
   }
   return args;
 }

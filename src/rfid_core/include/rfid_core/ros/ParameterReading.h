@@ -11,6 +11,7 @@
 #include <cstring>
 #include <iostream>
 #include <set>
+#include <cstdlib>
 #include <sstream>
 #include <string>
 
@@ -28,9 +29,16 @@ inline YAML::Node toYaml(XmlRpc::XmlRpcValue& v) {
     case XmlRpc::XmlRpcValue::TypeInt:
       return YAML::Node(std::to_string(static_cast<int>(v)));
     case XmlRpc::XmlRpcValue::TypeDouble: {
+      // The shortest of 15 or 17 digits that reads back as the same double: 0.9 stays "0.9" in messages.
+      const double d = static_cast<double>(v);
       std::ostringstream s;
-      s.precision(17);
-      s << static_cast<double>(v);
+      s.precision(15);
+      s << d;
+      if (std::strtod(s.str().c_str(), nullptr) != d) {
+        s.str("");
+        s.precision(17);
+        s << d;
+      }
       return YAML::Node(s.str());
     }
     case XmlRpc::XmlRpcValue::TypeString:

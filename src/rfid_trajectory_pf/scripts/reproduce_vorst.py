@@ -310,8 +310,9 @@ def report(args, bags, sub, particles, e_mins, s_maxs, lambdas, res, t_start):
     w("Data: `vorst_corridor_training` (model) and `vorst_office_loop01…13` (test), simulator seed %d; "
       "parameters chosen on a second corridor run (simulator seed %d). Filter seeds: %d per loop at N = 1000 "
       "(the paper: 10), %d per loop for the other N, %d per setting and loop for the e_min × s_max grid and the "
-      "λ sweep (loops %s–%s), %d on the tuning run and in the model check. Defaults otherwise (`config/trajectory_pf.yaml`: e_min 5, "
-      "s_max 1, N 1000, candidate_axis_tolerance π/2 = every candidate, the paper's rule). Script wall time %.0f s on %d processes."
+      "λ sweep (loops %s–%s), %d on the tuning run and in the model check. The paper's method throughout (`PAPER_FLAGS`: similarity equ, "
+      "e_min 5, s_max 1, N 1000, the most likely particle, no ESS guard, the motion noise of the config (not the model file's), "
+      "candidate_axis_tolerance π/2 = every candidate), plus candidate_min_age 10 s, which the paper does not have. Script wall time %.0f s on %d processes."
       % (DATA_SEED, TUNE_SEED, args.runs_1000, args.runs, args.grid_runs, sub[0], sub[-1], args.grid_runs,
          elapsed, args.jobs))
     w("")

@@ -57,6 +57,9 @@ TagMapperNode::TagMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh)
     throw;
   }
   mapper_ = &pipeline_->mapper();
+  // Built once: the pose queries run per read, and a std::function built per query allocates.
+  tf_lookup_ = [this](const std::string& target, const std::string& source, double t) { return tfLookup(target, source, t); };
+  odometry_poses_ = pipeline_->odometryPoses(tf_lookup_);
   pipeline_->onDrop([this](const std::string& kind, const std::string& detail, std::uint64_t n) {
     diagnostics_->drop(kind, detail, n);
   });
@@ -255,18 +258,15 @@ std::optional<Eigen::Isometry3d> TagMapperNode::tfLookup(const std::string& targ
 }
 
 std::optional<Eigen::Isometry3d> TagMapperNode::antennaPose(const std::string& frame, double stamp) {
-  const auto tf = [this](const std::string& target, const std::string& source, double t) { return tfLookup(target, source, t); };
   std::lock_guard<std::mutex> lock(pose_mutex_);
-  return pipeline_->antennaPose(frame, stamp, tf);
+  return pipeline_->antennaPose(frame, stamp, tf_lookup_);
 }
 
 // The antenna in odom_frame (phase baselines, TagMapperPipeline::odometryPoses).
 std::optional<Eigen::Isometry3d> TagMapperNode::antennaOdometryPose(const std::string& frame, double stamp) {
-  const auto tf = [this](const std::string& target, const std::string& source, double t) { return tfLookup(target, source, t); };
+  if (!odometry_poses_) return std::nullopt;
   std::lock_guard<std::mutex> lock(pose_mutex_);
-  const TagMapper::PoseLookup odometry = pipeline_->odometryPoses(tf);
-  if (!odometry) return std::nullopt;
-  return odometry(frame, stamp);
+  return odometry_poses_(frame, stamp);
 }
 
 void TagMapperNode::amclCallback(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg) {

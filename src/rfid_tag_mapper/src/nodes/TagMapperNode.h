@@ -82,6 +82,8 @@ class TagMapperNode {
   ros::NodeHandle nh_, pnh_;
   TagMapperParameters params_;     // read from the parameter table at start
   std::unique_ptr<TagMapperPipeline> pipeline_;
+  TagMapperPipeline::TfLookup tf_lookup_;    // tfLookup() as the pipeline takes it
+  TagMapper::PoseLookup odometry_poses_;     // empty unless a phase mode has an odom_frame
   TagMapper* mapper_ = nullptr;    // pipeline_->mapper()
   std::mutex mapper_mutex_;        // the pipeline's map state: mapper_, newestStamp()
   tf2_ros::Buffer tf_buffer_;

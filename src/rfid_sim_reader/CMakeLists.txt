@@ -40,6 +40,7 @@ add_library(rfid_sim_reader
   src/PoseLog.cpp
   src/ReadStatistics.cpp
   src/Scenario.cpp
+  src/SimRunConfig.cpp
   src/ShadowingField.cpp
   ${RFID_SIM_LLRP_SOURCES}
   src/SimulatedRobot.cpp
@@ -94,6 +95,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_simulation.cpp
     test/test_uhf_phase.cpp
     test/test_uhf_reader.cpp
+    test/test_sim_run_config.cpp
   )
   target_link_libraries(test_rfid_sim_reader_core rfid_sim_reader gtest_main)
   if(RFID_SIM_LLRP)

@@ -5,6 +5,8 @@
 #include "MessageConversion.h"
 #include "rfid_core/ConfigError.h"
 #include "rfid_core/TumTrajectory.h"
+#include "rfid_core/CommandLine.h"
+#include "rfid_sim_reader/SimRunConfig.h"
 #include "rfid_sim_reader/DataPaths.h"
 #include "rfid_sim_reader/Simulation.h"
 
@@ -61,14 +63,6 @@ void printPresets() {
   printTable("amcl", a.table(), "");
 }
 
-void usage() {
-  std::cerr << "usage: generate_dataset [--world <world.yaml|name>] --scenario <scenario.yaml|name> --seed <n> "
-               "--out <file.bag> [--quiet]\n"
-               "       generate_dataset --print-presets\n"
-               "  --world defaults to the scenario's 'world'. Names resolve to "
-            << packageDataDirectory() << "/{worlds,scenarios}/<name>.yaml\n";
-}
-
 class BagSink : public SimulationSink {
  public:
   BagSink(rosbag::Bag& bag, const Scenario& s) : bag_(bag), scenario_(s) {}
@@ -121,50 +115,41 @@ void writeTruth(const std::string& path, const std::vector<OdometrySample>& samp
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string world_arg, scenario_arg, out;
-  long long seed = -1;
+  rfid_core::CommandLine cl("generate_dataset",
+                            "simulates one run into a bag (+ .truth.tum, .info.yaml); names resolve to " +
+                                packageDataDirectory() + "/{worlds,scenarios}/<name>.yaml");
+  // --scenario, --world, --seed: the simulator nodes' own parameters (SimRunConfig), so a bag and a live run agree.
+  SimRunConfig run;
+  rfid_core::ParameterTable table = run.table();
+  table.declareFlags(cl);
+  cl.option("out", "bag to write", "", true);
+  cl.flag("quiet", "no summary line");
+  cl.flag("print-presets", "print every preset table (readers, antennas, odometry, AMCL) and exit");
   bool quiet = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::cerr << "generate_dataset: " << a << " needs a value\n";
-        usage();
-        std::exit(2);
+  std::string out;
+  try {
+    // --print-presets needs nothing else: answer it before the required options are checked.
+    for (int i = 1; i < argc; ++i) {
+      if (std::string(argv[i]) == "--print-presets") {
+        printPresets();
+        return 0;
       }
-      return argv[++i];
-    };
-    if (a == "--world") world_arg = value();
-    else if (a == "--scenario") scenario_arg = value();
-    else if (a == "--seed") {
-      const std::string v = value();
-      try {
-        std::size_t pos = 0;
-        seed = std::stoll(v, &pos);
-        if (pos != v.size() || seed < 0) throw std::invalid_argument(v);
-      } catch (const std::exception&) {
-        std::cerr << "generate_dataset: --seed must be a non-negative integer, got '" << v << "'\n";
-        return 2;
-      }
-    } else if (a == "--out") out = value();
-    else if (a == "--quiet") quiet = true;
-    else if (a == "--print-presets") {
-      printPresets();
+    }
+    if (!cl.parse(argc, argv)) {
+      std::cout << cl.help();
       return 0;
     }
-    else if (a == "-h" || a == "--help") {
-      usage();
-      return 0;
-    } else {
-      std::cerr << "generate_dataset: unknown argument '" << a << "'\n";
-      usage();
-      return 2;
-    }
-  }
-  if (scenario_arg.empty() || out.empty() || seed < 0) {
-    usage();
+    table.applyFlags(cl);
+    run.validate();
+    out = cl.get("out");
+    quiet = cl.given("quiet");
+  } catch (const std::exception& e) {
+    std::cerr << "generate_dataset: " << e.what() << "\n" << cl.help();
     return 2;
   }
+  const std::uint64_t seed = run.seed;
+  std::string world_arg = run.world;
+  const std::string scenario_arg = run.scenario;
   try {
     const auto wall_start = std::chrono::steady_clock::now();
     const Scenario scenario = loadScenario(resolveScenario(scenario_arg));
@@ -176,7 +161,7 @@ int main(int argc, char** argv) {
     bag.setCompression(rosbag::compression::LZ4);
     bag.write("/tf_static", ros::Time(scenario.start_time), staticAntennaTransforms(scenario, "base_link", scenario.start_time));
     BagSink sink(bag, scenario);
-    Simulation sim(world, scenario, static_cast<std::uint64_t>(seed));
+    Simulation sim(world, scenario, seed);
     const SimulationSummary sum = sim.run(sink);
     bag.close();
     writeTruth(out + ".truth.tum", sink.truth());

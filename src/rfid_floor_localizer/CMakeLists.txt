@@ -41,7 +41,7 @@ if(RFID_BUILD_NODES)
   add_executable(evaluate_poses src/cli/evaluate_poses.cpp)
   target_link_libraries(evaluate_poses rfid_floor_localizer)
 
-  add_executable(rfid_floor_localizer_node src/nodes/floor_localizer_node.cpp)
+  add_executable(rfid_floor_localizer_node src/nodes/floor_localizer_node.cpp src/nodes/FloorLocalizerNode.cpp)
   set_target_properties(rfid_floor_localizer_node PROPERTIES OUTPUT_NAME rfid_floor_localizer)
   target_include_directories(rfid_floor_localizer_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(rfid_floor_localizer_node rfid_floor_localizer rfid_sensor_model_ros ${catkin_LIBRARIES})

@@ -36,7 +36,7 @@ if(RFID_BUILD_NODES)
   target_link_libraries(rfid_llrp_ros PUBLIC rfid_llrp ${catkin_LIBRARIES})
   add_dependencies(rfid_llrp_ros ${catkin_EXPORTED_TARGETS})
 
-  add_executable(llrp_reader src/nodes/llrp_reader.cpp)
+  add_executable(llrp_reader src/nodes/llrp_reader.cpp src/nodes/LlrpReaderNode.cpp)
   target_link_libraries(llrp_reader rfid_llrp_ros)
 
   find_package(benchmark REQUIRED)

@@ -69,9 +69,10 @@ if(RFID_BUILD_NODES)
     target_link_libraries(${cli} rfid_sensor_model_ros)
   endforeach()
 
-  # Nodes.
+  # Nodes: a <Name>Node class in its own files and a one-line main in src/nodes/<executable>.cpp.
+  add_executable(antenna_model_view src/nodes/antenna_model_view.cpp src/nodes/AntennaModelViewNode.cpp)
+  add_executable(inventory_adapter src/nodes/inventory_adapter.cpp src/nodes/InventoryAdapterNode.cpp)
   foreach(node antenna_model_view inventory_adapter)
-    add_executable(${node} src/nodes/${node}.cpp)
     target_link_libraries(${node} rfid_sensor_model_ros)
   endforeach()
 

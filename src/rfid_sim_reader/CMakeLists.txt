@@ -70,12 +70,15 @@ if(RFID_BUILD_NODES)
   add_executable(read_statistics src/cli/read_statistics.cpp)
   target_link_libraries(read_statistics rfid_sim_reader_ros)
 
+  # Nodes: a <Name>Node class in its own files and a one-line main in src/nodes/<executable>.cpp.
+  add_executable(sim_robot src/nodes/sim_robot.cpp src/nodes/SimRobotNode.cpp)
+  add_executable(sim_uhf_reader src/nodes/sim_uhf_reader.cpp src/nodes/SimUhfReaderNode.cpp)
+  add_executable(sim_hf_reader src/nodes/sim_hf_reader.cpp src/nodes/SimHfReaderNode.cpp)
   foreach(node sim_robot sim_uhf_reader sim_hf_reader)
-    add_executable(${node} src/nodes/${node}.cpp)
     target_link_libraries(${node} rfid_sim_reader_ros)
   endforeach()
   if(RFID_SIM_LLRP)
-    add_executable(sim_llrp_reader src/nodes/sim_llrp_reader.cpp)
+    add_executable(sim_llrp_reader src/nodes/sim_llrp_reader.cpp src/nodes/SimLlrpReaderNode.cpp)
     target_link_libraries(sim_llrp_reader rfid_sim_reader_ros)
   endif()
 

@@ -43,19 +43,15 @@ if(CATKIN_ENABLE_TESTING)
 endif()
 
 if(RFID_BUILD_NODES)
-  # ROS glue of this package (message intake shared by the node and the offline twin).
-  add_library(rfid_trajectory_pf_ros src/ros/InventoryIntake.cpp)
-  target_include_directories(rfid_trajectory_pf_ros PUBLIC include)
-  target_include_directories(rfid_trajectory_pf_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
-  target_link_libraries(rfid_trajectory_pf_ros PUBLIC rfid_trajectory_pf rfid_sensor_model_ros ${catkin_LIBRARIES})
-  add_dependencies(rfid_trajectory_pf_ros ${catkin_EXPORTED_TARGETS})
-
+  # Inventories come in through rfid_sensor_model_ros's conversion (its intake policy), odometry as Pose2.
   add_executable(estimate_trajectory src/cli/estimate_trajectory.cpp)
-  target_link_libraries(estimate_trajectory rfid_trajectory_pf_ros)
+  target_link_libraries(estimate_trajectory rfid_trajectory_pf rfid_sensor_model_ros)
+  add_dependencies(estimate_trajectory ${catkin_EXPORTED_TARGETS})
 
-  add_executable(rfid_trajectory_pf_node src/nodes/trajectory_pf_node.cpp)
+  add_executable(rfid_trajectory_pf_node src/nodes/trajectory_pf_node.cpp src/nodes/TrajectoryPfNode.cpp)
   set_target_properties(rfid_trajectory_pf_node PROPERTIES OUTPUT_NAME rfid_trajectory_pf)
-  target_link_libraries(rfid_trajectory_pf_node rfid_trajectory_pf_ros)
+  target_link_libraries(rfid_trajectory_pf_node rfid_trajectory_pf rfid_sensor_model_ros)
+  add_dependencies(rfid_trajectory_pf_node ${catkin_EXPORTED_TARGETS})
 
   add_executable(evaluate_trajectory src/cli/evaluate_trajectory.cpp)
   target_link_libraries(evaluate_trajectory rfid_trajectory_pf)
@@ -64,12 +60,12 @@ endif()
 if(CATKIN_ENABLE_TESTING AND RFID_BUILD_NODES)
   find_package(rostest REQUIRED)
   add_rostest_gtest(test_trajectory_pf_node test/trajectory_pf_node.test test/test_trajectory_pf_node.cpp)
-  target_link_libraries(test_trajectory_pf_node rfid_trajectory_pf_ros)
+  target_link_libraries(test_trajectory_pf_node rfid_trajectory_pf rfid_sensor_model_ros)
   # The node under use_sim_time: clock 0 at start-up, a jump back (rosbag play --loop).
   find_package(rosgraph_msgs REQUIRED)
   add_rostest_gtest(test_trajectory_pf_sim_time test/trajectory_pf_sim_time.test test/test_trajectory_pf_sim_time.cpp)
   target_include_directories(test_trajectory_pf_sim_time SYSTEM PRIVATE ${rosgraph_msgs_INCLUDE_DIRS})
-  target_link_libraries(test_trajectory_pf_sim_time rfid_trajectory_pf_ros)
+  target_link_libraries(test_trajectory_pf_sim_time rfid_trajectory_pf rfid_sensor_model_ros)
 endif()
 
 if(RFID_BUILD_NODES)

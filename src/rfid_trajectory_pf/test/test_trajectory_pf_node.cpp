@@ -1,7 +1,7 @@
 // Drives the rfid_trajectory_pf node with a generated run and checks the path it publishes: one pose per
 // valid inventory, in the map frame, in time order, and a better fit to the truth than the odometry —
-// although the stream carries an out-of-order round, an empty round, reads from an unqueried antenna and a
-// 20 m odometry jump.
+// although the stream carries an out-of-order round, an empty round, a round with a read from an antenna it
+// did not query (refused whole) and a 20 m odometry jump.
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <nav_msgs/Odometry.h>
@@ -52,13 +52,19 @@ TEST(TrajectoryPfNode, PublishesCorrectedPathDespiteBadInput) {
     odom_pub.publish(test::odometryMessage(run.stamps[s], odo));
     auto round = run.rounds[s];
     if (s == 100) round.reads.clear();  // empty round: a prediction-only step
-    if (s == 150 && !round.reads.empty()) {
-      auto ghost = round.reads.front();
-      ghost.antenna = "rfid_antenna_unknown";  // not among the queried antennas: read dropped
-      round.reads.push_back(ghost);
-    }
     inv_pub.publish(rfid_sensor_model::toInventoryMsg(round));
     ++valid_rounds;
+    if (s == 150 && s + 1 < n && !round.reads.empty()) {
+      // A round that contradicts itself (a read from an antenna it did not query), stamped between two valid
+      // rounds: refused whole (rfid_sensor_model's intake policy), so it adds no pose; kept, it would add one.
+      auto malformed = round;
+      malformed.stamp = 0.5 * (run.stamps[s] + run.stamps[s + 1]);
+      for (auto& r : malformed.reads) r.stamp = malformed.stamp;
+      auto ghost = malformed.reads.front();
+      ghost.antenna = "rfid_antenna_unknown";
+      malformed.reads.push_back(ghost);
+      inv_pub.publish(rfid_sensor_model::toInventoryMsg(malformed));
+    }
     if (s == 200) {
       auto stale = run.rounds[150];  // out of order: dropped
       inv_pub.publish(rfid_sensor_model::toInventoryMsg(stale));

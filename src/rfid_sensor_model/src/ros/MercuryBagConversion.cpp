@@ -45,7 +45,7 @@ MercuryBagConversionReport convertMercuryBag(const MercuryBagConversionOptions& 
     const auto msg = m.instantiate<std_msgs::String>();
     if (!msg) throw std::runtime_error(options.in + ": " + options.input_topic + " is not std_msgs/String");
     ++report.strings;
-    // The node's checks in the node's order (src/nodes/inventory_adapter.cpp).
+    // The node's checks in the node's order (src/nodes/InventoryAdapterNode.cpp).
     MercuryRead r;
     MercuryReadProblem problem = MercuryReadProblem::kNone;
     if (!parseMercuryRead(msg->data, r, nullptr, &problem)) {

@@ -30,10 +30,19 @@ World loadWorldParam(ros::NodeHandle& pnh, const Scenario& scenario) {
 }
 
 GroundTruthListener::GroundTruthListener(ros::NodeHandle& nh)
-    : sub_(nh.subscribe("ground_truth/odom", 200, &GroundTruthListener::callback, this)) {}
+    : sub_(nh.subscribe("ground_truth/odom", 200, &GroundTruthListener::onGroundTruth, this)) {}
 
-void GroundTruthListener::callback(const nav_msgs::Odometry& m) {
+void GroundTruthListener::onGroundTruth(const nav_msgs::Odometry& m) {
   history_.push(m.header.stamp.toSec(), rfid_core::toPose2(m.pose.pose));
+}
+
+SimReaderInputs::SimReaderInputs(ros::NodeHandle& nh, ros::NodeHandle& pnh, Reader reader)
+    : scenario(loadScenarioParam(pnh, seed)), tf_listener(tf), truth(nh) {
+  const bool uhf = reader == Reader::kUhf;
+  if (!(uhf ? scenario.has_uhf : scenario.has_hf)) {
+    rfid_core::failParam(pnh, "scenario", "scenario '" + scenario.name + "' has no " + (uhf ? "uhf_reader" : "hf_reader"));
+  }
+  world = loadWorldParam(pnh, scenario);
 }
 
 bool lookupMount(const tf2_ros::Buffer& tf, const std::string& base, const std::string& frame, Eigen::Isometry3d& out) {

@@ -17,12 +17,12 @@
 #include <vector>
 
 #include "rfid_sensor_model/FingerprintModelFile.h"
+#include "rfid_sensor_model/ros/InventoryConversion.h"
 #include "rfid_core/CommandLine.h"
 #include "rfid_core/ProgressBar.h"
 #include "rfid_core/TumTrajectory.h"
 #include "rfid_trajectory_pf/TrajectoryConfigFile.h"
 #include "rfid_trajectory_pf/TrajectoryEstimator.h"
-#include "rfid_trajectory_pf/ros/InventoryIntake.h"
 #include "rfid_core/ros/PoseConversion.h"
 
 namespace {
@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
     rfid_core::ProgressBar progress("estimate_trajectory", static_cast<long long>(view.size()),
                                             quiet ? nullptr : stderr);
     std::vector<double> correction_ms;  // steps whose fingerprint had similarity candidates
-    rfid_trajectory_pf::InventoryIntakeCounters intake;
+    std::size_t inventories_invalid = 0;  // refused by the conversion, as the node refuses them
     std::size_t messages = 0, odom_messages = 0;
     std::unique_ptr<std::ofstream> trace;
     if (args.count("--trace-out")) {
@@ -118,7 +118,11 @@ int main(int argc, char** argv) {
                               rfid_core::toPose2(pose));
       } else if (auto inv = m.instantiate<rfid_msgs::Inventory>()) {
         rfid_sensor_model::InventoryRound round;
-        if (rfid_trajectory_pf::intakeInventory(*inv, round, intake)) estimator.addInventory(round);
+        if (rfid_sensor_model::toInventoryRound(*inv, round)) {
+          estimator.addInventory(round);
+        } else {
+          ++inventories_invalid;
+        }
       }
       consume(estimator.process());
       progress.update(static_cast<long long>(++messages));
@@ -169,12 +173,12 @@ int main(int argc, char** argv) {
          << ", \"resamplings\": " << c.resamplings << ", \"fingerprints\": " << estimator.filter().index().size()
          << ", \"mean_last100_correction_ms\": " << last100 << ", \"live_nodes\": " << tree.liveNodes()
          << ", \"pool_nodes\": " << tree.poolSize() << ", \"inventories\": " << c.inventories
-         << ", \"inventories_invalid\": " << intake.rejected
+         << ", \"inventories_invalid\": " << inventories_invalid
          << ", \"inventories_out_of_order\": " << c.inventories_out_of_order
          << ", \"inventories_empty\": " << c.inventories_empty
          << ", \"inventories_no_odometry\": " << c.inventories_no_odometry
          << ", \"inventories_stale_odometry\": " << c.inventories_stale_odometry
-         << ", \"reads_unknown_antenna\": " << c.reads_unknown_antenna + intake.dropped_reads << ", \"odometry_messages\": " << odom_messages
+         << ", \"reads_unknown_antenna\": " << c.reads_unknown_antenna << ", \"odometry_messages\": " << odom_messages
          << ", \"odometry_out_of_order\": " << oc.out_of_order << ", \"odometry_jumps\": " << oc.jumps
          << ", \"odometry_gaps\": " << oc.gaps << ", \"odometry_non_finite\": " << oc.non_finite
          << ", \"inventories_queue_overflow\": " << c.inventories_queue_overflow

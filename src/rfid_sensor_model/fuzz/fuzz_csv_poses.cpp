@@ -7,6 +7,7 @@
 #include "rfid_core/FuzzInputFile.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using rfid_core::CsvPose;
   using rfid_core::CsvPoseLog;
   rfid_core::fuzzLoader(".csv", data, size, [](const std::string& path) {
                const CsvPoseLog log = CsvPoseLog::read(path);

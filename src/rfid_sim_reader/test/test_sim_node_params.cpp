@@ -45,7 +45,7 @@ TEST(SimNodes, RefuseBadParametersAtStartUp) {
        "parameter /robot_bad_seed/seed: value -1 is outside the allowed range [0, 2147483647]"},
       {SIM_ROBOT, "__name:=robot_bad_flag _scenario:=liu_b110 _use_cmd_vel:=maybe",
        "parameter /robot_bad_flag/use_cmd_vel: has the wrong type"},
-      {SIM_ROBOT, "__name:=robot_no_scenario", "parameter /robot_no_scenario/scenario: is required"},
+      {SIM_ROBOT, "__name:=robot_no_scenario", "parameter /robot_no_scenario/scenario: must not be empty"},
       {SIM_UHF_READER, "__name:=uhf_bad_scenario _scenario:=no_such_scenario",
        "parameter /uhf_bad_scenario/scenario: 'no_such_scenario' is neither a file nor a shipped scenario"},
       {SIM_UHF_READER, "__name:=uhf_hf_scenario _scenario:=navifloor_square_cw5",
@@ -53,7 +53,7 @@ TEST(SimNodes, RefuseBadParametersAtStartUp) {
       {SIM_HF_READER, "__name:=hf_bad_world _scenario:=navifloor_square_cw5 _world:=no_such_world",
        "parameter /hf_bad_world/world: 'no_such_world' is neither a file nor a shipped world"},
       {SIM_HF_READER, "__name:=hf_seed_text _scenario:=navifloor_square_cw5 _seed:=abc",
-       "parameter /hf_seed_text/seed: has the wrong type"},
+       "parameter /hf_seed_text/seed: must be a number, got 'abc'"},
   };
   for (const Case& c : cases) {
     const NodeRun r = runNode(c.binary, c.args);

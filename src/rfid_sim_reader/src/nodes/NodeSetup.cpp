@@ -1,6 +1,8 @@
 #include "NodeSetup.h"
 
 #include "rfid_core/ros/ParamCheck.h"
+#include "rfid_core/ros/ParameterReading.h"
+#include "rfid_sim_reader/SimRunConfig.h"
 #include "rfid_core/ConfigError.h"
 #include "rfid_sim_reader/DataPaths.h"
 #include "rfid_core/ros/PoseConversion.h"
@@ -9,18 +11,29 @@
 
 namespace rfid_sim_reader {
 
+namespace {
+
+// ~scenario, ~world, ~seed through the table generate_dataset reads as flags (SimRunConfig).
+SimRunConfig readRunConfig(ros::NodeHandle& pnh) {
+  SimRunConfig run;
+  rfid_core::readParameters(pnh, run.table());
+  return run;
+}
+
+}  // namespace
+
 Scenario loadScenarioParam(ros::NodeHandle& pnh, std::uint64_t& seed) {
-  const std::string name = rfid_core::readParamName(pnh, "scenario", true, "", "a scenario name or file");
-  seed = static_cast<std::uint64_t>(rfid_core::readParam<int>(pnh, "seed", 0, 0, 2147483647));
+  const SimRunConfig run = readRunConfig(pnh);
+  seed = run.seed;
   try {
-    return loadScenario(resolveScenario(name));
+    return loadScenario(resolveScenario(run.scenario));
   } catch (const rfid_core::ConfigError& e) {
     rfid_core::failParam(pnh, "scenario", e.what());
   }
 }
 
 World loadWorldParam(ros::NodeHandle& pnh, const Scenario& scenario) {
-  const std::string name = rfid_core::readParamName(pnh, "world", false, scenario.world, "a world name or file");
+  const std::string name = readRunConfig(pnh).world.empty() ? scenario.world : readRunConfig(pnh).world;
   if (name.empty()) rfid_core::failParam(pnh, "world", "is required: scenario '" + scenario.name + "' names no world");
   try {
     return loadWorld(resolveWorld(name));

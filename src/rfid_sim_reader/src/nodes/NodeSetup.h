@@ -16,10 +16,11 @@
 
 namespace rfid_sim_reader {
 
-// ~scenario (name or file, required), ~seed (int in [0, 2^31 - 1], default 0). Throws rfid_core::ParamError
-// (after ROS_FATAL) naming the parameter on a wrong type, a range or a refused file.
+// ~scenario (name or file, required), ~seed (default 0), read through SimRunConfig's table, as
+// generate_dataset reads its flags. Throws rfid_core::ParamError (after ROS_FATAL) naming the parameter on a
+// wrong type, a range or a refused file.
 Scenario loadScenarioParam(ros::NodeHandle& pnh, std::uint64_t& seed);
-// ~world (name or file, non-empty; default: the scenario's world). Throws rfid_core::ParamError like above.
+// ~world (name or file; "" or unset: the scenario's world). Throws rfid_core::ParamError like above.
 World loadWorldParam(ros::NodeHandle& pnh, const Scenario& scenario);
 
 // Keeps /ground_truth/odom as a pose history.

@@ -53,12 +53,12 @@ TagMapMergerNode::TagMapMergerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   frames_.assign(shards, "");
   for (int i = 0; i < shards; ++i) {
     subs_.push_back(nh_.subscribe<rfid_msgs::TagMap>(shardTopic(topic_format, i), 2,
-                                                     [this, i](const rfid_msgs::TagMap::ConstPtr& m) { shardMap(i, m); }));
+                                                     [this, i](const rfid_msgs::TagMap::ConstPtr& m) { onShardMap(i, m); }));
   }
   map_pub_ = nh_.advertise<rfid_msgs::TagMap>("rfid/tag_map", 1, true);
   cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("rfid/tag_cloud", 1, true);
   marker_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("rfid/tag_markers", 1, true);
-  query_srv_ = pnh_.advertiseService("query_tags", &TagMapMergerNode::query, this);
+  query_srv_ = pnh_.advertiseService("query_tags", &TagMapMergerNode::onQueryTags, this);
   diagnostics_ = std::make_unique<rfid_core::NodeDiagnostics>(
       nh_, pnh_, "tag_map_merger", "site map", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { status(s); },
       diagnostics_period);
@@ -67,7 +67,7 @@ TagMapMergerNode::TagMapMergerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
                   << (shards > 1 ? " ..." : "") << ", " << zones_.zones().size() << " zones");
 }
 
-void TagMapMergerNode::shardMap(int index, const rfid_msgs::TagMap::ConstPtr& msg) {
+void TagMapMergerNode::onShardMap(int index, const rfid_msgs::TagMap::ConstPtr& msg) {
   std::vector<TagEstimate> tags;
   tags.reserve(msg->tags.size());
   for (const auto& m : msg->tags) tags.push_back(fromMsg(m));
@@ -159,7 +159,7 @@ void TagMapMergerNode::publishMarkers(const std::vector<TagEstimate>& tags, cons
   marker_pub_.publish(tagMarkers(chosen, map_frame_, stamp, marker_sigma_));
 }
 
-bool TagMapMergerNode::query(rfid_msgs::QueryTags::Request& req, rfid_msgs::QueryTags::Response& res) {
+bool TagMapMergerNode::onQueryTags(rfid_msgs::QueryTags::Request& req, rfid_msgs::QueryTags::Response& res) {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto& tags = merger_->merged();
   if (!req.epc.empty()) {

@@ -27,11 +27,11 @@ class TagMapMergerNode {
   TagMapMergerNode(ros::NodeHandle nh, ros::NodeHandle pnh);
 
  private:
-  void shardMap(int index, const rfid_msgs::TagMap::ConstPtr& msg);
+  void onShardMap(int index, const rfid_msgs::TagMap::ConstPtr& msg);
   void publish();
   void publishCloud(const std::vector<TagEstimate>& tags, const ros::Time& stamp);
   void publishMarkers(const std::vector<TagEstimate>& tags, const ros::Time& stamp);
-  bool query(rfid_msgs::QueryTags::Request& req, rfid_msgs::QueryTags::Response& res);
+  bool onQueryTags(rfid_msgs::QueryTags::Request& req, rfid_msgs::QueryTags::Response& res);
   void status(diagnostic_updater::DiagnosticStatusWrapper& s);
   double now() const;
 

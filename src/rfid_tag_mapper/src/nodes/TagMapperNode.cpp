@@ -92,8 +92,8 @@ TagMapperNode::TagMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   marker_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("rfid/tag_markers", 1, true);
   particle_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("rfid/tag_particles", 1, true);
   if (pipeline_->amcl()) {
-    amcl_sub_ = nh_.subscribe("amcl_pose", 10, &TagMapperNode::amclCallback, this);
-    odom_sub_ = nh_.subscribe("odom", 200, &TagMapperNode::odomCallback, this);
+    amcl_sub_ = nh_.subscribe("amcl_pose", 10, &TagMapperNode::onAmclPose, this);
+    odom_sub_ = nh_.subscribe("odom", 200, &TagMapperNode::onOdometry, this);
   }
   save_srv_ = pnh_.advertiseService("save_map", &TagMapperNode::saveMapService, this);
   load_srv_ = pnh_.advertiseService("load_map", &TagMapperNode::loadMapService, this);
@@ -107,7 +107,7 @@ TagMapperNode::TagMapperNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   // The subscriber has its own queue and thread, so that a burst of inventories only ever meets the
   // bounded queue and never delays the timers and services of the main spinner.
   ros::SubscribeOptions so = ros::SubscribeOptions::create<rfid_msgs::Inventory>(
-      "rfid/inventory", 100, [this](const rfid_msgs::Inventory::ConstPtr& msg) { inventoryCallback(msg); },
+      "rfid/inventory", 100, [this](const rfid_msgs::Inventory::ConstPtr& msg) { onInventory(msg); },
       ros::VoidPtr(), &inventory_queue_);
   inventory_sub_ = nh_.subscribe(so);
   inventory_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &inventory_queue_);
@@ -134,7 +134,7 @@ TagMapperNode::~TagMapperNode() {
   if (diagnostics_) ROS_INFO_STREAM("rfid_tag_mapper: dropped " << diagnostics_->summary());
 }
 
-void TagMapperNode::inventoryCallback(const rfid_msgs::Inventory::ConstPtr& msg) {
+void TagMapperNode::onInventory(const rfid_msgs::Inventory::ConstPtr& msg) {
   rfid_sensor_model::InventoryRound round;
   std::string error;
   if (!rfid_sensor_model::toInventoryRound(*msg, round, &error)) {
@@ -269,7 +269,7 @@ std::optional<Eigen::Isometry3d> TagMapperNode::antennaOdometryPose(const std::s
   return odometry_poses_(frame, stamp);
 }
 
-void TagMapperNode::amclCallback(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg) {
+void TagMapperNode::onAmclPose(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg) {
   const double t = msg->header.stamp.toSec();
   const Eigen::Isometry3d pose = toIso(msg->pose.pose);
   bool jumped = false;
@@ -283,7 +283,7 @@ void TagMapperNode::amclCallback(const geometry_msgs::PoseWithCovarianceStamped:
   pipeline_->addAmcl(t, pose);
 }
 
-void TagMapperNode::odomCallback(const nav_msgs::Odometry::ConstPtr& msg) {
+void TagMapperNode::onOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
   const double t = msg->header.stamp.toSec();
   const Eigen::Isometry3d pose = toIso(msg->pose.pose);
   bool jumped = false;

@@ -55,9 +55,9 @@ class TagMapperNode {
     std::vector<std::string> moved_tags;
   };
 
-  void inventoryCallback(const rfid_msgs::Inventory::ConstPtr& msg);
-  void amclCallback(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg);
-  void odomCallback(const nav_msgs::Odometry::ConstPtr& msg);
+  void onInventory(const rfid_msgs::Inventory::ConstPtr& msg);
+  void onAmclPose(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg);
+  void onOdometry(const nav_msgs::Odometry::ConstPtr& msg);
   void workerLoop();
   bool posesReady(const rfid_sensor_model::InventoryRound& round);
   void processOne(const rfid_sensor_model::InventoryRound& round);

@@ -6,20 +6,29 @@
 
 #include <ros/ros.h>
 
+#include <cstdint>
+
 #include "rfid_core/ros/ParamCheck.h"
 #include "rfid_core/ros/ParameterReading.h"
 
 namespace rfid_core {
 
 // A node that works in ROS callbacks, its parameters in Config's table: `<node> --print-parameters` prints
-// the table (without starting ROS); otherwise Node(nh, pnh) is built and ros::spin() runs until shutdown.
+// the table (without starting ROS); otherwise Node(nh, pnh) is built and its callbacks run until shutdown,
+// on `spinner_threads` threads (more than one: a service answers while another callback works).
 template <class Node, class Config>
-int spinNode(int argc, char** argv, const char* name) {
+int spinNode(int argc, char** argv, const char* name, int spinner_threads = 1) {
   Config defaults;
   if (printParametersIfAsked(argc, argv, defaults.table())) return 0;
-  return runNode(argc, argv, name, [](ros::NodeHandle& nh, ros::NodeHandle& pnh) {
+  return runNode(argc, argv, name, [spinner_threads](ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     Node node(nh, pnh);
-    ros::spin();
+    if (spinner_threads <= 1) {
+      ros::spin();
+    } else {
+      ros::AsyncSpinner spinner(static_cast<std::uint32_t>(spinner_threads));
+      spinner.start();
+      ros::waitForShutdown();
+    }
     return 0;
   });
 }

@@ -44,7 +44,7 @@ TEST(SimNodes, RefuseBadParametersAtStartUp) {
       {SIM_ROBOT, "__name:=robot_bad_seed _scenario:=liu_b110 _seed:=-1",
        "parameter /robot_bad_seed/seed: value -1 is outside the allowed range [0, 2147483647]"},
       {SIM_ROBOT, "__name:=robot_bad_flag _scenario:=liu_b110 _use_cmd_vel:=maybe",
-       "parameter /robot_bad_flag/use_cmd_vel: has the wrong type"},
+       "parameter /robot_bad_flag/use_cmd_vel: must be true or false"},
       {SIM_ROBOT, "__name:=robot_no_scenario", "parameter /robot_no_scenario/scenario: must not be empty"},
       {SIM_UHF_READER, "__name:=uhf_bad_scenario _scenario:=no_such_scenario",
        "parameter /uhf_bad_scenario/scenario: 'no_such_scenario' is neither a file nor a shipped scenario"},

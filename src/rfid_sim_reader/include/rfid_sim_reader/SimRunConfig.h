@@ -16,6 +16,8 @@ struct SimRunConfig {
   std::uint64_t seed = 0;     // ROS parameters are 32-bit integers: the range keeps node and twin alike
 
   rfid_core::ParameterTable table();
+  // The three rows into a node's own table (a node reads one table: these and its own options).
+  void addParameters(rfid_core::ParameterTable& t);
   // ParameterError naming the parameter (scenario missing, seed out of range).
   void validate() const;
 };

@@ -11,20 +11,13 @@
 
 namespace rfid_sim_reader {
 
-namespace {
-
-// ~scenario, ~world, ~seed through the table generate_dataset reads as flags (SimRunConfig).
 SimRunConfig readRunConfig(ros::NodeHandle& pnh) {
   SimRunConfig run;
   rfid_core::readParameters(pnh, run.table());
   return run;
 }
 
-}  // namespace
-
-Scenario loadScenarioParam(ros::NodeHandle& pnh, std::uint64_t& seed) {
-  const SimRunConfig run = readRunConfig(pnh);
-  seed = run.seed;
+Scenario loadScenarioParam(ros::NodeHandle& pnh, const SimRunConfig& run) {
   try {
     return loadScenario(resolveScenario(run.scenario));
   } catch (const rfid_core::ConfigError& e) {
@@ -32,8 +25,8 @@ Scenario loadScenarioParam(ros::NodeHandle& pnh, std::uint64_t& seed) {
   }
 }
 
-World loadWorldParam(ros::NodeHandle& pnh, const Scenario& scenario) {
-  const std::string name = readRunConfig(pnh).world.empty() ? scenario.world : readRunConfig(pnh).world;
+World loadWorldParam(ros::NodeHandle& pnh, const SimRunConfig& run, const Scenario& scenario) {
+  const std::string name = run.world.empty() ? scenario.world : run.world;
   if (name.empty()) rfid_core::failParam(pnh, "world", "is required: scenario '" + scenario.name + "' names no world");
   try {
     return loadWorld(resolveWorld(name));
@@ -49,13 +42,13 @@ void GroundTruthListener::onGroundTruth(const nav_msgs::Odometry& m) {
   history_.push(m.header.stamp.toSec(), rfid_core::toPose2(m.pose.pose));
 }
 
-SimReaderInputs::SimReaderInputs(ros::NodeHandle& nh, ros::NodeHandle& pnh, Reader reader)
-    : scenario(loadScenarioParam(pnh, seed)), tf_listener(tf), truth(nh) {
+SimReaderInputs::SimReaderInputs(ros::NodeHandle& nh, ros::NodeHandle& pnh, const SimRunConfig& run, Reader reader)
+    : seed(run.seed), scenario(loadScenarioParam(pnh, run)), tf_listener(tf), truth(nh) {
   const bool uhf = reader == Reader::kUhf;
   if (!(uhf ? scenario.has_uhf : scenario.has_hf)) {
     rfid_core::failParam(pnh, "scenario", "scenario '" + scenario.name + "' has no " + (uhf ? "uhf_reader" : "hf_reader"));
   }
-  world = loadWorldParam(pnh, scenario);
+  world = loadWorldParam(pnh, run, scenario);
 }
 
 bool lookupMount(const tf2_ros::Buffer& tf, const std::string& base, const std::string& frame, Eigen::Isometry3d& out) {

@@ -4,6 +4,7 @@
 
 #include "rfid_sim_reader/PoseHistory.h"
 #include "rfid_sim_reader/Scenario.h"
+#include "rfid_sim_reader/SimRunConfig.h"
 #include "rfid_sim_reader/World.h"
 
 #include <nav_msgs/Odometry.h>
@@ -16,12 +17,13 @@
 
 namespace rfid_sim_reader {
 
-// ~scenario (name or file, required), ~seed (default 0), read through SimRunConfig's table, as
-// generate_dataset reads its flags. Throws rfid_core::ParamError (after ROS_FATAL) naming the parameter on a
-// wrong type, a range or a refused file.
-Scenario loadScenarioParam(ros::NodeHandle& pnh, std::uint64_t& seed);
-// ~world (name or file; "" or unset: the scenario's world). Throws rfid_core::ParamError like above.
-World loadWorldParam(ros::NodeHandle& pnh, const Scenario& scenario);
+// ~scenario, ~world, ~seed through SimRunConfig's table (generate_dataset reads it as flags), for the
+// nodes with no other parameter. Throws rfid_core::ParamError (after ROS_FATAL) naming the parameter.
+SimRunConfig readRunConfig(ros::NodeHandle& pnh);
+// The run's scenario (name or file); a refused file stops the node naming ~scenario.
+Scenario loadScenarioParam(ros::NodeHandle& pnh, const SimRunConfig& run);
+// The run's world ("": the scenario's); a refused file stops the node naming ~world.
+World loadWorldParam(ros::NodeHandle& pnh, const SimRunConfig& run, const Scenario& scenario);
 
 // Keeps /ground_truth/odom as a pose history.
 class GroundTruthListener {
@@ -45,7 +47,7 @@ class SimReaderInputs {
  public:
   enum class Reader { kUhf, kHf };
   // Throws rfid_core::ParamError (after ROS_FATAL) naming ~scenario if it has no such reader, or as above.
-  SimReaderInputs(ros::NodeHandle& nh, ros::NodeHandle& pnh, Reader reader);
+  SimReaderInputs(ros::NodeHandle& nh, ros::NodeHandle& pnh, const SimRunConfig& run, Reader reader);
   SimReaderInputs(const SimReaderInputs&) = delete;
   SimReaderInputs& operator=(const SimReaderInputs&) = delete;
 

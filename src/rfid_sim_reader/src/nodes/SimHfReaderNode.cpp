@@ -6,7 +6,7 @@
 namespace rfid_sim_reader {
 
 SimHfReaderNode::SimHfReaderNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
-    : in_(nh, pnh, SimReaderInputs::Reader::kHf) {
+    : in_(nh, pnh, readRunConfig(pnh), SimReaderInputs::Reader::kHf) {
   reader_ = std::make_unique<HfReader>(in_.scenario.hf, in_.world, environmentSeed(in_.world, in_.scenario), in_.seed);
   pub_ = nh.advertise<rfid_msgs::Inventory>("rfid/floor_reads", 50);
   mount_ = in_.scenario.hf_antenna;

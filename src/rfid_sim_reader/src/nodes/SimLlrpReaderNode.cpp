@@ -2,6 +2,7 @@
 
 #include "MessageConversion.h"
 #include "rfid_core/ros/ParamCheck.h"
+#include "rfid_core/ros/ParameterReading.h"
 #include "rfid_sim_reader/Simulation.h"
 
 #include <algorithm>
@@ -11,12 +12,27 @@
 
 namespace rfid_sim_reader {
 
+namespace {
+
+// One table: the run (as generate_dataset's flags) and the LLRP server's options.
+SimRunConfig readParameters(ros::NodeHandle& pnh, SimLlrpReaderConfig& config, std::string& topic) {
+  SimRunConfig run;
+  int port = config.port;
+  rfid_core::ParameterTable table("sim_llrp_reader");
+  run.addParameters(table);
+  table.add("port", port, 1, 65535, "LLRP TCP port (5084 is the standard's)");
+  table.addText("bind_address", config.bind_address, false, "IPv4 address the server listens on");
+  table.add("impinj", config.impinj, "answer Impinj's extensions (Speedway-like) or not (a plain LLRP reader)");
+  table.addText("inventory_topic", topic, true, "also publish the rounds here (\"\" = off)");
+  rfid_core::readParameters(pnh, table);
+  config.port = static_cast<std::uint16_t>(port);
+  return run;
+}
+
+}  // namespace
+
 SimLlrpReaderNode::SimLlrpReaderNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
-    : in_(nh, pnh, SimReaderInputs::Reader::kUhf) {
-  config_.port = static_cast<std::uint16_t>(rfid_core::readParam<int>(pnh, "port", 5084, 1, 65535));
-  config_.bind_address = rfid_core::readParamName(pnh, "bind_address", false, "127.0.0.1", "an IPv4 address");
-  config_.impinj = rfid_core::readParam<bool>(pnh, "impinj", true);
-  topic_ = rfid_core::readParamName(pnh, "inventory_topic", false, "", "a topic name or empty");
+    : run_(readParameters(pnh, config_, topic_)), in_(nh, pnh, run_, SimReaderInputs::Reader::kUhf) {
   config_.antennas = static_cast<std::uint16_t>(in_.scenario.uhf_antennas.size());
   config_.channels_hz = in_.scenario.uhf.channels_hz;
   config_.hopping = in_.scenario.uhf.hop_table == "fcc";  // FCC readers report a hop table, ETSI ones fixed channels

@@ -29,9 +29,11 @@ class SimLlrpReaderNode {
   int run();
 
  private:
-  SimReaderInputs in_;
+  // Declared (so built) in this order: the parameters fill config_ and topic_, then in_ reads the run.
   SimLlrpReaderConfig config_;
   std::string topic_;                 // ~inventory_topic; empty: off
+  SimRunConfig run_;
+  SimReaderInputs in_;
   std::unique_ptr<UhfReader> reader_;
   std::unique_ptr<UhfRoundLoop> loop_;
   std::unique_ptr<SimLlrpReader> server_;

@@ -3,13 +3,20 @@
 #include "MessageConversion.h"
 #include "NodeSetup.h"
 #include "rfid_core/ros/ParamCheck.h"
+#include "rfid_core/ros/ParameterReading.h"
 
 namespace rfid_sim_reader {
 
 SimRobotNode::SimRobotNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
-  scenario_ = loadScenarioParam(pnh, seed_);
-  use_cmd_vel_ = rfid_core::readParam<bool>(pnh, "use_cmd_vel", false);
-  publish_antenna_tfs_ = rfid_core::readParam<bool>(pnh, "publish_antenna_tfs", true);
+  // One table: the run (as generate_dataset's flags) and the robot's own options.
+  SimRunConfig run;
+  rfid_core::ParameterTable table("sim_robot");
+  run.addParameters(table);
+  table.add("use_cmd_vel", use_cmd_vel_, "follow /cmd_vel instead of the scenario's path");
+  table.add("publish_antenna_tfs", publish_antenna_tfs_, "publish the static base_link -> antenna transforms");
+  rfid_core::readParameters(pnh, table);
+  seed_ = run.seed;
+  scenario_ = loadScenarioParam(pnh, run);
 
   odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 50);
   truth_pub_ = nh.advertise<nav_msgs::Odometry>("ground_truth/odom", 50);

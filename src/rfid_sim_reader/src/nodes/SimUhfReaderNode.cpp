@@ -6,7 +6,7 @@
 namespace rfid_sim_reader {
 
 SimUhfReaderNode::SimUhfReaderNode(ros::NodeHandle& nh, ros::NodeHandle& pnh)
-    : in_(nh, pnh, SimReaderInputs::Reader::kUhf) {
+    : in_(nh, pnh, readRunConfig(pnh), SimReaderInputs::Reader::kUhf) {
   reader_ = std::make_unique<UhfReader>(in_.scenario.uhf, in_.world, environmentSeed(in_.world, in_.scenario), in_.seed);
   pub_ = nh.advertise<rfid_msgs::Inventory>("rfid/inventory", 20);
   rounds_ = std::make_unique<UhfRoundLoop>(in_.scenario, *reader_);

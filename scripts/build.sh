@@ -15,7 +15,10 @@ case "$mode" in
   sanitize)
     export RFID_BUILD_DIR="${RFID_ASAN_BUILD_DIR:-$RFID_ROOT/build_asan}" RFID_DEVEL_DIR="${RFID_ASAN_DEVEL_DIR:-$RFID_ROOT/devel_asan}"
     san="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
+    # -g1 (line tables: every report still names file:line) instead of -g: a third less compile time for
+    # the sanitizer build, the longest stage of the suite (TagMapper.cpp: 33 s against 47-61 s, -O2 both).
     args+=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DRFID_BUILD_NODES="${RFID_SANITIZE_NODES:-ON}"
+           "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG"
            "-DCMAKE_CXX_FLAGS=$san" "-DCMAKE_C_FLAGS=$san"
            "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined"
            "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined") ;;

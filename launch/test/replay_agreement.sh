@@ -14,8 +14,10 @@
 #   loaded machine the node got them in the other order (2 of 3 runs failed: 0.72 m, 0.11 m), and once a round
 #   went before its odometry (tf_wait 0.5 s = 125 ms wall: 10 reads without a pose). amcl_latency 0.5 s makes
 #   the round wait for odometry 0.5 s past it (125 ms of wall time for the AMCL update to arrive); map_tags sees
-#   the bag in order, so neither value changes its map except at the bag's end, which the cut (rounds end 1 s
-#   before the poses) keeps out. The floor node and localize_floor share one processing order (FloorPipeline: inputs
+#   the bag in order, so neither value changes its map except at the bag's end, which the cut (rounds end 2.5 s
+#   before the poses) keeps out. Raised to 2.0 s (500 ms of wall time) after the ASan stage of a clean-clone run
+#   failed once at 0.5 s (0.17 m apart: the slower sanitized node took an AMCL update after the round it
+#   precedes). The lasting fix is a round that waits for an AMCL update stamped after it (not done yet). The floor node and localize_floor share one processing order (FloorPipeline: inputs
 #   wait reorder_delay = 0.1 s of stamp time, then run in stamp order), so arrival order does not matter.
 # Needs a devel space with every package (RFID_DEVEL_DIR, default devel/). Bags go to results/launch_tests/.
 set -eo pipefail
@@ -35,7 +37,7 @@ lib="$RFID_DEVEL_DIR/lib"
 seed=5
 
 # generate <scenario> <seconds> <out.bag>: the first <seconds> of a simulated run; inventories and floor reads
-# stop 1 s earlier than poses and odometry. Why: a live node handles a round once ROS time has passed its
+# stop 2.5 s earlier than poses and odometry (more than the longest pose wait below, amcl_latency 2 s). Why: a live node handles a round once ROS time has passed its
 # stamp by the estimator's pose wait (the tag mapper's tf_wait, 0.5 s) or poses after it have arrived, and
 # the replayed clock stops with the bag, so a round in the bag's last 0.5 s would never be handled live
 # while the offline twin handles it (reported; the tag mapper could flush pending rounds on save/shutdown).
@@ -52,7 +54,7 @@ with rosbag.Bag(src) as bag, rosbag.Bag(dst, "w") as out:
     start = bag.get_start_time()
     end = rospy.Time.from_sec(start + seconds)
     for topic, msg, t, header in bag.read_messages(end_time=end, raw=True, return_connection_header=True):
-        if topic in rounds and t.to_sec() > start + seconds - 1.0:
+        if topic in rounds and t.to_sec() > start + seconds - 2.5:
             continue
         out.write(topic, msg, t, raw=True, connection_header=header)
 PY
@@ -73,7 +75,7 @@ for p in "${pipelines[@]}"; do
       twin=()
       if [ "$p" = tag_mapping_amcl ]; then
         pose_source=amcl; pipeline=tag_mapping; loop=false
-        extra=(pose_source:=amcl tf_wait:=5.0 amcl_latency:=0.5); twin=(--tf_wait 5.0 --amcl_latency 0.5)
+        extra=(pose_source:=amcl tf_wait:=5.0 amcl_latency:=2.0); twin=(--tf_wait 5.0 --amcl_latency 2.0)
       fi
       bag="$work/agreement_liu.bag"; expected="$work/agreement_liu.$pose_source.offline.yaml"
       [ -f "$bag" ] && [ "$p" = tag_mapping_amcl ] || generate "$root/src/rfid_tag_mapper/test/data/liu_rostest_scenario.yaml" 60 "$bag"

@@ -1,7 +1,7 @@
 #!/bin/bash
 # Builds the catkin workspace. Usage: scripts/build.sh [release|sanitize|fuzz] [make targets...]
 #   release  (default) optimised build of everything (libraries, nodes, CLIs, tests, benchmarks)
-#   sanitize ASan + UBSan build of everything (nodes and rostests too), in build_asan/
+#   sanitize ASan + UBSan build of everything but the benchmarks (nodes and rostests too), in build_asan/
 #   fuzz     clang + libFuzzer + ASan + UBSan build of the ROS-free cores and the fuzz targets, in build_fuzz/
 # Environment: RFID_JOBS (default: number of cores), RFID_PACKAGES (semicolon list: build only these).
 set -eo pipefail
@@ -11,13 +11,14 @@ jobs="${RFID_JOBS:-$(nproc)}"
 args=(-DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_ENABLE_TESTING=ON)
 case "$mode" in
   release)
-    args+=(-DCMAKE_BUILD_TYPE=Release -DRFID_BUILD_NODES=ON) ;;
+    args+=(-DCMAKE_BUILD_TYPE=Release -DRFID_BUILD_NODES=ON -DRFID_BUILD_BENCHMARKS=ON) ;;
   sanitize)
     export RFID_BUILD_DIR="${RFID_ASAN_BUILD_DIR:-$RFID_ROOT/build_asan}" RFID_DEVEL_DIR="${RFID_ASAN_DEVEL_DIR:-$RFID_ROOT/devel_asan}"
     san="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
     # -g1 (line tables: every report still names file:line) instead of -g: a third less compile time for
     # the sanitizer build, the longest stage of the suite (TagMapper.cpp: 33 s against 47-61 s, -O2 both).
-    args+=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DRFID_BUILD_NODES="${RFID_SANITIZE_NODES:-ON}"
+    # No benchmarks: none runs under the sanitizers (they are timed on the release build).
+    args+=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DRFID_BUILD_NODES="${RFID_SANITIZE_NODES:-ON}" -DRFID_BUILD_BENCHMARKS=OFF
            "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG"
            "-DCMAKE_CXX_FLAGS=$san" "-DCMAKE_C_FLAGS=$san"
            "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined"

@@ -17,7 +17,9 @@
 #   the bag in order, so neither value changes its map except at the bag's end, which the cut (rounds end 2.5 s
 #   before the poses) keeps out. Raised to 2.0 s (500 ms of wall time) after the ASan stage of a clean-clone run
 #   failed once at 0.5 s (0.17 m apart: the slower sanitized node took an AMCL update after the round it
-#   precedes). The lasting fix is a round that waits for an AMCL update stamped after it (not done yet). The floor node and localize_floor share one processing order (FloorPipeline: inputs
+#   precedes). Since then a round also ends its wait as soon as an AMCL update stamped at or after it has
+#   arrived (updates arrive in stamp order, so the one it composes is final): amcl_latency only bounds the
+#   wait where AMCL does not update (a robot standing still), and 2 s costs no time here. The floor node and localize_floor share one processing order (FloorPipeline: inputs
 #   wait reorder_delay = 0.1 s of stamp time, then run in stamp order), so arrival order does not matter.
 # Needs a devel space with every package (RFID_DEVEL_DIR, default devel/). Bags go to results/launch_tests/.
 set -eo pipefail

@@ -9,7 +9,7 @@ map_frame: map   # frame of the map and of the published estimates (text, not em
 pose_source: tf   # tf: tf map -> <antenna frame> at each read's stamp; amcl: /amcl_pose + /odom (one of: tf, amcl)
 base_frame: base_link   # robot frame (pose_source amcl: static tf base_frame -> antenna frames) (text, not empty)
 tf_wait: 0.5   # s; an inventory waits at most this long for its poses (real, [0, 10])
-amcl_latency: 0   # s; pose_source amcl: a round waits until odometry is this far past it (real, [0, 10])
+amcl_latency: 0   # s; pose_source amcl: a round waits for an AMCL update after it, or until odometry is this far past it (real, [0, 10])
 queue_size: 200   # rounds; waiting for the filters; when full the oldest is dropped (queue_overflow) (integer, [1, 1000000])
 max_future: 5   # s; rounds (reads) stamped more than this ahead of the clock are dropped (real, [0, 3600])
 max_age: 60   # s; rounds (reads) older than this are dropped (0 = off; the tf buffer keeps 120 s) (real, [0, 110])

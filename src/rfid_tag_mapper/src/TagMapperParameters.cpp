@@ -47,7 +47,7 @@ rfid_core::ParameterTable TagMapperParameters::table() {
   t.addText("base_frame", pipeline.base_frame, false, "robot frame (pose_source amcl: static tf base_frame -> antenna frames)");
   t.add("tf_wait", pipeline.tf_wait, 0.0, 10.0, doc("s", "an inventory waits at most this long for its poses"));
   t.add("amcl_latency", pipeline.amcl_latency, 0.0, 10.0,
-        doc("s", "pose_source amcl: a round waits until odometry is this far past it"));
+        doc("s", "pose_source amcl: a round waits for an AMCL update after it, or until odometry is this far past it"));
   t.add("queue_size", pipeline.queue_size, 1, 1000000,
         doc("rounds", "waiting for the filters; when full the oldest is dropped (queue_overflow)"));
   t.add("max_future", pipeline.max_future, 0.0, 3600.0,

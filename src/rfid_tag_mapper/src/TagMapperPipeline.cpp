@@ -106,7 +106,12 @@ bool TagMapperPipeline::addOdometry(double stamp, const Eigen::Isometry3d& odom_
 
 bool TagMapperPipeline::posesReady(const rfid_sensor_model::InventoryRound& round,
                                    const std::function<bool(const std::string& frame, double stamp)>& tf_ready) const {
-  if (amcl()) return poses_.covers(round.stamp + params_.amcl_latency);
+  // AMCL updates only after the robot moved 0.2 m or turned 30 degrees, so a round cannot always wait for
+  // one after it: amcl_latency of odometry time bounds the wait.
+  if (amcl()) {
+    return poses_.covers(round.stamp) &&
+           (poses_.amclReached(round.stamp) || poses_.covers(round.stamp + params_.amcl_latency));
+  }
   for (const auto& frame : round.antennas) {
     if (!tf_ready(frame, round.stamp)) return false;
   }

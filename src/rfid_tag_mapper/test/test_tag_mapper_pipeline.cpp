@@ -189,6 +189,27 @@ TEST(TagMapperPipeline, AmclLatencyWaitsForOdometryPastTheStamp) {
   EXPECT_TRUE(p.posesReady(r, nullptr));
 }
 
+TEST(TagMapperPipeline, AmclUpdateAfterTheRoundEndsTheWait) {
+  TagMapperPipelineParams pp;
+  pp.pose_source = "amcl";
+  pp.amcl_latency = 2.0;
+  TagMapperPipeline p = makePipeline(pp);
+  const InventoryRound r = inventory(10.0);
+  p.addAmcl(9.8, pose(0, 0, 0));
+  p.addOdometry(10.1, pose(0, 0, 0));
+  EXPECT_FALSE(p.posesReady(r, nullptr));  // the newest AMCL update precedes the round: one may still come
+  p.addAmcl(10.0, pose(0, 0, 0));
+  EXPECT_TRUE(p.posesReady(r, nullptr));  // 1.9 s before the latency bound
+
+  // An AMCL update after the round without odometry at its stamp is not enough: the pose needs both.
+  TagMapperPipeline q = makePipeline(pp);
+  q.addOdometry(9.9, pose(0, 0, 0));
+  q.addAmcl(10.2, pose(0, 0, 0));
+  EXPECT_FALSE(q.posesReady(r, nullptr));
+  q.addOdometry(10.0, pose(0, 0, 0));
+  EXPECT_TRUE(q.posesReady(r, nullptr));
+}
+
 TEST(MapFileKeeper, RemovesTornFilesOfDeadProcessesOnly) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::path(::testing::TempDir()) / "map_file_keeper_torn";

@@ -30,8 +30,11 @@ class AmclOdometryPoses {
   bool odometryJumpsBack(double stamp) const { return !odom_.empty() && stamp < odom_.back().stamp; }
   void addAmcl(double stamp, const Eigen::Isometry3d& map_base);
   void addOdometry(double stamp, const Eigen::Isometry3d& odom_base);
-  // Odometry has reached `stamp`: a round at that stamp has its pose (no later AMCL update can change it).
+  // Odometry has reached `stamp`: the odometry part of a round's pose at that stamp is known.
   bool covers(double stamp) const { return !odom_.empty() && odom_.back().stamp >= stamp; }
+  // An AMCL update at or after `stamp` has arrived: updates arrive in stamp order on one topic, so the one a
+  // round at that stamp composes (the newest not after it) can no longer change.
+  bool amclReached(double stamp) const { return !amcl_.empty() && amcl_.back().stamp >= stamp; }
   std::optional<Eigen::Isometry3d> basePose(double stamp) const;
   // odom -> base at the stamp (interpolated), for the odometry baselines of phase pairs.
   std::optional<Eigen::Isometry3d> odometryPose(double stamp) const { return interpolatePose(odom_, stamp); }

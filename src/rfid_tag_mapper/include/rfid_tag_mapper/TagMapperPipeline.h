@@ -97,7 +97,8 @@ class TagMapperPipeline {
   // pose buffers, and its tf buffer, then adds again).
   bool addAmcl(double stamp, const Eigen::Isometry3d& map_base);
   bool addOdometry(double stamp, const Eigen::Isometry3d& odom_base);
-  // amcl: odometry reached the round's stamp + amcl_latency; tf: `tf_ready(frame, stamp)` for every antenna of the round.
+  // amcl: odometry reached the round's stamp, and an AMCL update at or after it arrived or odometry reached
+  // the stamp + amcl_latency; tf: `tf_ready(frame, stamp)` for every antenna of the round.
   bool posesReady(const rfid_sensor_model::InventoryRound& round,
                   const std::function<bool(const std::string& frame, double stamp)>& tf_ready) const;
   std::optional<Eigen::Isometry3d> antennaPose(const std::string& frame, double stamp, const TfLookup& tf) const;

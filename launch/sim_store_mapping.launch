@@ -15,6 +15,9 @@
   <arg name="autosave_period" default=""/>  <!-- "": config/tag_mapper.yaml's (30 s) -->
   <arg name="respawn" default="$(eval map_dir != '')"/>  <!-- a killed shard restarts and resumes its file -->
   <arg name="threads" default=""/>  <!-- "": config/tag_mapper.yaml's (1) -->
+  <!-- s: clouds not detected for this long are thinned to dormant/particles (the memory of 50,000 tags).
+       30 s at 1 m/s is 30 m of route, beyond any read range of the store's antennas: the robot has passed. -->
+  <arg name="dormant_after" default="30"/>
   <arg name="zones_file" default="$(find rfid_sim_reader)/worlds/store.zones.yaml"/>
   <arg name="stale_after" default=""/>  <!-- "": config/tag_map_merger.yaml's (600 s) -->
   <arg name="machines_file" default=""/>  <!-- a launch file with the <machine> tags of the shards -->
@@ -37,6 +40,7 @@
     <arg name="autosave_period" value="$(arg autosave_period)"/>
     <arg name="respawn" value="$(arg respawn)"/>
     <arg name="threads" value="$(arg threads)"/>
+    <arg name="dormant_after" value="$(arg dormant_after)"/>
     <arg name="machine_prefix" value="$(arg machine_prefix)"/>
   </include>
   <node pkg="rfid_tag_mapper" type="tag_map_merger" name="tag_map_merger" output="screen">

@@ -119,6 +119,11 @@ if [ "$sanitize" != "0" ]; then
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1"
   export LSAN_OPTIONS="suppressions=$here/sanitizers/lsan.supp:print_suppressions=0"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$here/sanitizers/ubsan.supp"
+  # The replay agreement (node against twin on simulated bags, then the bags in a loop) runs in the release
+  # stage only: a third of that stage's time (210 s of 570 s), and under the sanitizers it runs no code that
+  # the other rostests do not (the nodes and twins on simulated bags: sim_* and replay*.test; the jumps
+  # back: tag_mapper_time.test, tag_mapper_loop.test, floor_localizer_time_jump.test, trajectory_pf_sim_time.test).
+  export RFID_REPLAY_AGREEMENT=0
   run_suite sanitize "$RFID_ROOT/build_asan" "$RFID_ROOT/devel_asan" "$built" || status=1
 fi
 # The README's parameter tables and the table-driven config/*.yaml are generated from the components'

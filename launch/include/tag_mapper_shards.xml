@@ -11,6 +11,7 @@
   <arg name="autosave_period" default=""/>  <!-- "": the config's -->
   <arg name="respawn" default="false"/>
   <arg name="threads" default=""/>  <!-- "": the config's -->
+  <arg name="dormant_after" default=""/>  <!-- "": the config's (0: never) -->
   <arg name="machine_prefix" default=""/>
   <arg name="map_file" value="$(eval '' if map_dir == '' else map_dir + '/shard_' + str(index) + '.yaml')"/>
   <arg name="node_name" value="rfid_tag_mapper_shard_$(arg index)"/>
@@ -26,6 +27,7 @@
       <param name="map_file" value="$(arg map_file)"/>
       <param if="$(eval autosave_period != '')" name="autosave_period" value="$(arg autosave_period)"/>
       <param if="$(eval threads != '')" name="threads" value="$(arg threads)"/>
+      <param if="$(eval dormant_after != '')" name="dormant/after" value="$(arg dormant_after)"/>
       <remap from="rfid/tag_map" to="rfid/shard_$(arg index)/tag_map"/>
       <remap from="rfid/tag_markers" to="rfid/shard_$(arg index)/tag_markers"/>
       <remap from="rfid/tag_particles" to="rfid/shard_$(arg index)/tag_particles"/>
@@ -43,6 +45,7 @@
       <param name="map_file" value="$(arg map_file)"/>
       <param if="$(eval autosave_period != '')" name="autosave_period" value="$(arg autosave_period)"/>
       <param if="$(eval threads != '')" name="threads" value="$(arg threads)"/>
+      <param if="$(eval dormant_after != '')" name="dormant/after" value="$(arg dormant_after)"/>
       <remap from="rfid/tag_map" to="rfid/shard_$(arg index)/tag_map"/>
       <remap from="rfid/tag_markers" to="rfid/shard_$(arg index)/tag_markers"/>
       <remap from="rfid/tag_particles" to="rfid/shard_$(arg index)/tag_particles"/>
@@ -58,6 +61,7 @@
     <arg name="autosave_period" value="$(arg autosave_period)"/>
     <arg name="respawn" value="$(arg respawn)"/>
     <arg name="threads" value="$(arg threads)"/>
+    <arg name="dormant_after" value="$(arg dormant_after)"/>
     <arg name="machine_prefix" value="$(arg machine_prefix)"/>
   </include>
 </launch>

@@ -1,6 +1,7 @@
 #!/bin/bash
 # Runs every rostest of the top-level launch files (launch/test/*.test), one at a time, then the replay
-# agreement test (replay_agreement.sh). JUnit results go to <results-dir>/launch/.
+# agreement test (replay_agreement.sh; RFID_REPLAY_AGREEMENT=0 leaves it out). JUnit results go to
+# <results-dir>/launch/.
 # Usage: launch/test/run_launch_tests.sh <results-dir>     (exit status non-zero if any test failed)
 # Needs a devel space with every package (RFID_DEVEL_DIR, default devel/).
 set -eo pipefail
@@ -61,7 +62,9 @@ for test_file in "$here"/*.test; do
   fi
 done
 start=$SECONDS
-if "$here/replay_agreement.sh" "$results"; then
+if [ "${RFID_REPLAY_AGREEMENT:-1}" = "0" ]; then
+  echo "run_launch_tests.sh: replay_agreement: not run (RFID_REPLAY_AGREEMENT=0)"
+elif "$here/replay_agreement.sh" "$results"; then
   echo "run_launch_tests.sh: replay_agreement: PASS ($((SECONDS - start)) s)"
   passed=$((passed + 1))
 else

@@ -15,6 +15,17 @@ TEST(SystematicResampler, HandCheckedExample) {
   EXPECT_EQ(src, (std::vector<int>{0, 0, 1, 3}));
 }
 
+TEST(SystematicResampler, ThinsAndGrowsToAnyCount) {
+  const std::vector<double> w = {0.5, 0.25, 0.0, 0.25};
+  std::vector<int> src;
+  // 2 pointers at 0.2, 0.7 (cumulative 0.5, 0.75, 0.75, 1.0).
+  SystematicResampler::resample(w, 0.2, src, 2);
+  EXPECT_EQ(src, (std::vector<int>{0, 1}));
+  // 8 pointers at 0.05 + i/8: 0.05 .. 0.425 -> 0 (4 copies), 0.55, 0.675 -> 1, 0.8, 0.925 -> 3.
+  SystematicResampler::resample(w, 0.05, src, 8);
+  EXPECT_EQ(src, (std::vector<int>{0, 0, 0, 0, 1, 1, 3, 3}));
+}
+
 TEST(SystematicResampler, CopiesAreFloorOrCeilOfExpectation) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(0.0, 1.0);

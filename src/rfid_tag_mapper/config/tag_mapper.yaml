@@ -68,6 +68,9 @@ compact:
   expand_after: 2   # disagreeing detections in a row -> particles again (integer, [1, 1000])
   expand_particles: 3000   # particles of a re-expanded tag (integer, [1, 10000000])
   expand_inflation: 3   # the re-expanded cloud is this many times wider than the Gaussian (real, [1, 100])
+dormant:
+  after: 0   # s; of stamp time without a detection before a particle cloud is thinned (0 = never) (real, [0, 1e+06])
+  particles: 256   # particles a dormant cloud keeps (mean and covariance kept; drawn back up at its next detection) (integer, [16, 1000000])
 shard_count: 1   # mappers sharing a site (integer, [1, 100000])
 shard_index: 0   # this one keeps tags with fnv1a64(EPC) % shard_count == shard_index (integer, [0, 99999])
 threads: 1   # worker threads (results do not depend on it) (integer, [1, 64])

@@ -24,7 +24,8 @@ fi
 grep -E "inventories|reads|duration|distance" "$bag.info.yaml" | head -8
 model="$root/src/rfid_sensor_model/models/liu_3d_combined.yaml"
 map_tags="$devel/lib/rfid_tag_mapper/map_tags"
-common=(--bag "$bag" --model "$model" --compact on --threads 1 --seed 0 --stats)
+# Dormant clouds after 30 s as sim_store_mapping.launch (STORE_DORMANT_AFTER=0: never, the memory before it).
+common=(--bag "$bag" --model "$model" --compact on --threads 1 --seed 0 --stats --dormant-after "${STORE_DORMANT_AFTER:-30}")
 echo "== one process"
 "$map_tags" "${common[@]}" --out "$out/single.yaml" --csv "$out/single.csv" | tee "$out/single.stats"
 for n in ${STORE_SHARDS:-2 3}; do

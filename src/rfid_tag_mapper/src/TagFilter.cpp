@@ -56,6 +56,7 @@ void TagFilter::clearParticles() {
   max_log_weight_ = 0.0f;
   estimate_valid_ = false;
   phase_reference_valid_ = false;
+  dormant_ = false;
 }
 
 void TagFilter::setOrigin(const Eigen::Vector3d& origin, double extent) {
@@ -488,6 +489,12 @@ TagRoundReport TagFilter::processRound(const std::vector<DetectionInput>& detect
     detections_ = 0;
     report.moved = true;
   }
+  if (dormant_) {
+    // The thinned cloud is a sample of the posterior it stood for: drawn back up with the kernel of its size.
+    resampleRegularised(std::max(params_->expand_particles, size()), size());
+    dormant_ = false;
+    report.woken = true;
+  }
 
   if (compact_) {
     for (const auto& d : detections) {
@@ -689,6 +696,63 @@ bool TagFilter::resampleIfDepleted() {
   std::fill(log_weights_.begin(), log_weights_.end(), 0.0f);
   max_log_weight_ = 0.0f;
   estimate_valid_ = false;
+  return true;
+}
+
+void TagFilter::resampleRegularised(int n, int kernel_of) {
+  const std::vector<double> w = weights();
+  const bool three_d = !qz_.empty();
+  const int dims = three_d ? 3 : 2;
+  // In int16 steps from the origin, like the cloud: mean and covariance of the weighted particles.
+  const Eigen::Vector3d mean_steps = (mean() - origin_) / scale_;
+  Eigen::Matrix3d cov_steps = cloudCovariance() / (scale_ * scale_);
+  if (!three_d) {
+    cov_steps.row(2).setZero();
+    cov_steps.col(2).setZero();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov_steps);
+  const Eigen::Matrix3d root = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+  // Silverman's rule for a Gaussian kernel in d dimensions, h = (4 / ((d + 2) k))^(1 / (d + 4)); the copies
+  // are shrunk by a = sqrt(1 - h^2) so that the kernel adds no spread.
+  const double h = std::min(0.99, std::pow(4.0 / ((dims + 2.0) * std::max(1, kernel_of)), 1.0 / (dims + 4.0)));
+  const double a = std::sqrt(1.0 - h * h);
+  std::vector<int> sources;
+  std::uniform_real_distribution<double> unit(0.0, 1.0 / n);
+  rfid_core::SystematicResampler::resample(w, unit(rng_), sources, n);
+  double z_lo = -32767.0, z_hi = 32767.0;
+  if (three_d) {  // heights stay inside [z_min, z_max]
+    z_lo = std::ceil((params_->z_min - origin_.z()) / scale_);
+    z_hi = std::floor((params_->z_max - origin_.z()) / scale_);
+    if (z_lo > z_hi) z_lo = z_hi = std::round((params_->z_min - origin_.z()) / scale_);
+  }
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const auto step = [](double v, double lo, double hi) {
+    return static_cast<std::int16_t>(std::clamp(std::round(v), std::max(lo, -32767.0), std::min(hi, 32767.0)));
+  };
+  std::vector<std::int16_t> nx(n), ny(n), nz(three_d ? n : 0);
+  for (int i = 0; i < n; ++i) {
+    const int src = sources[i];
+    const Eigen::Vector3d q(qx_[src], qy_[src], three_d ? qz_[src] : 0.0);
+    const Eigen::Vector3d u(normal(rng_), normal(rng_), three_d ? normal(rng_) : 0.0);
+    const Eigen::Vector3d p = a * q + (1.0 - a) * mean_steps + h * (root * u);
+    nx[i] = step(p.x(), -32767.0, 32767.0);
+    ny[i] = step(p.y(), -32767.0, 32767.0);
+    if (three_d) nz[i] = step(p.z(), z_lo, z_hi);
+  }
+  qx_.swap(nx);
+  qy_.swap(ny);
+  qz_.swap(nz);
+  log_weights_.assign(n, 0.0f);
+  log_weights_.shrink_to_fit();
+  max_log_weight_ = 0.0f;
+  estimate_valid_ = false;
+}
+
+bool TagFilter::makeDormant() {
+  const int k = params_->dormant_particles;
+  if (!initialized_ || compact_ || dormant_ || size() <= k) return false;
+  resampleRegularised(k, k);
+  dormant_ = true;
   return true;
 }
 

@@ -217,6 +217,7 @@ RoundStatus TagMapper::processRound(const rfid_sensor_model::InventoryRound& rou
     work.detections = std::move(entry.detections);
     work.first_stamp = entry.first_stamp;
     work.last_stamp = entry.last_stamp;
+    work.round_stamp = round.stamp;
     stats_.phase_pairs += static_cast<long long>(entry.phase_pairs.size());
     work.phase_pairs = std::move(entry.phase_pairs);
     // Sect. VI: only a tag detected in this round gets the non-detections of the other antennas.
@@ -339,11 +340,35 @@ TagFilter& TagMapper::filterFor(Partition& p, const std::string& epc) {
   return *slot;
 }
 
+void TagMapper::thinDormant(Partition& p, double now) {
+  const double before = now - params_.filter.dormant_after;
+  for (auto& [epc, filter] : p.tags) {
+    const auto seen = p.seen.find(epc);
+    if (seen == p.seen.end() || seen->second.last >= before) continue;
+    if (filter->makeDormant()) ++p.stats.dormant_thinned;
+  }
+}
+
+void TagMapper::checkDormancy(Partition& p, double stamp) {
+  const double period = params_.filter.dormant_after;
+  if (period <= 0.0 || stamp < 0.0) return;
+  // A stamp far behind the next check: the clock jumped back; start checking again from there.
+  if (p.next_dormancy_check < 0.0 || stamp < p.next_dormancy_check - 2.0 * period) {
+    p.next_dormancy_check = std::floor(stamp / period) * period;
+  }
+  if (stamp < p.next_dormancy_check) return;
+  const double check = std::floor(stamp / period) * period;
+  thinDormant(p, check);
+  p.next_dormancy_check = check + period;
+}
+
 void TagMapper::runPartition(Partition& p) {
   for (const auto& work : p.queue) {
+    checkDormancy(p, work.round_stamp);
     TagFilter& filter = filterFor(p, work.epc);
     const TagRoundReport r = filter.processRound(work.detections, work.misses, p.kld.get(), work.phase_pairs);
     if (r.resampled) ++p.stats.resamplings;
+    if (r.woken) ++p.stats.dormant_woken;
     SeenTimes& seen = p.seen[work.epc];
     if (seen.first < 0.0 || work.first_stamp < seen.first) seen.first = work.first_stamp;
     if (work.last_stamp > seen.last) seen.last = work.last_stamp;
@@ -384,6 +409,9 @@ void TagMapper::flush() {
     runPartition(*busy.front());
     for (auto& w : workers) w.join();
   }
+  // Every partition also checks at the newest round's stamp (every shard sees every round): the clouds a
+  // query finds thinned do not depend on which partition got the last work item.
+  for (auto& p : partitions_) checkDormancy(p, last_stamp_);
   for (auto& p : partitions_) {
     stats_.detections_applied += p.stats.detections_applied;
     stats_.misses_applied += p.stats.misses_applied;
@@ -393,6 +421,8 @@ void TagMapper::flush() {
     stats_.compactions += p.stats.compactions;
     stats_.moves += p.stats.moves;
     stats_.resamplings += p.stats.resamplings;
+    stats_.dormant_thinned += p.stats.dormant_thinned;
+    stats_.dormant_woken += p.stats.dormant_woken;
     p.stats = TagMapperStats{};
     events_.insert(events_.end(), p.events.begin(), p.events.end());
     p.events.clear();
@@ -483,6 +513,7 @@ void TagMapper::resetAll() {
   for (auto& p : partitions_) {
     p.tags.clear();
     p.seen.clear();
+    p.next_dormancy_check = -1.0;
   }
 }
 

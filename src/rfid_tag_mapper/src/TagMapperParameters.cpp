@@ -137,6 +137,11 @@ rfid_core::ParameterTable TagMapperParameters::table() {
   t.add("compact/expand_after", f.expand_after, 1, 1000, "disagreeing detections in a row -> particles again");
   t.add("compact/expand_particles", f.expand_particles, 1, 10000000, "particles of a re-expanded tag");
   t.add("compact/expand_inflation", f.expand_inflation, 1.0, 100.0, "the re-expanded cloud is this many times wider than the Gaussian");
+  // --- dormant tags (store scale)
+  t.add("dormant/after", f.dormant_after, 0.0, 1e6,
+        doc("s", "of stamp time without a detection before a particle cloud is thinned (0 = never)"));
+  t.add("dormant/particles", f.dormant_particles, 16, 1000000,
+        "particles a dormant cloud keeps (mean and covariance kept; drawn back up at its next detection)");
   // --- scale
   t.add("shard_count", mapper.shard_count, 1, 100000, "mappers sharing a site");
   t.add("shard_index", mapper.shard_index, 0, 99999, "this one keeps tags with fnv1a64(EPC) % shard_count == shard_index");

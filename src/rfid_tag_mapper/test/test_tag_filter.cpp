@@ -277,3 +277,46 @@ TEST(TagFilter, LikelihoodExponentTempersTheUpdate) {
   EXPECT_NEAR(w[1], 1.0 / 3.0, 1e-6);
   EXPECT_THROW(CellLikelihoodTable(test::nearFarModel(0.8f, 0.2f), 512, 0.0), std::invalid_argument);
 }
+
+TEST(TagFilter, DormantCloudKeepsItsMeanAndCovarianceAndWakesAtADetection) {
+  TagFilterParams p = params3D();
+  p.dormant_particles = 256;
+  p.expand_particles = 3000;
+  TagFilter f(p, 5);
+  const Eigen::Vector3d mean(1.0, 2.0, 1.2);
+  const Eigen::Vector3d sd(0.3, 0.2, 0.1);
+  f.initializeGaussian(mean, Eigen::Matrix3d(sd.cwiseProduct(sd).asDiagonal()), 20000);
+  const Eigen::Vector3d m0 = f.mean();
+  const Eigen::Matrix3d c0 = f.cloudCovariance();
+  ASSERT_TRUE(f.makeDormant());
+  EXPECT_TRUE(f.dormant());
+  EXPECT_FALSE(f.makeDormant());  // already thinned
+  EXPECT_EQ(f.size(), 256);
+  // int16 x, y, z and a float log-weight per particle, nothing held back: 256 * 10 bytes.
+  EXPECT_EQ(f.memoryBytes(), sizeof(TagFilter) + 256u * 10u);
+  for (double w : f.weights()) EXPECT_DOUBLE_EQ(w, 1.0 / 256);
+  // 256 draws: the mean within 4 standard errors (sd / 16), each variance within 35 % (4 x sqrt(2 / 255)).
+  for (int d = 0; d < 3; ++d) {
+    EXPECT_NEAR(f.mean()[d], m0[d], sd[d] / 4) << d;
+    EXPECT_NEAR(f.cloudCovariance()(d, d) / c0(d, d), 1.0, 0.35) << d;
+  }
+  // A detection wakes it: drawn back up to expand_particles before the update (no KLD here).
+  CellLikelihoodTable table(test::nearFarModel(0.8f, 0.2f));
+  const TagRoundReport r = f.processRound({DetectionInput{&table, pose(0, 0, 0), NAN}}, {}, nullptr);
+  EXPECT_TRUE(r.woken);
+  EXPECT_FALSE(f.dormant());
+  EXPECT_EQ(f.size(), 3000);
+}
+
+TEST(TagFilter, CompactOrSmallCloudsStayAsTheyAre) {
+  TagFilterParams p = params3D();
+  p.dormant_particles = 256;
+  TagFilter f(p, 5);
+  EXPECT_FALSE(f.makeDormant());  // not initialised
+  f.initializeGaussian(Eigen::Vector3d(1, 1, 1), 0.01 * Eigen::Matrix3d::Identity(), 200);
+  EXPECT_FALSE(f.makeDormant());  // 200 <= 256
+  EXPECT_EQ(f.size(), 200);
+  f.makeCompact(Eigen::Vector3d(1, 1, 1), 0.01 * Eigen::Matrix3d::Identity());
+  EXPECT_FALSE(f.makeDormant());
+  EXPECT_TRUE(f.compact());
+}

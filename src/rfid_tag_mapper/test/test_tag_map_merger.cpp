@@ -81,6 +81,39 @@ TEST(ShardUnion, EqualsTheSingleMapperTagForTag) {
   }
 }
 
+TEST(ShardUnion, DormantTagsToo) {
+  // The same pass with dormancy after 4 s: the first tags (passed in the first seconds) are thinned while the
+  // robot maps the later ones; shards and worker threads check at other work items, yet thin each tag at
+  // the same point of its own history, so the union is still the single map, bit for bit.
+  const auto rounds = lobe_fixture::everyRead(0.0, 22.0, lineOfTags(12), 5);
+  TagMapperParams p = shardParams(1, 0);
+  p.filter.dormant_after = 4.0;
+  p.filter.dormant_particles = 64;
+  TagMapper mapper(p);
+  mapper.setModel(lobe_fixture::lobeModel());
+  const auto poses = lobe_fixture::poses();
+  for (const auto& r : rounds) mapper.processRound(r, poses);
+  const auto single = mapper.estimates();
+  ASSERT_EQ(single.size(), 12u);
+  EXPECT_GT(mapper.stats().dormant_thinned, 0);
+  int thinned_now = 0;
+  for (const auto& e : single) thinned_now += e.particles == 64;
+  EXPECT_GT(thinned_now, 0);
+  for (const int n : {2, 3}) {
+    TagMapMerger merger(n);
+    for (int i = 0; i < n; ++i) {
+      TagMapperParams q = p;
+      q.shard_count = n;
+      q.shard_index = i;
+      q.threads = 2;
+      q.batch_rounds = 7;
+      merger.setShardMap(i, mapWith(rounds, q), 22.0);
+    }
+    ASSERT_EQ(merger.merged().size(), single.size()) << n << " shards";
+    for (std::size_t k = 0; k < single.size(); ++k) expectSameTag(merger.merged()[k], single[k]);
+  }
+}
+
 TEST(ShardUnion, SeenTimesAreTheFirstAndLastDetection) {
   // One tag at x = 2, passed by the antennas at 0.5 m/s: first_seen / last_seen are the stamps of the
   // first and the last round that read it (the reads carry no stamps of their own).

@@ -11,6 +11,8 @@ class SystematicResampler {
  public:
   // `weights` normalized (sum 1), `offset` in [0, 1/N); writes N source indices, in ascending order.
   static void resample(const std::vector<double>& weights, double offset, std::vector<int>& sources);
+  // The same with `count` pointers (offset in [0, 1/count)): a cloud thinned or grown while resampled.
+  static void resample(const std::vector<double>& weights, double offset, std::vector<int>& sources, int count);
 };
 
 // Kish's effective sample size 1 / Σ w_i² of normalized weights (N for uniform weights, 1 for one particle

@@ -70,6 +70,11 @@ struct TagFilterParams {
   double phase_gate_sd = 0.0;
   double resample_ess = 0.5;  // [0, 1]; 0: never
   double roughening = 6.0;    // [0, 10] (6: chosen on held-out bags, doc/PHASE.md)
+  // Dormant tags (issue 20, memory at store scale): a cloud not detected for dormant_after s of stamp time
+  // (0 = never) is thinned to dormant_particles by regularised resampling that keeps its mean and
+  // covariance, and drawn back up to expand_particles the same way at its next detection.
+  double dormant_after = 0.0;
+  int dormant_particles = 256;
   void validate() const;            // throws std::invalid_argument naming the parameter and its range
 };
 
@@ -98,6 +103,7 @@ struct TagRoundReport {
   int misses = 0;
   int phase_pairs = 0;
   bool resampled = false;      // regularised resampling after the phase pairs
+  bool woken = false;          // a dormant cloud was drawn back up to expand_particles
 };
 
 class TagFilter {
@@ -120,6 +126,10 @@ class TagFilter {
   // Regularised resampling when the effective sample size is below resample_ess * N; true if it resampled.
   bool resampleIfDepleted();
   double effectiveSampleSize() const;
+  // Thins the cloud to dormant_particles (false when it is compact or not larger). The next round with a
+  // detection wakes it (TagRoundReport::woken).
+  bool makeDormant();
+  bool dormant() const { return dormant_; }
 
   // Particles uniform in the disc of radius `range` around the antenna (x/y) and [z_min, z_max] (3D).
   void initializeUniform(const Eigen::Vector3d& antenna_position, double range);
@@ -167,6 +177,10 @@ class TagFilter {
   std::int16_t quantize(double offset) const;
   void updateEstimate() const;
   void clearParticles();
+  // Draws `n` equally weighted particles from the weighted cloud: systematic resampling, then each copy
+  // shrunk towards the mean and jittered with the cloud's covariance (kernel shrinkage, Liu & West 2001:
+  // the mean and covariance stay those of the cloud), with the kernel bandwidth of `kernel_of` samples.
+  void resampleRegularised(int n, int kernel_of);
 
   // Shared by the filters of a mapper (a copy per tag would cost ~180 bytes per tag: 2000 tags x 1000
   // particles have to fit 16 MB).
@@ -174,6 +188,7 @@ class TagFilter {
   SplitMix64 rng_;
   bool initialized_ = false;
   bool compact_ = false;
+  bool dormant_ = false;
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
   double scale_ = 1e-3;  // m per int16 step
   std::vector<std::int16_t> qx_, qy_, qz_;  // qz_ empty in 2D

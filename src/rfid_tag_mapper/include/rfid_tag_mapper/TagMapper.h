@@ -121,6 +121,8 @@ struct TagMapperStats {
   long long reads_phase_no_channel = 0;  // phase modes: frequency 0 (unknown channel: RSS only)
   long long phase_pairs = 0;             // phase pairs formed and applied
   long long resamplings = 0;             // regularised resamplings after phase pairs
+  long long dormant_thinned = 0;         // clouds thinned as dormant
+  long long dormant_woken = 0;           // dormant clouds drawn back up at a detection
 };
 
 // Problems found in one round (for rate-limited logging by the caller).
@@ -174,6 +176,7 @@ class TagMapper {
     std::vector<MissInput> misses;
     std::vector<PhasePairInput> phase_pairs;
     double first_stamp = 0.0, last_stamp = 0.0;  // of this round's detections of the tag
+    double round_stamp = 0.0;
   };
   struct SeenTimes {
     double first = TagEstimate::kNotSeen, last = TagEstimate::kNotSeen;
@@ -186,11 +189,18 @@ class TagMapper {
     TagMapperStats stats;  // this partition's share, merged at flush
     std::vector<std::string> events;
     std::vector<std::string> moved;
+    double next_dormancy_check = -1.0;  // stamp (s); < 0: at the next work item
   };
   const CellLikelihoodTable* tableFor(const std::string& frame) const;
   bool usesAntenna(const std::string& frame) const;  // in `antennas` (or that list is empty)
   int partitionOf(const std::string& epc) const;
   void runPartition(Partition& p);
+  // Thins the partition's clouds not detected since `now - dormant_after`. Checked at multiples of
+  // dormant_after in stamp time, before the first work item at or past each and at every flush (the newest
+  // round's stamp), so that a tag's own updates and thinnings come in the same order whatever the
+  // partitioning, threads, shards or batch size.
+  void thinDormant(Partition& p, double now);
+  void checkDormancy(Partition& p, double stamp);
   TagFilter& filterFor(Partition& p, const std::string& epc);
 
   TagMapperParams params_;

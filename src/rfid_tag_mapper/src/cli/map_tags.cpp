@@ -270,12 +270,13 @@ int main(int argc, char** argv) {
       std::printf("tags=%zu rounds=%lld detections=%lld misses=%lld wall_s=%.4f mapping_s=%.4f "
                   "mapping_cpu_s=%.4f detections_per_cpu_s=%.1f particle_bytes=%zu peak_rss_kb=%ld no_pose=%lld malformed=%lld "
                   "detections_too_close=%lld misses_too_close=%lld moves=%lld reads=%lld reads_other_shard=%lld "
-                  "phase_pairs=%lld resamplings=%lld reads_phase_nan=%lld reads_phase_no_channel=%lld\n",
+                  "phase_pairs=%lld resamplings=%lld reads_phase_nan=%lld reads_phase_no_channel=%lld "
+                  "dormant_thinned=%lld dormant_woken=%lld\n",
                   estimates.size(), s.rounds, s.detections_applied, s.misses_applied, wall, mapping_seconds,
                   mapping_cpu, s.detections_applied / std::max(mapping_cpu, 1e-9), mapper.particleMemoryBytes(),
                   usage.ru_maxrss, s.reads_no_pose, malformed, s.detections_too_close, s.misses_too_close, s.moves,
                   s.reads, s.reads_other_shard, s.phase_pairs, s.resamplings, s.reads_phase_nan,
-                  s.reads_phase_no_channel);
+                  s.reads_phase_no_channel, s.dormant_thinned, s.dormant_woken);
     }
   } catch (const rfid_core::CommandLineError& e) {
     std::cerr << e.what() << "\n" << cl.help();

@@ -1,7 +1,8 @@
 #!/bin/bash
-# Issue 20, live: launch/sim_store_mapping.launch (store_inventory_10min, real time) with `shards` mappers
-# for SECONDS wall seconds; then per shard node its CPU seconds (from /proc, all threads) per wall second,
-# its dropped_queue_overflow and rounds processed (from /diagnostics), and the rate of the merged
+# Issue 20, live: launch/sim_store_mapping.launch (STORE_SCENARIO, default store_inventory_10min, at
+# STORE_SPEED times real time, default 1) with `shards` mappers for SECONDS wall seconds; then per shard
+# node its CPU seconds (from /proc, all threads) per wall second, its peak resident memory (VmHWM), its
+# dropped_queue_overflow and rounds processed (from /diagnostics), and the rate of the merged
 # /rfid/tag_map. Usage: store_live.sh [shards] [seconds] [out-dir]   (outside the CI suite)
 set -eo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -13,7 +14,8 @@ mkdir -p "$out"
 [ -f "$root/src/rfid_sim_reader/worlds/store.yaml" ] || /usr/bin/python3 "$root/src/rfid_sim_reader/scripts/make_worlds.py" store
 port=$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("", 0)); print(s.getsockname()[1])')
 export ROS_MASTER_URI=http://localhost:$port ROS_HOSTNAME=localhost
-roslaunch -p "$port" "$root/launch/sim_store_mapping.launch" shards:="$shards" scenario:=store_inventory_10min \
+roslaunch -p "$port" "$root/launch/sim_store_mapping.launch" shards:="$shards" \
+  scenario:="${STORE_SCENARIO:-store_inventory_10min}" speed:="${STORE_SPEED:-1}" \
   > "$out/roslaunch_$shards.log" 2>&1 &
 launch_pid=$!
 trap 'kill -INT $launch_pid 2>/dev/null || true; wait $launch_pid 2>/dev/null || true' EXIT
@@ -33,6 +35,11 @@ rospy.Subscriber("/diagnostics", DiagnosticArray, on_diag, queue_size=50)
 def pid(name):
     uri = rosnode.get_api_uri(rosgraph.Master("/probe"), name, skip_cache=True)
     return xmlrpc.client.ServerProxy(uri).getPid("/probe")[2]
+def peak_rss_mb(p):
+    for line in open("/proc/%d/status" % p):
+        if line.startswith("VmHWM:"):
+            return int(line.split()[1]) / 1024.0
+    return float("nan")
 def cpu(p):
     f = open("/proc/%d/stat" % p).read().rsplit(")", 1)[1].split()
     return (int(f[11]) + int(f[12])) / os.sysconf("SC_CLK_TCK")
@@ -46,7 +53,7 @@ print("shards=%d wall_s=%.0f merged_maps=%d merged_map_rate_hz=%.2f merged_tags_
       (shards, wall, len(maps), len(maps) / wall, maps[-1][1] if maps else 0))
 for i, p in pids.items():
     d = next((v for k, v in diag.items() if k.startswith("rfid_tag_mapper_shard_%d:" % i)), {})
-    print("shard=%d cpu_per_wall_s=%.3f rounds_processed=%s reads_processed=%s queue_overflow=%s queue_length=%s tags=%s" %
-          (i, (cpu(p) - c0[i]) / wall, d.get("rounds_processed"), d.get("reads_processed"),
+    print("shard=%d cpu_per_wall_s=%.3f peak_rss_mb=%.1f rounds_processed=%s reads_processed=%s queue_overflow=%s queue_length=%s tags=%s" %
+          (i, (cpu(p) - c0[i]) / wall, peak_rss_mb(p), d.get("rounds_processed"), d.get("reads_processed"),
            d.get("dropped_queue_overflow"), d.get("queue_length"), d.get("tags")))
 PY

@@ -40,7 +40,9 @@ void expectRefused(const std::string& name, const std::string& content, const st
   ASSERT_FALSE(m.empty()) << name << ": loaded although it should be refused";
   EXPECT_NE(m.find("tag_map_file_" + name + ".yaml"), std::string::npos) << m;
   for (const auto& f : fragments) EXPECT_NE(m.find(f), std::string::npos) << "'" << f << "' not in: " << m;
-  if (line > 0) EXPECT_NE(m.find(".yaml:" + std::to_string(line) + ":"), std::string::npos) << m;
+  if (line > 0) {
+    EXPECT_NE(m.find(".yaml:" + std::to_string(line) + ":"), std::string::npos) << m;
+  }
 }
 
 }  // namespace

@@ -175,11 +175,17 @@ TEST(TagMapperPipeline, RoundWaitsForOdometryOrTfWait) {
   EXPECT_TRUE(q.queue().mustProcessNow(*q.queue().front(), false));
 }
 
-TEST(TagMapperPipeline, AmclLatencyWaitsForOdometryPastTheStamp) {
+namespace {
+TagMapperPipelineParams amclParams(double latency) {
   TagMapperPipelineParams pp;
   pp.pose_source = "amcl";
-  pp.amcl_latency = 0.5;
-  TagMapperPipeline p = makePipeline(pp);
+  pp.amcl_latency = latency;
+  return pp;
+}
+}  // namespace
+
+TEST(TagMapperPipeline, AmclLatencyWaitsForOdometryPastTheStamp) {
+  TagMapperPipeline p = makePipeline(amclParams(0.5));
   const InventoryRound r = inventory(10.0);
   p.addOdometry(10.0, pose(0, 0, 0));
   EXPECT_FALSE(p.posesReady(r, nullptr));  // odometry at the stamp, not 0.5 s past it
@@ -190,9 +196,7 @@ TEST(TagMapperPipeline, AmclLatencyWaitsForOdometryPastTheStamp) {
 }
 
 TEST(TagMapperPipeline, AmclUpdateAfterTheRoundEndsTheWait) {
-  TagMapperPipelineParams pp;
-  pp.pose_source = "amcl";
-  pp.amcl_latency = 2.0;
+  const TagMapperPipelineParams pp = amclParams(2.0);
   TagMapperPipeline p = makePipeline(pp);
   const InventoryRound r = inventory(10.0);
   p.addAmcl(9.8, pose(0, 0, 0));

@@ -17,9 +17,10 @@ case "$mode" in
     san="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
     # -g1 (line tables: every report still names file:line) instead of -g: a third less compile time for
     # the sanitizer build, the longest stage of the suite (TagMapper.cpp: 33 s against 47-61 s, -O2 both).
+    # No -DNDEBUG: the sanitizer stage also runs every assert, Eigen's index and size checks included.
     # No benchmarks: none runs under the sanitizers (they are timed on the release build).
     args+=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DRFID_BUILD_NODES="${RFID_SANITIZE_NODES:-ON}" -DRFID_BUILD_BENCHMARKS=OFF
-           "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG"
+           "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -g1"
            "-DCMAKE_CXX_FLAGS=$san" "-DCMAKE_C_FLAGS=$san"
            "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined"
            "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined") ;;

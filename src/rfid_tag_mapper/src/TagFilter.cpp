@@ -733,7 +733,9 @@ void TagFilter::resampleRegularised(int n, int kernel_of) {
   for (int i = 0; i < n; ++i) {
     const int src = sources[i];
     const Eigen::Vector3d q(qx_[src], qy_[src], three_d ? qz_[src] : 0.0);
-    const Eigen::Vector3d u(normal(rng_), normal(rng_), three_d ? normal(rng_) : 0.0);
+    // Three draws in 2D too: the eigenvalues come sorted, so in 2D the zero one (z) is the first column of
+    // `root`, not the last; its draw adds nothing, and the plane's two get one each.
+    const Eigen::Vector3d u(normal(rng_), normal(rng_), normal(rng_));
     const Eigen::Vector3d p = a * q + (1.0 - a) * mean_steps + h * (root * u);
     nx[i] = step(p.x(), -32767.0, 32767.0);
     ny[i] = step(p.y(), -32767.0, 32767.0);

@@ -320,3 +320,27 @@ TEST(TagFilter, CompactOrSmallCloudsStayAsTheyAre) {
   EXPECT_FALSE(f.makeDormant());
   EXPECT_TRUE(f.compact());
 }
+
+TEST(TagFilter, DormantCloudKeepsItsSpreadIn2DAlongBothAxes) {
+  // The plane's covariance has a zero z eigenvalue, sorted first: the jitter must still span both plane
+  // axes. 64 particles (h = (4 / (4 * 64))^(1/6) = 0.5, so the copies shrink by a^2 = 0.75 and the kernel
+  // gives it back): each variance within 4 x sqrt(2 / 63) = 71 % is too loose; 20 clouds, pooled.
+  TagFilterParams p = params3D();
+  p.dims = FilterDims::k2D;
+  p.dormant_particles = 64;
+  const Eigen::Vector3d sd(0.4, 0.1, 0.0);
+  double ratio_x = 0.0, ratio_y = 0.0;
+  const int clouds = 20;
+  for (int c = 0; c < clouds; ++c) {
+    TagFilter f(p, 100 + c);
+    f.initializeGaussian(Eigen::Vector3d(2.0, 3.0, 1.0), Eigen::Matrix3d(sd.cwiseProduct(sd).asDiagonal()), 20000);
+    const Eigen::Matrix3d c0 = f.cloudCovariance();
+    ASSERT_TRUE(f.makeDormant());
+    ASSERT_EQ(f.size(), 64);
+    ratio_x += f.cloudCovariance()(0, 0) / c0(0, 0) / clouds;
+    ratio_y += f.cloudCovariance()(1, 1) / c0(1, 1) / clouds;
+  }
+  // 20 x 64 draws: the mean ratio within 4 x sqrt(2 / 1260) = 16 % of 1 (0.75 if an axis got no jitter).
+  EXPECT_NEAR(ratio_x, 1.0, 0.16);
+  EXPECT_NEAR(ratio_y, 1.0, 0.16);
+}

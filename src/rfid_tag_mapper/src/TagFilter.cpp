@@ -678,8 +678,7 @@ bool TagFilter::resampleIfDepleted() {
     return static_cast<std::int16_t>(std::clamp(std::round(q + sd_steps * normal(rng_)), -32767.0, 32767.0));
   };
   // Heights stay inside [z_min, z_max] (in steps from the origin).
-  double z_lo = std::ceil((params_->z_min - origin_.z()) / scale_), z_hi = std::floor((params_->z_max - origin_.z()) / scale_);
-  if (z_lo > z_hi) z_lo = z_hi = std::round((params_->z_min - origin_.z()) / scale_);
+  const auto [z_lo, z_hi] = heightSteps();
   std::vector<std::int16_t> nx(n), ny(n), nz(three_d ? n : 0);
   for (int i = 0; i < n; ++i) {
     const int src = sources[i];
@@ -697,6 +696,13 @@ bool TagFilter::resampleIfDepleted() {
   max_log_weight_ = 0.0f;
   estimate_valid_ = false;
   return true;
+}
+
+std::pair<double, double> TagFilter::heightSteps() const {
+  double lo = std::ceil((params_->z_min - origin_.z()) / scale_);
+  double hi = std::floor((params_->z_max - origin_.z()) / scale_);
+  if (lo > hi) lo = hi = std::round((params_->z_min - origin_.z()) / scale_);
+  return {lo, hi};
 }
 
 void TagFilter::resampleRegularised(int n, int kernel_of) {
@@ -719,12 +725,7 @@ void TagFilter::resampleRegularised(int n, int kernel_of) {
   std::vector<int> sources;
   std::uniform_real_distribution<double> unit(0.0, 1.0 / n);
   rfid_core::SystematicResampler::resample(w, unit(rng_), sources, n);
-  double z_lo = -32767.0, z_hi = 32767.0;
-  if (three_d) {  // heights stay inside [z_min, z_max]
-    z_lo = std::ceil((params_->z_min - origin_.z()) / scale_);
-    z_hi = std::floor((params_->z_max - origin_.z()) / scale_);
-    if (z_lo > z_hi) z_lo = z_hi = std::round((params_->z_min - origin_.z()) / scale_);
-  }
+  const auto [z_lo, z_hi] = heightSteps();
   std::normal_distribution<double> normal(0.0, 1.0);
   const auto step = [](double v, double lo, double hi) {
     return static_cast<std::int16_t>(std::clamp(std::round(v), std::max(lo, -32767.0), std::min(hi, 32767.0)));

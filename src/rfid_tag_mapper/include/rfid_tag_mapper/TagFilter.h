@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include <rfid_sensor_model/AntennaModel.h>
@@ -181,6 +182,8 @@ class TagFilter {
   // shrunk towards the mean and jittered with the cloud's covariance (kernel shrinkage, Liu & West 2001:
   // the mean and covariance stay those of the cloud), with the kernel bandwidth of `kernel_of` samples.
   void resampleRegularised(int n, int kernel_of);
+  // [z_min, z_max] in int16 steps from the origin (both resamplings keep heights inside it).
+  std::pair<double, double> heightSteps() const;
 
   // Shared by the filters of a mapper (a copy per tag would cost ~180 bytes per tag: 2000 tags x 1000
   // particles have to fit 16 MB).

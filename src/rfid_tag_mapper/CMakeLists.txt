@@ -24,6 +24,8 @@ add_library(rfid_tag_mapper
   src/RoundQueue.cpp
   src/SiteZones.cpp
   src/PhaseLikelihood.cpp
+  src/PhaseResidualLearner.cpp
+  src/PhaseResidualModel.cpp
   src/PhaseTrack.cpp
   src/TagFilter.cpp
   src/TagMapExport.cpp
@@ -80,6 +82,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_kld_sampler.cpp
     test/test_map_calibration.cpp
     test/test_phase.cpp
+    test/test_phase_residual_model.cpp
     test/test_read_rate.cpp
     test/test_tag_filter.cpp
     test/test_tag_map_file.cpp

@@ -26,7 +26,13 @@ SETTINGS = [("paper update", ["--update", "paper", "--moved-after", "0"]), ("dec
 PHASE_ARGS = ["--phase-period", "pi", "--odom-frame", ""]
 PHASE_SETTINGS = [("rss+phase", ["--observation", "rss+phase"] + PHASE_ARGS),
                   ("phase", ["--observation", "phase"] + PHASE_ARGS)]
-MAP_KEYS = {"paper update": "paper", "decorrelated (default)": "decor", "rss+phase": "rssphase", "phase": "phase"}
+# The same two with a phase residual model (phase/model_file) learned leave-one-tag-out like the antenna model:
+# map_tags --learn-phase-model on the recording with the other tags' positions (AMCL poses: the learned spread
+# then holds the pose error too, which the mapper adds once more: conservative).
+LEARNED_PHASE = [("rss+phase, learned phase model", ["--observation", "rss+phase"] + PHASE_ARGS),
+                 ("phase, learned phase model", ["--observation", "phase"] + PHASE_ARGS)]
+MAP_KEYS = {"paper update": "paper", "decorrelated (default)": "decor", "rss+phase": "rssphase", "phase": "phase",
+            "rss+phase, learned phase model": "rssphase_learned", "phase, learned phase model": "phase_learned"}
 
 
 def run(cmd):
@@ -96,7 +102,8 @@ def main():
         write_world(full_world, world)
         out += ["## %s" % name, "", "| left-out tag | reads | setting | 2D error (m) | posterior sd (m) | d² | in 95 % |",
                 "|---|---|---|---|---|---|---|"]
-        settings = SETTINGS + (PHASE_SETTINGS if "phase" in reads_file else [])
+        has_phase = "phase" in reads_file
+        settings = SETTINGS + (PHASE_SETTINGS + LEARNED_PHASE if has_phase else [])
         summary = {s: [] for s, _ in settings}
         for epc, pos in world:
             if counts.get(epc.upper(), 0) == 0:
@@ -107,7 +114,17 @@ def main():
                      "--dims", "2", "--type", "combined", "--exclude", epc])
             one = os.path.join(a.work, "%s_world_%s.yaml" % (name, epc))
             write_world(one, [(epc, pos)])
+            phase_model = os.path.join(a.work, "%s_phase_model_without_%s.yaml" % (name, epc))
+            if has_phase and not os.path.exists(phase_model):
+                others = os.path.join(a.work, "%s_world_without_%s.yaml" % (name, epc))
+                write_world(others, [(e, q) for e, q in world if e != epc])
+                run([exe("rfid_tag_mapper", "map_tags"), "--bag", bag, "--model", model, "--out",
+                     os.path.join(a.work, "%s_phase_training_map_%s.yaml" % (name, epc)), "--dims", "2",
+                     "--fixed-height", "0", "--threads", "1", "--seed", "1", "--compact", "off", "--world", others,
+                     "--learn-phase-model", phase_model, "--observation", "rss+phase"] + PHASE_ARGS)
             for setting, extra in settings:
+                if "learned phase model" in setting:
+                    extra = extra + ["--phase-model-file", phase_model]
                 m = os.path.join(a.work, "%s_map_%s_%s.yaml" % (name, epc, MAP_KEYS[setting]))
                 run([exe("rfid_tag_mapper", "map_tags"), "--bag", bag, "--model", model, "--out", m, "--dims", "2",
                      "--fixed-height", "0", "--threads", "1", "--seed", "1", "--compact", "off"] + extra)

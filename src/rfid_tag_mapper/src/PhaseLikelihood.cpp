@@ -11,12 +11,16 @@
 namespace rfid_tag_mapper {
 
 double PhaseNoiseModel::residualSd(double baseline, double wavenumber, double range) const {
+  const double pose = poseSd(baseline, wavenumber, range);
+  return std::sqrt(2.0 * phase_sd * phase_sd + pose * pose);
+}
+
+double PhaseNoiseModel::poseSd(double baseline, double wavenumber, double range) const {
   const double relative = baseline_sd_min + baseline_sd_per_m * baseline;
   // A common shift s of both antennas changes |x - a_new| - |x - a_old| by s . (u_old - u_new), u the unit
   // vectors towards the tag; |u_new - u_old| is about baseline / range, at most 2.
   const double common = position_sd * std::min(2.0, baseline / std::max(range, 0.3));
-  const double distance_var = relative * relative + common * common;
-  return std::sqrt(2.0 * phase_sd * phase_sd + wavenumber * wavenumber * distance_var);
+  return wavenumber * std::sqrt(relative * relative + common * common);
 }
 
 double PhaseLikelihood::kappaFromSd(double sd) {

@@ -2,6 +2,7 @@
 
 #include "rfid_tag_mapper/TagMapperParameters.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -36,7 +37,7 @@ std::optional<PhasePairInput> PhaseTrack::add(const PhaseRead& read, const Phase
   if (!reads.empty() && read.stamp < reads.back().stamp) reads.clear();
   while (!reads.empty() && read.stamp - reads.front().stamp > params.max_baseline_time) reads.pop_front();
 
-  Stored now{read.stamp, read.phase, read.antenna_in_map.translation(), read.antenna_in_odom.has_value(),
+  Stored now{read.stamp, read.phase, read.rss, read.antenna_in_map.translation(), read.antenna_in_odom.has_value(),
              read.antenna_in_odom ? Eigen::Vector3d(read.antenna_in_odom->translation()) : Eigen::Vector3d::Zero()};
   std::optional<PhasePairInput> pair;
   for (const Stored& old : reads) {
@@ -51,6 +52,8 @@ std::optional<PhasePairInput> PhaseTrack::add(const PhaseRead& read, const Phase
     p.dphi = read.phase - old.phase;
     p.wavenumber = 4.0 * M_PI * read.frequency / kSpeedOfLight;
     p.period = params.period;
+    // The weaker read: its direct share of the reply bounds what the pair's phase difference can tell.
+    p.rss = static_cast<float>(std::isnan(old.rss) ? read.rss : std::isnan(read.rss) ? old.rss : std::min(old.rss, read.rss));
     pair = p;
     break;  // the oldest one that is far enough: the widest baseline
   }

@@ -37,6 +37,9 @@ TagMapper::TagMapper(const TagMapperParams& params) : params_(params) {
     params_.filter.compact_enabled = false;
   }
   params_.validate();
+  if (!params_.phase.model_file.empty()) {
+    params_.filter.phase_residual = std::make_shared<const PhaseResidualModel>(PhaseResidualModel::load(params_.phase.model_file));
+  }
   filter_params_ = std::make_shared<const TagFilterParams>(params_.filter);
   partitions_.resize(params_.threads);
   for (auto& p : partitions_) p.kld = std::make_unique<KldSampler>(params_.kld);
@@ -155,12 +158,13 @@ RoundStatus TagMapper::processRound(const rfid_sensor_model::InventoryRound& rou
       } else if (!(read.frequency > 0.0)) {
         ++stats_.reads_phase_no_channel;
       } else {
-        PhaseRead pr{read.antenna, read.frequency, read.phase, stamp, *pose, std::nullopt};
+        PhaseRead pr{read.antenna, read.frequency, read.phase, stamp, *pose, std::nullopt, read.rssi};
         if (odom_poses) {
           const auto odom = odom_poses(read.antenna, stamp);
           if (odom && odom->matrix().allFinite()) pr.antenna_in_odom = *odom;
         }
         if (auto pair = phase_tracks_[read.epc].add(pr, params_.phase.track)) {
+          if (phase_observer_) phase_observer_(read.epc, *pair);
           entry.phase_pairs.push_back(*pair);
           entry.pair_tracks.emplace_back(read.antenna, read.frequency);
         }

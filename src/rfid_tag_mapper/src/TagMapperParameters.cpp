@@ -104,7 +104,9 @@ rfid_core::ParameterTable TagMapperParameters::table() {
         doc("s", "reads of one tag, antenna and channel further apart are not paired"));
   t.add("phase/min_baseline", mapper.phase.track.min_baseline, 0.0, 10.0,
         doc("m", "antenna travel a pair needs (shorter ones tell little, mostly jitter)"));
-  t.add("phase/noise", f.phase_noise.phase_sd, 0.0, 3.0, doc("rad", "phase noise per read (sd)"));
+  t.add("phase/noise", f.phase_noise.phase_sd, 0.0, 3.0, doc("rad", "phase noise per read (sd); unused with phase/model_file"));
+  t.addText("phase/model_file", mapper.phase.model_file, true,
+            "learned reader noise + multipath by RSS and baseline (map_tags --learn-phase-model); \"\" = phase/noise");
   t.add("phase/position_sd", f.phase_noise.position_sd, 0.0, 10.0,
         doc("m", "absolute antenna position error (sd): a common shift of both reads"));
   t.add("phase/baseline_sd", f.phase_noise.baseline_sd_per_m, 0.0, 1.0,

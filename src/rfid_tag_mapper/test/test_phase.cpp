@@ -5,7 +5,10 @@
 #include <cmath>
 
 #include "TestModels.h"
+#include <rfid_core/TestTempDir.h>
+
 #include "rfid_tag_mapper/PhaseLikelihood.h"
+#include "rfid_tag_mapper/PhaseResidualModel.h"
 #include "rfid_tag_mapper/PhaseTrack.h"
 #include "rfid_tag_mapper/TagMapper.h"
 
@@ -232,6 +235,7 @@ TagMapperParams driveParams(ObservationModel observation) {
   p.seed = 7;
   p.phase.track.max_baseline_time = 1.2;
   p.phase.track.min_baseline = 0.05;
+  p.phase.spread_floor = 0.05;  // the hand-checked published covariances below
   return p;
 }
 
@@ -287,6 +291,32 @@ TEST(PhaseMapping, StraightDriveRssPlusPhaseResolvesTheMirror) {
   rss.setModel(test::nearFarModel(0.9f, 0.5f));
   for (const auto& r : drive.rounds) rss.processRound(r, drive.lookup());
   EXPECT_GT((rss.estimates().at(0).position - drive.tag).head<2>().norm(), 0.1);
+}
+
+TEST(PhaseMapping, LearnedResidualModelDecidesHowMuchPhaseTells) {
+  // The same exact-phase drive weighed by two learned models (phase/model_file). The reads carry no RSS, so
+  // every pair takes the model's all-pairs value: R = 0.999 (sd 0.045 rad, as trusted as the constant
+  // phase/noise) pins the tag to centimetres; R = 0.01 (sd 3.03 rad, kappa 0.02: a bin whose training pairs
+  // pointed nowhere, far tags under multipath) leaves the RSS-only cloud of decimetres.
+  const StraightDrive drive;
+  const auto spread = [&](double overall) {
+    const std::string path = rfid_core_test::tempPath("drive_phase_model_" + std::to_string(overall) + ".yaml");
+    PhaseResidualModel({-80, -40}, {0.0, 1.0}, {overall}, {100}, overall).save(path, "test");
+    TagMapperParams p = driveParams(ObservationModel::kRssPhase);
+    p.phase.model_file = path;
+    TagMapper mapper(p);
+    mapper.setModel(test::nearFarModel(0.9f, 0.5f));
+    for (const auto& r : drive.rounds) mapper.processRound(r, drive.lookup());
+    EXPECT_EQ(mapper.stats().phase_pairs, 198);
+    const Eigen::Matrix3d own = mapper.filter("E1")->cloudCovariance();
+    return std::sqrt(own(0, 0) + own(1, 1));
+  };
+  EXPECT_LT(spread(0.999), 0.03);
+  EXPECT_GT(spread(0.01), 0.15);
+  // A missing file is refused when the mapper is made, not at the first pair.
+  TagMapperParams p = driveParams(ObservationModel::kRssPhase);
+  p.phase.model_file = rfid_core_test::tempPath("no_such_phase_model.yaml");
+  EXPECT_THROW(TagMapper{p}, std::exception);
 }
 
 TEST(PhaseMapping, UnknownChannelOrPhaseFallsBackToRss) {

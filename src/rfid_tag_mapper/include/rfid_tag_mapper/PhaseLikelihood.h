@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <limits>
 
 namespace rfid_tag_mapper {
 
@@ -35,6 +36,9 @@ struct PhaseNoiseModel {
   // Residual standard deviation (rad, unwrapped) of a pair with this baseline (m) and wavenumber k = 4 pi / lambda
   // (rad/m) for a tag about `range` m from the antenna.
   double residualSd(double baseline, double wavenumber, double range) const;
+  // The antenna pose error's share of it alone (rad): what a learned PhaseResidualModel, which holds the
+  // reader noise and multipath, is combined with.
+  double poseSd(double baseline, double wavenumber, double range) const;
 };
 
 // One pair, in the map frame, ready for the particles.
@@ -45,6 +49,7 @@ struct PhasePairInput {
   double wavenumber = 0.0;  // 4 pi f / c, rad/m
   double period = 2.0 * M_PI;  // P: 2 pi, or pi for readers with the pi ambiguity
   float weight = 1.0f;      // the log-likelihood is multiplied by it (tempering; shared reads)
+  float rss = std::numeric_limits<float>::quiet_NaN();  // dBm, the weaker read's (PhaseResidualModel)
 };
 
 class PhaseLikelihood {

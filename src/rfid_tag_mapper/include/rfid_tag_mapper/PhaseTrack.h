@@ -17,6 +17,7 @@
 
 #include <Eigen/Geometry>
 #include <deque>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,6 +40,7 @@ struct PhaseRead {
   double stamp = 0.0;      // s
   Eigen::Isometry3d antenna_in_map = Eigen::Isometry3d::Identity();
   std::optional<Eigen::Isometry3d> antenna_in_odom;  // odometry frame: the baseline's relative motion
+  double rss = std::numeric_limits<double>::quiet_NaN();  // dBm (NaN: not reported): PhasePairInput::rss
 };
 
 class PhaseTrack {
@@ -51,7 +53,7 @@ class PhaseTrack {
 
  private:
   struct Stored {
-    double stamp, phase;
+    double stamp, phase, rss;
     Eigen::Vector3d in_map;
     bool has_odom;
     Eigen::Vector3d in_odom;

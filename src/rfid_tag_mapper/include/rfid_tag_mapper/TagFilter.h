@@ -18,6 +18,7 @@
 #include "rfid_tag_mapper/CellLikelihoodTable.h"
 #include "rfid_tag_mapper/KldSampler.h"
 #include "rfid_tag_mapper/PhaseLikelihood.h"
+#include "rfid_tag_mapper/PhaseResidualModel.h"
 #include "rfid_tag_mapper/SplitMix64.h"
 
 namespace rfid_tag_mapper {
@@ -61,6 +62,9 @@ struct TagFilterParams {
   // count, their model's likelihood is not applied (observation: phase).
   bool rss_likelihood = true;
   PhaseNoiseModel phase_noise;            // kappa of each phase pair (PhaseLikelihood.h)
+  // Learned reader noise + multipath by RSS and baseline (phase/model_file); null: phase_noise.phase_sd for
+  // every pair. The pose terms of phase_noise are added either way.
+  std::shared_ptr<const PhaseResidualModel> phase_residual;
   double phase_outlier_probability = 0.05;  // [0, 1): the uniform share of the phase mixture
   // Regularised resampling after phase pairs (their likelihood is sharp: lambda / 2 fringes): when the
   // effective sample size falls below resample_ess * N the cloud is resampled (systematic) and every copy

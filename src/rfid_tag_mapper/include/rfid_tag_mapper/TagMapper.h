@@ -52,7 +52,12 @@ struct PhaseMapperParams {
   double weight = 1.0;
   // m per axis, [0, 10]: the published covariance's floor in the phase modes (replaces spread_floor cells:
   // phase resolves far below the antenna model's cells).
-  double spread_floor = 0.05;  // chosen on held-out bags (doc/PHASE.md)
+  // 0.5 m: chosen on held-out bags with the learned phase model (doc/PHASE.md; 0.05 before, on a simulator
+  // without phase multipath).
+  double spread_floor = 0.5;
+  // PhaseResidualModel YAML (map_tags --learn-phase-model); "": the constant phase/noise. Loaded by the
+  // TagMapper constructor into filter.phase_residual.
+  std::string model_file;
 };
 
 struct TagMapperParams {
@@ -151,6 +156,9 @@ class TagMapper {
   RoundStatus processRound(const rfid_sensor_model::InventoryRound& round, const PoseLookup& poses,
                            const PoseLookup& odom_poses = {});
   void flush();
+  // Called with every phase pair as it is formed, before any filter sees it (learning: PhaseResidualLearner).
+  using PhasePairObserver = std::function<void(const std::string& epc, const PhasePairInput& pair)>;
+  void observePhasePairs(PhasePairObserver observer) { phase_observer_ = std::move(observer); }
 
   bool ownsTag(const std::string& epc) const;
   std::vector<TagEstimate> estimates();  // sorted by EPC (flushes first)
@@ -228,6 +236,7 @@ class TagMapper {
   void updateAntennaTracks(const rfid_sensor_model::InventoryRound& round, const PoseLookup& poses);
   void moveTrack(const std::string& frame, const Eigen::Isometry3d& pose);
   std::unordered_map<std::string, PhaseTrack> phase_tracks_;  // per EPC (phase modes)
+  PhasePairObserver phase_observer_;
   bool usesPhase() const { return params_.observation != ObservationModel::kRss; }
   double stretchFraction(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to) const;
   TagMapperStats stats_;

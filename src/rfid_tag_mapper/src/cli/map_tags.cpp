@@ -21,12 +21,14 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <vector>
 #include <sstream>
 #include <string>
 
 #include <rfid_msgs/Inventory.h>
 #include <rfid_sensor_model/AntennaModelFile.h>
+#include <rfid_sensor_model/TagWorld.h>
 #include <rfid_core/CommandLine.h>
 #include <rfid_core/DropCounters.h>
 #include <rfid_core/ProgressBar.h>
@@ -34,6 +36,7 @@
 #include <rfid_sensor_model/ros/BagTfBuffer.h>
 #include <rfid_sensor_model/ros/InventoryConversion.h>
 
+#include "rfid_tag_mapper/PhaseResidualLearner.h"
 #include "rfid_tag_mapper/TagMapExport.h"
 #include "../nodes/IsometryFromMsg.h"
 #include "rfid_tag_mapper/TagMapFile.h"
@@ -104,6 +107,9 @@ int main(int argc, char** argv) {
   cl.option("amcl-topic", "AMCL pose topic (pose_source amcl)", "/amcl_pose");
   cl.option("odom-topic", "odometry topic (pose_source amcl)", "/odom");
   cl.flag("stats", "print one line of key=value statistics to stdout");
+  cl.option("learn-phase-model", "also learn a phase residual model (phase/model_file) from this bag's phase pairs at "
+            "the tags' true positions (--world) and write it here; needs --observation phase or rss+phase", "");
+  cl.option("world", "world YAML with the true tag positions (--learn-phase-model)", "");
   try {
     const std::vector<std::string> args = withTableFlagNames(argc, argv, table);
     std::vector<const char*> arg_pointers;
@@ -135,6 +141,28 @@ int main(int argc, char** argv) {
       if (drops.add(kind, n) && !detail.empty()) std::cerr << "map_tags: dropped (" << kind << "): " << detail << "\n";
     });
     TagMapper& mapper = pipeline.mapper();
+
+    // Learning the phase residual model: every pair's residual at the tag's true position, binned by the
+    // weaker read's RSS (2 dB from -84 to -36 dBm; the outer bins take the rest) and the baseline.
+    std::optional<PhaseResidualLearner> learner;
+    std::optional<rfid_sensor_model::TagWorld> world;
+    if (!get("learn-phase-model").empty()) {
+      if (get("world").empty()) throw rfid_core::CommandLineError("--learn-phase-model needs --world");
+      if (params.mapper.observation == ObservationModel::kRss) {
+        throw rfid_core::CommandLineError("--learn-phase-model needs --observation phase or rss+phase");
+      }
+      world = rfid_sensor_model::TagWorld::read(get("world"));
+      std::vector<double> rss_edges;
+      for (double e = -84.0; e <= -36.0 + 1e-9; e += 2.0) rss_edges.push_back(e);
+      learner.emplace(rss_edges, std::vector<double>{0.0, 0.03, 0.06, 0.1, 0.15, 0.2, 1e3});
+      mapper.observePhasePairs([&](const std::string& epc, const PhasePairInput& pair) {
+        const auto* truth = world->find(epc);
+        if (truth == nullptr) return;
+        learner->add(pair.rss, (pair.antenna_new - pair.antenna_old).norm(),
+                     2.0 * M_PI / pair.period * (pair.dphi - pair.wavenumber * ((truth->position - pair.antenna_new).norm() -
+                                                                                (truth->position - pair.antenna_old).norm())));
+      });
+    }
 
     std::vector<rfid_core::StampedPose> truth;
     if (!get("truth").empty()) truth = rfid_core::readTum(get("truth"));
@@ -252,6 +280,14 @@ int main(int argc, char** argv) {
     bar.finish();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     saveTagMap(get("out"), estimates, pp.map_frame);
+    if (learner) {
+      // 50 pairs per bin: the mean of cos theta to about +-0.1 where the residual is near uniform.
+      const PhaseResidualModel learned = learner->fit(50);
+      learned.save(get("learn-phase-model"), "map_tags --learn-phase-model on " + get("bag") + " (" +
+                                                 std::to_string(learner->pairs()) + " pairs)");
+      std::cerr << "map_tags: phase residual model from " << learner->pairs() << " pairs, wrote "
+                << get("learn-phase-model") << "\n" << learned.table();
+    }
     if (!get("csv").empty()) saveTagMapCsv(get("csv"), estimates);
 
     const auto& s = mapper.stats();

@@ -30,7 +30,7 @@ negative_information: true   # Sect. VI: non-detections of the round's other ant
 likelihood_exponent: 1   # scales every log-likelihood; 1 = the paper's Bayes update (real, [0.001, 1])
 min_update_distance: 0   # m; an antenna updates a tag again only after moving this far; 0 = every round (real, [0, 100])
 update: decorrelated   # decorrelated: a pair's reads over one stretch of travel are one observation; paper: Eq. 3 (one of: decorrelated, paper)
-decorrelation_length: 2   # m; antenna travel per independent observation (real, [0.001, 100])
+decorrelation_length: 0.5   # m; antenna travel per independent observation (real, [0.001, 100])
 decorrelation_angle: 0.5   # rad; antenna turn per independent observation (real, [0.001, 10])
 spread_floor: 6   # cells; published sd floor per axis, times the model's cell edge / sqrt(12) (real, [0, 10])
 observation: rss   # rss: the antenna model; phase: phase differences of read pairs only; rss+phase: both (RSS coarse, phase fine) (one of: rss, phase, rss+phase)
@@ -47,7 +47,7 @@ phase:
   weight: 1   # the pairs of one (antenna, channel) in one round share this (tempering) (real, [1e-06, 1])
   spread_floor: 0.5   # m; published sd floor per axis in the phase modes (replaces spread_floor) (real, [0, 10])
   resample_ess: 0.5   # resample when the effective sample size falls below this share (0 = never) (real, [0, 1])
-  roughening: 6   # jitter of the resampled copies, times the cloud's sd * N^(-1/d) (real, [0, 10])
+  roughening: 3   # jitter of the resampled copies, times the cloud's sd * N^(-1/d) (real, [0, 10])
   gate_sd: 0   # m; rss+phase applies phase once the cloud's largest sd is at most this; 0 = always (real, [0, 100])
 moved:
   after: 3   # observations in a row that do not fit -> moved; 0 = off (real, [0, 1e+06])

@@ -18,9 +18,9 @@ import time
 
 TUNE = [11, 12]
 REPORT = [1, 2]
-LENGTHS = [0.5, 2.0, 8.0]
+LENGTHS = [0.5, 2.0, 8.0, 32.0]
 ANGLES = [0.5, 10.0]
-FLOORS = [1.0, 2.0, 4.0, 6.0, 8.0]
+FLOORS = [1.0, 2.0, 4.0, 6.0, 8.0, 10.0]
 
 
 def run(cmd):

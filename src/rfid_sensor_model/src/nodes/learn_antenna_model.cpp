@@ -22,7 +22,12 @@ int main(int argc, char** argv) {
   cl.option("exclude", "comma-separated EPCs to leave out of learning", "");
   cl.option("antennas", "comma-separated antenna frames to pool (default: all queried)", "");
   cl.option("cell-size", "grid cell edge (m)", "0.25");
-  cl.option("extent", "grid extent xmin,xmax,ymin,ymax,zmin,zmax in the antenna frame (m)", "-2,8,-4,4,-2.5,2.5");
+  // 8 m on every side: the readers of the calibrated presets read to about 8 m, and not only in front: diffuse
+  // multipath brings 39 % of the real L-CAS reads (24 % of the calibrated simulator's) from behind the antenna
+  // (rfid_sim_reader README, calibration table). A grid that stops 2 m behind the antenna (-2,8,-4,4 before) puts
+  // those reads outside, at the floor: every particle "contradicts" them, clouds are re-initialised and tags
+  // are flagged moved that never moved.
+  cl.option("extent", "grid extent xmin,xmax,ymin,ymax,zmin,zmax in the antenna frame (m)", "-8,8,-8,8,-2.5,2.5");
   cl.option("pose-topic", "nav_msgs/Odometry topic with the base pose in the world frame (default: tf "
             "world frame -> antenna, the robot's own localization)", "");
   cl.option("inventory-topic", "rfid_msgs/Inventory topic", "/rfid/inventory");

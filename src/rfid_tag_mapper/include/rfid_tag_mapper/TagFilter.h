@@ -74,7 +74,7 @@ struct TagFilterParams {
   // antenna model gives the coarse position first); 0: always. Not used with phase alone.
   double phase_gate_sd = 0.0;
   double resample_ess = 0.5;  // [0, 1]; 0: never
-  double roughening = 6.0;    // [0, 10] (6: chosen on held-out bags, doc/PHASE.md)
+  double roughening = 3.0;    // [0, 10] (3: chosen on held-out bags, doc/PHASE.md; 6 before the phase model)
   // Dormant tags (issue 20, memory at store scale): a cloud not detected for dormant_after s of stamp time
   // (0 = never) is thinned to dormant_particles by regularised resampling that keeps its mean and
   // covariance, and drawn back up to expand_particles the same way at its next detection.

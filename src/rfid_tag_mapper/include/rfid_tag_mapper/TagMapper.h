@@ -65,7 +65,9 @@ struct TagMapperParams {
   ObservationModel observation = ObservationModel::kRss;
   PhaseMapperParams phase;
   UpdateRule update = UpdateRule::kDecorrelated;
-  double decorrelation_length = 2.0;  // m; 2.0 and spread_floor_cells 6 chosen in doc/CALIBRATION.md
+  // m; 0.5 and spread_floor_cells 6 chosen in doc/CALIBRATION.md on the calibrated simulator with the antenna
+  // model whose grid covers reads from behind (2.0 before: the uncalibrated simulator and the 2 m grid).
+  double decorrelation_length = 0.5;
   double decorrelation_angle = 0.5;   // rad
   // Times the antenna model's cell edge / sqrt(12), per axis: filter.spread_floor (decorrelated update
   // only; the paper's update publishes the cloud's own covariance).

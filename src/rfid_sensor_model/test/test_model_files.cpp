@@ -304,9 +304,15 @@ TEST(ShippedModels, LoadAndAnswerPlausibly) {
     AntennaModelCounts counts;
     const AntennaModel m = loadAntennaModel(dir + name, &counts);
     EXPECT_EQ(counts.observations.size(), static_cast<std::size_t>(m.cellCount())) << name;
-    // A tag 1 m in front of the antenna is detected far more often than one 1 m behind it.
-    EXPECT_GT(m.detectionProbability(m.cellIndex({1.0, 0.1, 0.1})),
-              2.0 * m.detectionProbability(m.cellIndex({-1.0, 0.1, 0.1}))) << name;
+    // Learned on the calibrated simulator, whose diffuse multipath reads tags behind the antenna too (as the
+    // real L-CAS reader does): 1 m behind, a tag is still read nearly always (0.93 against 0.96 in front), but
+    // 3 m behind far less often than 3 m in front (0.19 against 0.84 in the 3D model).
+    EXPECT_GT(m.detectionProbability(m.cellIndex({3.0, 0.1, 0.1})),
+              2.0 * m.detectionProbability(m.cellIndex({-3.0, 0.1, 0.1}))) << name;
+    if (m.type() == ModelType::kCombined) {
+      // and from behind it is weaker: -63 against -47 dBm at 1 m in the 3D model.
+      EXPECT_GT(m.rssMean()[m.cellIndex({1.0, 0.1, 0.1})], m.rssMean()[m.cellIndex({-1.0, 0.1, 0.1})] + 6.0) << name;
+    }
     EXPECT_GT(m.maxRange(), 3.0) << name;
   }
   std::vector<double> prior;

@@ -18,6 +18,9 @@
   <!-- s: clouds not detected for this long are thinned to dormant/particles (the memory of 50,000 tags).
        30 s at 1 m/s is 30 m of route, beyond any read range of the store's antennas: the robot has passed. -->
   <arg name="dormant_after" default="30"/>
+  <!-- rss, phase or rss+phase; phase_model_file: a learned phase residual model (map_tags --learn-phase-model) -->
+  <arg name="observation" default=""/>
+  <arg name="phase_model_file" default=""/>
   <arg name="zones_file" default="$(find rfid_sim_reader)/worlds/store.zones.yaml"/>
   <arg name="stale_after" default=""/>  <!-- "": config/tag_map_merger.yaml's (600 s) -->
   <arg name="machines_file" default=""/>  <!-- a launch file with the <machine> tags of the shards -->
@@ -41,6 +44,8 @@
     <arg name="respawn" value="$(arg respawn)"/>
     <arg name="threads" value="$(arg threads)"/>
     <arg name="dormant_after" value="$(arg dormant_after)"/>
+    <arg name="observation" value="$(arg observation)"/>
+    <arg name="phase_model_file" value="$(arg phase_model_file)"/>
     <arg name="machine_prefix" value="$(arg machine_prefix)"/>
   </include>
   <node pkg="rfid_tag_mapper" type="tag_map_merger" name="tag_map_merger" output="screen">

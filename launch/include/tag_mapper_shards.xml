@@ -12,6 +12,8 @@
   <arg name="respawn" default="false"/>
   <arg name="threads" default=""/>  <!-- "": the config's -->
   <arg name="dormant_after" default=""/>  <!-- "": the config's (0: never) -->
+  <arg name="observation" default=""/>  <!-- "": the config's (rss) -->
+  <arg name="phase_model_file" default=""/>  <!-- "": the config's (none: constant phase/noise) -->
   <arg name="machine_prefix" default=""/>
   <arg name="map_file" value="$(eval '' if map_dir == '' else map_dir + '/shard_' + str(index) + '.yaml')"/>
   <arg name="node_name" value="rfid_tag_mapper_shard_$(arg index)"/>
@@ -28,6 +30,8 @@
       <param if="$(eval autosave_period != '')" name="autosave_period" value="$(arg autosave_period)"/>
       <param if="$(eval threads != '')" name="threads" value="$(arg threads)"/>
       <param if="$(eval dormant_after != '')" name="dormant/after" value="$(arg dormant_after)"/>
+      <param if="$(eval observation != '')" name="observation" value="$(arg observation)"/>
+      <param if="$(eval phase_model_file != '')" name="phase/model_file" value="$(arg phase_model_file)"/>
       <remap from="rfid/tag_map" to="rfid/shard_$(arg index)/tag_map"/>
       <remap from="rfid/tag_markers" to="rfid/shard_$(arg index)/tag_markers"/>
       <remap from="rfid/tag_particles" to="rfid/shard_$(arg index)/tag_particles"/>
@@ -46,6 +50,8 @@
       <param if="$(eval autosave_period != '')" name="autosave_period" value="$(arg autosave_period)"/>
       <param if="$(eval threads != '')" name="threads" value="$(arg threads)"/>
       <param if="$(eval dormant_after != '')" name="dormant/after" value="$(arg dormant_after)"/>
+      <param if="$(eval observation != '')" name="observation" value="$(arg observation)"/>
+      <param if="$(eval phase_model_file != '')" name="phase/model_file" value="$(arg phase_model_file)"/>
       <remap from="rfid/tag_map" to="rfid/shard_$(arg index)/tag_map"/>
       <remap from="rfid/tag_markers" to="rfid/shard_$(arg index)/tag_markers"/>
       <remap from="rfid/tag_particles" to="rfid/shard_$(arg index)/tag_particles"/>
@@ -62,6 +68,8 @@
     <arg name="respawn" value="$(arg respawn)"/>
     <arg name="threads" value="$(arg threads)"/>
     <arg name="dormant_after" value="$(arg dormant_after)"/>
+    <arg name="observation" value="$(arg observation)"/>
+    <arg name="phase_model_file" value="$(arg phase_model_file)"/>
     <arg name="machine_prefix" value="$(arg machine_prefix)"/>
   </include>
 </launch>

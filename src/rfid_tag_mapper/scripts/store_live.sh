@@ -1,6 +1,7 @@
 #!/bin/bash
 # Issue 20, live: launch/sim_store_mapping.launch (STORE_SCENARIO, default store_inventory_10min, at
-# STORE_SPEED times real time, default 1) with `shards` mappers for SECONDS wall seconds; then per shard
+# STORE_SPEED times real time, default 1; STORE_OBSERVATION rss | phase | rss+phase and STORE_PHASE_MODEL a
+# learned phase residual model, default the config's) with `shards` mappers for SECONDS wall seconds; then per shard
 # node its CPU seconds (from /proc, all threads) per wall second, its peak resident memory (VmHWM), its
 # dropped_queue_overflow and rounds processed (from /diagnostics), and the rate of the merged
 # /rfid/tag_map. Usage: store_live.sh [shards] [seconds] [out-dir]   (outside the CI suite)
@@ -16,6 +17,7 @@ port=$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("", 0)); p
 export ROS_MASTER_URI=http://localhost:$port ROS_HOSTNAME=localhost
 roslaunch -p "$port" "$root/launch/sim_store_mapping.launch" shards:="$shards" \
   scenario:="${STORE_SCENARIO:-store_inventory_10min}" speed:="${STORE_SPEED:-1}" \
+  observation:="${STORE_OBSERVATION:-}" phase_model_file:="${STORE_PHASE_MODEL:-}" \
   > "$out/roslaunch_$shards.log" 2>&1 &
 launch_pid=$!
 trap 'kill -INT $launch_pid 2>/dev/null || true; wait $launch_pid 2>/dev/null || true' EXIT

@@ -18,7 +18,7 @@
   <!-- s: clouds not detected for this long are thinned to dormant/particles (the memory of 50,000 tags).
        30 s at 1 m/s is 30 m of route, beyond any read range of the store's antennas: the robot has passed. -->
   <arg name="dormant_after" default="30"/>
-  <!-- rss, phase or rss+phase; phase_model_file: a learned phase residual model (map_tags --learn-phase-model) -->
+  <!-- rss, phase or rss+phase; phase_model_file: a learned phase residual model (written by map_tags, option learn-phase-model) -->
   <arg name="observation" default=""/>
   <arg name="phase_model_file" default=""/>
   <arg name="zones_file" default="$(find rfid_sim_reader)/worlds/store.zones.yaml"/>

@@ -34,6 +34,18 @@ def on_diag(msg):
     for s in msg.status:
         diag[s.name] = {kv.key: kv.value for kv in s.values}
 rospy.Subscriber("/diagnostics", DiagnosticArray, on_diag, queue_size=50)
+# The load the mappers get: reads per wall second, and the tags read in the last 2 s of stamps (visible).
+from rfid_msgs.msg import Inventory
+inv = {"reads": 0, "visible": [], "seen": {}}
+def on_inventory(msg):
+    inv["reads"] += len(msg.reads)
+    t = msg.header.stamp.to_sec()
+    for r in msg.reads:
+        inv["seen"][r.epc] = t
+    inv["visible"].append(sum(1 for v in inv["seen"].values() if v >= t - 2.0))
+    if len(inv["seen"]) > 5000:
+        inv["seen"] = {k: v for k, v in inv["seen"].items() if v >= t - 2.0}
+rospy.Subscriber("/rfid/inventory", Inventory, on_inventory, queue_size=200)
 def pid(name):
     uri = rosnode.get_api_uri(rosgraph.Master("/probe"), name, skip_cache=True)
     return xmlrpc.client.ServerProxy(uri).getPid("/probe")[2]
@@ -48,8 +60,12 @@ def cpu(p):
 pids = {i: pid("/rfid_tag_mapper_shard_%d" % i) for i in range(shards)}
 c0 = {i: cpu(p) for i, p in pids.items()}
 t0 = time.time()
+r0, v0 = inv["reads"], len(inv["visible"])
 time.sleep(seconds)
 wall = time.time() - t0
+vis = inv["visible"][v0:]
+print("input reads_per_wall_s=%.1f visible_tags_2s_mean=%.1f visible_tags_2s_max=%d" %
+      ((inv["reads"] - r0) / wall, sum(vis) / max(len(vis), 1), max(vis) if vis else 0))
 maps = [s for s in stamps if s[0] >= t0]
 print("shards=%d wall_s=%.0f merged_maps=%d merged_map_rate_hz=%.2f merged_tags_last=%d" %
       (shards, wall, len(maps), len(maps) / wall, maps[-1][1] if maps else 0))

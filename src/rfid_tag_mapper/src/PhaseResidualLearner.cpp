@@ -14,10 +14,9 @@ constexpr double kSmallestResultant = 0.01;
 
 PhaseResidualLearner::PhaseResidualLearner(std::vector<double> rss_edges, std::vector<double> baseline_edges)
     : rss_edges_(std::move(rss_edges)), baseline_edges_(std::move(baseline_edges)) {
-  // The model checks the edges (a dummy of the right size).
-  const std::size_t cells = (rss_edges_.size() > 1 ? rss_edges_.size() - 1 : 0) *
-                            (baseline_edges_.size() > 1 ? baseline_edges_.size() - 1 : 0);
-  PhaseResidualModel(rss_edges_, baseline_edges_, std::vector<double>(cells, 1.0), std::vector<long long>(cells, 0), 1.0);
+  PhaseResidualModel::checkEdges(rss_edges_, "rss_edges");
+  PhaseResidualModel::checkEdges(baseline_edges_, "baseline_edges");
+  const std::size_t cells = (rss_edges_.size() - 1) * (baseline_edges_.size() - 1);
   cos_sum_.assign(cells, 0.0);
   count_.assign(cells, 0);
 }
@@ -28,11 +27,9 @@ void PhaseResidualLearner::add(double rss, double baseline, double theta) {
   cos_total_ += c;
   ++total_;
   if (!std::isfinite(rss) || !std::isfinite(baseline)) return;
-  const int nr = static_cast<int>(rss_edges_.size()) - 1, nb = static_cast<int>(baseline_edges_.size()) - 1;
-  const auto bin = [](const std::vector<double>& e, double v, int n) {
-    return std::clamp(static_cast<int>(std::upper_bound(e.begin(), e.end(), v) - e.begin()) - 1, 0, n - 1);
-  };
-  const std::size_t i = static_cast<std::size_t>(bin(baseline_edges_, baseline, nb)) * nr + bin(rss_edges_, rss, nr);
+  const int nr = static_cast<int>(rss_edges_.size()) - 1;
+  const std::size_t i = static_cast<std::size_t>(PhaseResidualModel::binOf(baseline_edges_, baseline)) * nr +
+                        PhaseResidualModel::binOf(rss_edges_, rss);
   cos_sum_[i] += c;
   ++count_[i];
 }

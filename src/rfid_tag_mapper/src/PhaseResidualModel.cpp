@@ -12,15 +12,15 @@
 
 namespace rfid_tag_mapper {
 
-namespace {
-
-void checkEdges(const std::vector<double>& edges, const char* what) {
+void PhaseResidualModel::checkEdges(const std::vector<double>& edges, const char* what) {
   if (edges.size() < 2) throw std::invalid_argument(std::string(what) + " needs at least 2 edges");
   for (std::size_t i = 0; i < edges.size(); ++i) {
     if (!std::isfinite(edges[i])) throw std::invalid_argument(std::string(what) + " must be finite");
     if (i > 0 && !(edges[i] > edges[i - 1])) throw std::invalid_argument(std::string(what) + " must increase");
   }
 }
+
+namespace {
 
 bool validResultant(double r) { return r > 0.0 && r <= 1.0; }
 

@@ -629,11 +629,13 @@ float TagFilter::applyPhasePair(const PhasePairInput& pair, double range) {
   const double baseline = (pair.antenna_new - pair.antenna_old).norm();
   // Residual sd on the pair's circle (period P) scaled to the 2 pi circle of the von Mises.
   const double to_circle = 2.0 * M_PI / pair.period;
-  double sd = params_->phase_noise.residualSd(baseline, pair.wavenumber, range) * to_circle;
+  double sd;
   if (params_->phase_residual) {
     const double learned = params_->phase_residual->sd(pair.rss, baseline);  // on the 2 pi circle already
     const double pose = params_->phase_noise.poseSd(baseline, pair.wavenumber, range) * to_circle;
     sd = std::sqrt(learned * learned + pose * pose);
+  } else {
+    sd = params_->phase_noise.residualSd(baseline, pair.wavenumber, range) * to_circle;
   }
   const PhaseLikelihood likelihood(PhaseLikelihood::kappaFromSd(sd), params_->phase_outlier_probability);
   const float max_w = likelihood.apply(pair, n, qx_.data(), qy_.data(), qz_.empty() ? nullptr : qz_.data(),

@@ -99,6 +99,8 @@ TEST(PhaseResidualLearner, MeanCosinePerBinAndSparseBinsFromTheirNeighbour) {
   // Overall: (1 + 0 + 1 - 0.5 - 1 - 1 - 1 + 1) / 8 = -0.5 / 8 < 0 -> 0.01.
   EXPECT_NEAR(m.overall(), 0.01, 1e-12);
   EXPECT_THROW(PhaseResidualLearner({-80, -70}, {0, 1}).fit(1), std::runtime_error);
+  EXPECT_THROW(PhaseResidualLearner({-70, -80}, {0, 1}), std::invalid_argument);  // edges go down
+  EXPECT_THROW(PhaseResidualLearner({-80, -70}, {0.1}), std::invalid_argument);    // one edge
 }
 
 TEST(PhaseResidualLearner, EmptyRowTakesAllPairsValue) {

@@ -51,8 +51,12 @@ class PhaseResidualModel {
   // Markdown table of the bins (what the learner prints).
   std::string table() const;
 
- private:
+  // Throws std::invalid_argument unless the edges are finite, at least 2 and increasing.
+  static void checkEdges(const std::vector<double>& edges, const char* what);
+  // The bin of v (values outside the outer edges: the outer bins).
   static int binOf(const std::vector<double>& edges, double v);
+
+ private:
   std::vector<double> rss_edges_, baseline_edges_, resultant_;
   std::vector<long long> samples_;
   double overall_;

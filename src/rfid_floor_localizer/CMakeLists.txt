@@ -26,6 +26,7 @@ add_library(rfid_floor_localizer
   src/FloorPipeline.cpp
   src/FloorLocalizerConfig.cpp
   src/PoseEvaluation.cpp
+  src/FloorCalibration.cpp
 )
 target_include_directories(rfid_floor_localizer PUBLIC include)
 target_include_directories(rfid_floor_localizer SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR})
@@ -37,6 +38,11 @@ if(RFID_BUILD_NODES)
   target_include_directories(localize_floor SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(localize_floor rfid_floor_localizer rfid_sensor_model_ros ${catkin_LIBRARIES})
   add_dependencies(localize_floor ${catkin_EXPORTED_TARGETS})
+
+  add_executable(calibrate_floor src/cli/calibrate_floor.cpp)
+  target_include_directories(calibrate_floor SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(calibrate_floor rfid_floor_localizer rfid_sensor_model_ros ${catkin_LIBRARIES})
+  add_dependencies(calibrate_floor ${catkin_EXPORTED_TARGETS})
 
   add_executable(evaluate_poses src/cli/evaluate_poses.cpp)
   target_link_libraries(evaluate_poses rfid_floor_localizer)
@@ -66,6 +72,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_config_and_evaluation.cpp
     test/test_floor_map_file.cpp
     test/test_floor_localizer_config_file.cpp
+    test/test_floor_calibration.cpp
   )
   target_link_libraries(test_rfid_floor_localizer_core rfid_floor_localizer gtest_main)
   target_compile_definitions(test_rfid_floor_localizer_core PRIVATE

@@ -90,6 +90,8 @@ def main():
     ap.add_argument("--scenarios", nargs="+", required=True)
     ap.add_argument("--horizons", nargs="+", type=int, required=True)
     ap.add_argument("--world", required=True)
+    ap.add_argument("--calibrations", default="", help="folder of calibrate_floor's calibration_s<seed>.yaml the runs loaded "
+                    "(none there: the shipped defaults)")
     a = ap.parse_args()
     with open(a.world) as f:
         world = {t["epc"]: t["position"][:2] for t in yaml.safe_load(f)["tags"]}
@@ -195,6 +197,30 @@ def main():
              "mean position error is lower with the QEFIR.", "",
              "| scenario | estimator | position median | position p95 | heading median | heading p95 |",
              "|---|---|---|---|---|---|"]
+    cal_files = [os.path.join(a.calibrations, f"calibration_s{seed}.yaml") for seed in seeds] if a.calibrations else []
+    if cal_files and all(os.path.exists(f) for f in cal_files):
+        head = ["Estimators' noise: fitted by `calibrate_floor` to each robot's calibration drive (simulator seed s = "
+                "robot s: `navifloor_calibration_drive` with seed s, a run of its own; odometry and polls only), loaded "
+                "on top of the shipped defaults. Fitted values per robot (α rows: the factor on the default row; "
+                "\"≤\" = the drive only bounds it, its 95 % bound is used):", "",
+                "| robot (seed) | detection radius | detection probability | latency | α row x | α row y | α row θ |",
+                "|---|---|---|---|---|---|---|"]
+        for seed, f in zip(seeds, cal_files):
+            v, src = {}, {}
+            for line in open(f):
+                m = re.match(r"^(\w+): (\[[^\]]*\]|[-\d.e]+)", line)
+                if m:
+                    v[m.group(1)] = m.group(2)
+                m = re.match(r"^# rows sigma_(\w+): (\w+): .*?(?:scaled by|bound) ([\d.]+)", line)
+                if m:
+                    src[m.group(1)] = ("≤ " if m.group(2) == "bounded" else "") + m.group(3)
+            head.append(f"| {seed} | {float(v['detection_radius']) * 1000:.1f} mm | {float(v['detection_probability']):.3f} | "
+                        f"{float(v['latency']) * 1000:.1f} ms | {src.get('x', 'kept')} | {src.get('y', 'kept')} | "
+                        f"{src.get('theta', 'kept')} |")
+        head += ["", "Robot 1's file, as written:", "", "```yaml"] + [l.rstrip() for l in open(cal_files[0]) if l.strip()] + ["```", ""]
+        lines[0:0] = head
+    else:
+        lines[0:0] = ["Estimators' noise: the shipped defaults (`config/floor_localizer.yaml`).", ""]
     for sc in a.scenarios:
         for e in ESTIMATORS + ["odometry"]:
             p, h = pooled[(sc, e)]

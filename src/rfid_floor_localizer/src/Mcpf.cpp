@@ -16,6 +16,8 @@ void McpfParams::addParameters(rfid_core::ParameterTable& t, const std::string& 
   t.add(prefix + "likelihood_floor", likelihood_floor, 0.0, 0.999999,
         "lowest likelihood of a particle (robust to a missed or misplaced tag)");
   t.add(prefix + "use_no_tag", use_no_tag, "weight polls without a tag (Algorithm 1, line 12)");
+  t.add(prefix + "regularization", regularization, 0.0, 10.0,
+        "regularized resampling: kernel bandwidth as a factor on the optimal h for N particles in 3D (0 = off)");
 }
 
 void McpfParams::validate() const {
@@ -88,12 +90,30 @@ void Mcpf::step(const FloorStep& step) {
 
 double Mcpf::effectiveSampleSize() const { return rfid_core::effectiveSampleSize(weights_); }
 
+Eigen::Matrix3d Mcpf::kernelFactor() const {
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(covariance());
+  return ldlt.transpositionsP().transpose() * Eigen::Matrix3d(ldlt.matrixL()) *
+         ldlt.vectorD().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+}
+
 void Mcpf::resample() {
   const std::size_t n = particles_.size();
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   const double step = 1.0 / static_cast<double>(n);
+  Eigen::Matrix3d kernel = Eigen::Matrix3d::Zero();
+  if (params_.regularization > 0.0) {
+    const double h_opt = std::pow(4.0 / (static_cast<double>(n) * 5.0), 1.0 / 7.0);
+    kernel = params_.regularization * h_opt * kernelFactor();
+  }
   rfid_core::SystematicResampler::resample(weights_, u01(rng_) * step, sources_);
   for (std::size_t i = 0; i < n; ++i) scratch_[i] = particles_[static_cast<std::size_t>(sources_[i])];
+  if (params_.regularization > 0.0) {
+    std::normal_distribution<double> n01(0.0, 1.0);
+    for (auto& p : scratch_) {
+      p += kernel * Eigen::Vector3d(n01(rng_), n01(rng_), n01(rng_));
+      p.z() = wrapAngle(p.z());
+    }
+  }
   particles_.swap(scratch_);
   std::fill(weights_.begin(), weights_.end(), step);
   ++resamplings_;

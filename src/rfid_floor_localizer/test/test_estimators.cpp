@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "rfid_floor_localizer/Mcpf.h"
 #include "rfid_floor_localizer/Qefir.h"
 #include "rfid_floor_localizer/Qekf.h"
@@ -233,4 +235,30 @@ TEST(Mcpf, AllParticlesImpossibleLeavesWeightsAlone) {
   EXPECT_EQ(f.degenerateUpdates(), 1u);
   EXPECT_NEAR(f.pose().x(), 5.0, 0.01);
   EXPECT_NEAR(f.effectiveSampleSize(), 100.0, 1e-9);
+}
+
+TEST(Mcpf, RegularizedResamplingWidensTheCloudByTheKernel) {
+  // A detection at the robot's centre says nothing about the heading, so resampling leaves the heading
+  // spread as it was; the regularization kernel adds (h · h_opt)² of it, with h_opt = (4 / (N · 5))^(1/7)
+  // = 0.296 for N = 4000: h = 3 makes the heading variance 1 + 0.789 times that of the plain filter.
+  const FloorMap map = oneTag();
+  const MecanumMotionModel motion;
+  const FloorMeasurementModel meas(DetectionArea::circle(0.1), quietReader());
+  McpfParams params;
+  params.particles = 4000;
+  params.regularization = 0.0;
+  Mcpf plain(motion, meas, map, params);
+  params.regularization = 3.0;
+  Mcpf regularized(motion, meas, map, params);
+  const Eigen::Matrix3d prior = Eigen::Vector3d(0.01, 0.01, 0.02 * 0.02).asDiagonal();
+  for (Mcpf* f : {&plain, &regularized}) {
+    f->initialize(PoseVector(0.05, 0.0, 0.0), prior);
+    f->step(standStill(ReaderObservation::kTag, {0.0, 0.0}));
+    ASSERT_EQ(f->resamplings(), 1u);
+  }
+  const double h = 3.0 * std::pow(4.0 / (4000.0 * 5.0), 1.0 / 7.0);
+  EXPECT_NEAR(h, 0.888, 0.001);
+  EXPECT_NEAR(regularized.covariance()(2, 2) / plain.covariance()(2, 2), 1.0 + h * h, 0.12);
+  // The plain filter kept the prior's heading spread (resampling only duplicates particles).
+  EXPECT_NEAR(plain.covariance()(2, 2), 0.02 * 0.02, 0.1 * 0.02 * 0.02);
 }

@@ -470,6 +470,19 @@ hf_reader:
     circle = [(5.0 + 2.2 * math.cos(t), 3.1 + 2.2 * math.sin(t)) for t in np.linspace(0, 2 * math.pi, 37)]
     scen("navifloor_circle", "Circle of radius 2.2 m driven sideways and forwards (holonomic, fixed heading 0.3 rad)",
          "  waypoints:\n" + waypoints_yaml(circle), (circle[0][0], circle[0][1], 0.3), 0.3)
+    # The calibration drive a user would record before localizing (calibrate_floor): straight 3 m lines
+    # through the floor's centre at four angles well off the grid's rows, columns and diagonals (a line a
+    # few degrees off a row reads only that row, and calibrate_floor cannot place it), each driven
+    # forwards and back (opposite passes give the latency), twice; heading held at 0.3 rad.
+    drive = []
+    for rep in range(2):
+        for deg in (20.0, 110.0, 65.0, 155.0):
+            a = math.radians(deg) + 0.01 * rep
+            u = np.array([math.cos(a), math.sin(a)])
+            c = np.array([5.0, 3.1])
+            drive += [tuple(c - 1.5 * u), tuple(c + 1.5 * u), tuple(c - 1.5 * u)]
+    scen("navifloor_calibration_drive", "Calibration drive for calibrate_floor: 3 m lines at 20, 110, 65 and 155 deg, forwards and back, twice",
+         "  waypoints:\n" + waypoints_yaml(drive), (drive[0][0], drive[0][1], 0.3), 0.3)
 
 
 # --------------------------------------------------------------------------------------------- Warehouse

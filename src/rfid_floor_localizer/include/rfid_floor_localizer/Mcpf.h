@@ -26,6 +26,14 @@ struct McpfParams {
   // than the model allows) cannot wipe out the whole particle set.
   double likelihood_floor = 1e-3;   // [0, 1)
   bool use_no_tag = true;           // weight polls without a tag (Algorithm 1, line 12)
+  // Regularized resampling (Musso, Oudjane & Le Gland 2001): each resampled particle is moved by a draw of
+  // a Gaussian kernel of covariance (h · h_opt)² Σ, Σ the weighted cloud's covariance before resampling and
+  // h_opt = (4 / (N (d + 2)))^(1/(d+4)) with d = 3. Why: with motion noise set from a calibration drive
+  // (small), resampling collapses the cloud in the direction the tags observe least (the heading of a robot
+  // that translates without turning), and a wrong initial heading can then never be corrected. 0 = off.
+  // 0.5 chosen on held-out robots (simulator seeds 9-16, noise from each one's calibration drive, four
+  // paths): mean error 17.8 mm against 40.4 (off, 2 of 32 runs lost), 19.7 (1) and diverging at 2.
+  double regularization = 0.5;      // [0, 10], factor h on h_opt
   void addParameters(rfid_core::ParameterTable& table, const std::string& prefix);
   void validate() const;
 };
@@ -52,6 +60,8 @@ class Mcpf : public FloorEstimator {
 
  private:
   void resample();
+  // Cholesky-type factor of the weighted cloud covariance, for the regularization kernel.
+  Eigen::Matrix3d kernelFactor() const;
 
   MecanumMotionModel motion_;
   FloorMeasurementModel measurement_;

@@ -2,27 +2,23 @@
 // header stamps, as fast as the CPU allows, deterministic for a fixed seed. The bag's messages go in in
 // their recorded order, the order rosbag play publishes them in, and the pipeline puts them into stamp
 // order exactly as it does in the node. Writes <prefix>.<estimator>.tum per estimator.
-#include <geometry_msgs/Vector3Stamped.h>
-#include <nav_msgs/Odometry.h>
-#include <rfid_msgs/Inventory.h>
-#include <rosbag/bag.h>
-#include <rosbag/view.h>
 #include <tf2/utils.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "rfid_floor_localizer/FloorLocalizerConfig.h"
 #include "rfid_floor_localizer/FloorPipeline.h"
+#include "FloorBagInputs.h"
 #include "rfid_core/CommandLine.h"
 #include "rfid_core/ProgressBar.h"
 #include "rfid_core/TumTrajectory.h"
-#include "rfid_sensor_model/ros/BagTfBuffer.h"
 #include "rfid_sensor_model/ros/InventoryConversion.h"
 #include "rfid_core/ros/PoseConversion.h"
 
@@ -36,15 +32,15 @@ int main(int argc, char** argv) {
   cl.option("bag", "input bag (odometry, floor reads, coupling error, tf)", "", true);
   cl.option("out", "output prefix", "", true);
   cl.option("config", "the node's parameter file (config/floor_localizer.yaml); flags override it");
-  cl.option("odom-topic", "odometry topic", "/odom");
-  cl.option("reads-topic", "floor reads topic", "/rfid/floor_reads");
-  cl.option("coupling-topic", "Mecanum coupling error topic", "/odom_coupling_error");
+  cl.option("calibration", "parameter file from calibrate_floor, loaded after --config (flags still override it)");
+  declareTopicOptions(cl, true);
   cl.flag("quiet", "no progress bar and no summary");
-  // Defaults, then the node's parameter file (--config), then single flags: the node's table throughout.
+  // Defaults, then the node's parameter file (--config), then a calibration drive's (--calibration), then single flags: the node's table throughout.
   FloorLocalizerConfig config;
   const rfid_core::ParameterTable table = config.table();
   table.declareFlags(cl);
-  std::string bag_path, out_prefix, odom_topic, reads_topic, coupling_topic;
+  std::string bag_path, out_prefix;
+  FloorBagTopics topics;
   bool quiet = false;
   try {
     if (!cl.parse(argc, argv)) {
@@ -53,11 +49,10 @@ int main(int argc, char** argv) {
     }
     bag_path = cl.get("bag");
     out_prefix = cl.get("out");
-    odom_topic = cl.get("odom-topic");
-    reads_topic = cl.get("reads-topic");
-    coupling_topic = cl.get("coupling-topic");
+    topics = topicsFrom(cl, true);
     quiet = cl.given("quiet");
     if (cl.given("config")) config = loadFloorLocalizerConfig(cl.get("config"), config);
+    if (cl.given("calibration")) config = loadFloorLocalizerConfig(cl.get("calibration"), config);
     table.applyFlags(cl);
     // Running a subset without its primary (--estimators qefir): the first one runs tf, as the node would be told.
     const auto& e = config.localizer.estimators;
@@ -74,19 +69,11 @@ int main(int argc, char** argv) {
   try {
     const FloorMap map = FloorMap::loadYaml(config.floor_map);
 
-    // Antenna pose on the robot from the bag's tf (never hard-coded); centred if the bag has none.
-    try {
-      const rfid_sensor_model::BagTfBuffer tf(bag_path);
-      Eigen::Isometry3d t;
-      std::string error;
-      if (tf.lookup(config.base_frame, config.antenna_frame, ros::Time(0), t, &error)) {
-        config.localizer.measurement.antenna_offset = FloorMeasurementModel::antennaOffsetOnFloor(t);
-      } else if (!quiet) {
-        std::cerr << "localize_floor: no tf " << config.base_frame << " -> " << config.antenna_frame
-                  << " in the bag (" << error << "): antenna assumed at the robot centre\n";
-      }
-    } catch (const std::exception& e) {
-      if (!quiet) std::cerr << "localize_floor: " << e.what() << ": antenna assumed at the robot centre\n";
+    // Antenna pose on the robot from the bag's tf; centred if the bag has none.
+    std::string why;
+    if (!antennaOffsetFromBag(bag_path, config.base_frame, config.antenna_frame, config.localizer.measurement.antenna_offset, &why) &&
+        !quiet) {
+      std::cerr << "localize_floor: " << why << ": antenna assumed at the robot centre\n";
     }
 
     FloorPipeline pipeline(map, config.detectionArea(), config.localizer, config.pipeline);
@@ -106,38 +93,23 @@ int main(int argc, char** argv) {
       if (!quiet) std::fprintf(stderr, "localize_floor: time jumps back from %.3f to %.3f s: estimators reset\n", from, to);
     });
 
-    rosbag::Bag bag(bag_path, rosbag::bagmode::Read);
-    std::vector<std::string> topics = {odom_topic, reads_topic};
-    if (config.use_coupling_error) topics.push_back(coupling_topic);
-    rosbag::View view(bag, rosbag::TopicQuery(topics));
-    rfid_core::ProgressBar progress("localize_floor", static_cast<long long>(view.size()));
+    if (!config.use_coupling_error) topics.coupling.clear();
+    std::unique_ptr<rfid_core::ProgressBar> progress;  // made on the first update, when the total is known
     const auto start = std::chrono::steady_clock::now();
-    long long i = 0;
-    for (const rosbag::MessageInstance& m : view) {
-      if (m.getTopic() == odom_topic) {
-        if (auto o = m.instantiate<nav_msgs::Odometry>()) {
-          const auto& p = o->pose.pose;
-          pipeline.addOdometry(o->header.stamp.toSec(), PoseVector(p.position.x, p.position.y, rfid_core::yawOf(p.orientation)));
-        }
-      } else if (m.getTopic() == reads_topic) {
-        if (auto inv = m.instantiate<rfid_msgs::Inventory>()) {
-          rfid_sensor_model::InventoryRound round;
-          std::string error;
-          if (!rfid_sensor_model::toInventoryRound(*inv, round, &error)) {
-            pipeline.drop("malformed", error);
-            continue;
-          }
-          std::vector<std::string> uids;
-          for (const auto& r : round.reads) uids.push_back(r.epc);
-          pipeline.addRead(round.stamp, uids);
-        }
-      } else if (auto c = m.instantiate<geometry_msgs::Vector3Stamped>()) {
-        pipeline.addCouplingError(c->header.stamp.toSec(), c->vector.x);
-      }
-      if (!quiet && (++i & 1023) == 0) progress.update(i);
+    FloorBagHandlers on;
+    on.odometry = [&](double stamp, const PoseVector& pose) { pipeline.addOdometry(stamp, pose); };
+    on.poll = [&](double stamp, const std::vector<std::string>& uids) { pipeline.addRead(stamp, uids); };
+    on.coupling = [&](double stamp, double phi_e) { pipeline.addCouplingError(stamp, phi_e); };
+    on.malformed = [&](const std::string& error) { pipeline.drop("malformed", error); };
+    if (!quiet) {
+      on.progress = [&](long long done, long long total) {
+        if (!progress) progress = std::make_unique<rfid_core::ProgressBar>("localize_floor", total);
+        progress->update(done);
+      };
     }
+    readFloorBag(bag_path, topics, on);
     pipeline.flush();
-    progress.finish();
+    if (progress) progress->finish();
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const auto& estimators = pipeline.localizer().estimators();
     for (std::size_t k = 0; k < out.size(); ++k) {

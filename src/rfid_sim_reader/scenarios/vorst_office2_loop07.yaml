@@ -7,9 +7,9 @@ robot:
   odom_rate: 50
   start: [16, 2, 0]
   follower: {max_speed: 0.3, max_yaw_rate: 0.6}   # Vorst: 1210 m in 68 min = 0.30 m/s
-  odometry:   # B21 (Vorst: rotational noise 0.05 * dtheta; systematic part chosen, see README)
+  odometry:   # B21 (Vorst: rotational noise 0.05 * dtheta; heading_per_distance calibrated to Vorst's odometry figures, see README)
     distance_sigma: 0.01
-    heading_per_distance: 0.01
+    heading_per_distance: 0.06
     heading_per_turn: 0.05
     distance_scale_sigma: 0.01
     rotation_scale_sigma: 0.015

@@ -5,14 +5,14 @@
 
 # model:   # fingerprint model file (learn_fingerprint_model); required (no default)
 particles: 1000   # N, particles (paper: 1000) (integer, [1, 10000000])
-e_min: 8   # minimal shared keys of a similarity candidate (paper: 5 tag/antenna pairs) (integer, [1, 10000])
+e_min: 5   # minimal shared keys of a similarity candidate (paper: 5 tag/antenna pairs) (integer, [1, 10000])
 s_max: 1   # candidates used per correction (paper: 1) (integer, [1, 10000])
 resample_threshold: 0.05   # resample when N_eff < threshold x N (paper: 0.05) (real, [0, 1])
 candidate_min_age: 60   # s; younger fingerprints are no candidates (real, [0, 1e+09])
 candidate_axis_tolerance: 1.5707963267948966   # rad; a candidate is used if the heading change since it lies within this of 0 or pi (pi/2: all) (real, [1e-06, 1.5707963267948966])
 oblivion_age: 0   # s; > 0 forgets older fingerprints (0: keep all) (real, [0, 1e+12])
 seed: 1   # random seed of the filter (integer, [0, 2147483647])
-similarity: tag_jaccard   # fingerprint similarity (equ: the paper) (one of: equ, jaccard, tag_jaccard)
+similarity: equ   # fingerprint similarity (equ: the paper) (one of: equ, jaccard, tag_jaccard)
 min_ess_ratio: 0.5   # tempers a correction so that N_eff stays >= this x N_eff before (0: off, the paper) (real, [0, 0.999])
 min_evidence_ratio: 0   # skips a candidate no particle supports, relative to the model's peak (0: off, the paper) (real, [0, 0.999])
 motion:

@@ -39,7 +39,7 @@ def main():
         w = 0.27
         ax.bar([i - w for i in x], odo, w, label="odometry", color="0.6")
         ax.bar(list(x), paper, w, label="paper (EQU, best particle)", color="tab:orange")
-        ax.bar([i + w for i in x], new, w, label="defaults (tag Jaccard, smoothed)", color="tab:blue")
+        ax.bar([i + w for i in x], new, w, label="defaults (EQU, learned motion noise, ESS guard, smoothed)", color="tab:blue")
         ax.set_xticks(list(x))
         ax.set_xticklabels([b.split("_")[1].replace("loop", "") for b in bags])
         s = d["summary"]

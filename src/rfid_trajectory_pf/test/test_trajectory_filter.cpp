@@ -293,6 +293,8 @@ TEST(TrajectoryFilter, TagJaccardFindsARevisitSeenByOtherAntennas) {
     f.step(1.0, {0.1, 0.0, 0.0}, &a);
     const auto r = f.step(30.0, {0.1, 0.0, 0.0}, &b);
     EXPECT_EQ(r.candidates, s == Similarity::kEqu ? 0 : 1) << similarityName(s);
-    if (s == Similarity::kTagJaccard) EXPECT_EQ(r.best_equ, 5);
+    if (s == Similarity::kTagJaccard) {
+      EXPECT_EQ(r.best_equ, 5);
+    }
   }
 }

@@ -36,9 +36,10 @@ std::string similarityName(Similarity s);
 
 struct TrajectoryFilterParams {
   int particles = 1000;               // N
-  // Minimal shared keys of a similarity candidate (paper: 5 tag/antenna pairs). Default 8 (with
-  // tag_jaccard: tags), chosen on held-out office runs (doc/RESULTS.md, "Issue 18").
-  int e_min = 8;
+  // Minimal shared keys of a similarity candidate (paper: 5 tag/antenna pairs). Default 5, re-chosen in
+  // session 8 on the calibrated simulator's tuning loops (office, simulator seed 3; doc/RESULTS.md,
+  // "Re-tuned on the calibrated simulator"); 8 with tag_jaccard had been chosen on the uncalibrated one.
+  int e_min = 5;
   int s_max = 1;                      // candidates used per correction (paper: 1)
   double resample_threshold = 0.05;   // resample when N_eff < threshold · N (paper: 5 %)
   // Fingerprints younger than this (s) are no candidates: the previous rounds, taken a few centimetres
@@ -54,7 +55,10 @@ struct TrajectoryFilterParams {
   // apart". Default π/2 = every candidate (the paper): on the tuning run π/4 is no better (doc/RESULTS.md,
   // "Accuracy investigation"), and it skips good candidates when the filter's heading is poor.
   double candidate_axis_tolerance = M_PI / 2;
-  Similarity similarity = Similarity::kTagJaccard;  // held-out office runs; kEqu = the paper
+  // The paper's EQU, re-chosen with e_min on the calibrated tuning loops (72 settings: EQU with the learned
+  // motion noise, the ESS guard and the smoothed estimate was best against both targets; tag_jaccard, the
+  // uncalibrated simulator's choice, 0.44x odometry at best against 0.39x).
+  Similarity similarity = Similarity::kEqu;
   // Guard against a correction that does not fit (a model learned elsewhere, a wrong revisit): each
   // correction's likelihood is tempered, L^α with the largest α in (0, 1] for which N_eff after the
   // correction stays >= min_ess_ratio · N_eff before. Consistent evidence still accumulates over the

@@ -32,6 +32,8 @@ struct Harness {
   std::vector<std::string> refusals;
   std::atomic<int> connected{0}, disconnected{0};
   std::atomic<bool> impinj{false};
+  // The reader runs once START_ROSPEC is answered; the client reports `connected` (with `impinj` and the
+  // capabilities) only after that answer and ENABLE_EVENTS_AND_REPORTS: tests wait for both.
 
   rfid_llrp::ReaderCapabilities capabilities;  // as the client received them
 
@@ -118,7 +120,7 @@ TEST(SimLlrpReader, SessionRoundsAndUnits) {
   c.antennas = {1, 2};
   c.tx_power_dbm = 30.0;
   h.startClient(c);
-  ASSERT_TRUE(h.waitFor([&] { return h.running(); }));
+  ASSERT_TRUE(h.waitFor([&] { return h.connected >= 1 && h.running(); }));
   EXPECT_TRUE(h.impinj);
   // Round 1: two reads; round 2: none (negative information, still a round).
   ASSERT_TRUE(h.sendRound({{"E200341100000001", 1, -61.0, M_PI / 2.0, 866.3e6, 1000.25},
@@ -149,7 +151,7 @@ TEST(SimLlrpReader, AnFccReaderReportsItsHopTableAndTheClientMapsChannelIndices)
   c.antennas = {1};
   c.tx_power_dbm = 30.0;
   h.startClient(c);
-  ASSERT_TRUE(h.waitFor([&] { return h.running(); }));
+  ASSERT_TRUE(h.waitFor([&] { return h.connected >= 1 && h.running(); }));
   // 915.25 MHz is channel 26 of 902.75 + 0.5 MHz k (k = 0..49), 927.25 MHz the last (50).
   ASSERT_TRUE(h.sendRound({{"E200341100000001", 1, -61.0, 1.0, 915.25e6, 1000.25},
                            {"E200341100000002", 1, -62.0, 2.0, 927.25e6, 1000.3}},
@@ -172,7 +174,7 @@ TEST(SimLlrpReader, ASecondClientIsRefusedAndTheFirstReconnectsAfterADrop) {
   LlrpClientConfig c;
   c.antennas = {1};
   h.startClient(c);
-  ASSERT_TRUE(h.waitFor([&] { return h.running(); }));
+  ASSERT_TRUE(h.waitFor([&] { return h.connected >= 1 && h.running(); }));
   // A second client: ConnectionAttemptEvent status 2, a refusal on its side.
   std::vector<std::string> second_refusals;
   LlrpClientConfig c2 = c;
@@ -220,7 +222,7 @@ TEST(SimLlrpReader, ShutdownStopsAndDeletesTheRoSpec) {
   LlrpClientConfig c;
   c.antennas = {1};
   h.startClient(c);
-  ASSERT_TRUE(h.waitFor([&] { return h.running(); }));
+  ASSERT_TRUE(h.waitFor([&] { return h.connected >= 1 && h.running(); }));
   h.stop_client = true;
   h.client_thread.join();
   ASSERT_TRUE(h.waitFor([&] {

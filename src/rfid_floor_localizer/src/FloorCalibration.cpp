@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "rfid_floor_localizer/MecanumMotionModel.h"
+#include "rfid_sensor_model/ErrorStatistics.h"
 
 namespace rfid_floor_localizer {
 namespace {
@@ -38,12 +39,9 @@ struct Stretch {
   std::vector<std::size_t> passes;       // indices into the pass list, in time order
 };
 
+// Type-7 quantile (numpy's default), through the project's one implementation.
 double quantile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const std::size_t i = static_cast<std::size_t>(pos);
-  if (i + 1 >= v.size()) return v.back();
-  return v[i] + (pos - static_cast<double>(i)) * (v[i + 1] - v[i]);
+  return rfid_sensor_model::ErrorStatistics(std::move(v)).percentile(100.0 * q);
 }
 
 std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0, double d = 0.0) {

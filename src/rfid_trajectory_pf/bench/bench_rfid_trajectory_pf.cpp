@@ -80,8 +80,8 @@ class SyntheticHistory {
   std::uniform_real_distribution<double> drop_{0.0, 1.0};
 };
 
-// The shipped defaults (TrajectoryFilterParams: tag_jaccard, ESS guard 0.5, e_min 8, candidates >= 60 s
-// old), or the paper's rule (EQU, no guard, e_min 5, candidates >= 10 s old).
+// The shipped defaults (TrajectoryFilterParams: EQU, ESS guard 0.5, e_min 5, candidates >= 60 s old), or
+// the paper's rule (EQU, no guard, e_min 5, candidates >= 10 s old).
 void runCorrection(benchmark::State& state, long period, bool paper) {
   const int n = static_cast<int>(state.range(0));
   const long history = state.range(1);

@@ -62,6 +62,28 @@ void AncestryTree::release(NodeId node) {
   }
 }
 
+void AncestryTree::releaseAll(const std::vector<NodeId>& nodes) {
+  pending_.assign(nodes.begin(), nodes.end());
+  while (!pending_.empty()) {
+    std::size_t kept = 0;
+    const std::size_t count = pending_.size();
+    for (std::size_t i = 0; i < count; ++i) {
+      // The node eight ahead is requested now, so its miss is under way by the time it is needed.
+      if (i + 8 < count) __builtin_prefetch(&nodes_[pending_[i + 8]]);
+      const NodeId id = pending_[i];
+      Node& n = nodes_[id];
+      if (n.refs == 0) throw std::logic_error("AncestryTree: release of a free node");
+      if (--n.refs > 0) continue;
+      const NodeId parent = n.parent;
+      n.parent = kNoNode;
+      free_.push_back(id);
+      --live_;
+      if (parent != kNoNode) pending_[kept++] = parent;
+    }
+    pending_.resize(kept);
+  }
+}
+
 AncestryTree::NodeId AncestryTree::ancestorAt(NodeId node, std::uint32_t depth) const {
   if (depth > nodes_[node].depth) throw std::out_of_range("AncestryTree::ancestorAt: depth below node");
   while (nodes_[node].depth > depth) {

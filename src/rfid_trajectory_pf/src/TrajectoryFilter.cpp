@@ -362,7 +362,7 @@ void TrajectoryFilter::resample() {
     tree_.retain(resampled_[i]);
     if (sources_[i] == best_ && new_best < 0) new_best = i;
   }
-  for (const auto leaf : leaves_) tree_.release(leaf);
+  tree_.releaseAll(leaves_);
   leaves_.swap(resampled_);
   weights_.assign(n, 1.0 / n);
   // The most likely particle has weight >= 1/N and so always survives systematic resampling.

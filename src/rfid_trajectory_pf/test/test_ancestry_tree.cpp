@@ -90,6 +90,50 @@ TEST(AncestryTree, ResamplingFreesDeadBranchesAndKeepsPaths) {
   EXPECT_EQ(tree.liveNodes(), 0u);
 }
 
+// Two identical trees grown with random resampling; one frees the dead lineages leaf by leaf, the other
+// all at once. Both must end with the same live nodes (ids, reference counts, parents).
+TEST(AncestryTree, ReleaseAllEqualsReleasingOneByOne) {
+  AncestryTree one, all;
+  const int n = 50;
+  std::mt19937 rng(4);
+  std::uniform_int_distribution<int> pick(0, n - 1);
+  std::vector<AncestryTree::NodeId> a(n, one.createRoot({})), b(n, all.createRoot({}));
+  for (int i = 1; i < n; ++i) one.retain(a[0]), all.retain(b[0]);
+  std::size_t freed_by_batches = 0;
+  for (int t = 1; t <= 300; ++t) {
+    for (int i = 0; i < n; ++i) {
+      const Pose2 p{double(t), double(i), 0.0};
+      auto ca = one.createChild(a[i], p), cb = all.createChild(b[i], p);
+      one.release(a[i]), all.release(b[i]);
+      a[i] = ca, b[i] = cb;
+    }
+    if (t % 7 != 0) continue;
+    // Resample towards few ancestors (a few survive), as after a strong correction.
+    std::vector<int> src(n);
+    const int survivors = 1 + pick(rng) % 4;
+    for (auto& s : src) s = pick(rng) % survivors;
+    std::vector<AncestryTree::NodeId> na(n), nb(n);
+    for (int i = 0; i < n; ++i) one.retain(na[i] = a[src[i]]), all.retain(nb[i] = b[src[i]]);
+    const std::size_t live_before = all.liveNodes();
+    for (auto x : a) one.release(x);
+    all.releaseAll(b);
+    freed_by_batches += live_before - all.liveNodes();
+    a.swap(na), b.swap(nb);
+    ASSERT_EQ(one.liveNodes(), all.liveNodes()) << "t = " << t;
+  }
+  EXPECT_GT(freed_by_batches, 5000u);  // the batches freed long dead lineages, not just leaves
+  // The survivors' paths must agree pose by pose (y holds the particle that made each node).
+  for (int i = 0; i < n; ++i) {
+    const auto pa = one.path(a[i]), pb = all.path(b[i]);
+    ASSERT_EQ(pa.size(), pb.size());
+    for (std::size_t k = 0; k < pa.size(); ++k) EXPECT_EQ(pa[k].y, pb[k].y);
+    EXPECT_EQ(one.references(a[i]), all.references(b[i]));
+  }
+  all.releaseAll(b);
+  EXPECT_EQ(all.liveNodes(), 0u);
+  EXPECT_THROW(all.releaseAll({b[0]}), std::logic_error);  // a node freed twice
+}
+
 TEST(AncestryTree, ReleasingAFreeNodeThrows) {
   AncestryTree tree;
   const auto root = tree.createRoot({});

@@ -35,6 +35,10 @@ class AncestryTree {
   // Drops one reference; a node without references is freed, and so, in turn, are its ancestors that
   // no longer have descendants.
   void release(NodeId node);
+  // release() of every node of `nodes`, the same end state. Resampling drops the leaves of all dead
+  // lineages at once, and freeing them is a pointer chase per lineage (parent after parent, each a cache
+  // miss): here the lineages advance one node per pass, so the loads of a pass overlap.
+  void releaseAll(const std::vector<NodeId>& nodes);
 
   const Pose2& pose(NodeId node) const { return nodes_[node].pose; }
   std::uint32_t depth(NodeId node) const { return nodes_[node].depth; }
@@ -68,6 +72,7 @@ class AncestryTree {
 
   std::vector<Node> nodes_;
   std::vector<NodeId> free_;
+  std::vector<NodeId> pending_;  // scratch of releaseAll
   std::size_t live_ = 0;
 };
 

@@ -33,7 +33,7 @@ AXIS_OPTION = "0.7853982"  # pi/4: the option that skips sideways revisits
 # The paper's method, whatever the shipped defaults are (since issue 18 they are not the paper's): every
 # run starts from these and its own flags override them (estimate_trajectory keeps the last value given).
 PAPER_FLAGS = ["--similarity", "equ", "--e-min", "5", "--s-max", "1", "--candidate-min-age", "10",
-               "--min-ess-ratio", "0", "--estimate", "best", "--motion-from-model", "false"]
+               "--min-ess-ratio", "0", "--estimate", "best", "--motion-from-model", "false", "--heading-cue", "false"]
 
 
 def sh(cmd):

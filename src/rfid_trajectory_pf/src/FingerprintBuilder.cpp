@@ -21,14 +21,18 @@ rfid_sensor_model::Fingerprint FingerprintBuilder::build(const rfid_sensor_model
       ++unknown_antenna_reads_;
       continue;
     }
-    const auto antenna = antennas_.intern(read.antenna);
-    if (antenna > std::numeric_limits<std::uint16_t>::max())
-      throw std::length_error("FingerprintBuilder: more than 65536 antennas");
-    fp.keys.push_back(rfid_sensor_model::makeTagAntennaKey(tags_.intern(read.epc),
-                                                           static_cast<std::uint16_t>(antenna)));
+    const auto antenna = antennaId(read.antenna);
+    fp.keys.push_back(rfid_sensor_model::makeTagAntennaKey(tags_.intern(read.epc), antenna));
   }
   fp.normalize();
   return fp;
+}
+
+std::uint16_t FingerprintBuilder::antennaId(const std::string& frame) {
+  const auto antenna = antennas_.intern(frame);
+  if (antenna > std::numeric_limits<std::uint16_t>::max())
+    throw std::length_error("FingerprintBuilder: more than 65536 antennas");
+  return static_cast<std::uint16_t>(antenna);
 }
 
 }  // namespace rfid_trajectory_pf

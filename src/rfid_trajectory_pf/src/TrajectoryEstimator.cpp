@@ -121,6 +121,11 @@ void TrajectoryEstimator::addInventory(const rfid_sensor_model::InventoryRound& 
   }
 }
 
+void TrajectoryEstimator::setAntennaMount(const std::string& frame, const AntennaMount& mount) {
+  filter_.setAntennaMount(builder_.antennaId(frame), mount);
+  mounted_.insert(frame);
+}
+
 void TrajectoryEstimator::restart() {
   corrections_before_ += filter_.corrections();
   resamplings_before_ += filter_.resamplings();

@@ -49,6 +49,12 @@ void TrajectoryFilterParams::addParameters(rfid_core::ParameterTable& t) {
         "tempers a correction so that N_eff stays >= this x N_eff before (0: off, the paper)");
   t.add("min_evidence_ratio", min_evidence_ratio, 0.0, 0.999,
         "skips a candidate no particle supports, relative to the model's peak (0: off, the paper)");
+  t.add("heading_cue", heading_cue,
+        "also match revisits at another heading by the antennas that saw the shared tags (needs the antennas' tf)");
+  t.add("heading_cue_sigma", heading_cue_sigma, 1e-3, M_PI,
+        "rad; spread of the heading cue's relative-heading term (about the antenna beam's half width)");
+  t.add("heading_cue_tolerance", heading_cue_tolerance, 1e-3, M_PI / 2 - 1e-3,
+        "rad; two antennas whose yaws differ by less look the same way");
   motion.addParameters(t, "motion/");
 }
 
@@ -144,8 +150,11 @@ void TrajectoryFilter::correct(const rfid_sensor_model::Fingerprint& fingerprint
   const auto ranking =
       params_.similarity == Similarity::kEqu ? CandidateRanking::kEqu : CandidateRanking::kJaccard;
   index_.findCandidates(*query, params_.e_min, params_.s_max, end_id, candidates_, ranking);
-  index_.add(*query, step_now);
   const int query_size = static_cast<int>(query->keys.size());
+  candidate_turns_.assign(candidates_.size(), 0.0);
+  candidate_query_sizes_.assign(candidates_.size(), query_size);
+  if (params_.heading_cue && !cue_turns_.empty()) findRotatedCandidates(*query, end_id);
+  index_.add(*query, step_now);
 
   // π/2 (to the 10 digits a parameter file holds) keeps every candidate: no need to walk the tree for it.
   if (params_.candidate_axis_tolerance < M_PI / 2 - 1e-9) dropTurnedCandidates(report);
@@ -157,19 +166,29 @@ void TrajectoryFilter::correct(const rfid_sensor_model::Fingerprint& fingerprint
     log_likelihoods_.assign(n, 0.0);
     candidate_likelihoods_.resize(n);
     int used = 0;
-    for (const auto& c : candidates_) {
+    const double cue_kappa = 1.0 / (params_.heading_cue_sigma * params_.heading_cue_sigma);
+    constexpr double kCueFloor = 0.05;  // ε: a wrong antenna mapping costs a factor 20 at most
+    for (std::size_t ci = 0; ci < candidates_.size(); ++ci) {
+      const auto& c = candidates_[ci];
+      const int c_query_size = candidate_query_sizes_[ci];
+      const double turn = candidate_turns_[ci];
       tree_.ancestorsAt(leaves_, index_.step(c.fingerprint), ancestors_);
       double evidence = 0.0;
       for (int i = 0; i < n; ++i) {
-        const double d = distance(tree_.pose(ancestors_[i]), tree_.pose(leaves_[i]));
-        evidence += weights_[i] * (candidate_likelihoods_[i] = likelihood(c, query_size, d));
+        const Pose2& then = tree_.pose(ancestors_[i]);
+        const Pose2& now = tree_.pose(leaves_[i]);
+        double l = likelihood(c, c_query_size, distance(then, now));
+        if (turn != 0.0)
+          l *= kCueFloor + (1.0 - kCueFloor) * std::exp(cue_kappa * (std::cos(now.theta - then.theta - turn) - 1.0));
+        evidence += weights_[i] * (candidate_likelihoods_[i] = l);
       }
       if (params_.min_evidence_ratio > 0.0 &&
-          evidence < params_.min_evidence_ratio * row_max_[std::clamp(row(c, query_size), 0, table_->kMax())]) {
+          evidence < params_.min_evidence_ratio * row_max_[std::clamp(row(c, c_query_size), 0, table_->kMax())]) {
         ++report.candidates_skipped_misfit;
         continue;
       }
       ++used;
+      if (turn != 0.0) ++report.candidates_rotated;
       for (int i = 0; i < n; ++i) log_likelihoods_[i] += std::log(candidate_likelihoods_[i]);
     }
     report.candidates = used;
@@ -326,8 +345,19 @@ std::vector<StampedPose2D> TrajectoryFilter::smoothedTrajectory() const {
 
 void TrajectoryFilter::dropTurnedCandidates(StepReport& report) {
   const int n = particleCount();
-  auto keep = candidates_.begin();
-  for (const auto& c : candidates_) {
+  std::size_t keep = 0;
+  for (std::size_t ci = 0; ci < candidates_.size(); ++ci) {
+    const auto& c = candidates_[ci];
+    const auto keep_it = [&] {
+      candidates_[keep] = c;
+      candidate_turns_[keep] = candidate_turns_[ci];
+      candidate_query_sizes_[keep] = candidate_query_sizes_[ci];
+      ++keep;
+    };
+    if (candidate_turns_[ci] != 0.0) {  // the heading cue's: turned by construction, and weighed by the turn
+      keep_it();
+      continue;
+    }
     tree_.ancestorsAt(leaves_, index_.step(c.fingerprint), ancestors_);
     double sc = 0.0, ss = 0.0;  // weighted circular mean of the heading change
     for (int i = 0; i < n; ++i) {
@@ -337,12 +367,126 @@ void TrajectoryFilter::dropTurnedCandidates(StepReport& report) {
     }
     const double turn = std::abs(std::atan2(ss, sc));  // [0, π]
     if (std::min(turn, M_PI - turn) <= params_.candidate_axis_tolerance) {
-      *keep++ = c;
+      keep_it();
     } else {
       ++report.candidates_skipped_turn;
     }
   }
-  candidates_.erase(keep, candidates_.end());
+  candidates_.resize(keep);
+  candidate_turns_.resize(keep);
+  candidate_query_sizes_.resize(keep);
+}
+
+void TrajectoryFilter::setAntennaMount(int antenna, const AntennaMount& mount) {
+  if (antenna < 0 || antenna > 0xFFFF)
+    throw std::invalid_argument("TrajectoryFilter::setAntennaMount: antenna id " + std::to_string(antenna) +
+                                " outside [0, 65535]");
+  if (!std::isfinite(mount.yaw) || !std::isfinite(mount.z))
+    throw std::invalid_argument("TrajectoryFilter::setAntennaMount: antenna " + std::to_string(antenna) +
+                                ": yaw and z must be finite");
+  if (static_cast<std::size_t>(antenna) >= mounts_.size()) {
+    mounts_.resize(antenna + 1);
+    mount_known_.resize(antenna + 1, false);
+  }
+  mounts_[antenna] = {wrapAngle(mount.yaw), mount.z};
+  mount_known_[antenna] = true;
+  rebuildHeadingCue();
+}
+
+void TrajectoryFilter::rebuildHeadingCue() {
+  const double tol = params_.heading_cue_tolerance;
+  const int count = static_cast<int>(mounts_.size());
+  cue_turns_.clear();
+  cue_maps_.clear();
+  // tag_jaccard drops the antenna of every read: it matches revisits at any heading already, with no
+  // antenna left to tell the turn.
+  if (!params_.heading_cue || params_.similarity == Similarity::kTagJaccard) return;
+  for (int a = 0; a < count; ++a)
+    for (int b = 0; b < count; ++b) {
+      if (a == b || !mount_known_[a] || !mount_known_[b]) continue;
+      // Read by a before and by b now, looking the same way: θ_now + ψ_b = θ_then + ψ_a.
+      const double turn = wrapAngle(mounts_[a].yaw - mounts_[b].yaw);
+      if (std::abs(turn) <= tol) continue;  // the keys as read already match these
+      const bool known = std::any_of(cue_turns_.begin(), cue_turns_.end(),
+                                     [&](double t) { return std::abs(wrapAngle(turn - t)) <= tol; });
+      if (!known) cue_turns_.push_back(turn);
+    }
+  std::sort(cue_turns_.begin(), cue_turns_.end());
+  cue_maps_.assign(cue_turns_.size(), std::vector<int>(count, -1));
+  for (std::size_t h = 0; h < cue_turns_.size(); ++h)
+    for (int b = 0; b < count; ++b) {
+      if (!mount_known_[b]) continue;
+      int best = -1;
+      double best_dz = 0.0, best_dyaw = 0.0;
+      for (int a = 0; a < count; ++a) {
+        if (!mount_known_[a]) continue;
+        const double dyaw = std::abs(wrapAngle(mounts_[b].yaw + cue_turns_[h] - mounts_[a].yaw));
+        if (dyaw > tol) continue;
+        const double dz = std::abs(mounts_[a].z - mounts_[b].z);
+        if (best < 0 || dz < best_dz - 1e-9 || (dz < best_dz + 1e-9 && dyaw < best_dyaw)) {
+          best = a;
+          best_dz = dz;
+          best_dyaw = dyaw;
+        }
+      }
+      cue_maps_[h][b] = best;
+    }
+}
+
+void TrajectoryFilter::findRotatedCandidates(const rfid_sensor_model::Fingerprint& query, std::uint32_t end_id) {
+  const auto ranking =
+      params_.similarity == Similarity::kEqu ? CandidateRanking::kEqu : CandidateRanking::kJaccard;
+  constexpr rfid_sensor_model::TagAntennaKey kAntennaBits = 0xFFFF;
+  for (std::size_t h = 0; h < cue_turns_.size(); ++h) {
+    const auto& map = cue_maps_[h];
+    rotated_query_.stamp = query.stamp;
+    rotated_query_.keys.clear();
+    for (const auto key : query.keys) {
+      const auto antenna = static_cast<std::size_t>(key & kAntennaBits);
+      if (antenna < map.size() && map[antenna] >= 0)
+        rotated_query_.keys.push_back((key & ~kAntennaBits) | static_cast<rfid_sensor_model::TagAntennaKey>(map[antenna]));
+    }
+    rotated_query_.normalize();
+    if (static_cast<int>(rotated_query_.keys.size()) < params_.e_min) continue;
+    index_.findCandidates(rotated_query_, params_.e_min, params_.s_max, end_id, rotated_candidates_, ranking);
+    for (const auto& c : rotated_candidates_) {
+      candidates_.push_back(c);
+      candidate_turns_.push_back(cue_turns_[h]);
+      candidate_query_sizes_.push_back(static_cast<int>(rotated_query_.keys.size()));
+    }
+  }
+  // The s_max best over every turn, by the same ranking as the index's; ties to the keys as read, then to
+  // the older fingerprint. One fingerprint counts once, with its best mapping.
+  const std::size_t total = candidates_.size();
+  std::vector<std::size_t> order(total);
+  std::iota(order.begin(), order.end(), 0);
+  const auto score = [&](std::size_t i) {
+    const auto& c = candidates_[i];
+    if (ranking == CandidateRanking::kEqu) return static_cast<double>(c.equ);
+    return static_cast<double>(c.equ) / static_cast<double>(candidate_query_sizes_[i] + c.size - c.equ);
+  };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const double sa = score(a), sb = score(b);
+    if (sa != sb) return sa > sb;
+    const bool ra = candidate_turns_[a] != 0.0, rb = candidate_turns_[b] != 0.0;
+    if (ra != rb) return !ra;
+    return candidates_[a].fingerprint < candidates_[b].fingerprint;
+  });
+  std::vector<SimilarityCandidate> kept;
+  std::vector<double> turns;
+  std::vector<int> sizes;
+  for (const std::size_t i : order) {
+    if (static_cast<int>(kept.size()) >= params_.s_max) break;
+    const bool seen = std::any_of(kept.begin(), kept.end(),
+                                  [&](const SimilarityCandidate& k) { return k.fingerprint == candidates_[i].fingerprint; });
+    if (seen) continue;
+    kept.push_back(candidates_[i]);
+    turns.push_back(candidate_turns_[i]);
+    sizes.push_back(candidate_query_sizes_[i]);
+  }
+  candidates_.swap(kept);
+  candidate_turns_.swap(turns);
+  candidate_query_sizes_.swap(sizes);
 }
 
 double TrajectoryFilter::effectiveSampleSize() const { return rfid_core::effectiveSampleSize(weights_); }

@@ -298,3 +298,89 @@ TEST(TrajectoryFilter, TagJaccardFindsARevisitSeenByOtherAntennas) {
     }
   }
 }
+
+namespace {
+// Vorst's antenna layout: two stacked pairs looking 45° to either side (antennas 0 and 2 left, 1 and 3
+// right; 0 and 1 at 0.95 m, 2 and 3 at 0.45 m).
+void mountVorstAntennas(TrajectoryFilter& f) {
+  f.setAntennaMount(0, {M_PI / 4, 0.95});
+  f.setAntennaMount(1, {-M_PI / 4, 0.95});
+  f.setAntennaMount(2, {M_PI / 4, 0.45});
+  f.setAntennaMount(3, {-M_PI / 4, 0.45});
+}
+}  // namespace
+
+TEST(TrajectoryFilter, HeadingCueTurnsComeFromTheAntennaYaws) {
+  TrajectoryFilterParams p = smallParams(10);
+  p.heading_cue = true;
+  TrajectoryFilter f(test::proximityModel(0.7), p);
+  EXPECT_TRUE(f.headingCueTurns().empty());  // no mounts yet
+  mountVorstAntennas(f);
+  // ψ_a − ψ_b over the pairs: 0 (same side, skipped: the keys as read), +90° and −90°.
+  ASSERT_EQ(f.headingCueTurns().size(), 2u);
+  EXPECT_NEAR(f.headingCueTurns()[0], -M_PI / 2, 1e-12);
+  EXPECT_NEAR(f.headingCueTurns()[1], M_PI / 2, 1e-12);
+  EXPECT_THROW(f.setAntennaMount(-1, {}), std::invalid_argument);
+  EXPECT_THROW(f.setAntennaMount(0, {std::nan(""), 0.0}), std::invalid_argument);
+  // Off, or tag_jaccard (no antenna left in its keys to map): no turns.
+  for (const bool tag_jaccard : {false, true}) {
+    TrajectoryFilterParams q = p;
+    q.heading_cue = tag_jaccard;
+    if (tag_jaccard) q.similarity = Similarity::kTagJaccard;
+    TrajectoryFilter g(test::proximityModel(0.7), q);
+    mountVorstAntennas(g);
+    EXPECT_TRUE(g.headingCueTurns().empty()) << tag_jaccard;
+  }
+}
+
+TEST(TrajectoryFilter, HeadingCueMatchesARevisitAtNinetyDegreesAndWeighsTheTurn) {
+  // Tags 1–8 seen by the upper left antenna (0, +45°); 70 s later, after a turn of +90° on the spot, the
+  // same tags by the upper right antenna (1, −45°), which now looks where antenna 0 looked. The keys as
+  // read share nothing; moved by +90° (1 → 0) they share all 8.
+  for (const bool cue : {false, true}) {
+    TrajectoryFilterParams p = smallParams(400, 3);
+    p.e_min = 5;
+    p.heading_cue = cue;
+    p.heading_cue_sigma = 0.5;
+    p.min_ess_ratio = 0.0;  // the whole correction, to compare with the term by hand
+    p.motion.rot_per_rot = 0.4;  // the turn's heading spread: sd 0.63 rad after 90°
+    TrajectoryFilter f(test::proximityModel(0.7), p);
+    mountVorstAntennas(f);
+    f.reset({}, 0.0);
+    rfid_sensor_model::Fingerprint a, b;
+    for (std::uint32_t tag = 1; tag <= 8; ++tag) {
+      a.keys.push_back(rfid_sensor_model::makeTagAntennaKey(tag, 0));
+      b.keys.push_back(rfid_sensor_model::makeTagAntennaKey(tag, 1));
+    }
+    a.stamp = 1.0;
+    b.stamp = 72.0;
+    f.step(1.0, {0.0, 0.0, 0.0}, &a);
+    f.step(2.0, {0.0, 0.0, M_PI / 2}, nullptr);
+    // Heading change of every particle since step 1, before the correction (equal weights).
+    std::vector<double> turn(f.particleCount());
+    for (int i = 0; i < f.particleCount(); ++i) turn[i] = f.particlePose(i).theta - f.particleTrajectory(i)[1].pose.theta;
+    const auto r = f.step(72.0, {0.0, 0.0, 0.0}, &b);
+    if (!cue) {
+      EXPECT_EQ(r.candidates, 0);
+      EXPECT_FALSE(r.corrected);
+      continue;
+    }
+    ASSERT_EQ(r.candidates, 1);
+    EXPECT_EQ(r.candidates_rotated, 1);
+    EXPECT_EQ(r.best_equ, 8);
+    // The new weights are the old (equal) ones times p(8 | d = 0) · (ε + (1 − ε) e^{κ(cos(Δθ − π/2) − 1)});
+    // the distance factor is the same for all (the robot did not move), so the weights follow the term.
+    const double kappa = 1.0 / (0.5 * 0.5);
+    std::vector<double> term(f.particleCount());
+    double total = 0.0;
+    for (int i = 0; i < f.particleCount(); ++i)
+      total += term[i] = 0.05 + 0.95 * std::exp(kappa * (std::cos(turn[i] - M_PI / 2) - 1.0));
+    double err_before = 0.0, err_after = 0.0;
+    for (int i = 0; i < f.particleCount(); ++i) {
+      EXPECT_NEAR(f.weights()[i], term[i] / total, 1e-9) << i;
+      err_before += std::abs(turn[i] - M_PI / 2) / f.particleCount();
+      err_after += f.weights()[i] * std::abs(turn[i] - M_PI / 2);
+    }
+    EXPECT_LT(err_after, 0.7 * err_before);  // weight moved to the particles that turned by about 90°
+  }
+}

@@ -18,6 +18,8 @@ class FingerprintBuilder {
   explicit FingerprintBuilder(std::vector<std::string> antennas = {});
   // The normalized fingerprint of `round` (stamp = round.stamp); may be empty.
   rfid_sensor_model::Fingerprint build(const rfid_sensor_model::InventoryRound& round);
+  // The antenna id of `frame` in the keys (interned now if new); throws beyond 65536 antennas.
+  std::uint16_t antennaId(const std::string& frame);
 
   std::size_t unknownAntennaReads() const { return unknown_antenna_reads_; }
   const rfid_sensor_model::IdDictionary& tags() const { return tags_; }

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <deque>
+#include <set>
 #include <memory>
 #include <random>
 #include <string>
@@ -106,6 +107,11 @@ class TrajectoryEstimator {
   // odometry would otherwise refuse every new message as out of order. The next odometry message is x_0.
   void restart();
 
+  // The mount of antenna `frame` in the base frame (from tf), for the filter's heading cue; kept over
+  // restart(). hasAntennaMount: whether it was set, so callers look each antenna up once.
+  void setAntennaMount(const std::string& frame, const AntennaMount& mount);
+  bool hasAntennaMount(const std::string& frame) const { return mounted_.count(frame) > 0; }
+
   bool started() const { return started_; }
   std::size_t pendingRounds() const { return pending_.size(); }
   const TrajectoryFilter& filter() const { return filter_; }
@@ -135,6 +141,7 @@ class TrajectoryEstimator {
   OdometryTracker odometry_;
   FingerprintBuilder builder_;
   std::deque<rfid_sensor_model::InventoryRound> pending_;
+  std::set<std::string> mounted_;
   std::mt19937_64 corruption_rng_;
   bool started_ = false;
   double last_step_stamp_ = 0.0;

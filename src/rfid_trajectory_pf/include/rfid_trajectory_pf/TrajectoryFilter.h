@@ -5,6 +5,8 @@
 // fingerprint model, and resampling (systematic) only when N_eff = 1 / Σ w² falls below a threshold.
 #pragma once
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -33,6 +35,18 @@ enum class Similarity {
 // "equ", "jaccard", "tag_jaccard"; throws std::invalid_argument naming `similarity` and the allowed values.
 Similarity parseSimilarity(const std::string& name);
 std::string similarityName(Similarity s);
+
+// Where an antenna looks from the robot (base frame). The heading cue maps the antennas onto each other.
+struct AntennaMount {
+  double yaw = 0.0;  // rad, the boresight's heading in the base frame
+  double z = 0.0;    // m, height: of two antennas looking the same way, the one at the same height is taken
+  // From the antenna frame's pose in the base frame (tf base → antenna): the heading of its x axis, which
+  // is the boresight in this project's antenna frames (and REP 103's convention for sensors).
+  static AntennaMount fromTransform(const Eigen::Isometry3d& base_from_antenna) {
+    const Eigen::Matrix3d r = base_from_antenna.linear();
+    return {std::atan2(r(1, 0), r(0, 0)), base_from_antenna.translation().z()};
+  }
+};
 
 struct TrajectoryFilterParams {
   int particles = 1000;               // N
@@ -73,6 +87,21 @@ struct TrajectoryFilterParams {
   // what all particles agree on (recent odometry) is not followed. 0 = off (the paper); [0, 1). Off by
   // default: on the held-out office runs 0.1 changed nothing and 0.3 / 0.5 cost most closures.
   double min_evidence_ratio = 0.0;
+  // Revisits at another heading (Vorst's single-lap loops come back at 90° to their start): which antenna
+  // sees a shared tag tells the relative heading. With the antennas' mounts known (setAntennaMount), the
+  // filter also searches the earlier fingerprints with the round's keys moved to the antenna that looked
+  // the same way before, for every relative heading Δ between two antennas' yaws (±90° for Vorst's pairs at
+  // ±45°). Such a candidate's shared pairs count as EQU (the same tags, seen looking the same way), and
+  // each particle's heading change since it is weighed with ε + (1 − ε)·exp(κ(cos(Δθ − Δ) − 1)),
+  // κ = 1/heading_cue_sigma², ε = 0.05: the robust von Mises of an antenna beam as wide as sigma.
+  // Default on, sigma 1.5 rad: chosen in session 9 on the tuning loops (office, simulator seed 3, 13 loops ×
+  // 10 seeds) by session 8's rule (residual ratio / 0.5 + final ratio / 0.3, no loop > 5 % worse):
+  // 1.209 against 1.244 off; sigma 0.7 / 1.0 / 3.0 gave 1.220 / 1.214 / 1.218, so the gain is the
+  // revisits found, not the width of the heading term (doc/RESULTS.md, "Heading cue"). Without the
+  // antennas' tf, or with similarity tag_jaccard (no antenna in its keys), nothing changes.
+  bool heading_cue = true;
+  double heading_cue_sigma = 1.5;       // rad, (0, π]
+  double heading_cue_tolerance = 0.35;  // rad, (0, π/2): how far apart two yaws may be and still match
   std::uint64_t seed = 1;
   OdometryMotionParams motion;
   void addParameters(rfid_core::ParameterTable& table);
@@ -92,6 +121,7 @@ struct StepReport {
   double best_candidate_stamp = 0.0;  // when the best candidate's fingerprint was taken
   int candidates_skipped_turn = 0;  // candidates skipped by candidate_axis_tolerance
   int candidates_skipped_misfit = 0;  // candidates skipped by min_evidence_ratio
+  int candidates_rotated = 0;    // candidates used that the heading cue found at a relative heading Δ ≠ 0
   double exponent = 1.0;         // α the guard (min_ess_ratio) applied to this correction
   bool corrected = false;
   bool resampled = false;
@@ -134,6 +164,11 @@ class TrajectoryFilter {
   const AncestryTree& tree() const { return tree_; }
   const FingerprintIndex& index() const { return index_; }
   const TrajectoryFilterParams& params() const { return params_; }
+  // The mount of antenna `antenna` (the antenna id of the fingerprints' keys); the heading cue uses every
+  // antenna whose mount is set. Kept over reset().
+  void setAntennaMount(int antenna, const AntennaMount& mount);
+  // The relative headings Δ the heading cue tries (wrapped, not 0), from the mounts set so far.
+  const std::vector<double>& headingCueTurns() const { return cue_turns_; }
   std::size_t resamplings() const { return resamplings_; }
   std::size_t corrections() const { return corrections_; }
 
@@ -147,6 +182,9 @@ class TrajectoryFilter {
   double guardExponent(double sum1, double sum_sq1) const;
   void resample();
   void updateBest();
+  void rebuildHeadingCue();
+  // The heading cue's candidates: query's keys moved by each cue turn, merged into candidates_.
+  void findRotatedCandidates(const rfid_sensor_model::Fingerprint& query, std::uint32_t end_id);
 
   std::shared_ptr<const rfid_sensor_model::FingerprintModel> model_;
   const rfid_sensor_model::FingerprintModel* table_ = nullptr;  // the table of params_.similarity
@@ -165,6 +203,16 @@ class TrajectoryFilter {
   std::vector<double> stamps_;       // per step (depth)
   std::vector<AncestryTree::NodeId> ancestors_, resampled_;
   std::vector<SimilarityCandidate> candidates_;
+  // Per candidate: the relative heading Δ of its antenna mapping (0 = the keys as read) and the size of
+  // the query it was found with.
+  std::vector<double> candidate_turns_;
+  std::vector<int> candidate_query_sizes_;
+  std::vector<AntennaMount> mounts_;
+  std::vector<bool> mount_known_;
+  std::vector<double> cue_turns_;
+  std::vector<std::vector<int>> cue_maps_;  // per cue turn: antenna id → the antenna it maps to, or -1
+  rfid_sensor_model::Fingerprint rotated_query_;
+  std::vector<SimilarityCandidate> rotated_candidates_;
   std::vector<int> sources_;
   int best_ = 0;
   std::size_t resamplings_ = 0, corrections_ = 0;

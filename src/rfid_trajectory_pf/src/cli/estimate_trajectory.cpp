@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "rfid_sensor_model/FingerprintModelFile.h"
+#include "rfid_sensor_model/ros/BagTfBuffer.h"
 #include "rfid_sensor_model/ros/InventoryConversion.h"
 #include "rfid_core/CommandLine.h"
 #include "rfid_core/ProgressBar.h"
@@ -86,13 +87,27 @@ int main(int argc, char** argv) {
         rfid_sensor_model::loadFingerprintModel(args["--model"]));
     rfid_trajectory_pf::TrajectoryEstimator estimator(model, p);
 
+    // The heading cue needs each antenna's mount: the bag's tf (base frame = the odometry's child frame),
+    // looked up once per antenna, as the node does through tf2.
+    std::unique_ptr<rfid_sensor_model::BagTfBuffer> tf;
+    if (f.heading_cue && f.similarity != rfid_trajectory_pf::Similarity::kTagJaccard) {
+      try {
+        tf = std::make_unique<rfid_sensor_model::BagTfBuffer>(args["--bag"]);
+      } catch (const std::exception& e) {  // a bag without tf: the filter runs without the cue
+        std::cerr << "estimate_trajectory: warning: heading_cue: " << e.what()
+                  << "; running without the heading cue\n";
+      }
+    }
+    std::string base_frame;
+    std::map<std::string, std::string> mount_errors;  // antenna frame → why its tf was not found
+
     rosbag::Bag bag(args["--bag"], rosbag::bagmode::Read);
     rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{odom_topic, inv_topic}));
     rfid_core::ProgressBar progress("estimate_trajectory", static_cast<long long>(view.size()),
                                             quiet ? nullptr : stderr);
     std::vector<double> correction_ms;  // steps whose fingerprint had similarity candidates
     std::size_t inventories_invalid = 0;  // refused by the conversion, as the node refuses them
-    std::size_t messages = 0, odom_messages = 0;
+    std::size_t messages = 0, odom_messages = 0, rotated_corrections = 0;
     std::unique_ptr<std::ofstream> trace;
     if (args.count("--trace-out")) {
       trace = std::make_unique<std::ofstream>(args["--trace-out"]);
@@ -101,6 +116,7 @@ int main(int argc, char** argv) {
     const auto consume = [&](const std::vector<rfid_trajectory_pf::StepReport>& reports) {
       for (const auto& r : reports) {
         if (r.corrected) correction_ms.push_back(1e3 * r.correction_seconds);
+        if (r.corrected && r.candidates_rotated > 0) ++rotated_corrections;
         if (trace) {
           const auto& f = estimator.filter();
           const auto best = f.particlePose(f.bestParticle());
@@ -113,12 +129,25 @@ int main(int argc, char** argv) {
     for (const rosbag::MessageInstance& m : view) {
       if (auto odom = m.instantiate<nav_msgs::Odometry>()) {
         ++odom_messages;
+        if (base_frame.empty()) base_frame = odom->child_frame_id;
         const auto& pose = odom->pose.pose;
         estimator.addOdometry(odom->header.stamp.toSec(),
                               rfid_core::toPose2(pose));
       } else if (auto inv = m.instantiate<rfid_msgs::Inventory>()) {
         rfid_sensor_model::InventoryRound round;
         if (rfid_sensor_model::toInventoryRound(*inv, round)) {
+          if (tf && !base_frame.empty()) {
+            for (const auto& antenna : round.antennas) {
+              if (estimator.hasAntennaMount(antenna) || mount_errors.count(antenna)) continue;
+              Eigen::Isometry3d t;
+              std::string error;
+              if (tf->lookup(base_frame, antenna, ros::Time(0), t, &error)) {
+                estimator.setAntennaMount(antenna, rfid_trajectory_pf::AntennaMount::fromTransform(t));
+              } else {
+                mount_errors[antenna] = error;
+              }
+            }
+          }
           estimator.addInventory(round);
         } else {
           ++inventories_invalid;
@@ -156,6 +185,9 @@ int main(int argc, char** argv) {
     for (std::size_t i = correction_ms.size() - tail; i < correction_ms.size(); ++i) last100 += correction_ms[i];
     if (tail > 0) last100 /= tail;
     const auto density = estimator.fingerprintDensity();
+    for (const auto& [antenna, error] : mount_errors)
+      std::cerr << "estimate_trajectory: warning: heading_cue: no tf " << base_frame << " -> " << antenna
+                << " in the bag (" << error << "); that antenna's reads take no part in the heading cue\n";
     // Not silenced by --quiet: the estimate is likely biased, whoever reads the output should know.
     if (density.mismatch) {
       std::cerr << "estimate_trajectory: warning: tag density unlike the model's training data: " << density.describe()
@@ -169,6 +201,9 @@ int main(int argc, char** argv) {
          << ", \"motion\": [" << motion.rot_per_rot << ", " << motion.rot_per_trans << ", " << motion.trans_per_trans
          << ", " << motion.trans_per_rot << "], \"particles\": " << f.particles << ", \"e_min\": " << f.e_min << ", \"s_max\": " << f.s_max
          << ", \"seed\": " << f.seed << ", \"rot_noise_scale\": " << p.rot_noise_scale
+         << ", \"heading_cue\": " << (f.heading_cue ? "true" : "false")
+         << ", \"heading_cue_turns\": " << estimator.filter().headingCueTurns().size()
+         << ", \"rotated_corrections\": " << rotated_corrections
          << ", \"steps\": " << c.steps << ", \"corrections\": " << c.corrections
          << ", \"resamplings\": " << c.resamplings << ", \"fingerprints\": " << estimator.filter().index().size()
          << ", \"mean_last100_correction_ms\": " << last100 << ", \"live_nodes\": " << tree.liveNodes()

@@ -61,6 +61,10 @@ TrajectoryPfNode::TrajectoryPfNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     ROS_FATAL_STREAM(e.what());
     throw;
   }
+  if (f.heading_cue) {
+    tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
+    tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_);
+  }
   diagnostics_ = std::make_unique<rfid_core::NodeDiagnostics>(
       nh, pnh, "rfid_trajectory_pf", "trajectory filter",
       [this](diagnostic_updater::DiagnosticStatusWrapper& stat) { fillStatus(stat); });
@@ -164,8 +168,35 @@ void TrajectoryPfNode::onInventory(const rfid_msgs::Inventory::ConstPtr& msg) {
     diagnostics_->drop("inventory_invalid", error);
     return;
   }
+  if (tf_buffer_) lookUpAntennaMounts(round);
   estimator_->addInventory(round);
   process();
+}
+
+void TrajectoryPfNode::lookUpAntennaMounts(const rfid_sensor_model::InventoryRound& round) {
+  if (base_frame_.empty()) return;  // the odometry's child frame, known with the first odometry message
+  for (const auto& antenna : round.antennas) {
+    if (estimator_->hasAntennaMount(antenna)) continue;
+    try {
+      const auto t = tf_buffer_->lookupTransform(base_frame_, antenna, ros::Time(0));
+      Eigen::Isometry3d iso = Eigen::Isometry3d::Identity();
+      const auto& q = t.transform.rotation;
+      const auto& v = t.transform.translation;
+      iso.linear() = Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized().toRotationMatrix();
+      iso.translation() = Eigen::Vector3d(v.x, v.y, v.z);
+      estimator_->setAntennaMount(antenna, AntennaMount::fromTransform(iso));
+      ROS_INFO("rfid_trajectory_pf: heading cue: antenna %s looks %.1f deg from %s's x axis at z = %.2f m",
+               antenna.c_str(), AntennaMount::fromTransform(iso).yaw * 180.0 / M_PI, base_frame_.c_str(), v.z);
+    } catch (const tf2::TransformException& e) {
+      // Tried again with the next round; said once a minute.
+      auto& last = mount_warned_[antenna];
+      if ((ros::WallTime::now() - last).toSec() > 60.0) {
+        ROS_WARN("rfid_trajectory_pf: heading_cue: no tf %s -> %s yet (%s); its reads take no part in the cue",
+                 base_frame_.c_str(), antenna.c_str(), e.what());
+        last = ros::WallTime::now();
+      }
+    }
+  }
 }
 
 void TrajectoryPfNode::syncCounters(const std::string& detail) {
@@ -215,6 +246,7 @@ void TrajectoryPfNode::fillStatus(diagnostic_updater::DiagnosticStatusWrapper& s
   stat.add("resamplings", c.resamplings);
   stat.add("particles", filter.particleCount());
   stat.add("fingerprints", filter.index().size());
+  stat.add("heading_cue_turns", filter.headingCueTurns().size());  // 0: off, or no antenna tf found yet
   stat.add("pending_rounds", estimator_->pendingRounds());
   stat.add("last_step_stamp", estimator_->started() ? filter.lastStamp() : 0.0);
   stat.add("clock", ros::Time::now().toSec());

@@ -8,7 +8,9 @@
 #include <nav_msgs/Odometry.h>
 #include <rfid_msgs/Inventory.h>
 #include <ros/ros.h>
+#include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_broadcaster.h>
+#include <tf2_ros/transform_listener.h>
 
 #include <cstdint>
 #include <map>
@@ -36,6 +38,8 @@ class TrajectoryPfNode {
   void restart(const std::string& reason);
   void onOdometry(const nav_msgs::Odometry::ConstPtr& msg);
   void onInventory(const rfid_msgs::Inventory::ConstPtr& msg);
+  // heading_cue: the mount of every antenna of `round` not known yet, from tf (base frame → antenna).
+  void lookUpAntennaMounts(const rfid_sensor_model::InventoryRound& round);
   // Moves what the estimator counted since the last call into the diagnostics.
   void syncCounters(const std::string& detail = "");
   void fillStatus(diagnostic_updater::DiagnosticStatusWrapper& stat);
@@ -49,6 +53,9 @@ class TrajectoryPfNode {
   ros::Subscriber odom_sub_, inventory_sub_;
   ros::WallTimer clock_timer_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
+  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;  // only with heading_cue
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::map<std::string, ros::WallTime> mount_warned_;
   std::string map_frame_, odom_frame_, base_frame_;
   bool publish_tf_ = false, publish_particles_ = true;
   int path_every_ = 1;

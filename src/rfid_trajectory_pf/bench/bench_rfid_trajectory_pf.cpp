@@ -80,8 +80,8 @@ class SyntheticHistory {
   std::uniform_real_distribution<double> drop_{0.0, 1.0};
 };
 
-// The shipped defaults (TrajectoryFilterParams: EQU, ESS guard 0.5, e_min 5, candidates >= 60 s old), or
-// the paper's rule (EQU, no guard, e_min 5, candidates >= 10 s old).
+// The shipped defaults (TrajectoryFilterParams: EQU, ESS guard 0.5, e_min 5, candidates >= 60 s old, heading
+// cue), or the paper's rule (EQU, no guard, e_min 5, candidates >= 10 s old, no heading cue).
 void runCorrection(benchmark::State& state, long period, bool paper) {
   const int n = static_cast<int>(state.range(0));
   const long history = state.range(1);
@@ -92,12 +92,17 @@ void runCorrection(benchmark::State& state, long period, bool paper) {
     p.min_ess_ratio = 0.0;
     p.e_min = 5;
     p.candidate_min_age = 10.0;
+    p.heading_cue = false;
   }
   // What the numbers time: the correction step's thread CPU time (candidate search; on steps with a
   // candidate also reweighting, normalisation, the ESS guard and resampling when due), not the prediction.
   state.SetLabel(std::string("Time: correction step CPU per step; us_per_reweighting: per step with a candidate; ") +
                  (paper ? "paper's rule (equ)" : "defaults (" + similarityName(p.similarity) + ")"));
   TrajectoryFilter filter(model(), p);
+  // The history's two antennas, mounted as Vorst's pairs (45° to either side): with the defaults the
+  // heading cue searches each round twice more (keys moved by ±90°) and weighs the turn of what it finds.
+  filter.setAntennaMount(0, {M_PI / 4, 0.95});
+  filter.setAntennaMount(1, {-M_PI / 4, 0.95});
   SyntheticHistory world(period);
   filter.reset({}, 0.0);
   long t = 0;
@@ -107,7 +112,7 @@ void runCorrection(benchmark::State& state, long period, bool paper) {
     const auto f = world.fingerprint(t, stamp);
     filter.step(stamp, world.increment(t), &f);
   }
-  std::size_t corrections = 0, candidates = 0;
+  std::size_t corrections = 0, candidates = 0, rotated = 0;
   double corrected_seconds = 0.0;
   for (auto _ : state) {
     stamp += 0.7;
@@ -115,6 +120,7 @@ void runCorrection(benchmark::State& state, long period, bool paper) {
     const auto report = filter.step(stamp, world.increment(t), &f);
     ++t;
     corrections += report.corrected;
+    rotated += report.corrected && report.candidates_rotated > 0;
     candidates += report.candidates;
     if (report.corrected) corrected_seconds += report.correction_seconds;
     state.SetIterationTime(report.correction_seconds);
@@ -126,6 +132,7 @@ void runCorrection(benchmark::State& state, long period, bool paper) {
   state.counters["postings_visited"] = static_cast<double>(filter.index().lastPostingsVisited());
   state.counters["live_nodes"] = static_cast<double>(filter.tree().liveNodes());
   state.counters["resamplings"] = static_cast<double>(filter.resamplings());
+  state.counters["rotated_share"] = corrections > 0 ? static_cast<double>(rotated) / corrections : 0.0;
 }
 
 void BM_CorrectionStep(benchmark::State& state) { runCorrection(state, 0, false); }

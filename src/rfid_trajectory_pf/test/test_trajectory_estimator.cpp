@@ -282,3 +282,18 @@ TEST(TrajectoryEstimator, QueueOverflowDropsTheOldestRounds) {
   p.max_pending = 0;
   EXPECT_THROW(TrajectoryEstimator(test::proximityModel(0.7), p), std::invalid_argument);
 }
+
+TEST(TrajectoryEstimator, AntennaMountsByFrameReachTheHeadingCueAndSurviveRestart) {
+  TrajectoryEstimator est(test::proximityModel(0.7), params());
+  ASSERT_TRUE(est.filter().params().heading_cue);  // the default
+  EXPECT_FALSE(est.hasAntennaMount("left"));
+  est.setAntennaMount("left", {M_PI / 4, 1.0});
+  EXPECT_TRUE(est.hasAntennaMount("left"));
+  EXPECT_TRUE(est.filter().headingCueTurns().empty());  // one antenna: nothing to map onto
+  est.setAntennaMount("right", {-M_PI / 4, 1.0});
+  ASSERT_EQ(est.filter().headingCueTurns().size(), 2u);
+  EXPECT_NEAR(est.filter().headingCueTurns()[1], M_PI / 2, 1e-12);
+  est.restart();
+  EXPECT_TRUE(est.hasAntennaMount("right"));
+  EXPECT_EQ(est.filter().headingCueTurns().size(), 2u);
+}

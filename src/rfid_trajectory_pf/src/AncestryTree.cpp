@@ -50,16 +50,7 @@ AncestryTree::NodeId AncestryTree::createChild(NodeId parent, const Pose2& pose)
 void AncestryTree::retain(NodeId node) { ++nodes_[node].refs; }
 
 void AncestryTree::release(NodeId node) {
-  while (node != kNoNode) {
-    Node& n = nodes_[node];
-    if (n.refs == 0) throw std::logic_error("AncestryTree: release of a free node");
-    if (--n.refs > 0) return;
-    const NodeId parent = n.parent;
-    n.parent = kNoNode;
-    free_.push_back(node);
-    --live_;
-    node = parent;
-  }
+  while (node != kNoNode) node = dropReference(node);
 }
 
 void AncestryTree::releaseAll(const std::vector<NodeId>& nodes) {
@@ -70,14 +61,7 @@ void AncestryTree::releaseAll(const std::vector<NodeId>& nodes) {
     for (std::size_t i = 0; i < count; ++i) {
       // The node eight ahead is requested now, so its miss is under way by the time it is needed.
       if (i + 8 < count) __builtin_prefetch(&nodes_[pending_[i + 8]]);
-      const NodeId id = pending_[i];
-      Node& n = nodes_[id];
-      if (n.refs == 0) throw std::logic_error("AncestryTree: release of a free node");
-      if (--n.refs > 0) continue;
-      const NodeId parent = n.parent;
-      n.parent = kNoNode;
-      free_.push_back(id);
-      --live_;
+      const NodeId parent = dropReference(pending_[i]);
       if (parent != kNoNode) pending_[kept++] = parent;
     }
     pending_.resize(kept);

@@ -437,6 +437,7 @@ void TrajectoryFilter::findRotatedCandidates(const rfid_sensor_model::Fingerprin
   const auto ranking =
       params_.similarity == Similarity::kEqu ? CandidateRanking::kEqu : CandidateRanking::kJaccard;
   constexpr rfid_sensor_model::TagAntennaKey kAntennaBits = 0xFFFF;
+  const std::size_t identity_count = candidates_.size();  // the keys as read: ranked, best first
   for (std::size_t h = 0; h < cue_turns_.size(); ++h) {
     const auto& map = cue_maps_[h];
     rotated_query_.stamp = query.stamp;
@@ -447,7 +448,14 @@ void TrajectoryFilter::findRotatedCandidates(const rfid_sensor_model::Fingerprin
         rotated_query_.keys.push_back((key & ~kAntennaBits) | static_cast<rfid_sensor_model::TagAntennaKey>(map[antenna]));
     }
     rotated_query_.normalize();
-    if (static_cast<int>(rotated_query_.keys.size()) < params_.e_min) continue;
+    const int rotated_size = static_cast<int>(rotated_query_.keys.size());
+    if (rotated_size < params_.e_min) continue;
+    // A moved query shares at most its own size: if the keys as read already filled every slot with at
+    // least that many (ties go to them), the search cannot change the choice. EQU ranking only; the
+    // Jaccard score also depends on the sizes.
+    if (ranking == CandidateRanking::kEqu && static_cast<int>(identity_count) >= params_.s_max &&
+        candidates_[identity_count - 1].equ >= rotated_size)
+      continue;
     index_.findCandidates(rotated_query_, params_.e_min, params_.s_max, end_id, rotated_candidates_, ranking);
     for (const auto& c : rotated_candidates_) {
       candidates_.push_back(c);

@@ -13,6 +13,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 #include "rfid_core/Pose2.h"
@@ -69,11 +70,26 @@ class AncestryTree {
   };
 
   NodeId allocate();
+  // Drops one reference; if it was the last, frees the node and returns its parent (whose reference the
+  // node held), otherwise kNoNode.
+  NodeId dropReference(NodeId node);
 
   std::vector<Node> nodes_;
   std::vector<NodeId> free_;
   std::vector<NodeId> pending_;  // scratch of releaseAll
   std::size_t live_ = 0;
 };
+
+// Inline: both release loops run it once per node freed, the hot part of resampling.
+inline AncestryTree::NodeId AncestryTree::dropReference(NodeId node) {
+  Node& n = nodes_[node];
+  if (n.refs == 0) throw std::logic_error("AncestryTree: release of a free node");
+  if (--n.refs > 0) return kNoNode;
+  const NodeId parent = n.parent;
+  n.parent = kNoNode;
+  free_.push_back(node);
+  --live_;
+  return parent;
+}
 
 }  // namespace rfid_trajectory_pf

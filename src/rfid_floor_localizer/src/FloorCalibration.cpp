@@ -1,5 +1,7 @@
 #include "rfid_floor_localizer/FloorCalibration.h"
 
+#include "rfid_core/Quantile.h"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -10,7 +12,6 @@
 #include <stdexcept>
 
 #include "rfid_floor_localizer/MecanumMotionModel.h"
-#include "rfid_sensor_model/ErrorStatistics.h"
 
 namespace rfid_floor_localizer {
 namespace {
@@ -39,10 +40,7 @@ struct Stretch {
   std::vector<std::size_t> passes;       // indices into the pass list, in time order
 };
 
-// Type-7 quantile (numpy's default), through the project's one implementation.
-double quantile(std::vector<double> v, double q) {
-  return rfid_sensor_model::ErrorStatistics(std::move(v)).percentile(100.0 * q);
-}
+using rfid_core::quantile;  // type 7 (numpy's default), the project's one implementation
 
 std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0, double d = 0.0) {
   char buf[320];

@@ -1,5 +1,7 @@
 #include "rfid_sensor_model/ErrorStatistics.h"
 
+#include "rfid_core/Quantile.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -72,11 +74,7 @@ double ErrorStatistics::percentile(double q) const {
     throw std::invalid_argument("ErrorStatistics::percentile: q must be in [0, 100], got " + std::to_string(q));
   }
   if (values_.empty()) return kNaN;
-  const auto& s = sorted();
-  const double rank = q / 100.0 * (s.size() - 1);
-  const std::size_t lo = static_cast<std::size_t>(std::floor(rank));
-  const std::size_t hi = std::min(lo + 1, s.size() - 1);
-  return s[lo] + (rank - lo) * (s[hi] - s[lo]);
+  return rfid_core::quantileOfSorted(sorted(), q / 100.0);
 }
 
 double ErrorStatistics::cdf(double x) const {

@@ -1,6 +1,7 @@
 #include "rfid_sim_reader/ReadStatistics.h"
 
 #include "rfid_core/ConfigError.h"
+#include "rfid_core/Quantile.h"
 
 #include <algorithm>
 #include <complex>
@@ -32,15 +33,7 @@ double stddev(const std::vector<double>& v) {
   return std::sqrt(s / static_cast<double>(v.size() - 1));
 }
 
-// Linear interpolation between order statistics (type 7, as numpy's default).
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return kNaN;
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const auto i = static_cast<std::size_t>(std::floor(pos));
-  const double f = pos - static_cast<double>(i);
-  return i + 1 < v.size() ? v[i] * (1.0 - f) + v[i + 1] * f : v[i];
-}
+using rfid_core::quantile;  // the project's one type-7 rule
 
 int binOf(const std::vector<double>& edges, double x) {
   if (!(x >= edges.front()) || !(x < edges.back())) return -1;

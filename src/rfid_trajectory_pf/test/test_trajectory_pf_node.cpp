@@ -1,8 +1,10 @@
 // Drives the rfid_trajectory_pf node with a generated run and checks the path it publishes: one pose per
 // valid inventory, in the map frame, in time order, and a better fit to the truth than the odometry —
 // although the stream carries an out-of-order round, an empty round, a round with a read from an antenna it
-// did not query (refused whole) and a 20 m odometry jump.
+// did not query (refused whole) and a 20 m odometry jump. A second test checks that the heading cue finds
+// the antennas' mounts in tf.
 #include <gtest/gtest.h>
+#include <diagnostic_msgs/DiagnosticArray.h>
 #include <ros/ros.h>
 #include <nav_msgs/Odometry.h>
 #include <nav_msgs/Path.h>
@@ -97,6 +99,52 @@ TEST(TrajectoryPfNode, PublishesCorrectedPathDespiteBadInput) {
   RecordProperty("path_residual_m", std::to_string(path_error));
   EXPECT_GT(odometry_error, 1.0);
   EXPECT_LT(path_error, 0.5 * odometry_error);  // the jump was absorbed, the loops closed
+}
+
+// heading_cue (on by default): the node looks up every queried antenna in tf (base frame = the odometry's
+// child frame) and reports on /diagnostics how many relative headings the mounts give. The launch file
+// publishes ant0 at +45° and ant1 at −45° (Vorst's layout): one pair, turns ±90°.
+TEST(TrajectoryPfNode, HeadingCueTakesTheAntennaMountsFromTf) {
+  ros::NodeHandle nh;
+  std::string turns;
+  auto diag_sub = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
+      "diagnostics", 10, [&](const diagnostic_msgs::DiagnosticArrayConstPtr& m) {
+        for (const auto& status : m->status)
+          for (const auto& kv : status.values)
+            if (kv.key == "heading_cue_turns") turns = kv.value;
+      });
+  auto odom_pub = nh.advertise<nav_msgs::Odometry>("odom", 10);
+  auto inv_pub = nh.advertise<rfid_msgs::Inventory>("rfid/inventory", 10);
+  ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(20.0);
+  while ((odom_pub.getNumSubscribers() == 0 || inv_pub.getNumSubscribers() == 0 || turns.empty()) &&
+         ros::WallTime::now() < deadline) {
+    ros::WallDuration(0.05).sleep();
+    ros::spinOnce();
+  }
+  ASSERT_FALSE(turns.empty()) << "no heading_cue_turns on /diagnostics";
+  // Stamps after anything the other test sent; the round queries both antennas, reads on each.
+  const double t0 = 10000.0;
+  odom_pub.publish(test::odometryMessage(t0, Pose2{}));
+  rfid_sensor_model::InventoryRound round;
+  round.stamp = t0 + 0.5;
+  round.antennas = {"ant0", "ant1"};
+  for (const char* antenna : {"ant0", "ant1"}) {
+    rfid_sensor_model::TagReadData read;
+    read.epc = "E200000000000001";
+    read.antenna = antenna;
+    read.stamp = round.stamp;
+    round.reads.push_back(read);
+  }
+  deadline = ros::WallTime::now() + ros::WallDuration(20.0);
+  while (turns != "2" && ros::WallTime::now() < deadline) {
+    round.stamp += 0.5;
+    for (auto& r : round.reads) r.stamp = round.stamp;
+    odom_pub.publish(test::odometryMessage(round.stamp + 0.1, Pose2{}));
+    inv_pub.publish(rfid_sensor_model::toInventoryMsg(round));
+    ros::WallDuration(0.2).sleep();
+    ros::spinOnce();
+  }
+  EXPECT_EQ(turns, "2");
 }
 
 int main(int argc, char** argv) {

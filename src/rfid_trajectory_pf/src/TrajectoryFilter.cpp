@@ -466,7 +466,8 @@ void TrajectoryFilter::findRotatedCandidates(const rfid_sensor_model::Fingerprin
   // The s_max best over every turn, by the same ranking as the index's; ties to the keys as read, then to
   // the older fingerprint. One fingerprint counts once, with its best mapping.
   const std::size_t total = candidates_.size();
-  std::vector<std::size_t> order(total);
+  auto& order = merge_order_;
+  order.resize(total);
   std::iota(order.begin(), order.end(), 0);
   const auto score = [&](std::size_t i) {
     const auto& c = candidates_[i];
@@ -480,9 +481,12 @@ void TrajectoryFilter::findRotatedCandidates(const rfid_sensor_model::Fingerprin
     if (ra != rb) return !ra;
     return candidates_[a].fingerprint < candidates_[b].fingerprint;
   });
-  std::vector<SimilarityCandidate> kept;
-  std::vector<double> turns;
-  std::vector<int> sizes;
+  auto& kept = merged_candidates_;
+  auto& turns = merged_turns_;
+  auto& sizes = merged_query_sizes_;
+  kept.clear();
+  turns.clear();
+  sizes.clear();
   for (const std::size_t i : order) {
     if (static_cast<int>(kept.size()) >= params_.s_max) break;
     const bool seen = std::any_of(kept.begin(), kept.end(),

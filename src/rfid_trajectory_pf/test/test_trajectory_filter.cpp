@@ -39,6 +39,15 @@ RunResult runFilter(const test::SyntheticRun& run, const TrajectoryFilterParams&
   return {filter.bestTrajectory(), filter.resamplings(), filter.corrections(), filter.tree().liveNodes()};
 }
 
+// A normalized fingerprint of tags 1..tags, all read by `antenna`.
+rfid_sensor_model::Fingerprint tagsSeenBy(std::uint32_t tags, std::uint16_t antenna, double stamp) {
+  rfid_sensor_model::Fingerprint f;
+  f.stamp = stamp;
+  for (std::uint32_t tag = 1; tag <= tags; ++tag) f.keys.push_back(rfid_sensor_model::makeTagAntennaKey(tag, antenna));
+  f.normalize();
+  return f;
+}
+
 double residual(const std::vector<Eigen::Vector2d>& est, const std::vector<Pose2>& truth) {
   std::vector<Eigen::Vector2d> ref;
   for (const auto& p : truth) ref.emplace_back(p.x, p.y);
@@ -283,13 +292,7 @@ TEST(TrajectoryFilter, TagJaccardFindsARevisitSeenByOtherAntennas) {
     p.similarity = s;
     TrajectoryFilter f(model, p);
     f.reset({}, 0.0);
-    rfid_sensor_model::Fingerprint a, b;
-    for (std::uint32_t tag = 1; tag <= 5; ++tag) {
-      a.keys.push_back(rfid_sensor_model::makeTagAntennaKey(tag, 0));
-      b.keys.push_back(rfid_sensor_model::makeTagAntennaKey(tag, 1));
-    }
-    a.stamp = 1.0;
-    b.stamp = 30.0;
+    const auto a = tagsSeenBy(5, 0, 1.0), b = tagsSeenBy(5, 1, 30.0);
     f.step(1.0, {0.1, 0.0, 0.0}, &a);
     const auto r = f.step(30.0, {0.1, 0.0, 0.0}, &b);
     EXPECT_EQ(r.candidates, s == Similarity::kEqu ? 0 : 1) << similarityName(s);
@@ -347,13 +350,7 @@ TEST(TrajectoryFilter, HeadingCueMatchesARevisitAtNinetyDegreesAndWeighsTheTurn)
     TrajectoryFilter f(test::proximityModel(0.7), p);
     mountVorstAntennas(f);
     f.reset({}, 0.0);
-    rfid_sensor_model::Fingerprint a, b;
-    for (std::uint32_t tag = 1; tag <= 8; ++tag) {
-      a.keys.push_back(rfid_sensor_model::makeTagAntennaKey(tag, 0));
-      b.keys.push_back(rfid_sensor_model::makeTagAntennaKey(tag, 1));
-    }
-    a.stamp = 1.0;
-    b.stamp = 72.0;
+    const auto a = tagsSeenBy(8, 0, 1.0), b = tagsSeenBy(8, 1, 72.0);
     f.step(1.0, {0.0, 0.0, 0.0}, &a);
     f.step(2.0, {0.0, 0.0, M_PI / 2}, nullptr);
     // Heading change of every particle since step 1, before the correction (equal weights).

@@ -73,12 +73,7 @@ bool FloorLocalizerNode::ready() {
   FloorLocalizerParams params = config_.localizer;
   try {
     const auto t = tf_buffer_.lookupTransform(config_.base_frame, config_.antenna_frame, ros::Time(0));
-    const auto& r = t.transform.rotation;
-    Eigen::Isometry3d base_from_antenna = Eigen::Isometry3d::Identity();
-    base_from_antenna.linear() = Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
-    base_from_antenna.translation() =
-        Eigen::Vector3d(t.transform.translation.x, t.transform.translation.y, t.transform.translation.z);
-    params.measurement.antenna_offset = FloorMeasurementModel::antennaOffsetOnFloor(base_from_antenna);
+    params.measurement.antenna_offset = FloorMeasurementModel::antennaOffsetOnFloor(rfid_core::toIsometry(t.transform));
   } catch (const tf2::TransformException& e) {
     const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     if (waited < config_.antenna_tf_timeout) {

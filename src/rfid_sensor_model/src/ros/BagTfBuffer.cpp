@@ -1,5 +1,7 @@
 #include "rfid_sensor_model/ros/BagTfBuffer.h"
 
+#include "rfid_core/ros/PoseConversion.h"
+
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <tf2/exceptions.h>
@@ -51,11 +53,7 @@ bool BagTfBuffer::lookup(const std::string& target, const std::string& source, c
                          Eigen::Isometry3d& out, std::string* error) const {
   try {
     const geometry_msgs::TransformStamped t = buffer_->lookupTransform(target, source, stamp);
-    const auto& q = t.transform.rotation;
-    const auto& p = t.transform.translation;
-    out = Eigen::Isometry3d::Identity();
-    out.linear() = Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized().toRotationMatrix();
-    out.translation() = Eigen::Vector3d(p.x, p.y, p.z);
+    out = rfid_core::toIsometry(t.transform);
     return true;
   } catch (const tf2::TransformException& e) {
     if (error != nullptr) *error = e.what();

@@ -212,7 +212,10 @@ class TrajectoryFilter {
   std::vector<double> cue_turns_;
   std::vector<std::vector<int>> cue_maps_;  // per cue turn: antenna id → the antenna it maps to, or -1
   rfid_sensor_model::Fingerprint rotated_query_;
-  std::vector<SimilarityCandidate> rotated_candidates_;
+  std::vector<SimilarityCandidate> rotated_candidates_, merged_candidates_;  // scratch of findRotatedCandidates
+  std::vector<std::size_t> merge_order_;
+  std::vector<double> merged_turns_;
+  std::vector<int> merged_query_sizes_;
   std::vector<int> sources_;
   int best_ = 0;
   std::size_t resamplings_ = 0, corrections_ = 0;

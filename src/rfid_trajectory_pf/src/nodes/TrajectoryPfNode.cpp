@@ -179,14 +179,10 @@ void TrajectoryPfNode::lookUpAntennaMounts(const rfid_sensor_model::InventoryRou
     if (estimator_->hasAntennaMount(antenna)) continue;
     try {
       const auto t = tf_buffer_->lookupTransform(base_frame_, antenna, ros::Time(0));
-      Eigen::Isometry3d iso = Eigen::Isometry3d::Identity();
-      const auto& q = t.transform.rotation;
-      const auto& v = t.transform.translation;
-      iso.linear() = Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized().toRotationMatrix();
-      iso.translation() = Eigen::Vector3d(v.x, v.y, v.z);
-      estimator_->setAntennaMount(antenna, AntennaMount::fromTransform(iso));
+      const AntennaMount mount = AntennaMount::fromTransform(rfid_core::toIsometry(t.transform));
+      estimator_->setAntennaMount(antenna, mount);
       ROS_INFO("rfid_trajectory_pf: heading cue: antenna %s looks %.1f deg from %s's x axis at z = %.2f m",
-               antenna.c_str(), AntennaMount::fromTransform(iso).yaw * 180.0 / M_PI, base_frame_.c_str(), v.z);
+               antenna.c_str(), mount.yaw * 180.0 / M_PI, base_frame_.c_str(), mount.z);
     } catch (const tf2::TransformException& e) {
       // Tried again with the next round; said once a minute.
       auto& last = mount_warned_[antenna];

@@ -4,8 +4,11 @@
 
 #include <geometry_msgs/Pose.h>
 #include <geometry_msgs/Quaternion.h>
+#include <geometry_msgs/Transform.h>
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2/utils.h>
+
+#include <Eigen/Geometry>
 
 #include "rfid_core/Pose2.h"
 
@@ -33,6 +36,16 @@ inline geometry_msgs::Pose toPoseMsg(const Pose2& p) {
   out.position.x = p.x;
   out.position.y = p.y;
   out.orientation = yawQuaternion(p.theta);
+  return out;
+}
+
+// A tf transform (e.g. base → antenna, from lookupTransform) as the Isometry the cores take; the
+// quaternion is normalized, as tf2 does not guarantee it for hand-written static transforms.
+inline Eigen::Isometry3d toIsometry(const geometry_msgs::Transform& t) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  const auto& q = t.rotation;
+  out.linear() = Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized().toRotationMatrix();
+  out.translation() = Eigen::Vector3d(t.translation.x, t.translation.y, t.translation.z);
   return out;
 }
 

@@ -32,7 +32,9 @@ min_update_distance: 0   # m; an antenna updates a tag again only after moving t
 update: decorrelated   # decorrelated: a pair's reads over one stretch of travel are one observation; paper: Eq. 3 (one of: decorrelated, paper)
 decorrelation_length: 0.5   # m; antenna travel per independent observation (real, [0.001, 100])
 decorrelation_angle: 0.5   # rad; antenna turn per independent observation (real, [0.001, 10])
-spread_floor: 6   # cells; published sd floor per axis, times the model's cell edge / sqrt(12) (real, [0, 10])
+spread_floor: 4   # cells; published sd floor per axis, times the model's cell edge / sqrt(12) (real, [0, 10])
+resample_ess: 0.5   # decorrelated update: resample a cloud when its effective sample size falls below this share (0 = never, as the paper) (real, [0, 1])
+roughening: 4   # jitter of those resampled copies, times the cloud's sd * N^(-1/d) (real, [0, 10])
 observation: rss   # rss: the antenna model; phase: phase differences of read pairs only; rss+phase: both (RSS coarse, phase fine) (one of: rss, phase, rss+phase)
 odom_frame: odom   # phase baselines from the odometry motion between two reads ("" = the map poses) (text)
 phase:

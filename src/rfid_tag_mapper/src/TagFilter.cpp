@@ -57,6 +57,7 @@ void TagFilter::clearParticles() {
   estimate_valid_ = false;
   phase_reference_valid_ = false;
   dormant_ = false;
+  evidence_since_test_ = 0.0;
 }
 
 void TagFilter::setOrigin(const Eigen::Vector3d& origin, double extent) {
@@ -554,6 +555,18 @@ TagRoundReport TagFilter::processRound(const std::vector<DetectionInput>& detect
     applyLogLikelihood(m.table->model(), m.antenna_in_map, m.table->miss().data(), m.weight);
     ++report.misses;
   }
+  if (params_->rss_likelihood && params_->rss_resample_ess > 0.0) {
+    for (const auto& d : detections) evidence_since_test_ += d.weight;
+    for (const auto& m : misses) evidence_since_test_ += m.weight;
+    // 1e-4: reads sharing a weight add up to it only within float rounding.
+    if (evidence_since_test_ >= 1.0 - 1e-4) {
+      evidence_since_test_ = 0.0;
+      // The approximate test only skips clouds clearly above the threshold; the exact one decides the rest.
+      if (approximateEffectiveSampleSize() < params_->rss_resample_ess * size() * (1.0 + 1e-3)) {
+        report.resampled = resampleIfDepleted(params_->rss_resample_ess, params_->rss_roughening);
+      }
+    }
+  }
   // Phase refines a cloud the antenna model has narrowed (phase_gate_sd): on a cloud metres wide its
   // lambda / 2 fringes would pick a lobe among hundreds at random.
   const bool gate_open = params_->phase_gate_sd <= 0.0 || !params_->rss_likelihood ||
@@ -566,7 +579,7 @@ TagRoundReport TagFilter::processRound(const std::vector<DetectionInput>& detect
       applyPhasePair(pair, (reference - pair.antenna_new).norm());
       ++report.phase_pairs;
     }
-    report.resampled = resampleIfDepleted();
+    report.resampled = resampleIfDepleted() || report.resampled;
   }
   if (kld != nullptr && kld->params().enabled && size() > kld->params().k_min) reduce(*kld);
 
@@ -656,9 +669,61 @@ double TagFilter::effectiveSampleSize() const {
   return s2 > 0.0 ? 1.0 / s2 : 0.0;
 }
 
-bool TagFilter::resampleIfDepleted() {
+namespace {
+
+// exp(x) in float for x <= 0 (below -87: about 0), relative error < 1e-4: 2^t = 2^i * 2^f with i = trunc(t)
+// and f in (-1, 0], 2^f by its degree-5 Taylor polynomial, 2^i added to the exponent bits. Without branches,
+// so that the loop over the particles vectorises.
+inline float approximateExp(float x) {
+  const float t = std::max(x * 1.44269504f, -126.0f);
+  const std::int32_t i = static_cast<std::int32_t>(t);
+  const float f = t - static_cast<float>(i);
+  const float p =
+      1.0f + f * (0.693147181f + f * (0.240226507f + f * (0.0555041087f + f * (0.00961812911f + f * 0.00133335581f))));
+  std::uint32_t bits;
+  std::memcpy(&bits, &p, sizeof bits);
+  bits += static_cast<std::uint32_t>(i) << 23;
+  float out;
+  std::memcpy(&out, &bits, sizeof out);
+  return out;
+}
+
+}  // namespace
+
+double TagFilter::approximateEffectiveSampleSize() const {
   const int n = size();
-  if (n < 2 || compact_ || params_->resample_ess <= 0.0) return false;
+  if (n == 0) return 0.0;
+  // Eight partial sums: the compiler does not reassociate (vectorise) a float sum by itself.
+  constexpr int kLanes = 8;
+  float s[kLanes] = {}, s2[kLanes] = {};
+  const float* lw = log_weights_.data();
+  const float top = max_log_weight_;
+  const int blocks = n / kLanes * kLanes;
+  for (int i = 0; i < blocks; i += kLanes) {
+    for (int l = 0; l < kLanes; ++l) {
+      const float w = approximateExp(lw[i + l] - top);
+      s[l] += w;
+      s2[l] += w * w;
+    }
+  }
+  double sum = 0.0, sum2 = 0.0;
+  for (int l = 0; l < kLanes; ++l) {
+    sum += s[l];
+    sum2 += s2[l];
+  }
+  for (int i = blocks; i < n; ++i) {
+    const double w = approximateExp(lw[i] - top);
+    sum += w;
+    sum2 += w * w;
+  }
+  return sum2 > 0.0 ? sum * sum / sum2 : 0.0;
+}
+
+bool TagFilter::resampleIfDepleted() { return resampleIfDepleted(params_->resample_ess, params_->roughening); }
+
+bool TagFilter::resampleIfDepleted(double ess_share, double roughening) {
+  const int n = size();
+  if (n < 2 || compact_ || ess_share <= 0.0) return false;
   const std::vector<double> w = weights();
   const bool three_d = !qz_.empty();
   // Weighted mean and spread per axis, in int16 steps.
@@ -672,10 +737,10 @@ bool TagFilter::resampleIfDepleted() {
   }
   phase_reference_ = origin_ + scale_ * s;
   phase_reference_valid_ = true;
-  if (!(s2 > 0.0) || 1.0 / s2 >= params_->resample_ess * n) return false;
+  if (!(s2 > 0.0) || 1.0 / s2 >= ess_share * n) return false;
   const Eigen::Vector3d sd = (ss - s.cwiseProduct(s)).cwiseMax(0.0).cwiseSqrt();
   const double dims = three_d ? 3.0 : 2.0;
-  const double factor = params_->roughening * std::pow(static_cast<double>(n), -1.0 / dims);
+  const double factor = roughening * std::pow(static_cast<double>(n), -1.0 / dims);
   const double min_steps = 1e-3 / scale_;
   const Eigen::Vector3d jitter = (factor * sd).cwiseMax(min_steps);
   std::uniform_real_distribution<double> unit(0.0, 1.0 / n);

@@ -24,6 +24,8 @@ void TagMapperParams::validate() const {
 
 TagMapper::TagMapper(const TagMapperParams& params) : params_(params) {
   params_.filter.rss_likelihood = params_.observation != ObservationModel::kPhase;
+  // The paper's filter is static: never resampled.
+  if (params_.update == UpdateRule::kPaper) params_.filter.rss_resample_ess = 0.0;
   if (usesPhase()) {
     // The collapse and moved tests judge the cloud by the antenna model alone: once phase has pinned a tag
     // down to centimetres, a position the learned model calls (nearly) undetectable - a cell at its floor,

@@ -92,6 +92,9 @@ rfid_core::ParameterTable TagMapperParameters::table() {
   t.add("decorrelation_angle", mapper.decorrelation_angle, 1e-3, 10.0, doc("rad", "antenna turn per independent observation"));
   t.add("spread_floor", mapper.spread_floor_cells, 0.0, 10.0,
         doc("cells", "published sd floor per axis, times the model's cell edge / sqrt(12)"));
+  t.add("resample_ess", f.rss_resample_ess, 0.0, 1.0,
+        "decorrelated update: resample a cloud when its effective sample size falls below this share (0 = never, as the paper)");
+  t.add("roughening", f.rss_roughening, 0.0, 10.0, "jitter of those resampled copies, times the cloud's sd * N^(-1/d)");
   // --- phase (issue 16)
   t.addChoice<ObservationModel>(
       "observation", mapper.observation,

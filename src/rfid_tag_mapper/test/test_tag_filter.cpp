@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <set>
 
 #include "TestModels.h"
@@ -139,6 +140,7 @@ TEST(TagFilter, CollapsedCloudIsReinitialisedAroundTheAntenna) {
   TagFilterParams p = params3D();
   p.collapse_detections = 3;
   p.init_range = 3.0;
+  p.rss_resample_ess = 0.0;  // the re-initialised cloud as drawn (each detection here is a whole observation)
   TagFilter f(p, 1);
   f.setParticles({{20.0, 0.0, 1.0}, {30.0, 0.0, 1.0}}, {1.0, 1.0});
   const DetectionInput far_away{&table, pose(0, 0, 1), NAN};
@@ -185,6 +187,7 @@ TEST(TagFilter, KldKeepsTheSelectedParticlesWithTheirWeights) {
   CellLikelihoodTable table(test::nearFarModel(0.8f, 0.2f));
   TagFilterParams p = params3D();
   p.particles = 20000;
+  p.rss_resample_ess = 0.0;  // KLD alone (resampling would reset the weights it keeps)
   TagFilter f(p, 5);
   f.initializeUniform({0.0, 0.0, 0.0}, 3.0);
   KldParams kp;
@@ -343,4 +346,60 @@ TEST(TagFilter, DormantCloudKeepsItsSpreadIn2DAlongBothAxes) {
   // 20 x 64 draws: the mean ratio within 4 x sqrt(2 / 1260) = 16 % of 1 (0.75 if an axis got no jitter).
   EXPECT_NEAR(ratio_x, 1.0, 0.16);
   EXPECT_NEAR(ratio_y, 1.0, 0.16);
+}
+
+TEST(TagFilter, RssResamplingTestsOncePerObservationAndCopiesByWeight) {
+  // 500 particles in the near cells (p(d) 0.8) and 1500 in the far ones (0.2), detections of weight 0.5: the
+  // test runs at rounds 2 and 4 only. Round 2: weights 4 : 1, ESS = (0.25 * 4 + 0.75)^2 / (0.25 * 16 + 0.75)
+  // = 0.645 N, kept. Round 4: 16 : 1, ESS = 4.75^2 / 64.75 = 0.348 N < 0.5 N: resampled, the near share
+  // becomes 0.25 * 16 / 4.75 = 0.842 (1684 of 2000 copies, systematic resampling); the jitter (3 * the
+  // cloud's sd 0.73 m * 2000^(-1/3) = 0.17 m along x) cannot carry a copy from x = 0.5 across x = 1.5.
+  CellLikelihoodTable table(test::nearFarModel(0.8f, 0.2f));
+  for (double ess : {0.5, 0.0}) {
+    TagFilterParams p = params3D();
+    p.rss_resample_ess = ess;
+    p.collapse_enabled = false;
+    p.moved_after = 0.0;
+    TagFilter f(p, 3);
+    std::vector<Eigen::Vector3d> positions;
+    for (int i = 0; i < 2000; ++i) positions.emplace_back(i < 500 ? 0.5 : 2.5, 0.0, 0.0);
+    f.setParticles(positions, std::vector<double>(2000, 1.0));
+    const DetectionInput read{&table, pose(0, 0, 0), NAN, 0.5f};
+    for (int round = 1; round <= 4; ++round) {
+      const auto r = f.processRound({read}, {}, nullptr);
+      EXPECT_EQ(r.resampled, ess > 0.0 && round == 4) << "ess " << ess << " round " << round;
+      if (round == 2) {
+        EXPECT_NEAR(f.effectiveSampleSize(), 0.645 * 2000, 1.0);
+        EXPECT_NEAR(f.approximateEffectiveSampleSize(), f.effectiveSampleSize(), 0.1);
+      }
+    }
+    int near = 0;
+    for (int i = 0; i < f.size(); ++i) near += f.position(i).x() < 1.5;
+    if (ess > 0.0) {
+      EXPECT_NEAR(f.effectiveSampleSize(), 2000.0, 1e-6);
+      EXPECT_NEAR(near, 1684, 1);
+    } else {
+      EXPECT_NEAR(f.effectiveSampleSize(), 4.75 * 4.75 / 64.75 * 2000, 1.0);
+      EXPECT_EQ(near, 500);
+    }
+  }
+}
+
+TEST(TagFilter, ApproximateEffectiveSampleSizeMatchesTheExactOne) {
+  // Log-weights spread over [-30, 0] (weights from 1e-13 to 1) and a collapsed cloud: the polynomial exp
+  // agrees with the exact sums to 1e-4 relative.
+  TagFilter f(params3D(), 7);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> log_w(-30.0, 0.0);
+  for (int n : {1, 7, 1000, 1003}) {
+    std::vector<Eigen::Vector3d> positions(n, Eigen::Vector3d::Zero());
+    std::vector<double> w(n);
+    for (auto& v : w) v = std::exp(log_w(rng));
+    f.setParticles(positions, w);
+    EXPECT_NEAR(f.approximateEffectiveSampleSize() / f.effectiveSampleSize(), 1.0, 1e-4) << n;
+  }
+  std::vector<double> one_heavy(500, 1e-20);
+  one_heavy[3] = 1.0;
+  f.setParticles(std::vector<Eigen::Vector3d>(500, Eigen::Vector3d::Zero()), one_heavy);
+  EXPECT_NEAR(f.approximateEffectiveSampleSize(), 1.0, 1e-6);
 }

@@ -155,7 +155,7 @@ TEST(TagMapperParameters, CoreChecksAcceptTheWholeTableRange) {
       ++checked;
     }
   }
-  EXPECT_EQ(checked, 116);  // 59 numeric parameters, two bounds each, two skipped
+  EXPECT_EQ(checked, 120);  // 61 numeric parameters, two bounds each, two skipped
 }
 
 TEST(TagMapperParameters, OutOfRangeNamesTheParameterAndItsRange) {

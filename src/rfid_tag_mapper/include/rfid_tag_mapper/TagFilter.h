@@ -75,6 +75,19 @@ struct TagFilterParams {
   double phase_gate_sd = 0.0;
   double resample_ess = 0.5;  // [0, 1]; 0: never
   double roughening = 3.0;    // [0, 10] (3: chosen on held-out bags, doc/PHASE.md; 6 before the phase model)
+  // The same regularised resampling for the antenna model's updates (issue 15). Why: the paper's static
+  // cloud is never resampled, and with hundreds of (decorrelated) reads its weights degenerate onto the one
+  // initial particle nearest the likelihood's peak (effective sample size ~1 on the calibrated simulator):
+  // the estimate stays at the initial sampling's spacing (~0.3 m at 13000 particles over the model's range)
+  // and the cloud's own covariance is millimetres. Resampled with jitter while it is still wide, the cloud
+  // follows the peak down to its own width. The test runs once per observation's worth of evidence (the
+  // detections' and non-detections' weights add up to 1 since the last test), not every round: a recording
+  // with every read and one thinned to a read per round then test at the same moments and draw the same
+  // random numbers, so the map stays independent of the read rate. 0: never (the paper; TagMapper sets 0 for
+  // update: paper, whose weights are 1 per read).
+  // 0.5 and 4: chosen with the spread floor on held-out simulator bags (doc/CALIBRATION.md).
+  double rss_resample_ess = 0.5;  // [0, 1]
+  double rss_roughening = 4.0;    // [0, 10]
   // Dormant tags (issue 20, memory at store scale): a cloud not detected for dormant_after s of stamp time
   // (0 = never) is thinned to dormant_particles by regularised resampling that keeps its mean and
   // covariance, and drawn back up to expand_particles the same way at its next detection.
@@ -128,9 +141,14 @@ class TagFilter {
   // Multiplies each weight by exp(weight * log p(pair | particle)) (kappa from params().phase_noise with
   // `range` m from the antenna to the tag); returns the largest log-weight.
   float applyPhasePair(const PhasePairInput& pair, double range);
-  // Regularised resampling when the effective sample size is below resample_ess * N; true if it resampled.
+  // Regularised resampling when the effective sample size is below ess_share * N (the phase pairs':
+  // resample_ess, roughening); true if it resampled.
   bool resampleIfDepleted();
+  bool resampleIfDepleted(double ess_share, double roughening);
   double effectiveSampleSize() const;
+  // The same from the float log-weights with a polynomial exp (relative error < 1e-4 per weight): a pre-test
+  // cheap enough for every resampling test (the exact one costs a double exp per particle).
+  double approximateEffectiveSampleSize() const;
   // Thins the cloud to dormant_particles (false when it is compact or not larger). The next round with a
   // detection wakes it (TagRoundReport::woken).
   bool makeDormant();
@@ -205,6 +223,7 @@ class TagFilter {
   int contradiction_streak_ = 0;
   int disagreement_streak_ = 0;
   double moved_streak_ = 0.0;
+  double evidence_since_test_ = 0.0;  // antenna-model weights applied since the last resampling test
   int moves_ = 0;
   // The estimate the moved check compares detections with, refreshed every kMovedRefreshDetections
   // detections (a fresh mean costs an exp per particle; a few rounds old is as good for this test).

@@ -65,13 +65,14 @@ struct TagMapperParams {
   ObservationModel observation = ObservationModel::kRss;
   PhaseMapperParams phase;
   UpdateRule update = UpdateRule::kDecorrelated;
-  // m; 0.5 and spread_floor_cells 6 chosen in doc/CALIBRATION.md on the calibrated simulator with the antenna
-  // model whose grid covers reads from behind (2.0 before: the uncalibrated simulator and the 2 m grid).
+  // m; 0.5 and spread_floor_cells 4 chosen in doc/CALIBRATION.md on the calibrated simulator with the antenna
+  // model whose grid covers reads from behind (2.0 before: the uncalibrated simulator and the 2 m grid), with
+  // the filter's regularised resampling (filter.rss_resample_ess; 6 cells without it).
   double decorrelation_length = 0.5;
   double decorrelation_angle = 0.5;   // rad
   // Times the antenna model's cell edge / sqrt(12), per axis: filter.spread_floor (decorrelated update
   // only; the paper's update publishes the cloud's own covariance).
-  double spread_floor_cells = 6.0;
+  double spread_floor_cells = 4.0;
   KldParams kld;
   bool negative_information = true;  // Sect. VI
   double likelihood_exponent = 1.0;  // log-likelihoods are scaled by it (1 = the paper)

@@ -24,6 +24,7 @@
 #include <optional>
 #include <vector>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include <rfid_msgs/Inventory.h>
@@ -104,6 +105,8 @@ int main(int argc, char** argv) {
             "bag's static base_frame -> antenna tf instead of the bag's localisation (an oracle for experiments)", "");
   cl.option("topic", "inventory topic", "/rfid/inventory");
   cl.option("csv", "also write the map as CSV (epc,x,y,z,sd_xy,sd_z,detections,first_seen,last_seen)", "");
+  cl.option("particles-csv", "also write every tag's final particles as CSV (epc,x,y,z,weight; weights sum to 1 "
+            "per tag; compact tags: none), to look at the clouds' shapes offline", "");
   cl.option("amcl-topic", "AMCL pose topic (pose_source amcl)", "/amcl_pose");
   cl.option("odom-topic", "odometry topic (pose_source amcl)", "/odom");
   cl.flag("stats", "print one line of key=value statistics to stdout");
@@ -289,6 +292,21 @@ int main(int argc, char** argv) {
                 << get("learn-phase-model") << "\n" << learned.table();
     }
     if (!get("csv").empty()) saveTagMapCsv(get("csv"), estimates);
+    if (!get("particles-csv").empty()) {
+      std::FILE* f = std::fopen(get("particles-csv").c_str(), "w");
+      if (f == nullptr) throw std::runtime_error("cannot write " + get("particles-csv"));
+      std::fprintf(f, "epc,x,y,z,weight\n");
+      for (const auto& e : estimates) {
+        const TagFilter* filter = mapper.filter(e.epc);
+        if (filter == nullptr || filter->compact()) continue;
+        const std::vector<double> w = filter->weights();
+        for (int i = 0; i < filter->size(); ++i) {
+          const Eigen::Vector3d p = filter->position(i);
+          std::fprintf(f, "%s,%.4f,%.4f,%.4f,%.6g\n", e.epc.c_str(), p.x(), p.y(), p.z(), w[i]);
+        }
+      }
+      if (std::fclose(f) != 0) throw std::runtime_error("cannot write " + get("particles-csv"));
+    }
 
     const auto& s = mapper.stats();
     struct rusage usage {};

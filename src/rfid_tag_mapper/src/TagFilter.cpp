@@ -57,7 +57,7 @@ void TagFilter::clearParticles() {
   estimate_valid_ = false;
   phase_reference_valid_ = false;
   dormant_ = false;
-  evidence_since_test_ = 0.0;
+  evidence_since_test_ = 0.0f;
 }
 
 void TagFilter::setOrigin(const Eigen::Vector3d& origin, double extent) {
@@ -559,8 +559,8 @@ TagRoundReport TagFilter::processRound(const std::vector<DetectionInput>& detect
     for (const auto& d : detections) evidence_since_test_ += d.weight;
     for (const auto& m : misses) evidence_since_test_ += m.weight;
     // 1e-4: reads sharing a weight add up to it only within float rounding.
-    if (evidence_since_test_ >= 1.0 - 1e-4) {
-      evidence_since_test_ = 0.0;
+    if (evidence_since_test_ >= 1.0f - 1e-4f) {
+      evidence_since_test_ = 0.0f;
       // The approximate test only skips clouds clearly above the threshold; the exact one decides the rest.
       if (approximateEffectiveSampleSize() < params_->rss_resample_ess * size() * (1.0 + 1e-3)) {
         report.resampled = resampleIfDepleted(params_->rss_resample_ess, params_->rss_roughening);

@@ -214,6 +214,9 @@ class TagFilter {
   bool initialized_ = false;
   bool compact_ = false;
   bool dormant_ = false;
+  // Antenna-model weights applied since the last resampling test (a float in the bools' padding: the
+  // filter does not grow, 2000 tags x 1000 particles stay under 16 MiB).
+  float evidence_since_test_ = 0.0f;
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
   double scale_ = 1e-3;  // m per int16 step
   std::vector<std::int16_t> qx_, qy_, qz_;  // qz_ empty in 2D
@@ -223,7 +226,6 @@ class TagFilter {
   int contradiction_streak_ = 0;
   int disagreement_streak_ = 0;
   double moved_streak_ = 0.0;
-  double evidence_since_test_ = 0.0;  // antenna-model weights applied since the last resampling test
   int moves_ = 0;
   // The estimate the moved check compares detections with, refreshed every kMovedRefreshDetections
   // detections (a fresh mean costs an exp per particle; a few rounds old is as good for this test).

@@ -6,11 +6,14 @@ LLRP messages into ~llrp_topic. Once ~rounds rounds have come both ways:
     tx power, and per read EPC, antenna, RSSI, frequency, read stamp (1 us) and phase (the Impinj phase's
     resolution, 2 pi / 4096); and no direct round after the first LLRP one is missing from LLRP (but the
     last ~max_in_flight, on their way when the test stopped);
- 2. the tag map of map_tags (the tag mapper's offline twin, --seed 0) on a bag of the LLRP rounds equals
-    the map on a bag of the direct rounds (same rounds, same tf) within ~tolerance (m). The direct rounds'
-    stamps go into their bag at the protocol's resolution (1 us, what a reader reports): the particle
-    filter's resampling is discontinuous in its input, so the sub-microsecond differences alone moved
-    tags by up to 2.7 mm in one run of 3; point 1 has already checked that nothing else differs.
+ 2. the tag map of map_tags (the tag mapper's offline twin, --seed 0, its static cloud: --resample-ess 0)
+    on a bag of the LLRP rounds equals the map on a bag of the direct rounds (same rounds, same tf) within
+    ~tolerance (m). The direct rounds' stamps go into their bag at the protocol's resolution (1 us, what a
+    reader reports), and the map is the static cloud's: resampling is discontinuous in its input, so the
+    1 us that point 1 allows between the two moved tags by up to 2.7 mm with KLD alone (one run of 3) and
+    by up to 2.5 cm with the default resampled cloud (one run of 3, session 10), within the filter's own
+    seed-to-seed spread (6 cm sd, test_read_rate.cpp) but far above this check's 1 mm. Point 1 has already
+    checked that nothing else differs.
 Started by launch-prefix (launch/ is no ROS package): the placeholder executable path in argv is dropped.
 """
 import bisect
@@ -131,7 +134,7 @@ class LlrpAgreement(unittest.TestCase):
 
     def map_tags(self, bag, out):
         subprocess.check_call(["rosrun", "rfid_tag_mapper", "map_tags", "--bag", bag, "--model", self.model,
-                               "--out", out, "--seed", "0"], stdout=subprocess.DEVNULL)
+                               "--out", out, "--seed", "0", "--resample-ess", "0"], stdout=subprocess.DEVNULL)
         with open(out) as f:
             return {t["epc"]: t["position"] for t in yaml.safe_load(f)["tags"]}
 
